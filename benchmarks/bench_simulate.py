@@ -9,7 +9,7 @@ python-control and scipy chattering on sign(q̇); ctrlcheck handles them, see th
 last row).
 
 Implementations (each integrates the same sampled closed loop; the hand loop,
-python-control and scipy use the closed-form M, C, g of seed 003 eqs.
+python-control and scipy use the closed-form M, C, g of Pérez Méndez 2022, eqs.
 (2.125)-(2.126), ctrlcheck the code it generates from the spec):
 
 * ctrlcheck ``simulate``: generated RHS + RK4 + control law, one compiled call; the

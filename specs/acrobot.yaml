@@ -1,5 +1,5 @@
 # Acrobot: planar two-link arm in a vertical plane, actuated at the elbow
-# (joint 2) only; the shoulder is passive. Seed 000 sec. I, fig. 4.
+# (joint 2) only; the shoulder is passive. Alvarado, Campa & Ollervides, sec. I, fig. 4.
 #
 # Parameters of Spong (1995) as used by Drake's AcrobotPlant ("parameters
 # from Spong95"): m1 = m2 = 1 kg, l1 = 1 m, l2 = 2 m, lc1 = 0.5 m,

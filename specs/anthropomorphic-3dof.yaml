@@ -1,4 +1,4 @@
-# The 3-DOF anthropomorphic arm of seed 003 chapter 4 (the BUAP direct-drive
+# The 3-DOF anthropomorphic arm of Pérez Méndez 2022, chapter 4 (the BUAP direct-drive
 # platform of Figura 4.1): a base joint about the vertical axis and a shoulder
 # and an elbow moving in the vertical plane the base turns, aluminium 6061
 # links of 0.45 m, direct-drive servomotors with the torque limits of
@@ -24,10 +24,10 @@
 # shoulder assembly. Friction is left out, as in the thesis's design (it
 # attributes its steady-state errors to unmodelled static friction, sec. 4.2).
 name: anthropomorphic-3dof
-title: Anthropomorphic 3-DOF direct-drive arm (seed 003 ch. 4), Tabla 4.2 gains
-source: "Seed 003 ch. 4: 0.45 m links, torque limits of Tabla 4.1, gains of Tabla 4.2, task of sec. 4.1; masses, centres of mass and inertias ASSUMED (not published), fitted to the measured steady-state torques of sec. 4.2-4.4"
+title: Anthropomorphic 3-DOF direct-drive arm (Pérez Méndez 2022, ch. 4), Tabla 4.2 gains
+source: "Pérez Méndez 2022, ch. 4: 0.45 m links, torque limits of Tabla 4.1, gains of Tabla 4.2, task of sec. 4.1; masses, centres of mass and inertias ASSUMED (not published), fitted to the measured steady-state torques of sec. 4.2-4.4"
 references:
-  - "Seed 003: G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Sc. thesis, BUAP, 2022, ch. 4, Tablas 4.1-4.2, sec. 4.1-4.4."
+  - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, ch. 4, Tablas 4.1-4.2, sec. 4.1-4.4."
   - "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", Springer, 2005, ch. 13 (PID tuning)."
 
 parameters:
@@ -102,7 +102,7 @@ task:
   target: {q1: 45 deg, q2: 45 deg, q3: 90 deg}
   duration: 10
 
-# What the corrected conditions of seed 003 §3.4 say about the thesis's own
+# What the corrected conditions of Pérez Méndez 2022, §3.4 say about the thesis's own
 # gains (with the assumed masses above; `ctrlcheck verify` re-derives each):
 verify:
   "pid.pd.initial_torque":
@@ -137,7 +137,7 @@ verify:
   "simulate.pid_tanh.peak_command.tau_q3":
     expect: fail
     note: "|kp3 s(alpha q~3)| < kp3 = 4 N m, but the damping term Kv s(alpha q_dot) (up to kv3 = 1.24 N m) and the integral add to it during the transient"
-  "pid.pid_tanh.kp_condition": {expect: inconclusive, note: "seed 003 §3.5.2 proves no condition for the hyperbolic PID"}
-  "pid.pid_tanh.kv_condition": {expect: inconclusive, note: "seed 003 §3.5.2 proves no condition for the hyperbolic PID"}
+  "pid.pid_tanh.kp_condition": {expect: inconclusive, note: "Pérez Méndez 2022, §3.5.2 proves no condition for the hyperbolic PID"}
+  "pid.pid_tanh.kv_condition": {expect: inconclusive, note: "Pérez Méndez 2022, §3.5.2 proves no condition for the hyperbolic PID"}
   "pid.pid_tanh.lyapunov_decrease": {expect: inconclusive, note: "Θ of (3.66) has state-dependent entries and undefined symbols"}
-  "pid.pid_tanh.task_in_region": {expect: inconclusive, note: "no region of attraction follows from seed 003 §3.5.2"}
+  "pid.pid_tanh.task_in_region": {expect: inconclusive, note: "no region of attraction follows from Pérez Méndez 2022, §3.5.2"}

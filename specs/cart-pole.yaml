@@ -1,5 +1,5 @@
 # Cart-pole: a uniform pole hinged on a cart that a horizontal force pushes
-# along a rail. One of the inverted-pendulum family listed in seed 000 sec. I
+# along a rail. One of the inverted-pendulum family listed in Alvarado, Campa & Ollervides, sec. I
 # (fig. 1, "sistema carro-péndulo").
 #
 # Parameters are the classic benchmark of Barto, Sutton & Anderson (1983):

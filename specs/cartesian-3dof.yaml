@@ -1,4 +1,4 @@
-# The 3-DOF Cartesian robot of seed 003 §2.7.2: three prismatic joints d1
+# The 3-DOF Cartesian robot of Pérez Méndez 2022, §2.7.2: three prismatic joints d1
 # (vertical, along z0), d2 (along y0), d3 (along x0), DH table Tabla 2.4:
 #   link  a  alpha   d   theta
 #   1     0  -pi/2   d1  0
@@ -7,7 +7,7 @@
 # giving f_R(d) = [d3, d2, d1] (eq. (2.65)), J = I (eq. (2.70)) and
 #   M = diag(m1 + m2 + m3, m2 + m3, m3),  g = [(m1 + m2 + m3) g, 0, 0]
 # (eqs. (2.78)-(2.86)): M and g are constant, so k_C1 = k_g = 0 and the PID
-# region of seed 003 §3.4 is the whole space.
+# region of Pérez Méndez 2022, §3.4 is the whole space.
 # The masses, travel ranges, friction and force limits are ASSUMED (the seed
 # gives symbols only, Tabla 2.3). Each carriage is taken as a point mass at
 # its frame origin (only the masses enter: the joints do not rotate).
@@ -18,10 +18,10 @@
 # H_1^2 (right in (2.59)); (2.87) has + B ḋ inside the bracket where the model
 # (2.86) needs − B ḋ.
 name: cartesian-3dof
-title: 3-DOF Cartesian robot (seed 003 §2.7.2), assumed numbers
-source: "Structure: seed 003 §2.7.2, Tabla 2.4 and eqs. (2.54)-(2.87); masses, ranges, friction and force limits ASSUMED (the seed gives none)"
+title: 3-DOF Cartesian robot (Pérez Méndez 2022, §2.7.2), assumed numbers
+source: "Structure: Pérez Méndez 2022, §2.7.2, Tabla 2.4 and eqs. (2.54)-(2.87); masses, ranges, friction and force limits ASSUMED (the seed gives none)"
 references:
-  - "Seed 003: G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Sc. thesis, BUAP, 2022, §2.7.2 (robot cartesiano de 3 gdl)."
+  - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, §2.7.2 (robot cartesiano de 3 gdl)."
 
 parameters:
   m1: 3.0           # kg; ASSUMED: vertical carriage
@@ -58,7 +58,7 @@ operating_points:
     description: near the lower corner of the work box (gravity held by the d1 force)
 
 # Gains chosen for this spec (N/m, N s/m, N/(m s)); they satisfy the corrected
-# conditions of seed 003 §3.4.
+# conditions of Pérez Méndez 2022, §3.4.
 controllers:
   pd: {kind: pd, Kp: [150, 200, 200], Kv: [60, 60, 40], sample_time: 0.0025}
   pid: {kind: pid, Kp: [150, 200, 200], Kv: [60, 60, 40], Ki: [50, 30, 20], sample_time: 0.0025}

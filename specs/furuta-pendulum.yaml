@@ -1,6 +1,6 @@
 # Furuta (rotary inverted) pendulum: an arm turning in the horizontal plane,
 # driven by a DC motor, carries at its tip a pendulum swinging in the plane
-# perpendicular to the arm. Seed 000 sec. I, fig. 2.
+# perpendicular to the arm. Alvarado, Campa & Ollervides, sec. I, fig. 2.
 #
 # Numbers: Quanser QUBE-Servo 2 with its rotary pendulum module (arm
 # 0.095 kg, 0.085 m from pivot to end; pendulum 0.024 kg, 0.129 m; motor
@@ -23,7 +23,7 @@ source: "Quanser QUBE-Servo 2 User Manual, system parameters table (rotary pendu
 references:
   - "B. S. Cazzolato, Z. Prime, \"On the dynamics of the Furuta pendulum\", Journal of Control Science and Engineering, vol. 2011, Article ID 528341, 2011."
   - "Quanser Inc., \"QUBE-Servo 2 User Manual\", Markham, Ontario (system parameters)."
-  - "K. Furuta, M. Yamakita, S. Kobayashi, \"Swing-up control of inverted pendulum using pseudo-state feedback\", Journal of Systems and Control Engineering (Proc. IMechE Part I), vol. 206, pp. 263-269, 1992 (as cited in seed 000)."
+  - "K. Furuta, M. Yamakita, S. Kobayashi, \"Swing-up control of inverted pendulum using pseudo-state feedback\", Journal of Systems and Control Engineering (Proc. IMechE Part I), vol. 206, pp. 263-269, 1992 (as cited in Alvarado, Campa & Ollervides)."
 
 parameters:
   mr: 0.095         # kg, rotary arm

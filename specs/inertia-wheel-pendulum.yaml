@@ -1,6 +1,6 @@
 # Inertia (reaction) wheel pendulum: a pendulum with a motor-driven wheel at
 # its tip; the only input is the motor torque between pendulum and wheel.
-# Seed 000 sec. I, fig. 3 (Spong et al., 2001).
+# Alvarado, Campa & Ollervides, sec. I, fig. 3 (Spong et al., 2001).
 #
 # Model in the form of Spong, Corke & Lozano (2001):
 #   d11 q1_ddot + d12 q2_ddot - mbar g sin(q1) = 0

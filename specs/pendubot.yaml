@@ -1,5 +1,5 @@
 # Pendubot: planar two-link arm in a vertical plane, actuated at the
-# shoulder (joint 1) only; the elbow is passive. Seed 000 sec. I, fig. 4.
+# shoulder (joint 1) only; the elbow is passive. Alvarado, Campa & Ollervides, sec. I, fig. 4.
 #
 # Written as a Lagrangian in Spong's five lumped parameters:
 #   theta1 = m1 lc1^2 + m2 l1^2 + I1, theta2 = m2 lc2^2 + I2,

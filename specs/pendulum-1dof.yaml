@@ -1,4 +1,4 @@
-# The pendulum of seed 003 §2.7.1: one aluminium 6061 link on a direct-drive
+# The pendulum of Pérez Méndez 2022, §2.7.1: one aluminium 6061 link on a direct-drive
 # servomotor, moving in a vertical plane, q = 0 hanging down (Figura 2.1).
 # Model, eqs. (2.42)-(2.52):
 #   K = ½ (m lc² + I_r) q̇²,   U = m g lc (1 − cos q),
@@ -7,7 +7,7 @@
 # 0.45 m aluminium bar (the link length of the chapter 4 platform) on a
 # direct-drive motor of the size of the chapter 4 base motor (15 N m).
 # Coulomb and static friction (f_c, f_e) are left out: the PID analysis of
-# seed 003 §3.4 covers the viscous term b q̇ only, and there is no number for
+# Pérez Méndez 2022, §3.4 covers the viscous term b q̇ only, and there is no number for
 # them anyway.
 #
 # Misprints of §2.7.1 met while writing this (not load-bearing): (2.37) is not
@@ -15,10 +15,10 @@
 # writing the 2-vector v as a diagonal matrix times [q̇, q̇]); (2.50) writes
 # sin(q) for sin(q1).
 name: pendulum-1dof
-title: Direct-drive pendulum (seed 003 §2.7.1), assumed numbers
-source: "Structure: seed 003 §2.7.1, eqs. (2.42)-(2.53); numbers ASSUMED (the seed gives none): m, lc, I_r, b, effort limit"
+title: Direct-drive pendulum (Pérez Méndez 2022, §2.7.1), assumed numbers
+source: "Structure: Pérez Méndez 2022, §2.7.1, eqs. (2.42)-(2.53); numbers ASSUMED (the seed gives none): m, lc, I_r, b, effort limit"
 references:
-  - "Seed 003: G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Sc. thesis, BUAP, 2022, §2.7.1 (péndulo)."
+  - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, §2.7.1 (péndulo)."
   - "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", Springer, 2005, ch. 13 (PID tuning)."
 
 parameters:
@@ -42,7 +42,7 @@ operating_points:
     coordinates: {q1: 0}
 
 # Gains chosen for this spec; they satisfy the corrected conditions of
-# seed 003 §3.4 (see `ctrlcheck verify specs/pendulum-1dof.yaml`).
+# Pérez Méndez 2022, §3.4 (see `ctrlcheck verify specs/pendulum-1dof.yaml`).
 controllers:
   pd: {kind: pd, Kp: [9], Kv: [1.5], sample_time: 0.0025}
   pid: {kind: pid, Kp: [9], Kv: [1.5], Ki: [2], sample_time: 0.0025}
@@ -50,7 +50,7 @@ controllers:
   # which k_g = m g lc enters the conditions (λmin{Kp} > k_g)
   pid_no_gravity: {kind: pid, Kp: [9], Kv: [1.5], Ki: [2], gravity_compensation: false, sample_time: 0.0025}
 
-# a 90 degree step from rest, 10 s (the protocol of seed 003 ch. 4)
+# a 90 degree step from rest, 10 s (the protocol of Pérez Méndez 2022, ch. 4)
 task:
   initial: {q1: 0}
   target: {q1: 90 deg}

@@ -1,4 +1,4 @@
-# The 2-DOF arm of seed 003 §2.7.3 with M, C and g copied EXACTLY as printed
+# The 2-DOF arm of Pérez Méndez 2022, §2.7.3 with M, C and g copied EXACTLY as printed
 # in the matrix form of eq. (2.128), errors included, and the Pelican numbers
 # of Kelly, Santibáñez & Loría (2005), Table 5.1. The correct model is
 # planar-2dof-arm.yaml (serial_dh) and, as matrices,
@@ -23,7 +23,7 @@
 #   eq. (2.27) M_dot = C + C^T both fail for it; the verifier should flag it.
 # * M (2.128) and g (2.128) are right: they match (2.125)-(2.126) and the
 #   serial_dh model.
-# Other misprints in seed 003 §2.7 (not affecting the matrices copied here):
+# Other misprints in Pérez Méndez 2022, §2.7 (not affecting the matrices copied here):
 # * (2.116): the potential enters the Lagrangian as
 #   - m2 g [[l1 + lc2] + [l1 cos(q1) + lc2 cos(q1 + q2)]]; (2.114) has a minus
 #   between the brackets, and (2.121)/(2.124) are derived from (2.114).
@@ -44,10 +44,10 @@
 # Friction of (2.128) (B q_dot + F_c sign(q_dot) + static term) has no place in
 # a `matrices` plant; see planar-2dof-arm.yaml for it.
 name: planar-2dof-arm-printed
-title: 2-DOF planar arm with M, C, g exactly as printed in seed 003 eq. (2.128) (C is wrong)
-source: "Seed 003 §2.7.3, eq. (2.128) (matrix form); numbers: Kelly, Santibáñez, Loría (2005), Table 5.1 (Pelican)"
+title: 2-DOF planar arm with M, C, g exactly as printed in Pérez Méndez 2022, eq. (2.128) (C is wrong)
+source: "Pérez Méndez 2022, §2.7.3, eq. (2.128) (matrix form); numbers: Kelly, Santibáñez, Loría (2005), Table 5.1 (Pelican)"
 references:
-  - "Seed 003: thesis on PID control of robot manipulators (hyperbolic PID), chapter 2, §2.7.3 \"Robot antropomórfico de 2 gdl\", eq. (2.128)."
+  - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, chapter 2, §2.7.3 \"Robot antropomórfico de 2 gdl\", eq. (2.128)."
   - "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", Springer, London, 2005, Table 5.1 (Pelican prototype)."
 
 parameters:
@@ -97,7 +97,7 @@ task:
 verify:
   "model.skew_symmetry":
     expect: fail
-    note: "seed 003 eq. (2.128): printed C makes Ṁ − 2C non-skew (diagonal −6 h q̇2)"
+    note: "Pérez Méndez 2022, eq. (2.128): printed C makes Ṁ − 2C non-skew (diagonal −6 h q̇2)"
   "model.christoffel":
     expect: fail
     note: "printed C differs from the Christoffel matrix of the printed M"

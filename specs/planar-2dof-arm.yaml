@@ -1,13 +1,13 @@
-# 2-DOF vertical planar arm of seed 003 §2.7.3 ("robot antropomórfico de 2
+# 2-DOF vertical planar arm of Pérez Méndez 2022, §2.7.3 ("robot antropomórfico de 2
 # gdl"), with the numbers of the Pelican prototype of Kelly, Santibáñez &
-# Loría (2005), Table 5.1. Seed 003 gives only symbols (Tabla 2.5); the
+# Loría (2005), Table 5.1. Pérez Méndez 2022 gives only symbols (Tabla 2.5); the
 # Pelican has exactly this structure (two revolute joints, vertical plane,
 # q = 0 hanging down) and the same notation (l_i, l_ci, m_i, I_i, b_i, f_ci).
 #
 # Frames: standard DH as in Tabla 2.6 (a_i = l_i, alpha_i = 0, theta_i = q_i).
 # The seed's d_i = beta_i (thickness of link + servo) only shifts the links
 # along z and changes nothing in the planar dynamics, so d = 0 here.
-# Seed 003 rotates the base by R_z(-pi/2) (eqs. (2.97)-(2.99)) so that q = 0
+# Pérez Méndez 2022 rotates the base by R_z(-pi/2) (eqs. (2.97)-(2.99)) so that q = 0
 # hangs along -y0: x1 = l1 sin(q1), y1 = -l1 cos(q1) (eq. (2.100)). Here the
 # base frame is left unrotated and gravity is put along +x0 instead
 # (gravity: [g0, 0, 0] is the acceleration vector): the DH frame's x0 is the
@@ -17,11 +17,11 @@
 # eqs. (2.125)-(2.126) (checked with sympy; the matrix form printed in
 # (2.128) has a wrong Coriolis sign, see planar-2dof-arm-printed.yaml).
 name: planar-2dof-arm
-title: Pelican 2-DOF planar arm in a vertical plane (seed 003 §2.7.3, parameters of Kelly et al. Table 5.1)
-source: "Structure: seed 003 §2.7.3, Tabla 2.6 and eqs. (2.100)-(2.101), (2.113)-(2.114), (2.125)-(2.126); numbers: Kelly, Santibáñez, Loría (2005), Table 5.1 (Pelican)"
+title: Pelican 2-DOF planar arm in a vertical plane (Pérez Méndez 2022, §2.7.3, parameters of Kelly et al. Table 5.1)
+source: "Structure: Pérez Méndez 2022, §2.7.3, Tabla 2.6 and eqs. (2.100)-(2.101), (2.113)-(2.114), (2.125)-(2.126); numbers: Kelly, Santibáñez, Loría (2005), Table 5.1 (Pelican)"
 references:
   - "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", Springer, London, 2005, Table 5.1 (Pelican prototype)."
-  - "Seed 003: thesis on PID control of robot manipulators (hyperbolic PID), chapter 2, §2.7.3 \"Robot antropomórfico de 2 gdl\"."
+  - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, chapter 2, §2.7.3 \"Robot antropomórfico de 2 gdl\"."
 
 parameters:
   # Kelly, Santibáñez & Loría (2005), Table 5.1
@@ -35,7 +35,7 @@ parameters:
   I2: 0.0116        # kg m^2, link 2 inertia about its centre of mass, axis z
   g0: 9.81          # m/s^2
   # Friction (same source) is given per joint below: viscous b_i [N m s/rad],
-  # Coulomb f_ci [N m]; seed 003 eq. (2.125) writes it as
+  # Coulomb f_ci [N m]; Pérez Méndez 2022, eq. (2.125) writes it as
   # b_i q_i_dot + f_ci sign(q_i_dot) + [1 - |sign(q_i_dot)|] sat(tau_i; fbar_i).
 
 plant:
@@ -66,16 +66,16 @@ operating_points:
   home:
     coordinates: {q1: 0, q2: 0}   # hanging straight down (stable); equilibrium with zero torque
 
-# Set-point experiment in the style of seed 003 chapter 4 (10 s runs, start
+# Set-point experiment in the style of Pérez Méndez 2022, chapter 4 (10 s runs, start
 # at rest at q = 0, 45 and 90 degree targets).
 task:
   initial: {q1: 0, q2: 0}
   target: {q1: 45 deg, q2: 90 deg}
   duration: 10
 
-# PD, PID and hyperbolic PID (seed 003 sec. 4.1, eqs. (3.43), (3.57)), all
+# PD, PID and hyperbolic PID (Pérez Méndez 2022, sec. 4.1, eqs. (3.43), (3.57)), all
 # with gravity compensation + g(q). Gains in N m/rad, N m s/rad, N m/(rad s),
-# chosen for this arm so that the corrected tuning conditions of seed 003
+# chosen for this arm so that the corrected tuning conditions of Pérez Méndez 2022
 # §3.4 hold (λmin{M} = 0.0109, λmax{M} = 0.3615, k_C1 = 0.0200 from
 # `ctrlcheck bounds`) and the torque at the start of the step stays within the
 # limits (joint 2: 8 * pi/2 = 12.6 N m < 15 N m). `ctrlcheck tune --method pid`
@@ -90,18 +90,18 @@ controllers:
 verify:
   "pid.*.friction_model":
     expect: inconclusive
-    note: "Table 5.1 has Coulomb friction (7.17 and 1.734 N m); seed 003 §3.4 analyses viscous friction only, so convergence of the step is not proved with it"
+    note: "Table 5.1 has Coulomb friction (7.17 and 1.734 N m); Pérez Méndez 2022, §3.4 analyses viscous friction only, so convergence of the step is not proved with it"
   # what the friction outside the analysis does to the simulated 10 s step: the PD
   # stops where Kp q~ balances Coulomb friction, |q~_ss| = f_c/kp = 7.17/30 = 0.239 rad
   # and 1.734/8 = 0.217 rad; the integral of the PID (Ki limited by the corrected
   # (4.3) to about 1) builds the missing torque too slowly to settle within 10 s
   "simulate.*.settling_time.*":
     expect: fail
-    note: "Coulomb/static friction of Table 5.1 (up to 8 N m) is outside seed 003 §3.4; the step does not settle within 10 s"
+    note: "Coulomb/static friction of Table 5.1 (up to 8 N m) is outside Pérez Méndez 2022, §3.4; the step does not settle within 10 s"
   "simulate.*.steady_state_error.*":
     expect: fail
     note: "PD: |q~_ss| = f_c/kp (0.239 and 0.217 rad); PID and hyperbolic PID: the integral (Ki <= ~1 by the corrected (4.3)) is still building up at t = 10 s"
-  "pid.pid_tanh.kp_condition": {expect: inconclusive, note: "seed 003 §3.5.2 proves no condition for the hyperbolic PID"}
-  "pid.pid_tanh.kv_condition": {expect: inconclusive, note: "seed 003 §3.5.2 proves no condition for the hyperbolic PID"}
+  "pid.pid_tanh.kp_condition": {expect: inconclusive, note: "Pérez Méndez 2022, §3.5.2 proves no condition for the hyperbolic PID"}
+  "pid.pid_tanh.kv_condition": {expect: inconclusive, note: "Pérez Méndez 2022, §3.5.2 proves no condition for the hyperbolic PID"}
   "pid.pid_tanh.lyapunov_decrease": {expect: inconclusive, note: "Θ of (3.66) has state-dependent entries and undefined symbols"}
-  "pid.pid_tanh.task_in_region": {expect: inconclusive, note: "no region of attraction follows from seed 003 §3.5.2"}
+  "pid.pid_tanh.task_in_region": {expect: inconclusive, note: "no region of attraction follows from Pérez Méndez 2022, §3.5.2"}

@@ -1,8 +1,8 @@
-# The decoupled linear model of seed 000 exactly as printed (secs. IV-A..IV-C),
+# The decoupled linear model of Alvarado, Campa & Ollervides exactly as printed (secs. IV-A..IV-C),
 # misprint included. For the nonlinear plant it came from, see
 # spherical-pendulum.yaml.
 #
-# How it is put together (seed 000):
+# How it is put together (Alvarado, Campa & Ollervides):
 #   * eq. (12): two planar inverted pendulums, one per plane,
 #       d/dt [x, delta, x_dot, delta_dot] = A_x [..] + [0, 0, d, e]^T F_x
 #       d/dt [y, eps,   y_dot, eps_dot]   = A_y [..] + [0, 0, d, e]^T F_y
@@ -40,10 +40,10 @@
 #   * The states are deviations from rho* (x = y = L at eq. (1)); the printed
 #     r* = [L L 0 0 0 0 0 0] lists that offset, the A matrix does not use it.
 name: spherical-pendulum-paper-linear
-title: Spherical inverted pendulum, paper's decoupled linear model as printed (seed 000, eqs. (11)-(12), sec. IV-C)
-source: "Alvarado, Campa, Ollervides, seed 000: Table I, sec. III-C, eqs. (11), (12), sec. IV-B (y-subsystem), sec. IV-C"
+title: Spherical inverted pendulum, paper's decoupled linear model as printed (Alvarado, Campa & Ollervides, eqs. (11)-(12), sec. IV-C)
+source: "Alvarado, Campa & Ollervides: Table I, sec. III-C, eqs. (11), (12), sec. IV-B (y-subsystem), sec. IV-C"
 references:
-  - "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y Control de un Mecanismo Tipo Péndulo Invertido Esférico\", División de Estudios de Posgrado e Investigación, Instituto Tecnológico de La Laguna, Torreón, México (seed 000)."
+  - "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y Control de un Mecanismo Tipo Péndulo Invertido Esférico\", División de Estudios de Posgrado e Investigación, Instituto Tecnológico de La Laguna, Torreón, México."
   - "R. Olfati-Saber, \"Nonlinear control of underactuated mechanical systems with application to robotics and aerospace vehicles\", Ph.D. thesis, Massachusetts Institute of Technology, Cambridge, MA, February 2001."
 
 parameters:

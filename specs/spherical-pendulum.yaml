@@ -1,4 +1,4 @@
-# Spherical inverted pendulum on a five-bar mechanism (seed 000).
+# Spherical inverted pendulum on a five-bar mechanism (Alvarado, Campa & Ollervides).
 #
 # Alvarado, Campa & Ollervides, "Modelado y Control de un Mecanismo Tipo
 # Péndulo Invertido Esférico" (Instituto Tecnológico de La Laguna). The rig is a
@@ -14,7 +14,7 @@
 # linear models by Newton's law (IV-C). The paper's decoupled linear model as
 # printed is in spherical-pendulum-paper-linear.yaml.
 #
-# Misprints and inconsistencies found in seed 000, checked with sympy (the
+# Misprints and inconsistencies found in Alvarado, Campa & Ollervides, checked with sympy (the
 # ones that touch what is written here are repeated beside it below):
 #   * eq. (5): the q1 and q2 rows of D(rho) print +L sin(q1) and +L sin(q2);
 #     d(gamma_1)/dq1 = -L sin(q1) and d(gamma_2)/dq2 = -L sin(q2) by
@@ -47,15 +47,15 @@
 #     symbols of the printed M and M_p, and with the potential below.
 name: spherical-pendulum
 title: Spherical inverted pendulum on a five-bar mechanism (ITL copy of Quanser 2DOF IP)
-source: "Alvarado, Campa, Ollervides, seed 000: Table I, eqs. (1), (4), secs. III-A, III-B, III-C, V"
+source: "Alvarado, Campa & Ollervides: Table I, eqs. (1), (4), secs. III-A, III-B, III-C, V"
 references:
-  - "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y Control de un Mecanismo Tipo Péndulo Invertido Esférico\", División de Estudios de Posgrado e Investigación, Instituto Tecnológico de La Laguna, Torreón, México (seed 000)."
+  - "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y Control de un Mecanismo Tipo Péndulo Invertido Esférico\", División de Estudios de Posgrado e Investigación, Instituto Tecnológico de La Laguna, Torreón, México."
   - "R. Olfati-Saber, \"Nonlinear control of underactuated mechanical systems with application to robotics and aerospace vehicles\", Ph.D. thesis, Massachusetts Institute of Technology, Cambridge, MA, February 2001."
   - "Quanser, \"2DOF Robot - User Manual\" and \"2DOF Joint - User Manual\", technical documents, 2010 (source of Table I)."
   - "R. Kelly, V. Santibáñez, \"Control de Movimiento de Robots Manipuladores\", Pearson/Prentice Hall, 2003 (motor model, eq. (8))."
 
 parameters:
-  # Table I (seed 000)
+  # Table I (Alvarado, Campa & Ollervides)
   m: 0.127          # kg, mass of each of the four links
   L: 0.127          # m, length of each link (also the base half-spacing: motor 2 sits at (2L, 0))
   I: 8.74e-5        # kg m^2, link inertia about its centre of mass (printed "8.74E^-5")
@@ -185,7 +185,7 @@ controllers:
 verify:
   "closed_loop.paper_pd.*":
     expect: fail
-    note: "seed 000 sec. V gains as the paper pairs them: unstable on the derived model (see above)"
+    note: "Alvarado, Campa & Ollervides, sec. V gains as the paper pairs them: unstable on the derived model (see above)"
   "closed_loop.paper_pd_swapped.*":
     expect: fail
     note: "sec. V gains paired as the coupling of sec. IV-C says: unstable on the derived model"

@@ -7,14 +7,14 @@ mechanical system has q̇* = 0 and Rᵀ(E u* − g(ρ*)) = 0, so at one
     A = [[0, I], [M̄ₜ⁻¹ ∂(Rᵀ(E u* − g))/∂q,  −M̄ₜ⁻¹ B̄_v]],   B = [[0], [M̄ₜ⁻¹ Rᵀ E]]
 
 exactly: the derivative of M̄ₜ⁻¹ multiplies a zero force, and C̄(q, q̇) q̇ is
-quadratic in q̇. M̄ₜ includes the motor inertia (seed 000 eq. (10)), B̄_v is the
+quadratic in q̇. M̄ₜ includes the motor inertia (Alvarado, Campa & Ollervides, eq. (10)), B̄_v is the
 viscous friction; Coulomb friction is not differentiable at q̇ = 0 and is left
 out (stated in `StateSpace.method`). ∂g/∂ρ and ∂D/∂ρ are symbolic Jacobians
 compiled once; nothing is differenced numerically.
 
 With ``outputs:`` that form a change of coordinates z = h(q) (e.g. the platform
-position x, y and the tilts δ, ε of seed 000), the model is also given in
-(z, ż) through the linearized map ż = H q̇, H = ∂h/∂q (seed 000 eq. (14)).
+position x, y and the tilts δ, ε of Alvarado, Campa & Ollervides), the model is also given in
+(z, ż) through the linearized map ż = H q̇, H = ∂h/∂q (Alvarado, Campa & Ollervides, eq. (14)).
 """
 
 from __future__ import annotations
@@ -65,7 +65,7 @@ class StateSpace:
         return len(self.inputs)
 
     def in_output_coordinates(self) -> StateSpace:
-        """The same model in z = T x (seed 000 eq. (14)); raises if not available."""
+        """The same model in z = T x (Alvarado, Campa & Ollervides, eq. (14)); raises if not available."""
         if self.T is None:
             raise LinearizationError("the spec's outputs do not form a change of coordinates "
                                      "(need one output per coordinate with ∂h/∂q invertible)")
@@ -75,7 +75,7 @@ class StateSpace:
                        C=C, D=np.zeros((self.n, self.m)), outputs=self.output_states,
                        x0=self.T @ self.x0 if self.x0.size else self.x0,
                        method=self.method + "; in output coordinates z = T x, T = diag(H, H), "
-                       "H = ∂h/∂q (seed 000 eq. (14))", T=None, output_states=())
+                       "H = ∂h/∂q (Alvarado, Campa & Ollervides, eq. (14))", T=None, output_states=())
 
     def gain_in_states(self, K: Array, names: tuple[str, ...] | list[str] | None) -> Array:
         """Express a gain given over ``names`` (a permutation of these states or of the
@@ -236,7 +236,7 @@ def decouple(ss: StateSpace, *, tol: float = DECOUPLING_TOL) -> list[Block]:
 
     States i and j are linked when |A_ij| or |A_ji| exceeds ``tol`` times the
     largest |A| entry; state i and input k when |B_ik| exceeds ``tol`` times the
-    largest |B| entry (seed 000 sec. IV: the spherical pendulum at home splits
+    largest |B| entry (Alvarado, Campa & Ollervides, sec. IV: the spherical pendulum at home splits
     into the (x, δ) and (y, ε) planar pendula).
     """
     from scipy.sparse import csr_matrix

@@ -73,7 +73,7 @@ def test_valid_spec_with_passing_checks_exits_0():
 
 
 def test_printed_2_128_fails_a_check_exit_1(tmp_path):
-    """Seed 003 eq. (2.128) as printed: Ṁ − 2C not skew -> a model check fails -> exit 1.
+    """Pérez Méndez 2022, eq. (2.128) as printed: Ṁ − 2C not skew -> a model check fails -> exit 1.
 
     The bundled spec documents that failure (`verify:` with `expect: fail`), so the check is
     run on a copy without that section; the bundled spec itself reports XFAIL and exits 0.

@@ -1,8 +1,8 @@
 """``ctrlcheck model SPEC --at ... --velocity ... --json``: numbers against closed forms.
 
-Oracle: seed 003 eq. (2.128) M and g (right as printed) and the velocity terms of
+Oracle: Pérez Méndez 2022, eq. (2.128) M and g (right as printed) and the velocity terms of
 (2.125)-(2.126), with the Pelican numbers (Kelly, Santibáñez & Loría 2005,
-Table 5.1); see tests/regression/test_seed003_planar_arm.py.
+Table 5.1); see tests/regression/test_perez_mendez_2022_planar_arm.py.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """``ctrlcheck simulate``: JSON shape, files written, exit codes and messages.
 
 The numbers themselves are checked against independent oracles in
-tests/unit/simulate/ and tests/regression/test_seed003_chapter4.py; here the CLI
+tests/unit/simulate/ and tests/regression/test_perez_mendez_2022_chapter4.py; here the CLI
 must report the same run (the library's `simulate`) and write valid files.
 """
 
@@ -53,7 +53,7 @@ def test_table_output() -> None:
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--duration",
                                  "1"])
     assert r.exit_code == 0, r.output
-    assert "L2 (seed 003 eq. (4.2))" in r.stdout and "tau_q3" in r.stdout
+    assert "L2 (Pérez Méndez 2022, eq. (4.2))" in r.stdout and "tau_q3" in r.stdout
 
 
 def test_unknown_controller_is_a_usage_error() -> None:

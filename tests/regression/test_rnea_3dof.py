@@ -1,7 +1,7 @@
 """Independent oracle for the serial_dh derivation: recursive Newton-Euler on numbers.
 
 Fixture: ``tests/data/specs/good/anthropomorphic-3dof-test.yaml``, a 3-DOF
-anthropomorphic arm in the layout of seed 003, ch. 4 (base about the vertical
+anthropomorphic arm in the layout of Pérez Méndez 2022, ch. 4 (base about the vertical
 z0 with alpha = pi/2, shoulder, elbow, 0.45 m links) with invented inertial data:
 full inertia tensors with nonzero products of inertia, off-axis centres of mass,
 a joint offset and a nonzero d on the elbow.
@@ -17,10 +17,10 @@ ctrlcheck). From it:
 * g(q) = RNEA(q, 0, 0) with gravity on,
 * C(q, q̇) q̇ = RNEA(q, q̇, 0) with gravity off.
 
-The oracle itself is validated in ``test_oracle_reproduces_seed003_2dof`` against
-the closed form of seed 003, eqs. (2.125)-(2.128) (M, g and the velocity terms of
+The oracle itself is validated in ``test_oracle_reproduces_perez_mendez_2022_2dof`` against
+the closed form of Pérez Méndez 2022, eqs. (2.125)-(2.128) (M, g and the velocity terms of
 (2.125)-(2.126), which are right as printed; the printed C matrix of (2.128) is not,
-see test_seed003_planar_arm.py).
+see test_perez_mendez_2022_planar_arm.py).
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ N_POINTS = 20
 
 
 def _dh(theta: float, d: float, a: float, alpha: float) -> np.ndarray:
-    """Standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha) (seed 003, eq. (2.2))."""
+    """Standard DH: Rz(theta) Tz(d) Tx(a) Rx(alpha) (Pérez Méndez 2022, eq. (2.2))."""
     ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
     return np.array(
         [
@@ -167,8 +167,8 @@ def _points(seed: int, n: int = N_POINTS):
 # --- oracle self-check
 
 
-def test_oracle_reproduces_seed003_2dof():
-    """RNEA on a planar 2-link DH table equals seed 003 eqs. (2.125)-(2.128).
+def test_oracle_reproduces_perez_mendez_2022_2dof():
+    """RNEA on a planar 2-link DH table equals Pérez Méndez 2022, eqs. (2.125)-(2.128).
 
     Pelican numbers (l1 = l2 = 0.26, lc1 = 0.0983, lc2 = 0.0229, m1 = 6.5225,
     m2 = 2.0458, I1 = 0.1213, I2 = 0.0116); frames at the distal joints, so the

@@ -6,7 +6,7 @@ Oracles:
   about θ = 0: A = [[0, 1], [g/l, −b/(m l²)]], B = [[0], [1/(m l²)]];
   about θ = π (hanging): A[θ̈, θ] = −g/l;
 * the cart-pole, closed form derived by hand (see `test_cart_pole_closed_form`);
-* the spherical pendulum of seed 000 (specs/spherical-pendulum.yaml):
+* the spherical pendulum of Alvarado, Campa & Ollervides (specs/spherical-pendulum.yaml):
   central differences of `Plant.forward_dynamics` at home.
 """
 

@@ -1,16 +1,16 @@
 """Symbolic derivation: `Spec` -> `SymbolicModel` (M, C, g, input map, friction).
 
-- ``serial_dh``: forward kinematics by the DH product (seed 003 eqs. (2.2)-(2.4)),
+- ``serial_dh``: forward kinematics by the DH product (Pérez Méndez 2022, eqs. (2.2)-(2.4)),
   centre-of-mass Jacobians, kinetic and potential energy, Euler-Lagrange
-  (seed 003 eqs. (2.9)-(2.16)). M = Σ mᵢ Jvᵢᵀ Jvᵢ + Jωᵢᵀ Rᵢ Iᵢ Rᵢᵀ Jωᵢ.
+  (Pérez Méndez 2022, eqs. (2.9)-(2.16)). M = Σ mᵢ Jvᵢᵀ Jvᵢ + Jωᵢᵀ Rᵢ Iᵢ Rᵢᵀ Jωᵢ.
 - ``lagrangian``: M is the Hessian of the kinetic energy in the velocities
   (checked to be exactly quadratic), g = ∂U/∂ρ; constraints are kept for the
-  reduction of seed 000 eqs. (6)-(7), done numerically-exactly in `plant`.
+  reduction of Alvarado, Campa & Ollervides, eqs. (6)-(7), done numerically-exactly in `plant`.
 - ``matrices``: M, C, g taken exactly as printed (audited by the model checks).
 
 C is always the Christoffel form (first kind), C_kj = Σᵢ cᵢⱼₖ q̇ᵢ with
 cᵢⱼₖ = ½(∂M_kj/∂qᵢ + ∂M_ki/∂qⱼ − ∂M_ij/∂q_k), so that Ṁ − 2C is skew-symmetric
-(seed 003 property 2.7) -- except for ``matrices`` specs, whose printed C is used
+(Pérez Méndez 2022 property 2.7) -- except for ``matrices`` specs, whose printed C is used
 as given so that the checks can audit it.
 """
 
@@ -88,10 +88,10 @@ class SymbolicLinear:
 
 
 def christoffel(M: sp.Matrix, q: tuple[sp.Symbol, ...], qd: tuple[sp.Symbol, ...]) -> sp.Matrix:
-    """Coriolis matrix from Christoffel symbols of the first kind (seed 003 eq. (2.17)).
+    """Coriolis matrix from Christoffel symbols of the first kind (Pérez Méndez 2022, eq. (2.17)).
 
     C_kj = Σᵢ ½(∂M_kj/∂qᵢ + ∂M_ki/∂qⱼ − ∂M_ij/∂q_k) q̇ᵢ, which makes Ṁ − 2C
-    skew-symmetric (seed 003 property 2.7).
+    skew-symmetric (Pérez Méndez 2022 property 2.7).
     """
     n = len(q)
     dM = [M.diff(qi) for qi in q]
@@ -156,7 +156,7 @@ def _trans(x: sp.Expr, y: sp.Expr, z: sp.Expr) -> sp.Matrix:
 
 
 def dh_transform(theta: sp.Expr, d: sp.Expr, a: sp.Expr, alpha: sp.Expr) -> sp.Matrix:
-    """Standard DH link transform, seed 003 eqs. (2.2)-(2.3): Rz(θ) Tz(d) Tx(a) Rx(α)."""
+    """Standard DH link transform, Pérez Méndez 2022, eqs. (2.2)-(2.3): Rz(θ) Tz(d) Tx(a) Rx(α)."""
     return _rot_z(theta) * _trans(0, 0, d) * _trans(a, 0, 0) * _rot_x(alpha)
 
 

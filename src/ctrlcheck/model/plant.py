@@ -1,7 +1,7 @@
 """Numeric plant: the symbolic model compiled once with `lambdify` (numpy).
 
 For a constrained ``lagrangian`` spec the model is reduced to the independent
-coordinates q as in seed 000 eqs. (6)-(7):
+coordinates q as in Alvarado, Campa & Ollervides, eqs. (6)-(7):
 
     ρ̇ = R(ρ) q̇,   R = [I; −D_d⁻¹ D_i]  (implicit function theorem, D = ∂γ/∂ρ)
     M̄ = Rᵀ M R,   C̄ = Rᵀ M Ṙ + Rᵀ C R,   ḡ = Rᵀ g,   τ_q = Rᵀ τ_ρ
@@ -12,7 +12,7 @@ is differenced numerically. The dependent coordinates are solved from γ = 0 by
 Newton's method from ``home``; a configuration where ∂γ/∂ρ_dependent is
 singular raises `ModelError` (never a NaN).
 
-Seed 000 prints R(ρ) in eq. (6) (see tests/regression/test_seed000_fivebar.py
+Alvarado, Campa & Ollervides prints R(ρ) in eq. (6) (see tests/regression/test_alvarado_campa_ollervides_fivebar.py
 for which printed entries agree with the derived one).
 """
 
@@ -257,13 +257,13 @@ class Plant:
                 "and the dependent coordinates are not determined there")
 
     def constraint_jacobian(self, rho: Sequence[float] | Array) -> Array:
-        """D(ρ) = ∂γ/∂ρ (k × N), seed 000 eq. (5)."""
+        """D(ρ) = ∂γ/∂ρ (k × N), Alvarado, Campa & Ollervides, eq. (5)."""
         if self._fn.D is None:
             return np.zeros((0, len(self.all_coordinates)))
         return np.asarray(self._fn.D(np.asarray(rho, float), self._p), dtype=float)
 
     def velocity_map(self, rho: Sequence[float] | Array) -> Array:
-        """R(ρ) with ρ̇ = R q̇ (N × n), seed 000 eq. (6)."""
+        """R(ρ) with ρ̇ = R q̇ (N × n), Alvarado, Campa & Ollervides, eq. (6)."""
         rho = np.asarray(rho, dtype=float)
         N = len(self.all_coordinates)
         R = np.zeros((N, self.n))
@@ -336,12 +336,12 @@ class Plant:
 
     # ----- reduced model in q -----------------------------------------------------------
     def M(self, q: Any, *, with_actuators: bool = False) -> Array:
-        """Inertia matrix M̄(q) = Rᵀ M R (seed 000 eq. (7)); + r²Jm with actuators (eq. (10))."""
+        """Inertia matrix M̄(q) = Rᵀ M R (Alvarado, Campa & Ollervides, eq. (7)); + r²Jm with actuators (eq. (10))."""
         rho, R = self._state(q)
         return R.T @ self.M_full(rho, with_actuators=with_actuators) @ R
 
     def C(self, q: Any, qd: Any) -> Array:
-        """Coriolis matrix C̄ = Rᵀ M Ṙ + Rᵀ C(ρ, ρ̇) R (seed 000 eq. (7)); Christoffel form."""
+        """Coriolis matrix C̄ = Rᵀ M Ṙ + Rᵀ C(ρ, ρ̇) R (Alvarado, Campa & Ollervides, eq. (7)); Christoffel form."""
         qd = np.asarray(qd, dtype=float).reshape(-1)
         rho, R = self._state(q)
         rhod = R @ qd
@@ -365,7 +365,7 @@ class Plant:
         return R.T @ self.input_map_full()
 
     def viscous_matrix(self, q: Any) -> Array:
-        """Rᵀ diag(b) R: viscous friction in q (seed 003 eq. (2.127), term B q̇)."""
+        """Rᵀ diag(b) R: viscous friction in q (Pérez Méndez 2022, eq. (2.127), term B q̇)."""
         _, R = self._state(q)
         return R.T @ np.diag(self.friction["viscous"]) @ R
 

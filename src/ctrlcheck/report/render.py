@@ -214,7 +214,7 @@ def _ellipsoid_slice(outcomes: list[Any]) -> dict[str, Any] | None:
 
 
 def _constants(ctx: Any, model: Any) -> list[dict[str, str]]:
-    """Certified model constants of seed 003 §2.6 for unconstrained mechanical plants."""
+    """Certified model constants of Pérez Méndez 2022, §2.6 for unconstrained mechanical plants."""
     if model is None or model.kind == "linear" or getattr(model, "constrained", False):
         return []
     try:

@@ -6,19 +6,19 @@ defines the plant's functions (`mass_full`, `bias_full`, ... in all coordinates
 compiles the result as one module with ``numba.njit(cache=True)``. Everything
 below runs without Python objects: one call of `run` is one whole simulation.
 
-What one call does (seed 000 sec. V and seed 003 sec. 4.1 describe the hardware
+What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1 describe the hardware
 loop this reproduces):
 
 * The controller runs at the sample instants t_k = k h. It measures q (optionally
   quantized to the encoder resolution) and q̇ (true, backward difference, or a
-  backward difference through a second-order low-pass filter, as seed 000 does),
+  backward difference through a second-order low-pass filter, as Alvarado, Campa & Ollervides does),
   computes the command, saturates it at the actuator limits and holds it
   constant until t_{k+1} (zero-order hold), optionally one sample late
   (computation delay).
 * Between samples the plant is integrated by the classical fourth-order
   Runge-Kutta method with ``nsub`` equal substeps (the caller picks ``nsub`` by
   step halving until the position error estimate is below its tolerance).
-* Joint friction is seed 003 eq. (2.127): B q̇ + Fc sign(q̇) while a joint slides,
+* Joint friction is Pérez Méndez 2022, eq. (2.127): B q̇ + Fc sign(q̇) while a joint slides,
   and, while it is at rest, whatever force keeps it at rest up to the static
   limit fe. This is a switching (Karnopp-type) model, not a regularized one: a
   joint whose velocity reaches zero is *stuck* (q̈_i = 0 is imposed and the
@@ -32,7 +32,7 @@ loop this reproduces):
   substep (the step-halving error estimate then converges at first order, and
   says so by not shrinking fourfold).
 
-Misprints of seed 003 handled here (checked by deriving (2.129) from (2.127)):
+Misprints of Pérez Méndez 2022 handled here (checked by deriving (2.129) from (2.127)):
 
 * eq. (2.129) prints d/dt [q̇; q̈] = [q̇; M⁻¹(q)[τ − C q̇ − B q̇ − Fc signo(q̇) −
   Fe(1 − |signo(q̇)|)]]. The left-hand side should be d/dt [q; q̇], the bracket
@@ -40,7 +40,7 @@ Misprints of seed 003 handled here (checked by deriving (2.129) from (2.127)):
   term is the constant Fe where (2.127) has sat(τ; fe). The kernel integrates
   M q̈ = τ − C q̇ − g − B q̇ − f with the friction f of (2.127) as described above.
 
-Seed 003 eq. (2.127) writes the stuck friction as sat(τ; fe) with τ the applied
+Pérez Méndez 2022, eq. (2.127) writes the stuck friction as sat(τ; fe) with τ the applied
 torque. The force the joint must hold is the net generalized force on it
 (τ minus gravity, Coriolis and the inertial coupling to the joints that do
 move), which is τ only for one joint without gravity; the kernel uses the net
@@ -49,10 +49,10 @@ force, computed from the constrained equations of motion.
 Constrained plants (a ``lagrangian`` spec with ``constraints:``) are integrated
 in the independent coordinates q; at every evaluation the dependent ones are
 solved from γ(ρ) = 0 by Newton's method starting from the previous solution,
-R(ρ) = [I; −D_d⁻¹ D_i] maps velocities (seed 000 eq. (6)), and the reduced
+R(ρ) = [I; −D_d⁻¹ D_i] maps velocities (Alvarado, Campa & Ollervides, eq. (6)), and the reduced
 equation Rᵀ M R q̈ = Rᵀ(E u − C ρ̇ − g − f − M c) with ρ̈ = R q̈ + c, c the
 constraint curvature term −D_d⁻¹ (ρ̇ᵀ ∂²γ ρ̇) on the dependent rows, is solved
-(seed 000 eqs. (6)-(7), (13)). The largest |γ| left by Newton is reported.
+(Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)). The largest |γ| left by Newton is reported.
 """
 # The prelude block must stay first (codegen replaces it), so imports are not sorted:
 # ruff: noqa: I001
@@ -288,7 +288,7 @@ def _R(W):
 @njit
 def configure(q, p, W, perm):
     """Solve the dependent coordinates from γ(ρ) = 0 (Newton from the last solution) and
-    fill R(ρ) (seed 000 eq. (6)); returns max |γ|, or NaN at a singular configuration."""
+    fill R(ρ) (Alvarado, Campa & Ollervides, eq. (6)); returns max |γ|, or NaN at a singular configuration."""
     rho = _rho(W)
     for i in range(N_Q):
         rho[IND[i]] = q[i]
@@ -341,7 +341,7 @@ def configure(q, p, W, perm):
 @njit
 def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm):
     """Reduced model of a constrained plant: M̄ = Rᵀ M R (with motor inertia) and
-    f = Rᵀ(E u − C ρ̇ − g − f_dep − M c) (seed 000 eqs. (6)-(7), (13)); returns the
+    f = Rᵀ(E u − C ρ̇ − g − f_dep − M c) (Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)); returns the
     constraint residual (NaN at a singular configuration)."""
     res = configure(q, p, W, perm)
     rho = _rho(W)
@@ -361,7 +361,7 @@ def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm):
         for i in range(N_Q):
             s += R[a, i] * qd[i]
         rhod[a] = s
-    quad(rho, rhod, p, gk)  # ρ̇ᵀ ∂²γ_j ρ̇ = Ḋ ρ̇ (seed 000 eq. (13))
+    quad(rho, rhod, p, gk)  # ρ̇ᵀ ∂²γ_j ρ̇ = Ḋ ρ̇ (Alvarado, Campa & Ollervides, eq. (13))
     lu_apply(lu, perm, N_DEP, gk, ck)  # ρ̈_dep = R_dep q̈ − D_d⁻¹ Ḋ ρ̇
     mass_full(rho, p, Mf)
     bias_full(rho, rhod, p, hf)
@@ -735,7 +735,7 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
             for i in range(N_Q):
                 e[i] = qref[k, i] - qm[i]
                 if law == LAW_PID_TANH:
-                    # seed 003 eq. (3.57): sinh(x) / (1 + cosh(x)) = tanh(x / 2)
+                    # Pérez Méndez 2022, eq. (3.57): sinh(x) / (1 + cosh(x)) = tanh(x / 2)
                     se[i] = math.tanh(0.5 * alpha * e[i])
                     sv[i] = math.tanh(0.5 * alpha * vm[i])
                 else:

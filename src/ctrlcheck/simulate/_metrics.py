@@ -1,10 +1,10 @@
 """Performance indices of a sampled trajectory (a template compiled by numba, see `codegen`).
 
 All indices are computed from the values at the sample instants t_k = k h,
-k = 0..K (T = K h), with the error q̃ = q_d − q (seed 003 sec. 4.1 convention):
+k = 0..K (T = K h), with the error q̃ = q_d − q (Pérez Méndez 2022, sec. 4.1 convention):
 
-* L2 index, seed 003 eq. (4.2): L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃(σ)‖² dσ), the integral by the
-  trapezoidal rule over the samples. (Seed 003 numbers two different equations
+* L2 index, Pérez Méndez 2022, eq. (4.2): L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃(σ)‖² dσ), the integral by the
+  trapezoidal rule over the samples. (Pérez Méndez 2022 numbers two different equations
   (4.2): the gain condition on Kp in sec. 4.1 and this index in sec. 4.5; this is
   the second one.)
 * 2 % settling time of coordinate i: the instant after which |q̃_i| stays within

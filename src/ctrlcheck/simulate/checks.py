@@ -4,7 +4,7 @@ Check ids (``<c>`` the controller, ``<q>`` a coordinate, ``<u>`` an input)::
 
     simulate.<c>.completed                 fraction of the duration simulated   >= 1
     simulate.<c>.integration_error         step-halving estimate (rad or m)     <= tol
-    simulate.<c>.l2_deg / .l2_rad          seed 003 eq. (4.2)                   <= ‖q̃(0)‖
+    simulate.<c>.l2_deg / .l2_rad          Pérez Méndez 2022, eq. (4.2)                   <= ‖q̃(0)‖
     simulate.<c>.settling_time.<q>         2 % settling time (s)                <= T
     simulate.<c>.overshoot.<q>             percent of the step                  <= 50
     simulate.<c>.steady_state_error.<q>    |q̃(T)| (rad or m)                    <= 2 % of the step
@@ -134,12 +134,12 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
     if m.l2_deg is not None:
         out.append(CheckResult.from_bound(
             f"{base}.l2_deg", measured=m.l2_deg, bound=math.degrees(norm0), sense="<=",
-            equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), seed 003 eq. (4.2) (sec. 4.5), in degrees",
+            equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), Pérez Méndez 2022, eq. (4.2) (sec. 4.5), in degrees",
             details={"l2_rad": m.l2_rad, "T": m.duration}))
     else:
         out.append(CheckResult.from_bound(
             f"{base}.l2_rad", measured=m.l2_rad, bound=norm0, sense="<=",
-            equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), seed 003 eq. (4.2) (SI units)",
+            equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), Pérez Méndez 2022, eq. (4.2) (SI units)",
             details={"T": m.duration}))
     h = traj.sample_time
     for i, c in enumerate(traj.coordinates):
@@ -151,16 +151,16 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
         out.append(CheckResult.from_bound(
             f"{base}.settling_time.{c}", measured=ts if settled else T + h, bound=T,
             sense="<=", tolerance=0.0,
-            equation="2 % settling time of the simulated step (seed 003 sec. 4.2, Tabla 4.2)",
+            equation="2 % settling time of the simulated step (Pérez Méndez 2022, sec. 4.2, Tabla 4.2)",
             details={"settled": settled, "step": step, "resolution_s": h}))
         out.append(CheckResult.from_bound(
             f"{base}.overshoot.{c}", measured=m.overshoot[i], bound=OVERSHOOT_MAX, sense="<=",
-            equation="percent of the step by which q passes q_d (seed 003 Tabla 4.6)",
+            equation="percent of the step by which q passes q_d (Pérez Méndez 2022, Tabla 4.6)",
             details={"step": step}))
         out.append(CheckResult.from_bound(
             f"{base}.steady_state_error.{c}", measured=abs(m.steady_state_error[i]),
             bound=0.02 * abs(step), sense="<=",
-            equation="|q̃(T)| within the 2 % settling band (seed 003 Tablas 4.3, 4.5, 4.8)",
+            equation="|q̃(T)| within the 2 % settling band (Pérez Méndez 2022, Tablas 4.3, 4.5, 4.8)",
             details={"signed": m.steady_state_error[i], "step": step}))
     for j, u in enumerate(traj.inputs):
         lim = float(traj.limits[j]) if len(traj.limits) > j else math.nan
@@ -189,7 +189,7 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
         out.append(CheckResult.from_bound(
             f"{base}.constraint_residual", measured=traj.constraint_residual,
             bound=RESIDUAL_MAX, sense="<=",
-            equation="max |γ(ρ)| left by Newton on the loop-closure constraints (seed 000 "
+            equation="max |γ(ρ)| left by Newton on the loop-closure constraints (Alvarado, Campa & Ollervides "
                      "eq. (4)) over the run", details={}))
     return out
 
@@ -233,7 +233,7 @@ def _artifact(traj: Any) -> dict[str, Any]:
         "signals": {"q̃ (rad)": (traj.q_ref - traj.q)[::step], "q̇ (rad/s)": traj.qd[::step],
                     "u": traj.u[::step]},
         "labels": list(traj.coordinates),
-        "metrics": {"L2 (deg), seed 003 eq. (4.2)": f(m.l2_deg), "L2 (rad)": f(m.l2_rad),
+        "metrics": {"L2 (deg), Pérez Méndez 2022, eq. (4.2)": f(m.l2_deg), "L2 (rad)": f(m.l2_rad),
                     "settling time (s)": ", ".join(f(v) for v in m.settling_time),
                     "overshoot (%)": ", ".join(f(v) for v in m.overshoot),
                     "peak effort": ", ".join(f(v) for v in m.peak_effort),

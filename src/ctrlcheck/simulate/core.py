@@ -68,13 +68,13 @@ class Measurement:
     ----------
     encoder_counts
         Counts per revolution per coordinate (per metre for prismatic ones); None or 0:
-        exact. Positions are rounded to the nearest count (seed 003 Table 4.1:
+        exact. Positions are rounded to the nearest count (Pérez Méndez 2022, Table 4.1:
         1 024 000, 1 024 000, 655 360).
     velocity
         ``true`` (the exact q̇), ``difference`` ((q_k − q_{k−1}) / h of the measured
         positions) or ``filtered`` (that difference through a second-order Butterworth
         low-pass at ``cutoff_hz``, discretized by the bilinear transform with
-        pre-warping; seed 000 sec. V filters its differentiated encoders with
+        pre-warping; Alvarado, Campa & Ollervides, sec. V filters its differentiated encoders with
         second-order low-pass filters, cutoff not stated).
     cutoff_hz
         Cutoff of the velocity filter.
@@ -425,7 +425,7 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
     if status is not Status.OK:
         notes.append(f"stopped at t = {(k - 1) * h:g} s: {status.value}")
     method = (f"RK4, {nsub} substep(s) of {h / nsub:.4g} s per {h:g} s controller period "
-              "(zero-order hold); switching stick-slip friction (seed 003 eq. (2.127)) with "
+              "(zero-order hold); switching stick-slip friction (Pérez Méndez 2022, eq. (2.127)) with "
               "located rest events")
     if plant.constrained:
         method += "; dependent coordinates by Newton on γ(ρ) = 0 at every evaluation"

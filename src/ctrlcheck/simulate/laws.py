@@ -4,15 +4,15 @@ Laws (q̃ = q_d − q, all in SI units and radians; measured q and q̇ as the
 hardware has them, see `ctrlcheck.simulate.Measurement`):
 
 * ``state_feedback``: u = u* − K (x − x_ref), x = (q, q̇) with x_ref = (q_d, 0), or, when
-  the gain is written over the spec's output coordinates (seed 000: platform x, y and
+  the gain is written over the spec's output coordinates (Alvarado, Campa & Ollervides: platform x, y and
   tilts δ, ε), x = (h(q), ∂h/∂q q̇) computed from the measured q through the nonlinear
   output map and x_ref = (h(q*), 0), which is what the hardware computes from its
   encoders. u* is the operating point's input.
-* ``pd``: τ = Kp q̃ − Kv q̇ + g(q) (seed 003 sec. 4.1; Takegaki & Arimoto 1981).
-* ``pid``: τ = Kp q̃ + Ki ∫q̃ − Kv q̇ + g(q), seed 003 eq. (3.43).
-* ``pid_tanh``: τ = Kp s(α q̃) + Ki ∫s(α q̃) − Kv s(α q̇) + g(q), seed 003 eq. (3.57), with
+* ``pd``: τ = Kp q̃ − Kv q̇ + g(q) (Pérez Méndez 2022, sec. 4.1; Takegaki & Arimoto 1981).
+* ``pid``: τ = Kp q̃ + Ki ∫q̃ − Kv q̇ + g(q), Pérez Méndez 2022, eq. (3.43).
+* ``pid_tanh``: τ = Kp s(α q̃) + Ki ∫s(α q̃) − Kv s(α q̇) + g(q), Pérez Méndez 2022, eq. (3.57), with
   s(x) = sinh x / (1 + cosh x) = tanh(x / 2) (half-angle identity; checked in the tests).
-  The last paragraph of seed 003 sec. 4.4 writes the derivative action as
+  The last paragraph of Pérez Méndez 2022, sec. 4.4 writes the derivative action as
   Kv sinh(q̇) / (1 + cosh(α q̇)), without α in the numerator: a misprint, since
   (3.57) and the list of algorithms in sec. 4.1 both have sinh(α q̇), and only that
   form is the odd, bounded s(α q̇) the stability argument of sec. 3.5 uses.
@@ -20,8 +20,7 @@ hardware has them, see `ctrlcheck.simulate.Measurement`):
 The gravity term is present when ``gravity_compensation`` is true and is
 evaluated with the controller's model parameters (nominal unless told
 otherwise), at the measured q. The torques τ become inputs through the
-constant input map: u = E⁻¹ τ (for DC motors E = r Ka / Ra per joint, seed 000
-eq. (9)), so PD/PID laws need one input per coordinate.
+constant input map: u = E⁻¹ τ (for DC motors E = r Ka / Ra per joint, Alvarado, Campa & Ollervides, eq. (9)), so PD/PID laws need one input per coordinate.
 
 The integral is updated at the sample rate by forward Euler, z_{k+1} = z_k + h e_k.
 Anti-windup (``anti_windup``):
@@ -161,9 +160,9 @@ def resolve_controller(plant: Plant, spec: Spec, name: str | None,
     ki, kv = np.diag(Ki), np.diag(Kv)
     Tt = np.where(ki > 0, np.sqrt(np.where(ki > 0, kv / np.where(ki > 0, ki, 1.0), 1.0)), 1.0)
     kind = controller.kind
-    forms = {"pd": "τ = Kp q̃ − Kv q̇", "pid": "τ = Kp q̃ + Ki ∫q̃ − Kv q̇ (seed 003 eq. (3.43))",
+    forms = {"pd": "τ = Kp q̃ − Kv q̇", "pid": "τ = Kp q̃ + Ki ∫q̃ − Kv q̇ (Pérez Méndez 2022, eq. (3.43))",
              "pid_tanh": "τ = Kp s(αq̃) + Ki ∫s(αq̃) − Kv s(αq̇), s(x) = tanh(x/2) "
-                         "(seed 003 eq. (3.57))"}
+                         "(Pérez Méndez 2022, eq. (3.57))"}
     desc = forms[kind] + (" + g(q)" if controller.gravity_compensation else "")
     if isinstance(controller, PID):
         desc += f"; anti-windup: {controller.anti_windup}"

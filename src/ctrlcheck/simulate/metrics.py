@@ -1,4 +1,4 @@
-"""Performance indices (typed): L2 of seed 003 eq. (4.2), settling, overshoot, effort.
+"""Performance indices (typed): L2 of Pérez Méndez 2022, eq. (4.2), settling, overshoot, effort.
 
 The numbers are computed by the compiled `_metrics.indices` (the same code the
 batch simulations run), so a single run and a batch report identical values;
@@ -27,7 +27,7 @@ class Metrics:
     Attributes
     ----------
     l2_rad, l2_deg
-        √((1/T) ∫ ‖q̃‖²), seed 003 eq. (4.2); ``l2_deg`` is None when some coordinate is
+        √((1/T) ∫ ‖q̃‖²), Pérez Méndez 2022, eq. (4.2); ``l2_deg`` is None when some coordinate is
         prismatic (a mixed norm in degrees would mean nothing).
     settling_time
         2 % settling time per coordinate (s); NaN: no step, or not settled by T.

@@ -38,7 +38,7 @@ Parameter = Expr | UncertainParameter
 
 
 class Friction(Strict):
-    """Joint friction, seed 003 eq. (2.127): B q̇ + Fc sign(q̇), static limit fe."""
+    """Joint friction, Pérez Méndez 2022, eq. (2.127): B q̇ + Fc sign(q̇), static limit fe."""
 
     viscous: Expr = 0
     coulomb: Expr = 0
@@ -54,7 +54,7 @@ class Limits(Strict):
 
 
 class DH(Strict):
-    """Standard Denavit-Hartenberg row, seed 003 eq. (2.2): Rz(θ) Tz(d) Tx(a) Rx(α).
+    """Standard Denavit-Hartenberg row, Pérez Méndez 2022, eq. (2.2): Rz(θ) Tz(d) Tx(a) Rx(α).
 
     Revolute joints: θ = q + offset, and ``d`` is constant.
     Prismatic joints: d = q + offset, and ``theta`` is constant.
@@ -146,7 +146,7 @@ class TorqueActuator(Strict):
 
 
 class DCMotor(Strict):
-    """Geared DC motor, seed 000 eqs. (8)-(10): r²Jm q̈ + τ = r Ka / Ra · v."""
+    """Geared DC motor, Alvarado, Campa & Ollervides, eqs. (8)-(10): r²Jm q̈ + τ = r Ka / Ra · v."""
 
     kind: Literal["dc_motor"]
     Jm: Expr
@@ -201,13 +201,13 @@ class _PDBase(Strict):
 
 
 class PD(_PDBase):
-    """τ = Kp q̃ - Kv q̇ + g(q), seed 003 sec. 4.1."""
+    """τ = Kp q̃ - Kv q̇ + g(q), Pérez Méndez 2022, sec. 4.1."""
 
     kind: Literal["pd"]
 
 
 class PID(_PDBase):
-    """τ = Kp q̃ + Ki ∫q̃ - Kv q̇ + g(q), seed 003 eq. (3.43)."""
+    """τ = Kp q̃ + Ki ∫q̃ - Kv q̇ + g(q), Pérez Méndez 2022, eq. (3.43)."""
 
     kind: Literal["pid"]
     Ki: list[Expr] | list[list[Expr]]
@@ -216,7 +216,7 @@ class PID(_PDBase):
 
 
 class PIDTanh(PID):
-    """Hyperbolic PID, seed 003 eq. (3.57), s(x) = sinh x / (1 + cosh x) = tanh(x/2)."""
+    """Hyperbolic PID, Pérez Méndez 2022, eq. (3.57), s(x) = sinh x / (1 + cosh x) = tanh(x/2)."""
 
     kind: Literal["pid_tanh"]  # type: ignore[assignment]
     alpha: Expr = 1

@@ -1,4 +1,4 @@
-"""Diagonal PD / PID gains that satisfy the corrected tuning conditions of seed 003 §3.4.
+"""Diagonal PD / PID gains that satisfy the corrected tuning conditions of Pérez Méndez 2022, §3.4.
 
 The gains maximize the smallest normalized margin of the conditions
 (`ctrlcheck.verify.pid_conditions` states and checks them; the closed forms are
@@ -7,7 +7,7 @@ design with the verifier), subject to the effort limits for the spec's step:
 
 * ``kp``: 1 − k_g / min kp_i (k_g = 0 with gravity compensation);
 * ``kv``: 1 − [max ki_i/(min kp_i − k_g) · λ²max{M}/λmin{M}] / min kv_i,
-  seed 003 eq. (4.3) corrected (PID only);
+  Pérez Méndez 2022, eq. (4.3) corrected (PID only);
 * ``task``: max over α of 1 − V(x0)/c*(α), the step inside a certified level set
   (c* = ½ η_α² γ(α), see `pid_conditions`; PID only).
 
@@ -23,7 +23,7 @@ peak (critically damped: the later extremum is e⁻² of it). It is not a bound 
 the whole trajectory; the simulated peak is the check for that. A headroom
 (default 10 %) is kept below each limit.
 
-Without a rule, the structure of seed 003 Tabla 4.2 is used: ``kv = c*kp,
+Without a rule, the structure of Pérez Méndez 2022, Tabla 4.2 is used: ``kv = c*kp,
 ki = 0.02*kv`` with one coefficient c for all joints (``kv = c*kp`` for a PD):
 with every gain free the problem degenerates (the margins approach 1 as Ki → 0
 and Kv → ∞). A rule such as ``'kv=c*kp, ki=0.02*kv'`` is parsed by
@@ -37,8 +37,8 @@ the optimum tunes the integral action away.
 
 References
 ----------
-.. [1] G. Pérez Méndez, "Algoritmos de control PID no lineal", B.Sc. thesis,
-   BUAP, 2022 (seed 003), §3.4.4 and Tabla 4.2.
+.. [1] G. Pérez Méndez, "Algoritmos de control PID no lineal", B.Eng. thesis,
+   BUAP, 2022 (Pérez Méndez 2022), §3.4.4 and Tabla 4.2.
 .. [2] R. Kelly, V. Santibáñez, A. Loría, "Control of Robot Manipulators in Joint
    Space", Springer, 2005, ch. 13.
 """
@@ -63,7 +63,7 @@ Array = NDArray[np.float64]
 
 GAIN_NAMES = ("kp", "kv", "ki")
 RULE_NAMES = ("kp", "kv", "ki", "tau_max", "e0")
-#: The coefficient ratios kv_i / kp_i of seed 003 Tabla 4.2 (base, shoulder, elbow).
+#: The coefficient ratios kv_i / kp_i of Pérez Méndez 2022, Tabla 4.2 (base, shoulder, elbow).
 TABLE_4_2_KV = (0.76, 0.4, 0.31)
 TABLE_4_2_KI = 0.02
 COEFF_RANGE = (1e-3, 1e2)
@@ -176,7 +176,7 @@ class GainRule:
 
 
 def default_rule(kind: str) -> str:
-    """Seed 003 Tabla 4.2's structure: kv = c*kp, ki = 0.02*kv (kv = c*kp for a PD)."""
+    """Pérez Méndez 2022, Tabla 4.2's structure: kv = c*kp, ki = 0.02*kv (kv = c*kp for a PD)."""
     return "kv=c*kp" if kind == "pd" else f"kv=c*kp, ki={TABLE_4_2_KI}*kv"
 
 
@@ -345,7 +345,7 @@ def evaluate_gains(p: PIDProblem, kp: Array, kv: Array, ki: Array | None, *,
 
 
 def table_4_2_gains(p: PIDProblem) -> tuple[Array, Array, Array | None]:
-    """Seed 003 Tabla 4.2's rule: kp_i = τ_max,i, kv_i = c_i kp_i, ki_i = 0.02 kv_i.
+    """Pérez Méndez 2022, Tabla 4.2's rule: kp_i = τ_max,i, kv_i = c_i kp_i, ki_i = 0.02 kv_i.
 
     c = (0.76, 0.4, 0.31) for three joints (base, shoulder, elbow); for other
     robots every joint gets the shoulder's 0.4. Needs every effort limit.

@@ -133,7 +133,7 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
 
 def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = None,
                 per_block: bool = True) -> StateFeedbackDesign:
-    """Discrete LQR on the zero-order-hold model at ``sample_time`` (seed 000: 1 ms).
+    """Discrete LQR on the zero-order-hold model at ``sample_time`` (Alvarado, Campa & Ollervides: 1 ms).
 
     Checks the discrete Riccati residual AdᵀSAd − S − AdᵀSBd(R + BdᵀSBd)⁻¹BdᵀSAd + Q
     and that the spectral radius of Ad − Bd K is below 1.

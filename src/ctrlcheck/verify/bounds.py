@@ -1,4 +1,4 @@
-"""Certified model constants of seed 003 §2.6 (properties 2.1-2.13) by branch and bound.
+"""Certified model constants of Pérez Méndez 2022, §2.6 (properties 2.1-2.13) by branch and bound.
 
 Every constant is the smallest number satisfying its defining inequality over
 the whole configuration space (revolute coordinates are periodic; prismatic
@@ -35,7 +35,7 @@ the radial projection onto the plane {p·d = 1} is the quadrilateral with
 vertices ĉ_i/(ĉ_i·d), and because ‖A(q, ·)‖₂ is convex and homogeneous,
 sup over the cell <= max_i ‖A(q, ĉ_i)‖₂ / (ĉ_i·d) (an O(cell²) overestimate).
 
-Misprints in seed 003 §2.6 met here (documented where they matter):
+Misprints in Pérez Méndez 2022, §2.6 met here (documented where they matter):
 
 * (2.19) names the lower bound of M(q) ``α``, the same letter as the constant of
   the Lyapunov function (3.21) and the hyperbolic gain (3.57); here it is
@@ -51,8 +51,8 @@ Misprints in seed 003 §2.6 met here (documented where they matter):
 
 References
 ----------
-.. [1] G. Pérez Méndez, "Algoritmos de control PID no lineal", B.Sc. thesis,
-   BUAP, 2022 (seed 003), sec. 2.6, eqs. (2.19)-(2.33).
+.. [1] G. Pérez Méndez, "Algoritmos de control PID no lineal", B.Eng. thesis,
+   BUAP, 2022 (Pérez Méndez 2022), sec. 2.6, eqs. (2.19)-(2.33).
 .. [2] R. Kelly, V. Santibáñez, A. Loría, "Control of Robot Manipulators in Joint
    Space", Springer, 2005, ch. 4 (properties of the dynamic model).
 """
@@ -78,14 +78,14 @@ Array = NDArray[np.float64]
 
 #: The constants, in report order, with the equation each comes from.
 CONSTANTS: dict[str, str] = {
-    "lambda_min_M": "λmin{M} = inf_q λmin{M(q)}, seed 003 eq. (2.19)",
-    "lambda_max_M": "λmax{M} = sup_q λmax{M(q)}, seed 003 eq. (2.20)",
-    "beta": "β = n · max_{i,j,q} |m_ij(q)|, seed 003 eq. (2.21)",
-    "k_M": "k_M = sup_q ‖M(q)‖₂, seed 003 eq. (2.22)",
-    "k_C1": "k_C1 = sup ‖C(q, x) y‖ / (‖x‖ ‖y‖), seed 003 eq. (2.24)",
-    "k_g": "k_g = sup_q ‖∂g/∂q‖₂ (Lipschitz constant of g), seed 003 eqs. (2.30)-(2.31)",
-    "k_g_elementwise": "n · max_{i,j,q} |∂g_i/∂q_j|, seed 003 eq. (2.32)",
-    "k_prime": "k' = sup_q ‖g(q)‖, seed 003 eq. (2.33)",
+    "lambda_min_M": "λmin{M} = inf_q λmin{M(q)}, Pérez Méndez 2022, eq. (2.19)",
+    "lambda_max_M": "λmax{M} = sup_q λmax{M(q)}, Pérez Méndez 2022, eq. (2.20)",
+    "beta": "β = n · max_{i,j,q} |m_ij(q)|, Pérez Méndez 2022, eq. (2.21)",
+    "k_M": "k_M = sup_q ‖M(q)‖₂, Pérez Méndez 2022, eq. (2.22)",
+    "k_C1": "k_C1 = sup ‖C(q, x) y‖ / (‖x‖ ‖y‖), Pérez Méndez 2022, eq. (2.24)",
+    "k_g": "k_g = sup_q ‖∂g/∂q‖₂ (Lipschitz constant of g), Pérez Méndez 2022, eqs. (2.30)-(2.31)",
+    "k_g_elementwise": "n · max_{i,j,q} |∂g_i/∂q_j|, Pérez Méndez 2022, eq. (2.32)",
+    "k_prime": "k' = sup_q ‖g(q)‖, Pérez Méndez 2022, eq. (2.33)",
 }
 
 #: Relative inflation of every guaranteed bound (covers floating-point rounding).
@@ -391,7 +391,7 @@ class _Prepared:
         sym = self.sym
         n = self.n
         M = sp.Matrix(sym.M)
-        for a in sym.actuators:  # reflected rotor inertia r² Jm adds to M (seed 000 eq. (10))
+        for a in sym.actuators:  # reflected rotor inertia r² Jm adds to M (Alvarado, Campa & Ollervides, eq. (10))
             i = list(sym.coordinates).index(a.coordinate)
             M[i, i] = M[i, i] + a.inertia
         M = M.applyfunc(lambda e: _canonical(e, self.q))
@@ -790,7 +790,7 @@ def certified_bounds(
     max_nodes: int = 400_000,
     time_limit: float | None = 120.0,
 ) -> ModelBounds:
-    """Certified model constants of seed 003 §2.6 (see the module docstring).
+    """Certified model constants of Pérez Méndez 2022, §2.6 (see the module docstring).
 
     Parameters
     ----------

@@ -33,7 +33,7 @@ What each certificate asserts (how candidates are found is `ctrlcheck.verify._lm
     Simulations of the *nonlinear* saturated closed loop from points on that
     ellipsoid's boundary: pass when all converge, fail when one diverges.
 ``lyapunov.<c>.pid_bound``
-    For manipulators under PID: the 3×3 matrix of seed 003 eq. (3.27)
+    For manipulators under PID: the 3×3 matrix of Pérez Méndez 2022, eq. (3.27)
     positive definite for the spec's gains and ``lyapunov_alpha``.
 
 Verdicts never follow a solver's status. Every candidate P is re-checked with
@@ -134,7 +134,7 @@ EQ_SATURATED = ("invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): 
                 "eigvalsh")
 EQ_SIMULATION = ("simulations of the nonlinear saturated closed loop from the boundary of the "
                  "certified ellipsoid (direct test: a diverging run fails)")
-EQ_PID_BOUND = ("seed 003 eq. (3.27): λmin of the 3×3 lower-bound matrix of V (3.20) > 0 "
+EQ_PID_BOUND = ("Pérez Méndez 2022, eq. (3.27): λmin of the 3×3 lower-bound matrix of V (3.20) > 0 "
                 "(Kelly et al. 2005, ch. 9)")
 EQ_DIRECT = "max Re λ(A_cl) < 0 is necessary for every Lyapunov certificate (direct test)"
 EQ_DIRECT_DISCRETE = "spectral radius ρ(A_d) < 1 is necessary (direct test)"
@@ -627,10 +627,10 @@ def certify_saturated(A: Array, B: Array, K: Array, u0: Array, directions: Array
     return res, cert
 
 
-# ===== seed 003: PID on manipulators ==========================================================
+# ===== Pérez Méndez 2022: PID on manipulators ==========================================================
 def pid_bound_matrix(Kv: Array, Ki: Array, alpha: float, lam_min_M: float,
                      lam_max_M: float) -> Array:
-    """The 3×3 matrix Q of seed 003 eq. (3.27): V ≥ (α/2) zᵀ Q z, z = (‖w‖, ‖q̃‖, ‖q̇‖).
+    """The 3×3 matrix Q of Pérez Méndez 2022, eq. (3.27): V ≥ (α/2) zᵀ Q z, z = (‖w‖, ‖q̃‖, ‖q̇‖).
 
         Q = [[λmin{Ki}/α², 0, 0], [0, λmin{Kv}, −λMax{M}], [0, −λMax{M}, λmin{M}/α]].
 
@@ -640,7 +640,7 @@ def pid_bound_matrix(Kv: Array, Ki: Array, alpha: float, lam_min_M: float,
     (3.27) agrees. Q ≻ 0 iff λmin{Kᵢ} > 0, λmin{Kᵥ} > 0 and
     α < λmin{M}λmin{Kᵥ}/λMax{M}², the left inequality of (3.21).
 
-    Misprints of seed 003 around it (none changes (3.27)):
+    Misprints of Pérez Méndez 2022 around it (none changes (3.27)):
 
     * (3.15) prints τ = Kp q̃ − Kv (d/dt)q̃ + ...; with q̃ = q_d − q and q_d
       constant, (d/dt)q̃ = −q̇, so that would be +Kv q̇ (destabilizing). The
@@ -664,7 +664,7 @@ def pid_closed_loop(plant: Any, q_d: Array, *, Kp: Array, Kv: Array, Ki: Array |
                     ) -> tuple[Array, tuple[str, ...], dict[str, Any]]:
     """Linearized PD/PID closed loop of a manipulator, states (∫q̃, q̃, q̇) (PD: (q̃, q̇)).
 
-    Control law (seed 003 eqs. (3.17), (3.43); PD: sec. 4.1; hyperbolic (3.57)):
+    Control law (Pérez Méndez 2022, eqs. (3.17), (3.43); PD: sec. 4.1; hyperbolic (3.57)):
     u = Kp q̃ − Kv q̇ + Ki ζ + [gc] ḡ(q), ζ' = q̃, q̃ = q_d − q. The plant is
     M̄ q̈ + C̄ q̇ + B̄v q̇ + ḡ = Rᵀ(E u) (Coulomb friction is not differentiable at
     q̇ = 0 and is left out). About the equilibrium q* (q_d for PID; for PD
@@ -764,7 +764,7 @@ def pid_open_loop(plant: Any, A_cl: Array, info: Mapping[str, Any]
 
 
 def pid_discrete(A: Array, B: Array, K: Array, h: float, n_int: int) -> Array:
-    """A_d of the sampled PD/PID loop as the controller runs it (seed 003 sec. 4.1: h = 2.5 ms).
+    """A_d of the sampled PD/PID loop as the controller runs it (Pérez Méndez 2022, sec. 4.1: h = 2.5 ms).
 
     The plant part z = (q̃, q̇) is held by a zero-order hold over each period,
     z[k+1] = Φ z[k] + Γ v[k] with (Φ, Γ) = zoh(A_zz, B_z, h); the integral is the
@@ -1456,7 +1456,7 @@ def _inertia_bounds(ctx: Any) -> dict[str, Any]:
 
 
 def _pid_bound(ctx: Any, cl: ClosedLoop, check_id: str) -> CheckResult:
-    """Seed 003 eq. (3.27) positive definite, with certified bounds on M(q) (`pid_bound_matrix`).
+    """Pérez Méndez 2022, eq. (3.27) positive definite, with certified bounds on M(q) (`pid_bound_matrix`).
 
     Kv enters as K'v = Kv + B (viscous friction sits next to Kv in V, as
     `ctrlcheck.verify.pid_conditions` derives). λmin(Q) is increasing in λmin{M}

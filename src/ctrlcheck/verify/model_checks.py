@@ -62,7 +62,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
         reason = "no sampled configuration could be evaluated (all singular)"
         return [CheckResult.inconclusive(cid, reason=reason, equation=eq) for cid, eq in
                 (("model.M_symmetric", "M = Mᵀ"),
-                 ("model.M_positive_definite", "seed 003 property (2.19)"))]
+                 ("model.M_positive_definite", "Pérez Méndez 2022 property (2.19)"))]
     rng = np.random.default_rng(seed + 1)
     results = []
 
@@ -75,7 +75,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             worst, at = r, q
     results.append(CheckResult.from_bound(
         "model.M_symmetric", measured=worst, bound=IDENTITY_TOL, sense="<=",
-        equation="M(q) = M(q)ᵀ (seed 003 property 2.1)",
+        equation="M(q) = M(q)ᵀ (Pérez Méndez 2022 property 2.1)",
         details={**base, "metric": "max |M − Mᵀ| / max(1, max |M|)", "at": _where(plant, at)}))
 
     # M positive definite (sampled: the certified bound is `ctrlcheck bounds`)
@@ -87,7 +87,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             lam_min, at = lam, q
     results.append(CheckResult.from_bound(
         "model.M_positive_definite", measured=lam_min, bound=0.0, sense=">=",
-        equation="λmin{M(q)} > 0 (seed 003 eq. (2.19))",
+        equation="λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))",
         details={**base, "metric": "smallest eigenvalue of M over the samples",
                  "at": _where(plant, at),
                  "note": "sampled, not certified over the whole space"}))
@@ -103,7 +103,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             worst, at, atd = r, q, qd
     results.append(CheckResult.from_bound(
         "model.skew_symmetry", measured=worst, bound=IDENTITY_TOL, sense="<=",
-        equation="Ṁ − 2C skew-symmetric (seed 003 property 2.7)",
+        equation="Ṁ − 2C skew-symmetric (Pérez Méndez 2022 property 2.7)",
         details={**base, "metric": "max |N + Nᵀ| / max(1, max |Ṁ|), N = Ṁ − 2C",
                  "at": _where(plant, at, atd)}))
 
@@ -118,7 +118,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
                 worst, at = r, q
         results.append(CheckResult.from_bound(
             "model.gravity_gradient", measured=worst, bound=IDENTITY_TOL, sense="<=",
-            equation="g(q) = ∂U(q)/∂q (seed 003 eq. (2.16))",
+            equation="g(q) = ∂U(q)/∂q (Pérez Méndez 2022, eq. (2.16))",
             details={**base, "metric": "max |g − ∂U/∂q| / max(1, |∂U/∂q|)",
                      "at": _where(plant, at)}))
     elif not plant.constrained:
@@ -131,7 +131,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
                 worst, at = r, q
         results.append(CheckResult.from_bound(
             "model.gravity_gradient", measured=worst, bound=IDENTITY_TOL, sense="<=",
-            equation="g = ∂U/∂q for some U ⇔ ∂g/∂q symmetric (seed 003 eq. (2.16))",
+            equation="g = ∂U/∂q for some U ⇔ ∂g/∂q symmetric (Pérez Méndez 2022, eq. (2.16))",
             details={**base, "metric": "max |∂g/∂q − (∂g/∂q)ᵀ| (no potential given: "
                      "integrability test)", "at": _where(plant, at)}))
 
@@ -148,11 +148,11 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             worst_m, worst_v = max(worst_m, rm), max(worst_v, rv)
         results.append(CheckResult.from_bound(
             "model.christoffel", measured=worst_m, bound=IDENTITY_TOL, sense="<=",
-            equation="C from Christoffel symbols of the printed M (seed 003 eq. (2.17))",
+            equation="C from Christoffel symbols of the printed M (Pérez Méndez 2022, eq. (2.17))",
             details={**base, "metric": "max |C − C_christoffel| / max(1, |C_christoffel|)"}))
         results.append(CheckResult.from_bound(
             "model.coriolis_vector", measured=worst_v, bound=IDENTITY_TOL, sense="<=",
-            equation="C(q, q̇) q̇ equals the Christoffel C q̇ (seed 003 eq. (2.16))",
+            equation="C(q, q̇) q̇ equals the Christoffel C q̇ (Pérez Méndez 2022, eq. (2.16))",
             details={**base, "metric": "max |(C − C_christoffel) q̇| / max(1, |C_christoffel q̇|)",
                      "at": _where(plant, at, atd)}))
     return results

@@ -1,6 +1,6 @@
-"""Lyapunov tuning conditions of seed 003 (§3.4, §4.1) for PD, PID and hyperbolic PID.
+"""Lyapunov tuning conditions of Pérez Méndez 2022 (§3.4, §4.1) for PD, PID and hyperbolic PID.
 
-Closed loop (seed 003 §3.4, the model (2.16) without the Coulomb/static part f_f)::
+Closed loop (Pérez Méndez 2022, §3.4, the model (2.16) without the Coulomb/static part f_f)::
 
     M(q) q̈ + C(q, q̇) q̇ + B q̇ + g(q) = τ,   q̃ = q_d − q,  q_d constant,
     PD   (sec. 4.1):   τ = Kp q̃ − Kv q̇ + g(q)
@@ -14,9 +14,8 @@ which the k_g terms of the thesis's conditions mean anything: with g(q)
 compensated exactly they vanish (k_g := 0 below). Every result says which
 variant it used (``details["variant"]``).
 
-**The local PID analysis, re-derived** (ref. [2], ch. 13; it is what seed 003
-§3.4.1-3.4.4 transcribes). Let ξ* = Ki⁻¹ g(q_d) (0 with gravity compensation),
-z = ξ − ξ*, and the state x = (w, q̃, q̇) with **w = α z + q̃** (seed 003 uses w
+**The local PID analysis, re-derived** (ref. [2], ch. 13; it is what Pérez Méndez 2022, §3.4.1-3.4.4 transcribes). Let ξ* = Ki⁻¹ g(q_d) (0 with gravity compensation),
+z = ξ − ξ*, and the state x = (w, q̃, q̇) with **w = α z + q̃** (Pérez Méndez 2022 uses w
 in (3.20) without defining it). With K'v = Kv + B::
 
     V = (1/2α) wᵀ Ki w + (α/2) q̃ᵀ K'v q̃ − α q̃ᵀ M(q) q̇ + ½ q̇ᵀ M(q) q̇
@@ -38,7 +37,7 @@ conclusion (LaSalle) needs a sublevel set of V inside ‖q̃‖ < η_α; complet
 the square, V >= ½ ‖q̃‖² [α(λmin{K'v} − α λmax{M}) + λmin{Kp − Ki/α} − k_g], so
 a step that starts with V(x0) below ½ η_α² times that bracket converges to q_d.
 
-**Misprints of seed 003 corrected here** (printed → correct, and how we know):
+**Misprints of Pérez Méndez 2022 corrected here** (printed → correct, and how we know):
 
 * (3.15) ``− Kv q̃̇`` → ``+ Kv q̃̇`` (= −Kv q̇): (3.17), (3.43) and sec. 4.1 have
   −Kv q̇, and only that sign damps.
@@ -90,8 +89,8 @@ disagree the result is INCONCLUSIVE with both margins in ``details``.
 
 References
 ----------
-.. [1] G. Pérez Méndez, "Algoritmos de control PID no lineal", B.Sc. thesis,
-   BUAP, 2022 (seed 003), §3.4-3.5 and §4.1, eqs. (3.15)-(3.66), (4.1)-(4.3).
+.. [1] G. Pérez Méndez, "Algoritmos de control PID no lineal", B.Eng. thesis,
+   BUAP, 2022 (Pérez Méndez 2022), §3.4-3.5 and §4.1, eqs. (3.15)-(3.66), (4.1)-(4.3).
 .. [2] R. Kelly, V. Santibáñez, A. Loría, "Control of Robot Manipulators in Joint
    Space", Springer, 2005, ch. 6-7 (PD), ch. 13 (PID).
 .. [3] H. K. Khalil, "Nonlinear Systems", 3rd ed., Prentice Hall, 2002, Thm. 4.7.
@@ -122,13 +121,13 @@ Kind = Literal["pd", "pid", "pid_tanh"]
 #: Relative asymmetry above which a gain matrix is not symmetric.
 SYMMETRY_TOL = 1e-12
 
-_EQ_REF = "seed 003"
+_EQ_REF = "Pérez Méndez 2022"
 
 
 # ==== the hyperbolic function ============================================================
 
 def hyperbolic_s(x: Any) -> Any:
-    """s(x) = sinh(x) / (1 + cosh(x)) of seed 003 eq. (3.57), evaluated as tanh(x/2).
+    """s(x) = sinh(x) / (1 + cosh(x)) of Pérez Méndez 2022, eq. (3.57), evaluated as tanh(x/2).
 
     The two are the same function (half-angle identity: tanh(x/2) = sinh x / (1 +
     cosh x)); sinh and cosh overflow for |x| > 710 and their ratio is then NaN,
@@ -138,9 +137,9 @@ def hyperbolic_s(x: Any) -> Any:
 
 
 def hyperbolic_potential(x: Any, alpha: float) -> Any:
-    """∫₀ˣ s(α y) dy = (2/α) ln cosh(α x / 2), the potential of Kp s(α q̃) (cf. seed 003 (3.61)).
+    """∫₀ˣ s(α y) dy = (2/α) ln cosh(α x / 2), the potential of Kp s(α q̃) (cf. Pérez Méndez 2022, eq. (3.61)).
 
-    Seed 003 (3.61) prints ln(cosh(α q̃) + 1 − ln 2) without the factor 1/α (and
+    Pérez Méndez 2022, eq. (3.61) prints ln(cosh(α q̃) + 1 − ln 2) without the factor 1/α (and
     with the ``− ln 2`` inside the logarithm); ln(1 + cosh αx) − ln 2 =
     2 ln cosh(αx/2), so the correct potential is (1/α)(ln(1 + cosh αx) − ln 2).
     Evaluated without overflow as (2/α)(|y| + log1p(e^{−2|y|}) − ln 2), y = αx/2.
@@ -299,7 +298,7 @@ def _xi_star(plant: Plant, gains: Gains, q_d: Array) -> Array:
 
 
 def pid_torque(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
-    """τ of the controller at state x = (ξ, q, q̇) (seed 003 (3.43), (3.57), sec. 4.1)."""
+    """τ of the controller at state x = (ξ, q, q̇) (Pérez Méndez 2022, eq. (3.43), (3.57), sec. 4.1)."""
     n = plant.n
     xi, q, qd = x[:n], x[n:2 * n], x[2 * n:]
     e = q_d - q
@@ -318,7 +317,7 @@ def pid_torque(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
 def closed_loop(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
     """ẋ of the closed loop, x = (ξ, q, q̇); ξ̇ = q̃ (or s(αq̃) for the hyperbolic PID).
 
-    Seed 003 (3.46) prints ρ̇ = Ki ρ; the integral state obeys ρ̇ = q̃ (its own
+    Pérez Méndez 2022, eq. (3.46) prints ρ̇ = Ki ρ; the integral state obeys ρ̇ = q̃ (its own
     definition ρ = ∫ q̃ two lines above).
     """
     n = plant.n
@@ -331,7 +330,7 @@ def closed_loop(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
 
 
 def lyapunov_function(plant: Plant, gains: Gains, x: Array, q_d: Array, alpha: float) -> float:
-    """V of seed 003 eq. (3.20), corrected, at x = (ξ, q, q̇) (linear PID).
+    """V of Pérez Méndez 2022, eq. (3.20), corrected, at x = (ξ, q, q̇) (linear PID).
 
     V = (1/2α) wᵀKi w + (α/2) q̃ᵀ(Kv + B) q̃ − α q̃ᵀ M q̇ + ½ q̇ᵀ M q̇ + ½ q̃ᵀ(Kp − Ki/α) q̃
     + [U(q) − U(q_d) + q̃ᵀ g(q_d)] (the bracket only without gravity compensation),
@@ -353,10 +352,10 @@ def lyapunov_function(plant: Plant, gains: Gains, x: Array, q_d: Array, alpha: f
 
 def lyapunov_derivative(plant: Plant, gains: Gains, x: Array, q_d: Array, alpha: float
                         ) -> float:
-    """V̇ of seed 003 eq. (3.28), corrected (linear PID, no Coulomb friction).
+    """V̇ of Pérez Méndez 2022, eq. (3.28), corrected (linear PID, no Coulomb friction).
 
     V̇ = −q̇ᵀ[Kv + B − αM] q̇ − q̃ᵀ[αKp − Ki] q̃ − α q̃ᵀ Cᵀ(q, q̇) q̇ − α q̃ᵀ[g(q_d) − g(q)],
-    the last term only without gravity compensation. Seed 003 prints the first
+    the last term only without gravity compensation. Pérez Méndez 2022 prints the first
     two quadratic forms as q̇ᵀ[·]q̃ (see the module docstring).
     """
     n = plant.n
@@ -554,7 +553,7 @@ def check_pid(plant: Plant, gains: Gains, constants: Constants, *,
         equation=f"{_EQ_REF} eq. (3.15): Kp, Kv, Ki symmetric",
         details={f"asymmetry_{k}": v for k, v in asym.items()}))
     lmins = {k: _lmin(K) for k, K in mats.items()}
-    eq_pd = ("seed 003 eq. (3.15) and (4.1): Kp, Kv, Ki positive definite "
+    eq_pd = ("Pérez Méndez 2022, eq. (3.15) and (4.1): Kp, Kv, Ki positive definite "
              "((3.40) prints λmin{Ki} < 0)")
     out.append(CheckResult.from_bound(
         pre + "gains_positive_definite", measured=min(lmins.values()), bound=0.0, sense=">=",
@@ -571,7 +570,7 @@ def check_pid(plant: Plant, gains: Gains, constants: Constants, *,
 
 
 _REASON_TANH = (
-    "seed 003 §3.5.2 proves no checkable condition for the hyperbolic PID: the Lyapunov "
+    "Pérez Méndez 2022, §3.5.2 proves no checkable condition for the hyperbolic PID: the Lyapunov "
     "function (3.61) misprints the proportional potential (the 1/α of (2/α) ln cosh(αq̃/2) is "
     "missing) and contains terms that cancel pairwise, (3.62)-(3.63) use ρ̇ = q̃ where (3.60) "
     "has ρ̇ = s(αq̃), and the matrix Θ of (3.66) has state-dependent entries with undefined "
@@ -584,12 +583,12 @@ def _hyperbolic(plant: Plant, gains: Gains, task: StepTask | None, pre: str
     a = float(gains.alpha if gains.alpha is not None else math.nan)
     out.append(CheckResult.from_bound(
         pre + "hyperbolic_alpha", measured=a, bound=0.0, sense=">=",
-        equation="seed 003 sec. 4.1: α of (3.57) a positive constant",
+        equation="Pérez Méndez 2022, sec. 4.1: α of (3.57) a positive constant",
         details={"alpha": a, "s(x)": "tanh(x/2) = sinh x / (1 + cosh x)"}))
-    for cid, eq in (("kp_condition", "seed 003 (3.41)/(4.2) analogue for (3.57)"),
-                    ("kv_condition", "seed 003 (3.42)/(4.3) analogue for (3.57)"),
-                    ("lyapunov_decrease", "seed 003 eq. (3.66): Θ positive definite"),
-                    ("task_in_region", "seed 003 §3.5.2 (region of attraction)")):
+    for cid, eq in (("kp_condition", "Pérez Méndez 2022, eq. (3.41)/(4.2) analogue for (3.57)"),
+                    ("kv_condition", "Pérez Méndez 2022, eq. (3.42)/(4.3) analogue for (3.57)"),
+                    ("lyapunov_decrease", "Pérez Méndez 2022, eq. (3.66): Θ positive definite"),
+                    ("task_in_region", "Pérez Méndez 2022, §3.5.2 (region of attraction)")):
         out.append(CheckResult.inconclusive(pre + cid, reason=_REASON_TANH, equation=eq))
     return out
 
@@ -605,7 +604,7 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
         ids = ["kp_condition", "kv_condition"] if gains.kind == "pd" else \
             ["kp_condition", "kv_condition", "alpha_interval", "alpha_choice", "bound_matrix",
              "region_radius", "task_in_region"]
-        return [CheckResult.inconclusive(pre + i, reason=reason, equation="seed 003 §3.4")
+        return [CheckResult.inconclusive(pre + i, reason=reason, equation="Pérez Méndez 2022, §3.4")
                 for i in ids]
     cp = consts.side("pessimistic", gravity_compensation=gc) if need_constants else \
         {"lambda_min_M": math.nan, "lambda_max_M": math.nan, "k_C1": math.nan, "k_g": 0.0}
@@ -613,8 +612,8 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     det = _base_details(gains, cp, B)
     lkp = _lmin(gains.Kp)
 
-    # --- Kp condition: λmin{Kp} > k_g (seed 003 (3.41)/(4.2) corrected) ------------------
-    eq_kp = ("λmin{Kp} > k_g, seed 003 eq. (4.2) (and (3.41)) with the inequality reversed; "
+    # --- Kp condition: λmin{Kp} > k_g (Pérez Méndez 2022, eq. (3.41)/(4.2) corrected) ------------------
+    eq_kp = ("λmin{Kp} > k_g, Pérez Méndez 2022, eq. (4.2) (and (3.41)) with the inequality reversed; "
              "k_g = 0 with gravity compensation")
     out.append(_decide(pre + "kp_condition", _Side(lkp, cp["k_g"]), _Side(lkp, co["k_g"]),
                        sense=">=", equation=eq_kp, tolerance=1e-12 * max(1.0, lkp),
@@ -666,7 +665,7 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
             return math.inf
         return lki_max / den * c["lambda_max_M"] ** 2 / c["lambda_min_M"]
 
-    eq_kv = ("λmin{Kv + B} > λmax{Ki}/(λmin{Kp} − k_g) · λ²max{M}/λmin{M}, seed 003 eq. (4.3) "
+    eq_kv = ("λmin{Kv + B} > λmax{Ki}/(λmin{Kp} − k_g) · λ²max{M}/λmin{M}, Pérez Méndez 2022, eq. (4.3) "
              "(= (3.42)) with the inequality reversed, equivalent to (3.30)")
     out.append(_decide(pre + "kv_condition", _Side(lkv, kv_bound(cp)), _Side(lkv, kv_bound(co)),
                        sense=">=", equation=eq_kv, tolerance=1e-12 * max(1.0, lkv),
@@ -676,7 +675,7 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     # --- α interval (3.21) and the α chosen --------------------------------------------
     lo_p, hi_p = _alpha_interval(gains, cp, B)
     lo_o, hi_o = _alpha_interval(gains, co, B)
-    eq_ai = ("λmin{M}λmin{Kv + B}/λ²max{M} > α > λmax{Ki}/(λmin{Kp} − k_g), seed 003 eq. "
+    eq_ai = ("λmin{M}λmin{Kv + B}/λ²max{M} > α > λmax{Ki}/(λmin{Kp} − k_g), Pérez Méndez 2022, eq. "
              "(3.21): the interval is nonempty")
     out.append(_decide(pre + "alpha_interval", _Side(hi_p, lo_p), _Side(hi_o, lo_o), sense=">=",
                        equation=eq_ai, tolerance=1e-12 * max(1e-300, abs(hi_p)),
@@ -709,7 +708,7 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     pm_p, pm_o = p_min(cp), p_min(co)
     out.append(_decide(pre + "bound_matrix", _Side(pm_p, 0.0), _Side(pm_o, 0.0), sense=">=",
                        equation="[[λmin{Ki}/α², 0, 0], [0, λmin{Kv + B}, −λmax{M}], [0, −λmax{M}, "
-                                "λmin{M}/α]] positive definite, seed 003 eq. (3.27)",
+                                "λmin{M}/α]] positive definite, Pérez Méndez 2022, eq. (3.27)",
                        tolerance=1e-14 * max(1.0, lkv),
                        details={**det, "alpha": alpha}))
 
@@ -726,7 +725,7 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     e_p, e_o = eta_332(cp), eta_332(co)
     out.append(_decide(pre + "region_radius", _Side(e_p, 0.0), _Side(e_o, 0.0), sense=">=",
                        equation="η = (λmin{Kv + B}(λmin{Kp} − k_g)/λmax{Ki} − λmax{M})/k_C1 > 0, "
-                                "seed 003 eqs. (3.31)-(3.32) (strict): V̇ <= 0 for ‖q̃‖ < η_α, "
+                                "Pérez Méndez 2022, eqs. (3.31)-(3.32) (strict): V̇ <= 0 for ‖q̃‖ < η_α, "
                                 "η_α → η as α → λmax{Ki}/(λmin{Kp} − k_g)",
                        tolerance=0.0,
                        details={**det, "eta": e_p, "eta_optimistic": e_o,
@@ -737,7 +736,7 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     # --- the step starts inside a level set within the region ---------------------------
     eq_t = ("V(x0) < ½ η_α² [α(λmin{Kv + B} − αλmax{M}) + λmin{Kp − Ki/α} − k_g] <= "
             "min_{‖q̃‖=η_α} V, λmax{Ki}/(λmin{Kp} − k_g) < α < λmin{Kv + B}/λmax{M}: the "
-            "sublevel set lies in the region (LaSalle, seed 003 §3.4.3)")
+            "sublevel set lies in the region (LaSalle, Pérez Méndez 2022, §3.4.3)")
     if task is None:
         out.append(CheckResult.inconclusive(pre + "task_in_region", reason="the spec has no "
                                             "set-point task (or its target varies with t)",
@@ -794,7 +793,7 @@ def _common(plant: Plant, gains: Gains, task: StepTask | None, pre: str) -> list
         out.append(CheckResult.from_bound(
             pre + "initial_torque", measured=float(ratio[i]), bound=1.0, sense="<=",
             equation="|τ_i(0)| <= τ_max,i: the commanded torque at the start of the step "
-                     "(seed 003 Tabla 4.1 limits)",
+                     "(Pérez Méndez 2022, Tabla 4.1 limits)",
             details={"tau_0": u.tolist(), "limits": [float(v) if np.isfinite(v) else None
                                                      for v in lim],
                      "worst_input": plant.inputs[i], "variant": gains.kind}))
@@ -802,7 +801,7 @@ def _common(plant: Plant, gains: Gains, task: StepTask | None, pre: str) -> list
     fr = plant.friction
     fc = float(np.nanmax(np.concatenate([np.abs(fr["coulomb"]),
                                          np.nan_to_num(np.abs(fr["static"]))])))
-    eq_f = "seed 003 §3.4 analyses (2.16) with B q̇ only (f_f of (2.127) left out)"
+    eq_f = "Pérez Méndez 2022, §3.4 analyses (2.16) with B q̇ only (f_f of (2.127) left out)"
     if fc > 0:
         out.append(CheckResult.inconclusive(
             pre + "friction_model", reason="the spec has Coulomb/static friction "
@@ -842,7 +841,7 @@ def _linearization(plant: Plant, gains: Gains, task: StepTask | None, pre: str) 
     return CheckResult.from_bound(
         pre + "local_linearization", measured=worst, bound=0.0, sense="<=",
         equation="max Re λ(A) < 0 of the closed loop linearized at q_d: locally exponentially "
-                 "stable (Khalil 2002, Thm. 4.7); not from seed 003",
+                 "stable (Khalil 2002, Thm. 4.7); not from Pérez Méndez 2022",
         tolerance=1e-9 * max(1.0, scale),
         details={"eigenvalues": [[float(z.real), float(z.imag)] for z in ev],
                  "at": q_d.tolist(), "linearized_gains_factor": k,
@@ -888,7 +887,7 @@ def check_spec_controllers(spec: Spec, plant: Plant, constants: Constants | None
     bad = actuation_problem(plant)
     if bad:
         return [CheckResult.inconclusive(f"pid.{n}.actuation", reason=bad,
-                                         equation="seed 003 (2.16): τ ∈ Rⁿ acts on every joint")
+                                         equation="Pérez Méndez 2022, eq. (2.16): τ ∈ Rⁿ acts on every joint")
                 for n in names]
     if constants is None:
         constants = (model_constants(plant, gap=gap) if _needs_constants(spec, names) else
@@ -934,7 +933,7 @@ from ctrlcheck.verify.registry import CheckContext, register  # noqa: E402
 
 @register("pid", applies=_applies, order=40)
 def pid_family(ctx: CheckContext) -> list[CheckResult]:
-    """Lyapunov tuning conditions of PD / PID / hyperbolic PID controllers (seed 003 §3.4)."""
+    """Lyapunov tuning conditions of PD / PID / hyperbolic PID controllers (Pérez Méndez 2022, §3.4)."""
     plant = ctx.model
     if not isinstance(plant, Plant):
         return []

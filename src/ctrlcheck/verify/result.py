@@ -45,7 +45,7 @@ class CheckResult:
     margin
         Signed; >= 0 means satisfied (``"<="``: bound − measured).
     equation
-        Where the property comes from (``"seed 003 property 2.7"``).
+        Where the property comes from (``"Pérez Méndez 2022 property 2.7"``).
     details
         Anything a reader needs to reproduce it: configuration where it fails,
         tolerance, solver and status, matrices.

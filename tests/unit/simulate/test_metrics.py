@@ -19,7 +19,7 @@ def _t(T: float) -> np.ndarray:
 
 
 def test_exponential_decay_l2_settling_overshoot_and_final_error() -> None:
-    """q̃ = Δ e^{−t/τ}: L2 = Δ √(τ (1 − e^{−2T/τ}) / (2T)) (seed 003 eq. (4.2)), the 2 %
+    """q̃ = Δ e^{−t/τ}: L2 = Δ √(τ (1 − e^{−2T/τ}) / (2T)) (Pérez Méndez 2022, eq. (4.2)), the 2 %
     settling time is τ ln 50, no overshoot, q̃(T) = Δ e^{−T/τ}."""
     T, tau, delta = 5.0, 0.5, 0.8
     t = _t(T)

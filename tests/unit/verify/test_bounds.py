@@ -1,7 +1,7 @@
 """Certified model constants (ctrlcheck.verify.bounds) against closed forms and samples.
 
 Oracles:
-* pendulum of seed 003 §2.7.1: M = m lc² + I_r (constant), g = m g lc sin q, so
+* pendulum of Pérez Méndez 2022, §2.7.1: M = m lc² + I_r (constant), g = m g lc sin q, so
   λmin = λmax = k_M = β = m lc² + I_r, k_C1 = 0, k_g = k_g_elementwise = k' = m g lc;
 * Cartesian robot of §2.7.2: M = diag(m1+m2+m3, m2+m3, m3), g constant;
 * 2-DOF arm of §2.7.3: the eigenvalues of the 2×2 M(q2) in closed form

@@ -1,4 +1,4 @@
-"""Tuning conditions of seed 003 §3.4 (ctrlcheck.verify.pid_conditions).
+"""Tuning conditions of Pérez Méndez 2022, §3.4 (ctrlcheck.verify.pid_conditions).
 
 Oracles:
 * the corrected V̇ (3.28) against the numerical derivative of V (3.20) along the
@@ -58,7 +58,7 @@ def arm():
 
 @pytest.fixture(scope="module")
 def arm_viscous():
-    """The planar arm without Coulomb/static friction (the model of seed 003 §3.4)."""
+    """The planar arm without Coulomb/static friction (the model of Pérez Méndez 2022, §3.4)."""
     text = (SPECS / "planar-2dof-arm.yaml").read_text()
     text = text.replace("coulomb: 7.17, static: 8.0", "coulomb: 0").replace(
         "coulomb: 1.734, static: 2.0", "coulomb: 0")
@@ -399,7 +399,7 @@ def test_table_4_2_elbow_torque_at_t0_exceeds_its_limit(ch4):
 
 def test_assumed_masses_reproduce_the_measured_steady_state_torques(ch4):
     _spec, plant, _ = ch4
-    # seed 003 sec. 4.2: τ_ss = [0, 12.5301, 0.7267] N m with the PD at q_d = [45, 45, 90] deg
+    # Pérez Méndez 2022, sec. 4.2: τ_ss = [0, 12.5301, 0.7267] N m with the PD at q_d = [45, 45, 90] deg
     np.testing.assert_allclose(plant.g(np.deg2rad([45, 45, 90])), [0, 12.5301, 0.7267],
                                rtol=1e-3, atol=1e-12)
 

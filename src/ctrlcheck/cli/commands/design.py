@@ -30,7 +30,7 @@ SpecArg = Annotated[Path, typer.Argument(help="A plant spec (YAML).", show_defau
 PointOpt = Annotated[str, typer.Option("--point", help="Operating point name.")]
 CoordOpt = Annotated[str, typer.Option(
     "--coordinates", help="auto: the spec's outputs when they form a change of coordinates "
-    "(seed 000 eq. (14)), else q; or force 'q' / 'outputs'.")]
+    "(Alvarado, Campa & Ollervides, eq. (14)), else q; or force 'q' / 'outputs'.")]
 
 
 def linear_model(spec: Spec, point: str, coordinates: str) -> StateSpace:

@@ -76,7 +76,7 @@ def register(app: typer.Typer) -> None:
             "--cutoff-hz", help="Cutoff of the velocity filter.")] = 50.0,
         encoder_counts: Annotated[str | None, typer.Option(
             "--encoder-counts", help="Counts per revolution, one or one per coordinate "
-            "(seed 003 Tabla 4.1: '1024000,1024000,655360').")] = None,
+            "(Pérez Méndez 2022, Tabla 4.1: '1024000,1024000,655360').")] = None,
         delay: Annotated[bool, typer.Option(
             "--delay", help="Apply each command one sample late.")] = False,
         tol: Annotated[float, typer.Option(
@@ -186,7 +186,7 @@ def _print(traj: Any) -> None:
             t.add_row(u, _fmt(m.peak_effort[j]), _fmt(m.rms_effort[j]),
                       _fmt(m.time_in_saturation[j]), _fmt(lim))
         o.print(t)
-    line = f"L2 (seed 003 eq. (4.2)) = {_fmt(m.l2_rad, 5)} rad"
+    line = f"L2 (Pérez Méndez 2022, eq. (4.2)) = {_fmt(m.l2_rad, 5)} rad"
     if deg:
         line += f" = {_fmt(m.l2_deg, 5)} deg"
     o.print(line + f" over T = {m.duration:g} s")

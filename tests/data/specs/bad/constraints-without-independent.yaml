@@ -1,10 +1,10 @@
 # expect: plant.constraints: constraints need `independent:`
 # Loader test: holonomic constraints but no list of independent coordinates.
-# Otherwise a valid spec: the five-bar linkage of seed 000 sec. III-A alone
+# Otherwise a valid spec: the five-bar linkage of Alvarado, Campa & Ollervides, sec. III-A alone
 # (constraints of eq. (4), kinetic energy of the printed M(rho)).
 name: constraints-without-independent
 title: Five-bar linkage (constraints-without-independent)
-source: "Seed 000, sec. III-A, eq. (4), Table I"
+source: "Alvarado, Campa & Ollervides, sec. III-A, eq. (4), Table I"
 parameters:
   m: 0.127
   L: 0.127

@@ -1,10 +1,10 @@
 # expect: operating_points.home.coordinates.x: 'x' is not an independent coordinate
 # Loader test: an operating point given in a dependent coordinate (x) instead of the independent q1, q2.
-# Otherwise a valid spec: the five-bar linkage of seed 000 sec. III-A alone
+# Otherwise a valid spec: the five-bar linkage of Alvarado, Campa & Ollervides, sec. III-A alone
 # (constraints of eq. (4), kinetic energy of the printed M(rho)).
 name: dependent-operating-point
 title: Five-bar linkage (dependent-operating-point)
-source: "Seed 000, sec. III-A, eq. (4), Table I"
+source: "Alvarado, Campa & Ollervides, sec. III-A, eq. (4), Table I"
 parameters:
   m: 0.127
   L: 0.127

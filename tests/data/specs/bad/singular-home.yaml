@@ -2,7 +2,7 @@
 # Loader test: a home configuration that satisfies eq. (4) but at which the Jacobian of
 # the constraints in the dependent coordinates (beta1, beta2, x, y) is singular,
 # so they are not a function of (q1, q2) there.
-# Otherwise a valid spec: the five-bar linkage of seed 000 sec. III-A alone
+# Otherwise a valid spec: the five-bar linkage of Alvarado, Campa & Ollervides, sec. III-A alone
 # (constraints of eq. (4), kinetic energy of the printed M(rho)).
 # At this home both distal links lie on the line y = L, pointing at each other
 # (beta1 - beta2 = -pi): the five-bar's forward-kinematic (type II) singularity,
@@ -11,7 +11,7 @@
 # [0, 0, -1, 0] there.
 name: singular-home
 title: Five-bar linkage (singular-home)
-source: "Seed 000, sec. III-A, eq. (4), Table I"
+source: "Alvarado, Campa & Ollervides, sec. III-A, eq. (4), Table I"
 parameters:
   m: 0.127
   L: 0.127

@@ -1,7 +1,7 @@
 # Test fixture for tests/regression/test_rnea_3dof.py (not a published robot).
 #
-# An anthropomorphic 3-DOF arm in the layout of seed 003, ch. 4 (base about the
-# vertical z0, shoulder, elbow; 0.45 m aluminium links). Seed 003 gives no
+# An anthropomorphic 3-DOF arm in the layout of Pérez Méndez 2022, ch. 4 (base about the
+# vertical z0, shoulder, elbow; 0.45 m aluminium links). Pérez Méndez 2022 gives no
 # inertial data for it, so masses, centres of mass and inertia tensors here are
 # made up, chosen to exercise every term of the serial_dh derivation:
 #   * full inertia tensors with nonzero products of inertia (all six entries),
@@ -20,9 +20,9 @@
 # plain number (or the string "pi/2" for alpha).
 name: anthropomorphic-3dof-test
 title: Anthropomorphic 3-DOF arm (test fixture, full inertia tensors)
-source: seed 003, ch. 4 (layout and 0.45 m links only); inertial data invented for the test
+source: Pérez Méndez 2022, ch. 4 (layout and 0.45 m links only); inertial data invented for the test
 references:
-  - "Seed 003, ch. 4, sec. 4.1: 3-DOF anthropomorphic platform, aluminium 6061 links of 0.45 m."
+  - "Pérez Méndez 2022, ch. 4, sec. 4.1: 3-DOF anthropomorphic platform, aluminium 6061 links of 0.45 m."
 plant:
   kind: serial_dh
   gravity: [0, 0, -9.81]

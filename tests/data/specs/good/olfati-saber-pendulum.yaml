@@ -1,4 +1,4 @@
-# Loader test data (valid): the spherical pendulum of seed 000 sec. III-B on
+# Loader test data (valid): the spherical pendulum of Alvarado, Campa & Ollervides, sec. III-B on
 # its own, in Olfati-Saber's (2001) form, driven by horizontal forces on the
 # platform, tau_p = [F_x, F_y, 0, 0]. Table I numbers.
 # Bob position: p = (x + lp sin(delta), y + lp cos(delta) sin(eps), lp cos(delta) cos(eps)).
@@ -8,13 +8,13 @@
 # M_p33 = mp lp^2, M_p44 = mp lp^2 cos(delta)^2); its Christoffel symbols are
 # the printed C_p and the gradient of the potential is the printed g_p
 # (all checked with sympy). The linearization at the upright point is
-# eq. (12) of seed 000 with b = -g mp/M, c = g (M + mp)/(M lp), d = 1/M,
+# eq. (12) of Alvarado, Campa & Ollervides with b = -g mp/M, c = g (M + mp)/(M lp), d = 1/M,
 # e = -1/(M lp), in both planes.
 name: olfati-saber-pendulum
-title: Spherical pendulum on a force-driven platform (seed 000 sec. III-B)
-source: "Seed 000 (Alvarado, Campa, Ollervides), sec. III-B and Table I"
+title: Spherical pendulum on a force-driven platform (Alvarado, Campa & Ollervides, sec. III-B)
+source: "Alvarado, Campa & Ollervides, sec. III-B and Table I"
 references:
-  - "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y Control de un Mecanismo Tipo Péndulo Invertido Esférico\", Instituto Tecnológico de La Laguna (seed 000)."
+  - "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y Control de un Mecanismo Tipo Péndulo Invertido Esférico\", Instituto Tecnológico de La Laguna."
   - "R. Olfati-Saber, \"Nonlinear control of underactuated mechanical systems with application to robotics and aerospace vehicles\", Ph.D. thesis, MIT, 2001."
 
 parameters:

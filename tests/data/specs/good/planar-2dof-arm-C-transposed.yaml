@@ -1,5 +1,5 @@
 # Loader test data: a VALID spec whose dynamics are wrong on purpose.
-# The Pelican arm (seed 003 §2.7.3; Kelly, Santibáñez, Loría 2005, Table 5.1)
+# The Pelican arm (Pérez Méndez 2022, §2.7.3; Kelly, Santibáñez, Loría 2005, Table 5.1)
 # with the correct M and g and the transpose of the Christoffel C.
 # With h = m2 l1 lc2 sin(q2) the Christoffel matrix is
 #   C = [[-h q2_dot, -h (q1_dot + q2_dot)], [h q1_dot, 0]],
@@ -9,7 +9,7 @@
 # * M_dot - 2 C^T = [[0, -h (2 q1_dot + q2_dot)], [h (2 q1_dot + q2_dot), 0]]
 #   IS skew-symmetric. This is not an accident of this arm: M_dot - 2 C is
 #   skew iff M_dot = C + C^T, which is unchanged when C is replaced by C^T.
-#   The skew-symmetry check (seed 003 Property 2.7, eq. (2.26)) and the
+#   The skew-symmetry check (Pérez Méndez 2022 Property 2.7, eq. (2.26)) and the
 #   power balance q_dot^T (M_dot/2 - C) q_dot = 0 therefore PASS for any
 #   transposed Christoffel matrix and cannot catch this error.
 # * What fails is consistency with M: C^T q_dot = [0, -h q1_dot (q1_dot + q2_dot)]
@@ -19,7 +19,7 @@
 #   derived from M" (sum_ij Gamma_kij q_i_dot q_j_dot) must flag it.
 name: planar-2dof-arm-c-transposed   # names must match [a-z0-9-]+, so this one cannot equal the file stem (capital C, the file name the tests use)
 title: Pelican 2-DOF arm, correct M and g, Christoffel C transposed (wrong on purpose)
-source: "Kelly, Santibáñez, Loría (2005), Table 5.1; structure of seed 003 §2.7.3 eqs. (2.125)-(2.126)"
+source: "Kelly, Santibáñez, Loría (2005), Table 5.1; structure of Pérez Méndez 2022, §2.7.3 eqs. (2.125)-(2.126)"
 references:
   - "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", Springer, London, 2005, Table 5.1 (Pelican prototype)."
 

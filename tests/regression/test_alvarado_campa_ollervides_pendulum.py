@@ -1,6 +1,6 @@
-"""Seed 000, sec. III-B and IV-B: the spherical pendulum on a moving platform.
+"""Alvarado, Campa & Ollervides, sec. III-B and IV-B: the spherical pendulum on a moving platform.
 
-Alvarado, Campa & Ollervides (seed 000), model taken from Olfati-Saber (2001).
+Alvarado, Campa & Ollervides, model taken from Olfati-Saber (2001).
 Plant: ``tests/data/specs/good/olfati-saber-pendulum.yaml``, the pendulum alone,
 ρ_p = [x, y, δ, ε], inputs the platform forces F_x, F_y.
 
@@ -39,7 +39,7 @@ from ctrlcheck.spec import load_spec
 
 SPEC = Path(__file__).parents[1] / "data" / "specs" / "good" / "olfati-saber-pendulum.yaml"
 
-# Table I of seed 000 (M is the platform mass) and sec. III-B (g)
+# Table I of Alvarado, Campa & Ollervides (M is the platform mass) and sec. III-B (g)
 Mpl, mp, lp, g0 = 0.300, 0.127, 0.3048, 9.81
 s, c = np.sin, np.cos
 RTOL = 1e-10

@@ -1,4 +1,4 @@
-"""Seed 003, sec. 2.7.3: the 2-DOF anthropomorphic (planar) arm, eqs. (2.100)-(2.128).
+"""Pérez Méndez 2022, sec. 2.7.3: the 2-DOF anthropomorphic (planar) arm, eqs. (2.100)-(2.128).
 
 Oracles are the closed forms printed in the seed, after checking them by hand
 against the Lagrangian (2.113)-(2.114):
@@ -50,7 +50,7 @@ ATOL = 1e-12
 
 
 def M_2_128(q, p=PELICAN) -> np.ndarray:
-    """Inertia matrix as printed in seed 003, eq. (2.128)."""
+    """Inertia matrix as printed in Pérez Méndez 2022, eq. (2.128)."""
     l1, lc1, lc2, m1, m2, I1, I2 = (p[k] for k in ("l1", "lc1", "lc2", "m1", "m2", "I1", "I2"))
     c2 = np.cos(q[1])
     m11 = m1 * lc1**2 + m2 * l1**2 + m2 * lc2**2 + 2 * m2 * l1 * lc2 * c2 + I1 + I2
@@ -60,7 +60,7 @@ def M_2_128(q, p=PELICAN) -> np.ndarray:
 
 
 def g_2_128(q, p=PELICAN) -> np.ndarray:
-    """Gravity vector as printed in seed 003, eq. (2.128)."""
+    """Gravity vector as printed in Pérez Méndez 2022, eq. (2.128)."""
     l1, lc1, lc2, m1, m2, g = (p[k] for k in ("l1", "lc1", "lc2", "m1", "m2", "g"))
     return g * np.array(
         [
@@ -163,7 +163,7 @@ def test_christoffel_closed_form_reproduces_2_125_2_126():
 
 
 def test_printed_C_of_2_128_does_not_reproduce_2_125():
-    """Misprint, seed 003 eq. (2.128): printed C q̇ has +2h q̇1 q̇2 in row 1; (2.125) has −2h.
+    """Misprint, Pérez Méndez 2022, eq. (2.128): printed C q̇ has +2h q̇1 q̇2 in row 1; (2.125) has −2h.
 
     The difference is exactly [4 h q̇1 q̇2, 0]; row 2 (h q̇1²) is right.
     """

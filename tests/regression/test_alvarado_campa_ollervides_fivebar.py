@@ -1,4 +1,4 @@
-"""Seed 000, sec. III-A and IV: the five-bar mechanism, eqs. (1), (4)-(7), (11), (14).
+"""Alvarado, Campa & Ollervides, sec. III-A and IV: the five-bar mechanism, eqs. (1), (4)-(7), (11), (14).
 
 Alvarado, Campa & Ollervides, "Modelado y Control de un Mecanismo Tipo Péndulo
 Invertido Esférico" (Instituto Tecnológico de La Laguna). Plant:
@@ -20,7 +20,7 @@ Oracles, all numeric and independent of ctrlcheck:
 * the reduced C̄ q̇ from the reduced kinetic energy ½ q̇ᵀ M̄(q) q̇ by central
   differences of the oracle M̄ (Euler-Lagrange on numbers).
 
-Misprints confirmed (seed 000):
+Misprints confirmed (Alvarado, Campa & Ollervides):
 
 * eq. (5): entries D[0, 0] and D[1, 1] (∂γ1/∂q1 and ∂γ2/∂q2) are printed
   +L sin q1 and +L sin q2; differentiating (4) gives −L sin q1 and −L sin q2.
@@ -49,7 +49,7 @@ from ctrlcheck.spec import load_spec
 
 SPEC = Path(__file__).parents[2] / "specs" / "spherical-pendulum.yaml"
 
-# Table I and sec. III-C of seed 000
+# Table I and sec. III-C of Alvarado, Campa & Ollervides
 m, L, I, Mpl, mp, lp, g0 = 0.127, 0.127, 8.74e-5, 0.300, 0.127, 0.3048, 9.81
 Jm, Ka, Ra, r = 0.0027, 0.00692, 1.94, 66.0
 

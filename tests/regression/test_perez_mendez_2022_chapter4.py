@@ -1,6 +1,6 @@
-"""Seed 003, chapter 4: PD vs PID vs hyperbolic PID on the 3-DOF anthropomorphic arm.
+"""Pérez Méndez 2022, chapter 4: PD vs PID vs hyperbolic PID on the 3-DOF anthropomorphic arm.
 
-Source: seed 003 (B.Sc. thesis on nonlinear PID control, BUAP), ch. 4: gains of
+Source: Pérez Méndez 2022 (B.Eng. thesis on nonlinear PID control, BUAP), ch. 4: gains of
 "Tabla 4.2" (sec. 4.1; the chapter numbers two different tables 4.2, the second
 being the PD settling times, and two equations (4.2), the gain condition and the
 L2 index of sec. 4.5), torque limits of Tabla 4.1, task q(0) = 0 -> q_d = [45, 45,

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # Acrobot: planar two-link arm in a vertical plane, actuated at the elbow
 # (joint 2) only; the shoulder is passive. Alvarado, Campa & Ollervides, sec. I, fig. 4.
 #

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # The 3-DOF anthropomorphic arm of Pérez Méndez 2022, chapter 4 (the BUAP direct-drive
 # platform of Figura 4.1): a base joint about the vertical axis and a shoulder
 # and an elbow moving in the vertical plane the base turns, aluminium 6061

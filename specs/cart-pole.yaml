@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # Cart-pole: a uniform pole hinged on a cart that a horizontal force pushes
 # along a rail. One of the inverted-pendulum family listed in Alvarado, Campa & Ollervides, sec. I
 # (fig. 1, "sistema carro-péndulo").

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # The 3-DOF Cartesian robot of Pérez Méndez 2022, §2.7.2: three prismatic joints d1
 # (vertical, along z0), d2 (along y0), d3 (along x0), DH table Tabla 2.4:
 #   link  a  alpha   d   theta

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # Furuta (rotary inverted) pendulum: an arm turning in the horizontal plane,
 # driven by a DC motor, carries at its tip a pendulum swinging in the plane
 # perpendicular to the arm. Alvarado, Campa & Ollervides, sec. I, fig. 2.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # Inertia (reaction) wheel pendulum: a pendulum with a motor-driven wheel at
 # its tip; the only input is the motor torque between pendulum and wheel.
 # Alvarado, Campa & Ollervides, sec. I, fig. 3 (Spong et al., 2001).

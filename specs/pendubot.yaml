@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # Pendubot: planar two-link arm in a vertical plane, actuated at the
 # shoulder (joint 1) only; the elbow is passive. Alvarado, Campa & Ollervides, sec. I, fig. 4.
 #

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # The pendulum of Pérez Méndez 2022, §2.7.1: one aluminium 6061 link on a direct-drive
 # servomotor, moving in a vertical plane, q = 0 hanging down (Figura 2.1).
 # Model, eqs. (2.42)-(2.52):

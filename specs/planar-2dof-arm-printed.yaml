@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # The 2-DOF arm of Pérez Méndez 2022, §2.7.3 with M, C and g copied EXACTLY as printed
 # in the matrix form of eq. (2.128), errors included, and the Pelican numbers
 # of Kelly, Santibáñez & Loría (2005), Table 5.1. The correct model is

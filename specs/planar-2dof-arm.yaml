@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # 2-DOF vertical planar arm of Pérez Méndez 2022, §2.7.3 ("robot antropomórfico de 2
 # gdl"), with the numbers of the Pelican prototype of Kelly, Santibáñez &
 # Loría (2005), Table 5.1. Pérez Méndez 2022 gives only symbols (Tabla 2.5); the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # The decoupled linear model of Alvarado, Campa & Ollervides exactly as printed (secs. IV-A..IV-C),
 # misprint included. For the nonlinear plant it came from, see
 # spherical-pendulum.yaml.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ctrlcheck.schema.json
 # Spherical inverted pendulum on a five-bar mechanism (Alvarado, Campa & Ollervides).
 #
 # Alvarado, Campa & Ollervides, "Modelado y Control de un Mecanismo Tipo

@@ -20,6 +20,7 @@ position x, y and the tilts δ, ε of Alvarado, Campa & Ollervides), the model i
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,6 +64,30 @@ class StateSpace:
     def m(self) -> int:
         """Number of inputs."""
         return len(self.inputs)
+
+    def to_control(self) -> Any:
+        """This model as a python-control ``StateSpace`` with named signals.
+
+        States and inputs keep their names; outputs are the spec's ``outputs:``
+        (y = C x + D u) or, when it names none, the full state (C = I, D = 0).
+
+        Returns
+        -------
+        control.StateSpace
+            ``sys.state_labels``, ``sys.input_labels`` and ``sys.output_labels``
+            carry the names, so ``control.lqr(sys, Q, R)`` and friends apply.
+        """
+        import control
+
+        C, D, outs = self.output_equation()
+        return control.ss(self.A, self.B, C, D, states=list(self.states),
+                          inputs=list(self.inputs), outputs=list(outs))
+
+    def output_equation(self) -> tuple[Array, Array, tuple[str, ...]]:
+        """(C, D, output names) of y = C x + D u: the spec's outputs, else y = x (C = I)."""
+        if self.C.size and self.outputs:
+            return self.C, self.D, self.outputs
+        return np.eye(self.n), np.zeros((self.n, self.m)), self.states
 
     def in_output_coordinates(self) -> StateSpace:
         """The same model in z = T x (Alvarado, Campa & Ollervides, eq. (14)); raises if not available."""

@@ -147,6 +147,28 @@ class Trajectory:
             "notes": list(self.notes),
         }
 
+    def to_pandas(self) -> Any:
+        """The samples as a pandas ``DataFrame`` indexed by t (the columns of `to_csv`).
+
+        Returns
+        -------
+        pandas.DataFrame
+
+        Raises
+        ------
+        ImportError
+            pandas is not installed (it is not a dependency of ctrlcheck).
+        """
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError("Trajectory.to_pandas() needs pandas: pip install pandas") from None
+        cols = (list(self.coordinates) + [dot(c) for c in self.coordinates]
+                + [f"{c}_ref" for c in self.coordinates] + list(self.inputs)
+                + [f"{u}_cmd" for u in self.inputs])
+        data = np.column_stack([self.q, self.qd, self.q_ref, self.u, self.u_cmd])
+        return pd.DataFrame(data, columns=cols, index=pd.Index(self.t, name="t"))
+
     def to_csv(self) -> str:
         """Columns t, q, q̇, q_d, u, u_cmd (SI units, radians)."""
         cols = (["t"] + list(self.coordinates) + [dot(c) for c in self.coordinates]

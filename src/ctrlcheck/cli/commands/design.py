@@ -12,7 +12,7 @@ import typer
 from rich.table import Table
 
 from ctrlcheck.cli import console
-from ctrlcheck.cli.common import handles_errors, matrix_list
+from ctrlcheck.cli.common import atomic_write, handles_errors, matrix_list
 from ctrlcheck.cli.spec_edit import write_controller
 from ctrlcheck.errors import UsageError
 from ctrlcheck.linearize import StateSpace, controller_gain, decouple, linearize
@@ -41,6 +41,29 @@ def linear_model(spec: Spec, point: str, coordinates: str) -> StateSpace:
     if coordinates == "outputs" or (coordinates == "auto" and ss.T is not None):
         ss = ss.in_output_coordinates()
     return ss
+
+
+def mat_file(ss: StateSpace) -> bytes:
+    """The linearization as MATLAB v5 .mat bytes: A, B, C, D and the signal names (cells)."""
+    import io
+
+    import scipy.io
+
+    def cell(names: tuple[str, ...]) -> np.ndarray:
+        out = np.empty((len(names), 1), dtype=object)
+        for i, s in enumerate(names):
+            out[i, 0] = s
+        return out
+
+    C, D, outs = ss.output_equation()
+    buf = io.BytesIO()
+    scipy.io.savemat(buf, {"A": ss.A, "B": ss.B, "C": C, "D": D, "StateName": cell(ss.states),
+                           "InputName": cell(ss.inputs), "OutputName": cell(outs),
+                           "x0": ss.x0.reshape(-1, 1), "u0": ss.u0.reshape(-1, 1)},
+                     do_compression=False, oned_as="column")
+    # the 116-byte text header holds a creation date: fix it so the same model gives the
+    # same bytes
+    return b"MATLAB 5.0 MAT-file, written by ctrlcheck".ljust(116) + buf.getvalue()[116:]
 
 
 def pairs(z: Any) -> list[list[float]]:
@@ -134,10 +157,15 @@ def register(app: typer.Typer) -> None:
         point: PointOpt = "home",
         coordinates: CoordOpt = "auto",
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
+        mat: Annotated[Path | None, typer.Option(
+            "--mat", help="Also write A, B, C, D, StateName, InputName, OutputName to this "
+            "MATLAB .mat file (load with `load` or scipy.io.loadmat).")] = None,
     ) -> None:
         """Linearize about an operating point; controllability, decoupled blocks, spec gains."""
         spec = load_spec(spec_path)
         ss = linear_model(spec, point, coordinates)
+        if mat is not None:
+            atomic_write(mat, mat_file(ss))
         ctrb, rep = check_controllability(ss)
         blocks = decouple(ss)
         results = list(ctrb)
@@ -146,11 +174,13 @@ def register(app: typer.Typer) -> None:
                 K, h = controller_gain(spec, ss, name)
                 results += check_closed_loop(ss, K, name=name, sample_time=h)
         eig = np.linalg.eigvals(ss.A)
+        Cy, Dy, oy = ss.output_equation()  # y = x (C = I) when the spec names no outputs
         if as_json:
             console.print_json({
                 "states": list(ss.states), "inputs": list(ss.inputs),
                 "A": matrix_list(ss.A), "B": matrix_list(ss.B),
-                **({"C": matrix_list(ss.C), "outputs": list(ss.outputs)} if ss.C.size else {}),
+                **dict(zip(("C", "D", "outputs"), (matrix_list(Cy), matrix_list(Dy), list(oy)),
+                           strict=True)),
                 "eigenvalues": pairs(eig),
                 "controllable": rep.controllable, "stabilizable": rep.stabilizable,
                 "controllability": {"rank": rep.rank, "n": rep.n, "tolerance": rep.tolerance,

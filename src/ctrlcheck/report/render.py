@@ -1,9 +1,18 @@
-"""RunRecord -> standalone HTML (inline SVG) and Markdown (+ SVG files). Pure: returns text."""
+"""RunRecord -> standalone HTML (inline SVG) and Markdown (+ SVG files). Pure: returns text.
+
+A report opens with what a reviewer needs first: a verdict banner (with the exit
+code), then every failed, unexpectedly passing and inconclusive check, each linked
+to its row, then a table of contents. Matrices are labelled by state and input
+names with their units; certificates are shown as formatted matrices with a
+statement of what was proven, and the raw solver data is folded away. Output is
+deterministic: no dates, no timings, fixed SVG hash salt (`ctrlcheck.report.plots`).
+"""
 
 from __future__ import annotations
 
-import datetime as _dt
 import math
+import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -14,11 +23,22 @@ import sympy as sp
 
 from ctrlcheck.errors import PkgError
 from ctrlcheck.report import plots
+from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
 from ctrlcheck.verify.outcome import RunRecord, Status
+from ctrlcheck.verify.result import Verdict
 
 _TEMPLATES = Path(__file__).parent / "templates"
 _MAX_EXPR = 600
+_MAX_DETAIL = 300
+#: detail keys that are wall-clock timings: left out so reports are byte-identical
+_TIMING = re.compile(r"(_time|elapsed|_s)$")
+#: details worth a line in a certificate's statement (the rest is folded away)
+_HEADLINE = {"decay_rate": "decay rate (1/s)", "best_rate_bound": "best rate possible (1/s)",
+             "worst_vertex_decay_rate": "worst vertex decay rate (1/s)",
+             "tilt_deg": "largest certified tilt (deg)", "beta": "extent along the "
+             "maximized direction", "gamma": "γ", "converged": "simulations converged",
+             "diverged": "simulations diverged"}
 
 
 @dataclass
@@ -29,9 +49,19 @@ class Rendered:
     files: dict[str, str] = field(default_factory=dict)
 
 
+def report_stem(spec_path: str | Path) -> str:
+    """File name (without extension) of a spec's report: the spec file's stem.
+
+    ``specs/arm.yaml`` -> ``arm`` (-> ``reports/arm.html``, ``reports/arm.md``).
+    """
+    return Path(spec_path).stem
+
+
 def _num(x: Any, digits: int = 6) -> str:
     if x is None:
         return "—"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
     try:
         xf = float(x)
     except (TypeError, ValueError):
@@ -53,13 +83,206 @@ def _expr(e: Any) -> str:
     return s if len(s) <= _MAX_EXPR else s[:_MAX_EXPR] + f" … ({len(s)} characters)"
 
 
-def _matrix(a: Any, rows: Any, cols: Any) -> dict[str, Any]:
+def _label(name: str, units: Mapping[str, str]) -> str:
+    u = units.get(name, "")
+    return f"{name} ({u})" if u else name
+
+
+def _matrix(a: Any, rows: Sequence[str], cols: Sequence[str],
+            units: Mapping[str, str] | None = None) -> dict[str, Any]:
+    """A matrix for the templates: rows and columns labelled ``name (unit)``, numbers formatted."""
     arr = np.atleast_2d(np.asarray(a, dtype=float))
+    units = units or {}
     scale = max(1.0, float(np.abs(arr).max())) if arr.size else 1.0
-    return {"rows": list(rows), "cols": list(cols),
+    return {"rows": [_label(r, units) for r in rows], "cols": [_label(c, units) for c in cols],
             "data": [[("0" if abs(v) < 1e-13 * scale else _num(v, 5)) for v in r] for r in arr]}
 
 
+def _is_numeric_list(v: Any, depth: int) -> bool:
+    try:
+        arr = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return arr.ndim == depth and arr.size > 0
+
+
+def _inline(v: Any) -> str:
+    """A detail value as short readable text (never a Python repr)."""
+    if v is None or isinstance(v, bool | int | float | np.generic):
+        return _num(v)
+    if isinstance(v, str):
+        return v
+    if isinstance(v, Mapping):
+        return "; ".join(f"{k} = {_inline(x)}" for k, x in v.items())
+    if isinstance(v, Sequence | np.ndarray):
+        items = list(v)
+        if items and all(isinstance(x, Mapping) for x in items):
+            head = " | ".join(_inline(x) for x in items[:3])
+            return head + (f" | … ({len(items)} in all)" if len(items) > 3 else "")
+        if _is_numeric_list(items, 2):
+            return "[" + "; ".join(", ".join(_num(x, 4) for x in r) for r in items) + "]"
+        return ", ".join(_inline(x) for x in items)
+    return str(v)
+
+
+def _details(details: Mapping[str, Any], states: Sequence[str],
+             units: Mapping[str, str]) -> list[dict[str, Any]]:
+    """Solver data as rows: square matrices over the states are labelled tables, the rest text."""
+    out: list[dict[str, Any]] = []
+    n = len(states)
+    for k, v in details.items():
+        if k in ("reason", "P", "states") or _TIMING.search(k):
+            continue
+        if _is_numeric_list(v, 2):
+            arr = np.asarray(v, dtype=float)
+            rows = list(states) if arr.shape[0] == n else [str(i + 1) for i in
+                                                            range(arr.shape[0])]
+            cols = list(states) if arr.shape[1] == n else [str(j + 1) for j in
+                                                            range(arr.shape[1])]
+            out.append({"key": k, "matrix": _matrix(arr, rows, cols, units)})
+            continue
+        text = _inline(v)
+        if len(text) > _MAX_DETAIL:
+            text = text[:_MAX_DETAIL] + f" … ({len(text)} characters)"
+        out.append({"key": k, "text": text})
+    return out
+
+
+# ----- units ----------------------------------------------------------------------------------
+_LINEAR_NAME = re.compile(r"^(x|y|z|d|s|p)(\d|_|$)")
+
+
+def _coordinate_units(model: Any) -> dict[str, str]:
+    """rad or m per coordinate (prismatic joints, or Lagrangian coordinates named like a
+    position, x, y, z, d1, ..., that no sine or cosine takes as argument)."""
+    if model is None or model.kind == "linear":
+        return {}
+    sym = model.symbolic
+    trig_args: set[sp.Symbol] = set()
+    exprs = [*sym.M, *sym.g] + ([sym.potential] if sym.potential is not None else [])
+    for e in exprs:
+        for f in sp.sympify(e).atoms(sp.sin, sp.cos, sp.tan):
+            trig_args |= f.free_symbols
+    types = sym.joint_types or ("revolute",) * len(sym.coordinates)
+    out = {}
+    for c, s, typ in zip(sym.coordinates, sym.q, types, strict=False):
+        linear = typ == "prismatic" or (sym.kind not in ("serial_dh",) and s not in trig_args
+                                         and bool(_LINEAR_NAME.match(c)))
+        out[c] = "m" if linear else "rad"
+    return out
+
+
+def _units(model: Any) -> dict[str, str]:
+    """Unit of every coordinate, velocity and input name of a mechanical model."""
+    cu = _coordinate_units(model)
+    if not cu:
+        return {}
+    units = dict(cu)
+    units.update({f"{c}_dot": f"{u}/s" for c, u in cu.items()})
+    # PID certificate states: the position error and its integral (Pérez Méndez 2022, §3.4)
+    units.update({f"e_{c}": u for c, u in cu.items()})
+    units.update({f"int_e_{c}": f"{u} s" for c, u in cu.items()})
+    for a in model.symbolic.actuators:
+        units[a.name] = "V" if a.kind == "dc_motor" else (
+            "N" if cu.get(a.coordinate) == "m" else "N m")
+    return units
+
+
+# ----- verdicts -------------------------------------------------------------------------------
+def _status(o: Any) -> tuple[str, str]:
+    """(text label, css class) of an outcome: the label alone says it (colour is a second cue)."""
+    r = o.result
+    if o.status is Status.FAILED:
+        return "✗ FAIL", "fail"
+    if o.status is Status.XPASS:
+        return "✗ UNEXPECTED PASS (documented failure now passes)", "xpass"
+    if o.status is Status.XFAIL:
+        return "✓ FAIL, documented", "xfail"
+    if o.status is Status.INCONCLUSIVE:
+        return "? INCONCLUSIVE", "inconclusive"
+    if r.verdict is Verdict.PASS:
+        return "✓ PASS", "pass"
+    return f"✓ {r.verdict.value.upper()}, as documented", "xfail"
+
+
+def _banner(rec: RunRecord) -> dict[str, Any]:
+    c = rec.counts()
+    code = rec.exit_code
+    word, css = {0: ("PASS", "pass"), 1: ("FAIL", "fail"), 3: ("INCONCLUSIVE", "inconclusive")
+                 }.get(code, ("ERROR", "fail"))
+    parts = [f"{c['ok']} ok", f"{c['failed']} failed", f"{c['xpass']} unexpectedly passing",
+             f"{c['inconclusive']} inconclusive", f"{c['xfail']} documented failures"]
+    if code == 0:
+        headline = f"all {len(rec.outcomes)} checks pass"
+    elif code == 1:
+        n = c["failed"] + c["xpass"]
+        headline = f"{n} check{'s' if n != 1 else ''} failed"
+    else:
+        n = c["inconclusive"]
+        headline = f"{n} check{'s' if n != 1 else ''} could not be decided"
+    return {"word": word, "css": css, "exit_code": code, "headline": headline,
+            "counts": ", ".join(parts)}
+
+
+def _anchor(prefix: str, check_id: str) -> str:
+    return prefix + re.sub(r"[^A-Za-z0-9_-]+", "-", check_id)
+
+
+def _cert_states(o: Any, outcomes: Sequence[Any]) -> list[str]:
+    """State names of a certificate: its own, else those of its controller's other certificates
+    (e.g. the simulation re-check of ``lyapunov.<controller>.saturated``)."""
+    own = o.result.details.get("states")
+    if own:
+        return [str(s) for s in own]
+    prefix = o.result.check_id.rsplit(".", 1)[0] + "."
+    for other in outcomes:
+        d = other.result.details
+        if other.result.check_id.startswith(prefix) and d.get("states"):
+            return [str(s) for s in d["states"]]
+    return []
+
+
+def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
+                with_details: bool = False, states: Sequence[str] | None = None
+                ) -> dict[str, Any]:
+    r = o.result
+    label, css = _status(o)
+    row: dict[str, Any] = {
+        "id": r.check_id, "anchor": _anchor("check-", r.check_id),
+        "cert": _anchor("cert-", r.check_id), "verdict": label, "css": css,
+        "measured": _num(r.measured), "bound": f"{r.sense} {_num(r.bound)}",
+        "margin": _num(r.margin), "equation": r.equation, "note": o.note or "",
+        "reason": str(r.details.get("reason", "")), "status": o.status.value}
+    if with_details:
+        states = list(states) if states is not None else [
+            str(s) for s in r.details.get("states", [])]
+        units = units or {}
+        row["details"] = _details(r.details, states, units)
+        row["statement"] = _statement(o)
+        row["headline"] = [{"key": label_, "value": _inline(r.details[k])}
+                           for k, label_ in _HEADLINE.items() if k in r.details]
+        P = r.details.get("P")
+        if P is not None and _is_numeric_list(P, 2):
+            n = len(P)
+            names = states if len(states) == n else [str(i + 1) for i in range(n)]
+            row["P"] = _matrix(P, names, names, units)
+    return row
+
+
+def _statement(o: Any) -> str:
+    """One sentence: what the certificate proves (or why it does not)."""
+    r = o.result
+    claim = r.equation.rstrip(".")
+    nums = f"measured {_num(r.measured)} {r.sense} {_num(r.bound)}, margin {_num(r.margin)}"
+    if r.verdict is Verdict.PASS:
+        return f"Proven: {claim}; re-checked in floating point, {nums}."
+    if r.verdict is Verdict.FAIL:
+        return f"Fails a direct test: {claim} ({nums})."
+    reason = str(r.details.get("reason", "")).rstrip(".")
+    return f"Not decided: {reason or 'the method cannot decide this case'} ({claim})."
+
+
+# ----- the view -------------------------------------------------------------------------------
 def build_view(rec: RunRecord) -> dict[str, Any]:
     """Everything the templates show, as plain data."""
     spec = rec.spec
@@ -67,11 +290,11 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     assert spec is not None and ctx is not None
     m = spec.model
     view: dict[str, Any] = {
-        "name": spec.name, "title": m.title or spec.name, "source": m.source,
-        "references": m.references, "path": rec.spec_path, "sha256": rec.spec_sha256,
-        "versions": rec.versions, "command": rec.command or f"ctrlcheck report {rec.spec_path}",
-        "generated": _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
-        "counts": rec.counts(), "exit_code": rec.exit_code, "duration": f"{rec.duration_s:.2f}",
+        "name": spec.name, "stem": report_stem(rec.spec_path), "title": m.title or spec.name,
+        "source": m.source, "references": m.references, "path": rec.spec_path,
+        "sha256": rec.spec_sha256, "versions": rec.versions,
+        "command": rec.command or f"ctrlcheck report {rec.spec_path}",
+        "counts": rec.counts(), "exit_code": rec.exit_code, "banner": _banner(rec),
         "plots": {},
     }
     params = []
@@ -79,35 +302,37 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         expr = spec.parameter_exprs.get(name)
         derived = expr is not None and name not in spec.symbols
         rng = spec.ranges.get(name)
-        params.append({"name": name, "value": _num(spec.nominal.get(name)),
+        unit = raw.unit if isinstance(raw, UncertainParameter) and raw.unit else ""
+        params.append({"name": name, "value": _num(spec.nominal.get(name)), "unit": unit,
                        "expression": _expr(expr) if derived else "",
                        "range": f"[{_num(rng[0])}, {_num(rng[1])}]" if rng else "",
                        "uncertain": isinstance(raw, UncertainParameter)})
     view["parameters"] = params
     view["kind"] = m.plant.kind
-    # derived model
     try:
         model = ctx.model
     except PkgError as exc:
         model = None
         view["model_error"] = str(exc)
+    units = _units(model)
+    view["units"] = units
     if model is not None and model.kind != "linear":
         sym = model.symbolic  # type: ignore[union-attr]
         coords = list(sym.coordinates)
         view["model"] = {
-            "coordinates": coords, "independent": list(sym.independent),
-            "inputs": list(model.inputs),
+            "coordinates": coords, "labels": [_label(c, units) for c in coords],
+            "independent": list(sym.independent),
+            "inputs": [_label(u, units) for u in model.inputs],
             "M": [[_expr(sym.M[i, j]) for j in range(sym.M.cols)] for i in range(sym.M.rows)],
             "C": [[_expr(sym.C[i, j]) for j in range(sym.C.cols)] for i in range(sym.C.rows)],
             "g": [_expr(sym.g[i]) for i in range(sym.g.rows)],
             "constraints": [_expr(c) for c in sym.constraints],
-            "actuators": [{"input": a.name, "coordinate": a.coordinate, "kind": a.kind,
-                           "gain": _expr(a.gain), "inertia": _expr(a.inertia),
+            "actuators": [{"input": _label(a.name, units), "coordinate": a.coordinate,
+                           "kind": a.kind, "gain": _expr(a.gain), "inertia": _expr(a.inertia),
                            "limit": _expr(a.limit) if a.limit is not None else "—"}
                           for a in sym.actuators],
             "C_is_christoffel": sym.C_is_christoffel,
         }
-    # linearization
     lin = None
     try:
         lin = ctx.linearization("home")
@@ -118,9 +343,10 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
 
         eig = np.linalg.eigvals(lin.A)
         view["linearization"] = {
-            "point": lin.point, "method": lin.method, "A": _matrix(lin.A, lin.states, lin.states),
-            "B": _matrix(lin.B, lin.states, lin.inputs),
-            "eigenvalues": [f"{z.real:.6g}{z.imag:+.6g}j" for z in eig],
+            "point": lin.point, "method": lin.method,
+            "A": _matrix(lin.A, lin.states, lin.states, units),
+            "B": _matrix(lin.B, lin.states, lin.inputs, units),
+            "eigenvalues": [_complex(z) for z in eig],
             "blocks": [{"states": list(b.states), "inputs": list(b.inputs)}
                        for b in decouple(lin)],
         }
@@ -130,11 +356,10 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         view["controllability"] = {
             "rank": ctrl.details.get("rank"), "n": ctrl.details.get("n"),
             "condition": _num(ctrl.details.get("condition_number"), 4),
-            "modes": [{"eigenvalue": f"{p['eigenvalue'][0]:.6g}{p['eigenvalue'][1]:+.6g}j",
+            "modes": [{"eigenvalue": _complex(complex(*p["eigenvalue"])),
                        "pbh": _num(p["pbh"], 3), "status": p["status"],
                        "states": ", ".join(p["states"])}
                       for p in ctrl.details.get("pbh", [])]}
-    # controllers and poles
     ctrls, poles = [], {}
     for name, c in m.controllers.items():
         entry: dict[str, Any] = {"name": name, "kind": c.kind, "note": c.note}
@@ -143,50 +368,106 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
             entry["K"] = _matrix([[spec.value(("controllers", name, "K", i, j), v)
                                    for j, v in enumerate(r)] for i, r in enumerate(c.K)],
                                  list(lin.inputs) if lin is not None else
-                                 [f"u{i + 1}" for i in range(len(c.K))], states)
+                                 [f"u{i + 1}" for i in range(len(c.K))], states, units)
         elif not isinstance(c, StateFeedback):
-            entry["gains"] = {g: getattr(c, g) for g in ("Kp", "Kv", "Ki", "alpha")
+            entry["gains"] = {g: _inline(getattr(c, g)) for g in ("Kp", "Kv", "Ki", "alpha")
                               if getattr(c, g, None) is not None}
         res = next((o.result for o in outcomes
                     if o.result.check_id == f"closed_loop.{name}.stable"), None)
         if res is not None:
             eig = res.details.get("eigenvalues", [])
-            entry["poles"] = [f"{p[0]:.5g}{p[1]:+.5g}j" for p in eig]
+            entry["poles"] = [_complex(complex(p[0], p[1]), 5) for p in eig]
             poles[name] = eig
         ctrls.append(entry)
     view["controllers"] = ctrls
     if poles:
         view["plots"]["poles"] = plots.pole_map(poles)
-    # verification table
     view["results"] = [_result_row(o) for o in outcomes]
-    view["lyapunov"] = [_result_row(o, with_details=True) for o in outcomes
-                        if o.result.check_id.startswith("lyapunov.")]
+    order = {Status.FAILED: 0, Status.XPASS: 1, Status.INCONCLUSIVE: 2}
+    view["attention"] = sorted((r for r in view["results"] if r["status"] in
+                                {s.value for s in order}),
+                               key=lambda r: order[Status(r["status"])])
+    view["lyapunov"] = [_result_row(o, units=units, with_details=True,
+                                    states=_cert_states(o, outcomes))
+                        for o in outcomes if o.result.check_id.startswith("lyapunov.")]
+    cert_ids = {r["id"] for r in view["lyapunov"]}
+    for r in view["results"]:
+        r["has_cert"] = r["id"] in cert_ids
     view["robustness"] = [r for r in view["lyapunov"] if "robust" in r["id"]]
-    view["bounds"] = [_result_row(o, with_details=True) for o in outcomes
+    view["bounds"] = [_result_row(o, units=units, with_details=True) for o in outcomes
                       if o.result.check_id.startswith("bounds.")]
-    view["simulations"] = []
-    sims = ctx.artifacts.get("simulate") or []
-    for k, sim in enumerate(sims if isinstance(sims, list) else []):
-        try:
-            svg = plots.time_series(sim["t"], sim["signals"], sim["labels"],
-                                    title=sim.get("title", f"simulation {k + 1}"))
-        except (KeyError, ValueError, TypeError):
-            continue
-        key = f"sim{k + 1}"
-        view["plots"][key] = svg
-        view["simulations"].append({"key": key, "title": sim.get("title", key),
-                                    "metrics": sim.get("metrics", {})})
+    view["simulations"] = _simulations(ctx, units, view["plots"])
     ell = ctx.artifacts.get("ellipsoid") or _ellipsoid_slice(outcomes)
     if isinstance(ell, dict) and "P" in ell:
         try:
-            view["plots"]["ellipsoid"] = plots.ellipse(ell["P"], labels=tuple(ell["labels"]),
-                                                       title=ell.get("title", "invariant "
-                                                                     "ellipsoid (slice)"),
-                                                       points=ell.get("points"))
+            view["plots"]["ellipsoid"] = plots.ellipse(
+                ell["P"], labels=tuple(_label(s, units) for s in ell["labels"]),
+                title=ell.get("title", "invariant ellipsoid (slice)"), points=ell.get("points"))
         except (KeyError, ValueError, TypeError, np.linalg.LinAlgError):
             pass
     view["constants"] = _constants(ctx, model)
+    texts = [str(view[k]) for k in ("source", "references", "results", "lyapunov", "bounds",
+                                    "constants", "model")  if k in view]
+    view["bibliography"] = [{"short": s, "entry": e} for s, e in cited(texts)]
+    view["toc"] = _toc(view)
     return view
+
+
+def _complex(z: complex, digits: int = 6) -> str:
+    re_, im = _num(z.real, digits), abs(z.imag)
+    if im == 0:
+        return re_
+    return f"{re_} {'+' if z.imag > 0 else '-'} {_num(im, digits)}j"
+
+
+def _toc(view: Mapping[str, Any]) -> list[dict[str, str]]:
+    n = len(view["attention"])
+    items = [("attention", f"Needs attention ({n})") if n else None,
+             ("verification", "Verification"), ("plant", "Plant and parameters"),
+             ("model", "Derived model"), ("linearization", "Linearization and controllability"),
+             ("controllers", "Designed gains and poles"), ("lyapunov", "Lyapunov certificates"),
+             ("constants", "Model constants"), ("simulations", "Simulations"),
+             ("robustness", "Robustness"), ("references", "References")]
+    # the Markdown links use the heading slugs GitHub and markdown-it's anchors generate
+    return [{"id": i[0], "title": i[1], "slug": _slug(i[1])} for i in items if i is not None]
+
+
+def _slug(title: str) -> str:
+    return re.sub(r"[^\w\- ]", "", title.lower()).replace(" ", "-")
+
+
+def _simulations(ctx: Any, units: Mapping[str, str], out_plots: dict[str, str]
+                 ) -> list[dict[str, Any]]:
+    out = []
+    sims = ctx.artifacts.get("simulate") or []
+    for k, sim in enumerate(sims if isinstance(sims, list) else []):
+        key = f"sim{k + 1}"
+        traj = sim.get("trajectory")
+        try:
+            if traj is not None:
+                title = f"{traj.controller}: {traj.law}"
+                short = f"{traj.controller}: simulated closed loop"
+                cu = [units.get(c, "rad") for c in traj.coordinates]
+                iu = [units.get(u, "") or "N m" for u in traj.inputs]
+                step = max(1, len(traj.t) // 1000)
+                lim = np.asarray(traj.limits, dtype=float)
+                svg = plots.trajectory(
+                    traj.t[::step], coordinates=traj.coordinates, units=cu,
+                    q=traj.q[::step], qd=traj.qd[::step], q_ref=traj.q_ref[::step],
+                    inputs=traj.inputs, input_units=iu, u=traj.u[::step],
+                    limits=[float(x) for x in lim] if lim.size else [math.nan] * len(
+                        traj.inputs), title=short)
+                method = traj.method
+            else:
+                title = sim.get("title", key)
+                svg = plots.time_series(sim["t"], sim["signals"], sim["labels"], title=title)
+                method = ""
+        except (KeyError, ValueError, TypeError, AttributeError):
+            continue
+        out_plots[key] = svg
+        metrics = {k2: v for k2, v in sim.get("metrics", {}).items() if not _TIMING.search(k2)}
+        out.append({"key": key, "title": title, "method": method, "metrics": metrics})
+    return out
 
 
 def _ellipsoid_slice(outcomes: list[Any]) -> dict[str, Any] | None:
@@ -209,7 +490,7 @@ def _ellipsoid_slice(outcomes: list[Any]) -> dict[str, Any] | None:
         j = states.index(rate) if rate in states else (1 if i != 1 else 0)
         idx = [i, j]
         return {"P": P[np.ix_(idx, idx)].tolist(), "labels": (states[i], states[j]),
-                "title": f"{r.check_id}: slice of xᵀPx ≤ 1 (other states 0), {r.verdict.value}"}
+                "title": f"{r.check_id}: slice of xᵀPx ≤ 1 ({r.verdict.value})"}
     return None
 
 
@@ -229,35 +510,21 @@ def _constants(ctx: Any, model: Any) -> list[dict[str, str]]:
              "note": c.unbounded or ""} for k, c in b.constants.items()]
 
 
-def _result_row(o: Any, *, with_details: bool = False) -> dict[str, Any]:
-    r = o.result
-    label = r.verdict.value
-    if o.status is Status.XFAIL:
-        label = "fail (documented)"
-    elif o.status is Status.XPASS:
-        label = "pass (documented failure now passes)"
-    row = {"id": r.check_id, "verdict": label, "css": o.status.value if o.status in (
-        Status.XFAIL, Status.XPASS) else r.verdict.value,
-        "measured": _num(r.measured), "bound": f"{r.sense} {_num(r.bound)}",
-        "margin": _num(r.margin), "equation": r.equation, "note": o.note or "",
-        "reason": str(r.details.get("reason", ""))}
-    if with_details:
-        row["details"] = {k: v for k, v in r.details.items()
-                          if k not in ("reason",) and not isinstance(v, list | dict)}
-        P = r.details.get("P")
-        if P is not None:
-            row["P"] = _matrix(P, range(len(P)), range(len(P)))
-    return row
-
-
+# ----- rendering ------------------------------------------------------------------------------
 def _env() -> jinja2.Environment:
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(_TEMPLATES)),
-                             autoescape=jinja2.select_autoescape(["html"]),
+                             # "report.html.j2": escape every template with .html in its name
+                             autoescape=lambda name: name is not None and ".html" in name,
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
-                             lstrip_blocks=True)
+                             lstrip_blocks=True, keep_trailing_newline=True)
     # a Markdown table cell may not contain a bare "|" or a newline
     env.filters["md"] = lambda s: str(s).replace("|", "\\|").replace("\n", " ")
     return env
+
+
+def _squeeze(text: str) -> str:
+    """At most one blank line in a row (templates leave runs of them)."""
+    return re.sub(r"\n{3,}", "\n\n", text).strip("\n") + "\n"
 
 
 def render_html(rec: RunRecord, view: dict[str, Any] | None = None) -> Rendered:
@@ -268,8 +535,40 @@ def render_html(rec: RunRecord, view: dict[str, Any] | None = None) -> Rendered:
 
 
 def render_markdown(rec: RunRecord, view: dict[str, Any] | None = None) -> Rendered:
-    """Markdown text plus the SVG files it links (``<name>-<plot>.svg``)."""
+    """Markdown text (CommonMark) plus the SVG files it links (``<stem>-<plot>.svg``)."""
     view = view or build_view(rec)
-    files = {f"{view['name']}-{k}.svg": svg for k, svg in view["plots"].items()}
-    text = _env().get_template("report.md.j2").render(v=view)
+    files = {f"{view['stem']}-{k}.svg": svg for k, svg in view["plots"].items()}
+    text = _squeeze(_env().get_template("report.md.j2").render(v=view))
     return Rendered(text, files)
+
+
+def index_view(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, str]] = ()
+               ) -> dict[str, Any]:
+    """One row per spec of a run (verdict, counts, link to its report), plus the overall verdict."""
+    rows = []
+    for rec in records:
+        b = _banner(rec)
+        title = rec.spec.model.title if rec.spec is not None and rec.spec.model.title else \
+            rec.spec_name
+        rows.append({"path": rec.spec_path, "stem": report_stem(rec.spec_path), "title": title,
+                     "name": rec.spec_name, "word": b["word"], "css": b["css"],
+                     "exit_code": rec.exit_code, "counts": rec.counts(),
+                     "attention": [o.result.check_id for o in rec.outcomes
+                                   if o.status in (Status.FAILED, Status.XPASS,
+                                                   Status.INCONCLUSIVE)]})
+    codes = {r["exit_code"] for r in rows}
+    code = 2 if errors else next((c for c in (1, 3) if c in codes), 0)
+    word, css = {0: ("PASS", "pass"), 1: ("FAIL", "fail"), 2: ("ERROR", "fail"),
+                 3: ("INCONCLUSIVE", "inconclusive")}[code]
+    totals = {k: sum(r["counts"][k] for r in rows) for k in (s.value for s in Status)}
+    return {"rows": rows, "errors": list(errors), "word": word, "css": css, "exit_code": code,
+            "totals": totals}
+
+
+def render_index(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, str]] = ()
+                 ) -> tuple[str, str]:
+    """(index.html, index.md) across the specs of a run."""
+    v = index_view(records, errors=errors)
+    env = _env()
+    return (env.get_template("index.html.j2").render(v=v),
+            _squeeze(env.get_template("index.md.j2").render(v=v)))

@@ -228,6 +228,7 @@ def _artifact(traj: Any) -> dict[str, Any]:
             else f"{x:.4g}"
 
     return {
+        "trajectory": traj,  # the report plots q with its target and u with its limits
         "title": f"{traj.controller}: {traj.law} ({traj.method})",
         "t": traj.t[::step],
         "signals": {"q̃ (rad)": (traj.q_ref - traj.q)[::step], "q̇ (rad/s)": traj.qd[::step],

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shlex
 import sys
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Annotated
 
@@ -13,26 +14,63 @@ from ctrlcheck.cli import console
 from ctrlcheck.cli.common import atomic_write, handles_errors
 from ctrlcheck.errors import UsageError
 from ctrlcheck.pipeline import RunOptions, RunRecord, run
-from ctrlcheck.report.render import build_view, render_html, render_markdown
+from ctrlcheck.report.render import (
+    build_view,
+    render_html,
+    render_index,
+    render_markdown,
+    report_stem,
+)
 from ctrlcheck.spec import iter_spec_files
+
+
+def check_report_names(files: Sequence[Path], out: Path) -> None:
+    """Refuse (exit 2) specs whose reports would overwrite each other in ``out``.
+
+    A report is named after its spec file (``specs/arm.yaml`` -> ``arm.html``), so two
+    spec files with the same name in different folders, or a spec named ``index``, clash.
+    """
+    seen: dict[str, Path] = {}
+    clashes = []
+    for f in files:
+        stem = report_stem(f)
+        if stem == "index":
+            clashes.append(f"{f} would overwrite the run's index ({out / 'index.html'})")
+        elif stem in seen and seen[stem] != f:
+            clashes.append(f"{seen[stem]} and {f} would both write {out / stem}.html")
+        seen.setdefault(stem, f)
+    if clashes:
+        raise UsageError("reports are named after their spec files: " + "; ".join(clashes)
+                         + ". Rename one of the specs, or report them into separate folders "
+                         "(--report DIR per folder)")
 
 
 def write_reports(rec: RunRecord, out: Path, *, formats: tuple[str, ...]) -> list[Path]:
     """Render and write a run's reports atomically; returns the paths written."""
     view = build_view(rec)
+    stem = report_stem(rec.spec_path)
     written = []
     if "html" in formats:
-        path = out / f"{rec.spec_name}.html"
+        path = out / f"{stem}.html"
         atomic_write(path, render_html(rec, view).text)
         written.append(path)
     if "md" in formats:
         md = render_markdown(rec, view)
         for name, svg in md.files.items():
             atomic_write(out / name, svg)
-        path = out / f"{rec.spec_name}.md"
+        path = out / f"{stem}.md"
         atomic_write(path, md.text)
         written.append(path)
     return written
+
+
+def write_index(records: Sequence[RunRecord], out: Path, *,
+                errors: Sequence[Mapping[str, str]] = ()) -> list[Path]:
+    """Write ``index.html`` and ``index.md``: one row per spec of the run."""
+    html, md = render_index(records, errors=errors)
+    atomic_write(out / "index.html", html)
+    atomic_write(out / "index.md", md)
+    return [out / "index.html", out / "index.md"]
 
 
 def register(app: typer.Typer) -> None:
@@ -45,13 +83,24 @@ def register(app: typer.Typer) -> None:
         fmt: Annotated[str, typer.Option("--format", help="html, md or both.")] = "both",
         out: Annotated[Path, typer.Option("--out", help="Output folder.")] = Path("reports"),
     ) -> None:
-        """Write a standalone HTML report (inline SVG plots) and/or a Markdown report per spec."""
+        """Write a standalone HTML report (inline SVG plots) and/or a Markdown report per spec.
+
+        Reports are named after the spec files (specs/arm.yaml -> reports/arm.html); with more
+        than one spec an index.html / index.md lists them all.
+        """
         formats = {"html": ("html",), "md": ("md",), "both": ("html", "md")}.get(fmt)
         if formats is None:
             raise UsageError(f"--format must be html, md or both; found {fmt!r}")
         command = " ".join(shlex.quote(a) for a in ["ctrlcheck", *sys.argv[1:]])
-        for f in iter_spec_files(paths):
+        files = list(iter_spec_files(paths))
+        check_report_names(files, out)
+        records = []
+        for f in files:
             rec = run(f, RunOptions(command=command))
+            records.append(rec)
             for p in write_reports(rec, out, formats=formats):
                 print(p)
             console.err.print(f"{f}: {rec.counts()}")
+        if len(records) > 1:
+            for p in write_index(records, out):
+                print(p)

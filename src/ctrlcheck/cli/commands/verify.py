@@ -42,6 +42,10 @@ def register(app: typer.Typer) -> None:
         if missing or not files:
             raise SpecError.single(", ".join(map(str, missing or paths)), (),
                                    "no such file or folder" if missing else "no spec files found")
+        if report_dir is not None:
+            from ctrlcheck.cli.commands.report import check_report_names
+
+            check_report_names(files, report_dir)  # before anything runs (exit 2)
         command = " ".join(shlex.quote(a) for a in ["ctrlcheck", *sys.argv[1:]])
         records: list[RunRecord] = []
         errors: list[dict[str, str]] = []
@@ -101,10 +105,11 @@ def register(app: typer.Typer) -> None:
         if junit_out is not None:
             atomic_write(junit_out, junit_xml(records, errors))
         if report_dir is not None:
-            from ctrlcheck.cli.commands.report import write_reports
+            from ctrlcheck.cli.commands.report import write_index, write_reports
 
             for rec in records:
                 write_reports(rec, report_dir, formats=("html", "md"))
+            write_index(records, report_dir, errors=errors)
         code = overall_exit_code(records, errors)
         if code:
             raise typer.Exit(code=code)

@@ -1,0 +1,35 @@
+"""Full entries of the publications the checks and specs cite by short name.
+
+A report lists every entry whose short citation occurs in it (plus the spec's own
+``references:``), so a reader can find each equation number's source.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+#: (how citations start, short citation, full entry)
+ENTRIES: tuple[tuple[tuple[str, ...], str, str], ...] = (
+    (("Alvarado, Campa & Ollervides",), "Alvarado, Campa & Ollervides",
+     "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y control de un mecanismo tipo péndulo "
+     "invertido esférico\", Instituto Tecnológico de La Laguna, Torreón, México."),
+    (("Pérez Méndez 2022",), "Pérez Méndez 2022",
+     "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), "
+     "Benemérita Universidad Autónoma de Puebla, 2022; advisor F. Reyes Cortés."),
+    (("Kelly, Santibáñez & Loría", "Kelly, Santibáñez, Loría", "Kelly et al."),
+     "Kelly, Santibáñez & Loría 2005",
+     "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", "
+     "Springer, London, 2005."),
+    (("Khalil",), "Khalil 2002", "H. K. Khalil, \"Nonlinear Systems\", 3rd ed., Prentice Hall, "
+     "Upper Saddle River, NJ, 2002."),
+    (("Boyd et al.",), "Boyd et al. 1994",
+     "S. Boyd, L. El Ghaoui, E. Feron, V. Balakrishnan, \"Linear Matrix Inequalities in System "
+     "and Control Theory\", SIAM Studies in Applied Mathematics 15, SIAM, Philadelphia, 1994."),
+)
+
+
+def cited(texts: Iterable[str]) -> list[tuple[str, str]]:
+    """(short citation, full entry) of every publication cited in ``texts``, in `ENTRIES` order."""
+    blob = "\n".join(texts)
+    return [(label, entry) for starts, label, entry in ENTRIES
+            if any(s in blob for s in starts)]

@@ -54,3 +54,46 @@ def test_html_report_renders_in_chromium(runner, tmp_path):
     assert dom.count("<svg") >= 2  # inline pole map and the invariant-ellipsoid slice
     assert 'id="constants-table"' in dom  # certified model constants
     assert 'id="footer"' in dom and "sha256" in dom
+
+
+_LAYOUT_JS = """<script>
+window.addEventListener('load', () => {
+  const box = s => { const e = document.querySelector(s); if (!e) return null;
+                     const b = e.getBoundingClientRect(); return [b.top + scrollY, b.bottom + scrollY]; };
+  const out = {viewport: innerHeight, height: document.documentElement.scrollHeight,
+               width: document.documentElement.scrollWidth, banner: box('#banner'),
+               first_failure: box('#attention-table tr.fail')};
+  const pre = document.createElement('pre'); pre.id = 'layout';
+  pre.textContent = JSON.stringify(out); document.body.appendChild(pre);
+});
+</script>"""
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(BROWSER is None and not os.environ.get("CI"),
+                    reason="chromium not installed (CI installs it)")
+def test_verdict_and_first_failure_are_above_the_fold(runner, tmp_path):
+    # the bundled cart-pole with its LQR gain's sign flipped: A − B K is unstable
+    import json
+    import re
+
+    text = (SPECS / "cart-pole.yaml").read_text()
+    good = "      - [-1.0, -31.8681, -2.30297, -8.17507]"
+    assert good in text
+    spec = tmp_path / "flipped.yaml"
+    spec.write_text(text.replace(good, "      - [1.0, 31.8681, 2.30297, 8.17507]"))
+    out = tmp_path / "reports"
+    res = runner.invoke(app, ["report", str(spec), "--format", "html", "--out", str(out)])
+    assert res.exit_code == 0, res.stdout + res.stderr
+    probe = tmp_path / "probe.html"
+    probe.write_text((out / "flipped.html").read_text().replace("</body>",
+                                                                _LAYOUT_JS + "</body>"))
+    dom = _chromium(["--window-size=1280,800", "--virtual-time-budget=5000", "--dump-dom",
+                     probe.as_uri()], tmp_path / "ud3").stdout
+    m = re.search(r'<pre id="layout">(.*?)</pre>', dom)
+    assert m, dom[-2000:]
+    lay = json.loads(m.group(1))
+    assert lay["banner"] is not None and lay["first_failure"] is not None
+    assert lay["banner"][1] <= lay["viewport"]
+    assert lay["first_failure"][1] <= lay["viewport"]
+    assert lay["width"] <= 1280  # no horizontal scrolling at a laptop's width

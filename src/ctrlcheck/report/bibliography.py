@@ -12,7 +12,8 @@ from collections.abc import Iterable
 ENTRIES: tuple[tuple[tuple[str, ...], str, str], ...] = (
     (("Alvarado, Campa & Ollervides",), "Alvarado, Campa & Ollervides",
      "O. Alvarado, R. Campa, J. Ollervides, \"Modelado y control de un mecanismo tipo péndulo "
-     "invertido esférico\", Instituto Tecnológico de La Laguna, Torreón, México."),
+     "invertido esférico\", División de Estudios de Posgrado e Investigación, Instituto "
+     "Tecnológico de La Laguna, Torreón, México."),
     (("Pérez Méndez 2022",), "Pérez Méndez 2022",
      "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), "
      "Benemérita Universidad Autónoma de Puebla, 2022; advisor F. Reyes Cortés."),
@@ -25,11 +26,23 @@ ENTRIES: tuple[tuple[tuple[str, ...], str, str], ...] = (
     (("Boyd et al.",), "Boyd et al. 1994",
      "S. Boyd, L. El Ghaoui, E. Feron, V. Balakrishnan, \"Linear Matrix Inequalities in System "
      "and Control Theory\", SIAM Studies in Applied Mathematics 15, SIAM, Philadelphia, 1994."),
+    (("Tarbouriech",), "Tarbouriech et al. 2011",
+     "S. Tarbouriech, G. Garcia, J. M. Gomes da Silva Jr., I. Queinnec, \"Stability and "
+     "Stabilization of Linear Systems with Saturating Actuators\", Springer, London, 2011."),
 )
 
 
-def cited(texts: Iterable[str]) -> list[tuple[str, str]]:
-    """(short citation, full entry) of every publication cited in ``texts``, in `ENTRIES` order."""
+def _title(entry: str) -> str:
+    return entry.split('"')[1].lower() if entry.count('"') >= 2 else entry.lower()
+
+
+def cited(texts: Iterable[str], *, listed: Iterable[str] = ()) -> list[tuple[str, str]]:
+    """(short citation, full entry) of every publication cited in ``texts``, in `ENTRIES` order.
+
+    Publications whose title already appears in ``listed`` (e.g. the spec's own
+    ``references:``) are left out, so a report lists each work once.
+    """
     blob = "\n".join(texts)
+    have = "\n".join(listed).lower()
     return [(label, entry) for starts, label, entry in ENTRIES
-            if any(s in blob for s in starts)]
+            if any(s in blob for s in starts) and _title(entry) not in have]

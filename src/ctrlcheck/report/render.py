@@ -408,7 +408,8 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     view["constants"] = _constants(ctx, model)
     texts = [str(view[k]) for k in ("source", "references", "results", "lyapunov", "bounds",
                                     "constants", "model")  if k in view]
-    view["bibliography"] = [{"short": s, "entry": e} for s, e in cited(texts)]
+    view["bibliography"] = [{"short": s, "entry": e}
+                            for s, e in cited(texts, listed=m.references)]
     view["toc"] = _toc(view)
     return view
 

@@ -9,7 +9,7 @@
 #   M = diag(m1 + m2 + m3, m2 + m3, m3),  g = [(m1 + m2 + m3) g, 0, 0]
 # (eqs. (2.78)-(2.86)): M and g are constant, so k_C1 = k_g = 0 and the PID
 # region of Pérez Méndez 2022, §3.4 is the whole space.
-# The masses, travel ranges, friction and force limits are ASSUMED (the seed
+# The masses, travel ranges, friction and force limits are ASSUMED (the thesis
 # gives symbols only, Tabla 2.3). Each carriage is taken as a point mass at
 # its frame origin (only the masses enter: the joints do not rotate).
 #
@@ -20,7 +20,7 @@
 # (2.86) needs − B ḋ.
 name: cartesian-3dof
 title: 3-DOF Cartesian robot (Pérez Méndez 2022, §2.7.2), assumed numbers
-source: "Structure: Pérez Méndez 2022, §2.7.2, Tabla 2.4 and eqs. (2.54)-(2.87); masses, ranges, friction and force limits ASSUMED (the seed gives none)"
+source: "Structure: Pérez Méndez 2022, §2.7.2, Tabla 2.4 and eqs. (2.54)-(2.87); masses, ranges, friction and force limits ASSUMED (the thesis gives none)"
 references:
   - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, §2.7.2 (robot cartesiano de 3 gdl)."
 

@@ -4,7 +4,7 @@
 # Model, eqs. (2.42)-(2.52):
 #   K = ½ (m lc² + I_r) q̇²,   U = m g lc (1 − cos q),
 #   τ = (m lc² + I_r) q̈ + m g lc sin q + b q̇ + f_c sign(q̇) + f_e [1 − |sign(q̇)|]
-# The seed gives only symbols (Tabla 2.1). The numbers below are ASSUMED: a
+# The thesis gives only symbols (Tabla 2.1). The numbers below are ASSUMED: a
 # 0.45 m aluminium bar (the link length of the chapter 4 platform) on a
 # direct-drive motor of the size of the chapter 4 base motor (15 N m).
 # Coulomb and static friction (f_c, f_e) are left out: the PID analysis of
@@ -17,7 +17,7 @@
 # sin(q) for sin(q1).
 name: pendulum-1dof
 title: Direct-drive pendulum (Pérez Méndez 2022, §2.7.1), assumed numbers
-source: "Structure: Pérez Méndez 2022, §2.7.1, eqs. (2.42)-(2.53); numbers ASSUMED (the seed gives none): m, lc, I_r, b, effort limit"
+source: "Structure: Pérez Méndez 2022, §2.7.1, eqs. (2.42)-(2.53); numbers ASSUMED (the thesis gives none): m, lc, I_r, b, effort limit"
 references:
   - "G. Pérez Méndez, \"Algoritmos de control PID no lineal\", B.Eng. thesis (Mecatrónica), Benemérita Universidad Autónoma de Puebla, 2022, advisor F. Reyes Cortés, §2.7.1 (péndulo)."
   - "R. Kelly, V. Santibáñez, A. Loría, \"Control of Robot Manipulators in Joint Space\", Springer, 2005, ch. 13 (PID tuning)."

@@ -58,9 +58,9 @@ parameters:
   lc2: 0.0229       # m
   m1: 6.5225        # kg
   m2: 2.0458        # kg
-  I1: 0.1213        # kg m^2 (the seed's script I_1)
+  I1: 0.1213        # kg m^2 (the thesis's script I_1)
   I2: 0.0116        # kg m^2
-  g0: 9.81          # m/s^2 (the seed's g)
+  g0: 9.81          # m/s^2 (the thesis's g)
 
 plant:
   kind: matrices

@@ -6,13 +6,13 @@
 # q = 0 hanging down) and the same notation (l_i, l_ci, m_i, I_i, b_i, f_ci).
 #
 # Frames: standard DH as in Tabla 2.6 (a_i = l_i, alpha_i = 0, theta_i = q_i).
-# The seed's d_i = beta_i (thickness of link + servo) only shifts the links
+# The thesis's d_i = beta_i (thickness of link + servo) only shifts the links
 # along z and changes nothing in the planar dynamics, so d = 0 here.
 # Pérez Méndez 2022 rotates the base by R_z(-pi/2) (eqs. (2.97)-(2.99)) so that q = 0
 # hangs along -y0: x1 = l1 sin(q1), y1 = -l1 cos(q1) (eq. (2.100)). Here the
 # base frame is left unrotated and gravity is put along +x0 instead
 # (gravity: [g0, 0, 0] is the acceleration vector): the DH frame's x0 is the
-# seed's -y0 and its y0 is the seed's x0. Same physics: the potential energy
+# thesis's -y0 and its y0 is the thesis's x0. Same physics: the potential energy
 # is U = -m1 g0 lc1 cos(q1) - m2 g0 (l1 cos(q1) + lc2 cos(q1 + q2)), i.e.
 # eq. (2.114) up to a constant, and the resulting M, C, g are the ones of
 # eqs. (2.125)-(2.126) (checked with sympy; the matrix form printed in

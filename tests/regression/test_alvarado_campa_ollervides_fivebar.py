@@ -206,7 +206,7 @@ def plant():
     return derive_plant(load_spec(SPEC))
 
 
-# --- the seed's formulas
+# --- the paper's formulas
 
 
 def test_hand_D_is_the_jacobian_of_4():

@@ -1,6 +1,6 @@
 """Pérez Méndez 2022, sec. 2.7.3: the 2-DOF anthropomorphic (planar) arm, eqs. (2.100)-(2.128).
 
-Oracles are the closed forms printed in the seed, after checking them by hand
+Oracles are the closed forms printed in the thesis, after checking them by hand
 against the Lagrangian (2.113)-(2.114):
 
 * M(q) of (2.128) is right as printed (it is the Hessian of (2.113) in q̇).

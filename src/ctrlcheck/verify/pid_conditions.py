@@ -46,7 +46,7 @@ a step that starts with V(x0) below ½ η_α² times that bracket converges to q
   PID without it (ref. [2] eq. for the PID closed loop).
 * (3.20): the vector is (w, q̃, q̇), not (w, q̃, q̃̇) (the cross term must be
   −α q̃ᵀ M q̇ for V̇ to contain −α q̃ᵀ Kp q̃; (3.25)-(3.27) use q̇); w = α z + q̃ is
-  not defined in the seed.
+  not defined in the thesis.
 * (3.24) is a sufficient condition for (3.23) (Weyl), not a consequence of it.
 * (3.28) prints ``−q̇ᵀ[Kv − αM] q̃ − q̇ᵀ[αKp − Ki] q̃``; the quadratic forms are in
   q̇ and in q̃ respectively: derived above, and the printed form disagrees with

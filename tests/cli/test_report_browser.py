@@ -59,7 +59,8 @@ def test_html_report_renders_in_chromium(runner, tmp_path):
 _LAYOUT_JS = """<script>
 window.addEventListener('load', () => {
   const box = s => { const e = document.querySelector(s); if (!e) return null;
-                     const b = e.getBoundingClientRect(); return [b.top + scrollY, b.bottom + scrollY]; };
+                     const b = e.getBoundingClientRect();
+                     return [b.top + scrollY, b.bottom + scrollY]; };
   const out = {viewport: innerHeight, height: document.documentElement.scrollHeight,
                width: document.documentElement.scrollWidth, banner: box('#banner'),
                first_failure: box('#attention-table tr.fail')};

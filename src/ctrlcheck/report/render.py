@@ -22,6 +22,7 @@ import numpy as np
 import sympy as sp
 
 from ctrlcheck.errors import PkgError
+from ctrlcheck.model import Plant
 from ctrlcheck.report import plots
 from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
@@ -79,7 +80,7 @@ def _expr(e: Any) -> str:
             return _num(float(e))
         except TypeError:
             pass
-    s = sp.sstr(e)
+    s = str(sp.sstr(e))
     return s if len(s) <= _MAX_EXPR else s[:_MAX_EXPR] + f" … ({len(s)} characters)"
 
 
@@ -316,8 +317,8 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         view["model_error"] = str(exc)
     units = _units(model)
     view["units"] = units
-    if model is not None and model.kind != "linear":
-        sym = model.symbolic  # type: ignore[union-attr]
+    if isinstance(model, Plant):
+        sym = model.symbolic
         coords = list(sym.coordinates)
         view["model"] = {
             "coordinates": coords, "labels": [_label(c, units) for c in coords],
@@ -401,7 +402,7 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     if isinstance(ell, dict) and "P" in ell:
         try:
             view["plots"]["ellipsoid"] = plots.ellipse(
-                ell["P"], labels=tuple(_label(s, units) for s in ell["labels"]),
+                ell["P"], labels=(_label(ell["labels"][0], units), _label(ell["labels"][1], units)),
                 title=ell.get("title", "invariant ellipsoid (slice)"), points=ell.get("points"))
         except (KeyError, ValueError, TypeError, np.linalg.LinAlgError):
             pass

@@ -213,7 +213,10 @@ def _banner(rec: RunRecord) -> dict[str, Any]:
                  }.get(code, ("ERROR", "fail"))
     parts = [f"{c['ok']} ok", f"{c['failed']} failed", f"{c['xpass']} unexpectedly passing",
              f"{c['inconclusive']} inconclusive", f"{c['xfail']} documented failures"]
-    if code == 0:
+    if code == 0 and c["xfail"]:
+        headline = (f"all {len(rec.outcomes)} checks as expected ({c['xfail']} documented "
+                    "failures)")
+    elif code == 0:
         headline = f"all {len(rec.outcomes)} checks pass"
     elif code == 1:
         n = c["failed"] + c["xpass"]
@@ -267,6 +270,9 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
             n = len(P)
             names = states if len(states) == n else [str(i + 1) for i in range(n)]
             row["P"] = _matrix(P, names, names, units)
+            w = np.linalg.eigvalsh(np.asarray(P, dtype=float))
+            row["P_summary"] = f"{n}×{n}, eigenvalues in [{_num(w[0], 4)}, {_num(w[-1], 4)}]"
+            row["P_folded"] = n > 4  # large certificates stay one click away
     return row
 
 
@@ -384,6 +390,7 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     if poles:
         view["plots"]["poles"] = plots.pole_map(poles)
     view["results"] = [_result_row(o) for o in outcomes]
+    view["families"] = _families(view["results"])
     order = {Status.FAILED: 0, Status.XPASS: 1, Status.INCONCLUSIVE: 2}
     view["attention"] = sorted((r for r in view["results"] if r["status"] in
                                 {s.value for s in order}),
@@ -413,6 +420,29 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
                             for s, e in cited(texts, listed=m.references)]
     view["toc"] = _toc(view)
     return view
+
+
+_CSS_WORDS = {"pass": "pass", "fail": "failed", "xpass": "unexpectedly passing",
+              "inconclusive": "inconclusive", "xfail": "documented failures"}
+
+
+def _families(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Result rows grouped by family (the first part of the check id), in run order.
+
+    A family is shown folded when none of its checks needs attention.
+    """
+    groups: dict[str, list[dict[str, Any]]] = {}
+    for r in rows:
+        groups.setdefault(r["id"].split(".", 1)[0], []).append(r)
+    out = []
+    for name, rs in groups.items():
+        counts = {w: sum(r["css"] == css for r in rs) for css, w in _CSS_WORDS.items()}
+        needs = any(r["css"] in ("fail", "xpass", "inconclusive") for r in rs)
+        summary = ", ".join(f"{n} {w}" for w, n in counts.items() if n)
+        out.append({"name": name, "rows": rs, "open": needs, "summary": summary,
+                    "css": "fail" if counts["failed"] or counts["unexpectedly passing"] else
+                    ("inconclusive" if counts["inconclusive"] else "pass")})
+    return out
 
 
 def _complex(z: complex, digits: int = 6) -> str:

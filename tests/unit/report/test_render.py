@@ -83,7 +83,7 @@ def test_banner_first_then_failures_then_contents(runs):
     assert set(p.hrefs) <= set(p.ids)  # every link in the page lands somewhere
     assert len(p.ids) == len(set(p.ids))
     # colour is never the only cue: every badge says its verdict in words
-    assert p.badges and all(re.search(r"PASS|FAIL|INCONCLUSIVE|ERROR|uncontrollable|weak", b)
+    assert p.badges and all(re.search(r"pass|fail|inconclusive|error|uncontrollable|weak", b, re.I)
                             for b in p.badges)
 
 

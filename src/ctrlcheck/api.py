@@ -84,7 +84,7 @@ def derive(spec: Spec | str | Path, *, use_cache: bool = True) -> Model:
 
 
 def linearize(spec: Spec | str | Path, point: str = "home", *,
-              coordinates: str = "q") -> StateSpace:
+              coordinates: str = "auto") -> StateSpace:
     """Linearize a spec about a named operating point (exact Jacobians).
 
     Parameters
@@ -94,9 +94,10 @@ def linearize(spec: Spec | str | Path, point: str = "home", *,
     point
         Operating point name (``home`` is always defined).
     coordinates
-        ``q`` (states q, q̇ of the spec's coordinates) or ``outputs`` (the spec's
+        ``q`` (states q, q̇ of the spec's coordinates), ``outputs`` (the spec's
         outputs, when they form a change of coordinates; Alvarado, Campa &
-        Ollervides, eq. (14)).
+        Ollervides, eq. (14)) or ``auto`` (outputs when they do, else q: what
+        ``ctrlcheck linearize`` and ``ctrlcheck tune`` use).
 
     Returns
     -------
@@ -107,11 +108,13 @@ def linearize(spec: Spec | str | Path, point: str = "home", *,
     from ctrlcheck.errors import UsageError
     from ctrlcheck.linearize import linearize as _linearize
 
-    if coordinates not in ("q", "outputs"):
-        raise UsageError(f"coordinates must be 'q' or 'outputs'; found {coordinates!r}")
+    if coordinates not in ("auto", "q", "outputs"):
+        raise UsageError(f"coordinates must be 'auto', 'q' or 'outputs'; found {coordinates!r}")
     s = _spec(spec)
     ss = _linearize(derive(s), s, point=point)
-    return ss.in_output_coordinates() if coordinates == "outputs" else ss
+    if coordinates == "outputs" or (coordinates == "auto" and ss.T is not None):
+        return ss.in_output_coordinates()
+    return ss
 
 
 def verify(path: str | Path, *, only: Iterable[str] | str = ()) -> RunRecord:

@@ -446,6 +446,11 @@ def _families(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
 
 
 def _complex(z: complex, digits: int = 6) -> str:
+    # round-off parts (|part| < 1e-12 |z|) print as 0, e.g. 5.55e-17 + 4.57j -> 4.57j
+    tiny = 1e-12 * abs(z)
+    z = complex(0.0 if abs(z.real) < tiny else z.real, 0.0 if abs(z.imag) < tiny else z.imag)
+    if z.real == 0 and z.imag != 0:
+        return f"{'-' if z.imag < 0 else ''}{_num(abs(z.imag), digits)}j"
     re_, im = _num(z.real, digits), abs(z.imag)
     if im == 0:
         return re_

@@ -590,7 +590,10 @@ def index_view(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, st
         rows.append({"path": rec.spec_path, "stem": report_stem(rec.spec_path), "title": title,
                      "name": rec.spec_name, "word": b["word"], "css": b["css"],
                      "exit_code": rec.exit_code, "counts": rec.counts(),
-                     "attention": [o.result.check_id for o in rec.outcomes
+                     "symbol": {"pass": "✓", "inconclusive": "?"}.get(b["css"], "✗"),
+                     "attention": [{"id": o.result.check_id,
+                                    "anchor": _anchor("check-", o.result.check_id)}
+                                   for o in rec.outcomes
                                    if o.status in (Status.FAILED, Status.XPASS,
                                                    Status.INCONCLUSIVE)]})
     codes = {r["exit_code"] for r in rows}

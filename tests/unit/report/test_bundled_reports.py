@@ -17,7 +17,8 @@ from tests.conftest import ROOT, SPECS
 from tests.unit.report.commonmark import problems
 
 BUNDLED = sorted(SPECS.glob("*.yaml"))
-_REPR = re.compile(r"\[\[|\bNone\b|array\(|\d\.\d{7,}e[+-]\d\d")
+# numpy / Python reprs ("[[ 0.00000000e+00 ...", "None", "array("); an equation's [[a, b]] is fine
+_REPR = re.compile(r"\[\[\s*-?\d[\d.]*(e[+-]\d\d)?[\s,]|\bNone\b|array\(|\d\.\d{7,}e[+-]\d\d")
 
 
 def _text(html: str) -> str:

@@ -95,7 +95,8 @@ def test_matrices_are_labelled_and_no_python_reprs(runs):
                   "<th>theta_dot (rad/s)</th>", "<th>F (N)</th>"):
         assert label in html, label
     text = re.sub(r"<[^>]+>", " ", html)
-    assert "[[" not in text and "None" not in text and "array(" not in text
+    assert not re.search(r"\[\[\s*-?\d", text)  # a nested list printed as a Python repr
+    assert "None" not in text and "array(" not in text
     assert not re.search(r"\d\.\d{7,}e[+-]\d\d", text)  # numpy's default float repr
     assert "<details>" in html  # raw solver data folded away
     assert "Proven:" in html  # certificates state what they prove

@@ -605,10 +605,11 @@ def index_view(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, st
             "totals": totals}
 
 
-def render_index(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, str]] = ()
-                 ) -> tuple[str, str]:
-    """(index.html, index.md) across the specs of a run."""
+def render_index(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, str]] = (),
+                 formats: Sequence[str] = ("html", "md")) -> tuple[str, str]:
+    """(index.html, index.md) across the specs of a run; rows link the reports in ``formats``."""
     v = index_view(records, errors=errors)
+    v["formats"] = list(formats)
     env = _env()
     return (env.get_template("index.html.j2").render(v=v),
             _squeeze(env.get_template("index.md.j2").render(v=v)))

@@ -65,12 +65,16 @@ def write_reports(rec: RunRecord, out: Path, *, formats: tuple[str, ...]) -> lis
 
 
 def write_index(records: Sequence[RunRecord], out: Path, *,
-                errors: Sequence[Mapping[str, str]] = ()) -> list[Path]:
-    """Write ``index.html`` and ``index.md``: one row per spec of the run."""
-    html, md = render_index(records, errors=errors)
-    atomic_write(out / "index.html", html)
-    atomic_write(out / "index.md", md)
-    return [out / "index.html", out / "index.md"]
+                errors: Sequence[Mapping[str, str]] = (),
+                formats: tuple[str, ...] = ("html", "md")) -> list[Path]:
+    """Write ``index.html`` / ``index.md`` (those in ``formats``): one row per spec of the run."""
+    html, md = render_index(records, errors=errors, formats=formats)
+    written = []
+    for fmt, text in (("html", html), ("md", md)):
+        if fmt in formats:
+            atomic_write(out / f"index.{fmt}", text)
+            written.append(out / f"index.{fmt}")
+    return written
 
 
 def register(app: typer.Typer) -> None:
@@ -102,5 +106,5 @@ def register(app: typer.Typer) -> None:
                 print(p)
             console.err.print(f"{f}: {rec.counts()}")
         if len(records) > 1:
-            for p in write_index(records, out):
+            for p in write_index(records, out, formats=formats):
                 print(p)

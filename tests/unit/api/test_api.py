@@ -29,6 +29,19 @@ def test_import_is_cheap_and_api_is_listed():
         _ = ctrlcheck.no_such_function  # type: ignore[attr-defined]
 
 
+def test_api_names_that_are_also_modules_stay_modules():
+    import types
+    from unittest import mock
+
+    import ctrlcheck.simulate as sim
+    import ctrlcheck.verify.result as result
+
+    assert isinstance(ctrlcheck.linearize, types.ModuleType) and callable(ctrlcheck.linearize)
+    assert sim is ctrlcheck.simulate and result.CheckResult is ctrlcheck.verify.result.CheckResult
+    with mock.patch("ctrlcheck.linearize.EQUILIBRIUM_TOL", 0.5):
+        assert ctrlcheck.linearize.EQUILIBRIUM_TOL == 0.5
+
+
 def test_derive_gives_the_cart_pole_equations_of_motion():
     # closed form of the cart-pole (Florian 2007, eqs. (23)-(24) with mp l² + Jp = 4/3 mp l²)
     spec = ctrlcheck.load(SPECS / "cart-pole.yaml")

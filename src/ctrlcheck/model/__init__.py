@@ -27,14 +27,11 @@ def derive_plant(spec: Spec, *, use_cache: bool = True) -> Plant | LinearModel:
     Plant or LinearModel
         `LinearModel` for ``kind: linear`` specs, `Plant` otherwise.
     """
-    sym: SymbolicModel | SymbolicLinear | None = None
-    key = cache.cache_key(spec.text)
+    sym: SymbolicModel | SymbolicLinear
     if use_cache and cache.enabled():
-        sym = cache.load(key)
-    if not isinstance(sym, SymbolicModel | SymbolicLinear):
+        sym = cache.load_or_derive(cache.cache_key(spec.text), lambda: derive_symbolic(spec))
+    else:
         sym = derive_symbolic(spec)
-        if use_cache and cache.enabled():
-            cache.store(key, sym)
     if isinstance(sym, SymbolicLinear):
         return LinearModel.from_symbolic(spec.name, sym, spec.nominal)
     plant = Plant.from_symbolic(spec.name, sym, spec.nominal)

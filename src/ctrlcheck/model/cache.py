@@ -1,26 +1,38 @@
-"""On-disk cache of derived symbolic models, keyed by the spec's content hash.
+"""On-disk cache of derived symbolic models: data only, checksummed, locked per key.
 
-Symbolic derivation (Christoffel symbols of a spatial chain) is the slow step,
-so its result is pickled under ``$CTRLCHECK_CACHE_DIR`` (default
-``~/.cache/ctrlcheck``). The key covers the spec text, the derivation version
-and the sympy version, so a changed spec or a changed derivation never reads a
-stale entry. Writes are atomic (temporary file, then rename); an unreadable
-entry is ignored and re-derived. Set ``CTRLCHECK_NO_CACHE=1`` to bypass it.
+Symbolic derivation (Christoffel symbols of a spatial chain) is the slow step, so its result is
+stored under ``$CTRLCHECK_CACHE_DIR`` (default ``~/.cache/ctrlcheck``) in ``models/``, as the
+JSON form of `ctrlcheck.model.exprjson` (never a pickle). An entry is::
+
+    ctrlcheck-model-cache 1 <sha256 of the rest, hex>\\n
+    <JSON document: {"key": ..., "document": {...}}>
+
+The key covers the spec text, ctrlcheck's version, the derivation version, the format version
+and the sympy version. An entry that is truncated, corrupt, not UTF-8, unreadable, for another
+key or outside the format is ignored with one warning line and re-derived; an entry is read
+only if its checksum matches, so a damaged one never loads as a different model. The cache
+folder must pass `ctrlcheck.model.cachedir.trusted_dir` (owned by the user, not writable by
+others); an unwritable folder just means no caching. Set ``CTRLCHECK_NO_CACHE=1`` to bypass it.
+See docs/cache.md.
 """
 
 from __future__ import annotations
 
 import hashlib
+import json
 import os
-import pickle
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import sympy as sp
 
 from ctrlcheck import __version__
-from ctrlcheck.model.derive import DERIVATION_VERSION
+from ctrlcheck.model import cachedir, exprjson
+from ctrlcheck.model.derive import DERIVATION_VERSION, SymbolicLinear, SymbolicModel
+
+MAGIC = b"ctrlcheck-model-cache 1 "
+#: an entry larger than this is ignored (bytes)
+MAX_ENTRY_BYTES = 256 * 1024 * 1024
 
 
 def cache_dir() -> Path:
@@ -35,7 +47,8 @@ def cache_dir() -> Path:
 def cache_key(spec_text: str) -> str:
     """Hash of everything a derived model depends on."""
     h = hashlib.sha256()
-    for part in (spec_text, DERIVATION_VERSION, __version__, sp.__version__):
+    for part in (spec_text, DERIVATION_VERSION, __version__, sp.__version__,
+                 f"{exprjson.FORMAT}/{exprjson.VERSION}"):
         h.update(part.encode("utf-8"))
         h.update(b"\0")
     return h.hexdigest()
@@ -46,24 +59,94 @@ def enabled() -> bool:
     return not os.environ.get("CTRLCHECK_NO_CACHE")
 
 
-def load(key: str) -> Any | None:
-    """The cached object for ``key``, or None."""
-    path = cache_dir() / "models" / f"{key}.pkl"
+def models_dir() -> Path | None:
+    """The trusted ``models/`` folder, or None (no caching)."""
+    root = cachedir.trusted_dir(cache_dir())
+    if root is None:
+        return None
+    return cachedir.trusted_dir(root / "models", private=True)
+
+
+def _entry(folder: Path, key: str) -> Path:
+    return folder / f"{key}.json"
+
+
+def load(key: str, folder: Path | None = None) -> SymbolicModel | SymbolicLinear | None:
+    """The cached model for ``key``, or None (absent, or ignored with one warning)."""
+    folder = folder or models_dir()
+    if folder is None:
+        return None
+    path = _entry(folder, key)
     try:
         with path.open("rb") as fh:
-            return pickle.load(fh)
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError):
+            raw = fh.read(MAX_ENTRY_BYTES + 1)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        cachedir.warn_once(f"ignoring the model cache entry {path}: cannot read it ({exc})")
+        return None
+    try:
+        return _parse(raw, key)
+    except (ValueError, RecursionError, MemoryError) as exc:
+        cachedir.warn_once(f"ignoring the model cache entry {path}: {exc}; re-deriving")
         return None
 
 
-def store(key: str, obj: Any) -> None:
-    """Store ``obj`` atomically; failures to write are ignored (the cache is optional)."""
-    d = cache_dir() / "models"
+def _parse(raw: bytes, key: str) -> SymbolicModel | SymbolicLinear:
+    if len(raw) > MAX_ENTRY_BYTES:
+        raise ValueError(f"larger than {MAX_ENTRY_BYTES} bytes")
+    head, nl, body = raw.partition(b"\n")
+    if not nl or not head.startswith(MAGIC):
+        raise ValueError("not a ctrlcheck model cache entry")
+    if head[len(MAGIC):].decode("ascii", "replace") != hashlib.sha256(body).hexdigest():
+        raise ValueError("checksum mismatch (truncated or corrupt)")
     try:
-        d.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=d, suffix=".tmp")
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(obj, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, d / f"{key}.pkl")
+        doc: Any = json.loads(body.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise ValueError("not valid UTF-8") from None
+    if not isinstance(doc, dict) or doc.get("key") != key:
+        raise ValueError("the entry belongs to another key")
+    return exprjson.decode(doc.get("document"))
+
+
+def serialize(key: str, sym: SymbolicModel | SymbolicLinear) -> bytes:
+    """The bytes of the cache entry of ``sym`` (raises `exprjson.Unsupported`)."""
+    body = json.dumps({"key": key, "document": exprjson.encode(sym)},
+                      separators=(",", ":"), ensure_ascii=True).encode("ascii")
+    return MAGIC + hashlib.sha256(body).hexdigest().encode("ascii") + b"\n" + body
+
+
+def store(key: str, obj: SymbolicModel | SymbolicLinear, folder: Path | None = None) -> None:
+    """Store ``obj`` atomically; failures to write are ignored (the cache is optional)."""
+    folder = folder or models_dir()
+    if folder is None:
+        return
+    try:
+        data = serialize(key, obj)
+    except exprjson.Unsupported:
+        return  # outside the format: not cached (re-derived next time)
+    try:
+        cachedir.atomic_write(_entry(folder, key), data, mode=0o600)
     except OSError:
         pass
+
+
+def load_or_derive(key: str, derive: Any) -> SymbolicModel | SymbolicLinear:
+    """The cached model of ``key``, else ``derive()`` stored under a per-key lock.
+
+    Several processes asking for the same key at once derive it once: the first takes the
+    lock file ``models/<key>.lock`` (``flock``), the others wait for it (at most
+    `cachedir.LOCK_TIMEOUT` seconds) and then read the entry it stored.
+    """
+    folder = models_dir()
+    if folder is None:
+        return derive()  # type: ignore[no-any-return]
+    sym = load(key, folder)
+    if sym is not None:
+        return sym
+    with cachedir.key_lock(folder / f"{key}.lock"):
+        sym = load(key, folder)
+        if sym is None:
+            sym = derive()
+            store(key, sym, folder)
+    return sym

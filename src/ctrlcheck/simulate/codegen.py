@@ -34,7 +34,7 @@ from typing import Any
 import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
-from ctrlcheck.model import Plant
+from ctrlcheck.model import Plant, cachedir
 from ctrlcheck.model import cache as model_cache
 
 #: Bump when the generated code changes meaning.
@@ -322,22 +322,13 @@ def _load(name: str, source_fn: Any) -> ModuleType:
     with _LOCK:
         if name in _MODULES:
             return _MODULES[name]
-        use_cache = model_cache.enabled()
-        if use_cache:
-            folder = sim_dir()
-            try:
-                folder.mkdir(parents=True, exist_ok=True)
-            except OSError:
-                use_cache = False
-        if not use_cache:
-            folder = Path(tempfile.mkdtemp(prefix="ctrlcheck-sim-"))
+        # code is imported only from a folder nobody else can write (docs/cache.md)
+        trusted = cachedir.code_dir(sim_dir()) if model_cache.enabled() else None
+        use_cache = trusted is not None
+        folder = trusted or Path(tempfile.mkdtemp(prefix="ctrlcheck-sim-"))
         path = folder / f"{name}.py"
         if not path.exists():
-            text = source_fn(cache=use_cache)
-            fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                fh.write(text)
-            os.replace(tmp, path)
+            cachedir.atomic_write(path, source_fn(cache=use_cache), mode=0o600)
         spec = importlib.util.spec_from_file_location(name, path)
         assert spec is not None and spec.loader is not None
         mod = importlib.util.module_from_spec(spec)

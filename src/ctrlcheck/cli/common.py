@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import functools
-import os
-import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, ParamSpec, TypeVar
@@ -59,23 +57,22 @@ def parse_assignments(text: str | None, names: Sequence[str], *, option: str) ->
     return out
 
 
-def atomic_write(path: Path, data: str | bytes) -> None:
-    """Write a file atomically (temporary file in the same folder, then rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+def atomic_write(path: Path, data: str | bytes) -> Path:
+    """Write a file atomically (`ctrlcheck.model.cachedir.atomic_write`: temporary file in the
+    same folder, fsync, rename, fsync of the folder; a symlink's target is replaced and the
+    mode of a replaced file is kept); a failure is a `UsageError` (exit 2).
+
+    Returns
+    -------
+    Path
+        The file written (a symlink's target).
+    """
+    from ctrlcheck.model.cachedir import atomic_write as _atomic_write
+
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+        return _atomic_write(path, data)
+    except OSError as exc:
+        raise UsageError(f"cannot write {path}: {exc.strerror or exc}") from None
 
 
 def matrix_list(a: Any) -> Any:

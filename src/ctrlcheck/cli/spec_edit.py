@@ -17,6 +17,7 @@ from typing import Any
 import yaml as pyyaml
 
 from ctrlcheck.cli.common import atomic_write
+from ctrlcheck.errors import UsageError
 from ctrlcheck.spec import Spec, load_spec_text
 
 
@@ -124,9 +125,52 @@ def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
     return out
 
 
-def write_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
-    """Update ``controllers.<name>``, validate the result, write it atomically; returns the text."""
-    text = update_controller(spec, name, fields)
+def spec_diff(spec: Spec, text: str) -> str:
+    """Unified diff from the spec's current text to ``text`` (empty when they are equal)."""
+    import difflib
+
+    name = str(spec.path)
+    return "".join(difflib.unified_diff(spec.text.splitlines(keepends=True),
+                                        text.splitlines(keepends=True),
+                                        fromfile=f"a/{name}", tofile=f"b/{name}"))
+
+
+def write_spec_text(spec: Spec, text: str, *, dry_run: bool = False) -> str:
+    """Validate new spec text and write it over the spec: the one place ``--write`` writes.
+
+    The text must load (a spec that would not load is never written). The file must be
+    writable: a read-only spec (no write permission bit for its owner, or not writable by this
+    process) is refused with exit 2. The write is atomic (temporary file in the same folder,
+    fsync, rename); it keeps the file's mode, and for a symlink it replaces the target and
+    keeps the link. With ``dry_run`` nothing is written.
+
+    Returns
+    -------
+    str
+        ``text``.
+    """
+    import os
+    import stat
+
     load_spec_text(text, path=spec.path)  # never write a spec that would not load
-    atomic_write(Path(spec.path), text)
+    if dry_run:
+        return text
+    target = Path(os.path.realpath(spec.path))
+    try:
+        st = target.stat()
+    except OSError as exc:
+        raise UsageError(f"cannot write {spec.path}: {exc.strerror or exc}") from None
+    if not st.st_mode & stat.S_IWUSR or not os.access(target, os.W_OK):
+        raise UsageError(f"{spec.path} is read-only (mode {stat.S_IMODE(st.st_mode):04o}); "
+                         "make it writable (chmod u+w) or use --dry-run to see the change")
+    atomic_write(target, text)
     return text
+
+
+def write_controller(spec: Spec, name: str, fields: Mapping[str, Any], *,
+                     dry_run: bool = False) -> str:
+    """Update ``controllers.<name>``, validate the result, write it atomically; returns the text.
+
+    With ``dry_run`` the file is left alone (show the change with `spec_diff`).
+    """
+    return write_spec_text(spec, update_controller(spec, name, fields), dry_run=dry_run)

@@ -13,7 +13,7 @@ from rich.table import Table
 
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import handles_errors, matrix_list
-from ctrlcheck.cli.spec_edit import write_controller
+from ctrlcheck.cli.spec_edit import spec_diff, write_controller
 from ctrlcheck.errors import UsageError
 from ctrlcheck.linearize import StateSpace, controller_gain, decouple, linearize
 from ctrlcheck.model import derive_plant
@@ -111,7 +111,8 @@ def _design_summary(d: StateFeedbackDesign, ss: StateSpace) -> dict[str, Any]:
     }
 
 
-def _write_controller(spec: Spec, name: str, summary: dict[str, Any]) -> None:
+def _write_controller(spec: Spec, name: str, summary: dict[str, Any], *,
+                      dry_run: bool = False) -> str:
     """Store the gains in the spec's ``controllers:`` (only that entry's lines change)."""
     c = summary["controller"]
     fields: dict[str, Any] = {"kind": "state_feedback",
@@ -121,7 +122,7 @@ def _write_controller(spec: Spec, name: str, summary: dict[str, Any]) -> None:
         fields["sample_time"] = c["sample_time"]
     if summary.get("point") not in (None, "home"):
         fields["point"] = summary["point"]
-    write_controller(spec, name, fields)
+    return write_controller(spec, name, fields, dry_run=dry_run)
 
 
 def register(app: typer.Typer) -> None:
@@ -221,16 +222,20 @@ def register(app: typer.Typer) -> None:
             "--rule", help="For pid: a gain rule such as 'kv=0.4*kp, ki=0.02*kv'.")] = None,
         write: Annotated[bool, typer.Option("--write", help="Store the gains in the spec's "
                                             "controllers: section (comments kept).")] = False,
+        dry_run: Annotated[bool, typer.Option("--dry-run", help="Show what --write would "
+                                              "change (a unified diff) without writing.")
+                           ] = False,
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
     ) -> None:
         """Design a controller: state feedback (lqr, dlqr, place; per decoupled block) or pid."""
+        write = write or dry_run
         if method == "pid":
             try:
                 from ctrlcheck.cli.commands.pid import run_tune_pid
             except ImportError:
                 raise UsageError("--method pid is not available in this installation") from None
             run_tune_pid(spec_path, controller=controller, rule=rule, write=write,
-                         as_json=as_json)
+                         as_json=as_json, dry_run=dry_run)
             return
         spec = load_spec(spec_path)
         name = controller or method or "lqr"
@@ -277,9 +282,14 @@ def register(app: typer.Typer) -> None:
         summary = _design_summary(d, ss)
         checks = check_closed_loop(ss, d.K, name=name, sample_time=d.sample_time)
         summary["results"] = [r.to_dict() for r in checks]
+        diff = None
         if write:
-            _write_controller(spec, name, summary)
-            summary["written"] = {"spec": str(spec.path), "controller": name}
+            new_text = _write_controller(spec, name, summary, dry_run=dry_run)
+            if dry_run:
+                diff = spec_diff(spec, new_text)
+                summary["diff"] = diff
+            else:
+                summary["written"] = {"spec": str(spec.path), "controller": name}
         if as_json:
             console.print_json(summary)
             return
@@ -304,7 +314,9 @@ def register(app: typer.Typer) -> None:
         o.print(console.results_table(checks))
         if "riccati_residual" in d.details:
             o.print(f"Riccati residual (relative): {d.details['riccati_residual']:.2e}")
-        if write:
+        if diff is not None:
+            print(diff or f"(no change to {spec.path})\n", end="")
+        elif write:
             o.print(f"wrote controllers.{name} to {spec.path}")
 
     @app.command("audit")

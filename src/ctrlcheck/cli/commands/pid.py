@@ -14,7 +14,7 @@ from rich.table import Table
 
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import handles_errors
-from ctrlcheck.cli.spec_edit import write_controller
+from ctrlcheck.cli.spec_edit import spec_diff, write_controller
 from ctrlcheck.errors import SynthesisError, UsageError
 from ctrlcheck.model import Plant, derive_plant
 from ctrlcheck.spec import Spec, load_spec
@@ -166,7 +166,8 @@ def _design_json(d: PIDDesign, results: list[CheckResult]) -> dict[str, Any]:
     }
 
 
-def _write_gains(spec: Spec, name: str, kind: str, d: PIDDesign) -> None:
+def _write_gains(spec: Spec, name: str, kind: str, d: PIDDesign, *,
+                 dry_run: bool = False) -> str:
     """Store Kp, Kv (, Ki) in ``controllers.<name>``; only that entry's lines change."""
     fields: dict[str, Any] = {}
     if name not in spec.model.controllers:
@@ -174,11 +175,11 @@ def _write_gains(spec: Spec, name: str, kind: str, d: PIDDesign) -> None:
     for key, vals in (("Kp", d.kp), ("Kv", d.kv), ("Ki", d.ki)):
         if vals is not None:
             fields[key] = [float(f"{v:.6g}") for v in vals]
-    write_controller(spec, name, fields)
+    return write_controller(spec, name, fields, dry_run=dry_run)
 
 
 def run_tune_pid(spec_path: Path, *, controller: str | None, rule: str | None, write: bool,
-                 as_json: bool) -> None:
+                 as_json: bool, dry_run: bool = False) -> None:
     """``ctrlcheck tune SPEC --method pid``: tune diagonal PD/PID gains, show and re-check them.
 
     Exit code 1 when the tuned gains still fail a condition (re-checked by
@@ -220,8 +221,10 @@ def run_tune_pid(spec_path: Path, *, controller: str | None, rule: str | None, w
         table = (td, recheck(td, "table_4_2"))
     except SynthesisError:
         table = None
+    diff = None
     if write:
-        _write_gains(spec, name, kind, d)
+        new_text = _write_gains(spec, name, kind, d, dry_run=dry_run)
+        diff = spec_diff(spec, new_text) if dry_run else None
     if as_json:
         data: dict[str, Any] = {
             "spec": spec.name, "controller": {"name": name, "kind": kind,
@@ -234,11 +237,16 @@ def run_tune_pid(spec_path: Path, *, controller: str | None, rule: str | None, w
         }
         if table is not None:
             data["table_4_2"] = _design_json(*table)
-        if write:
+        if diff is not None:
+            data["diff"] = diff
+        elif write:
             data["written"] = {"spec": str(spec.path), "controller": name}
         console.print_json(data)
     else:
-        _print_design(spec, plant, name, kind, gc, prob, d, results, table, write)
+        _print_design(spec, plant, name, kind, gc, prob, d, results, table,
+                      write and diff is None)
+        if diff is not None:
+            print(diff or f"(no change to {spec.path})\n", end="")
     if worst(results) is Verdict.FAIL:
         raise typer.Exit(code=1)
 

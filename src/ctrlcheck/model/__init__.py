@@ -37,7 +37,48 @@ def derive_plant(spec: Spec, *, use_cache: bool = True) -> Plant | LinearModel:
     plant = Plant.from_symbolic(spec.name, sym, spec.nominal)
     if plant.constrained:
         _check_home(spec, plant)
+    _check_inertia(spec, plant)
     return plant
+
+
+def _check_inertia(spec: Spec, plant: Plant) -> None:
+    """M(q) must be finite and positive definite at ``home`` and every operating point.
+
+    A singular M (a zero mass, a massless link, a degenerate parametrization) has no forward
+    dynamics there: linearization and simulation would divide by zero. The test is the
+    smallest eigenvalue of the symmetric part against 1e-10 times the largest, the same
+    condition-number bound the plant uses for singular configurations.
+    """
+    import numpy as np
+
+    from ctrlcheck.errors import ModelError, SpecError
+
+    points: list[tuple[tuple[str | int, ...], str, dict[str, object]]] = [
+        (("plant",), "home", {})]
+    for name, op in spec.model.operating_points.items():
+        points.append((("operating_points", name), f"operating point {name!r}",
+                       dict(op.coordinates)))
+    issues = []
+    for path, label, coords in points:
+        q = plant.home()[list(plant._indep_idx)] if plant.constrained else np.zeros(plant.n)
+        try:
+            for c, v in coords.items():
+                if c in plant.coordinates:
+                    q[plant.coordinates.index(c)] = spec.value(path + ("coordinates", c), v)
+            M = np.asarray(plant.M(q), dtype=float)
+        except (ModelError, SpecError, ValueError, ZeroDivisionError, FloatingPointError):
+            continue  # reported where that point is used, with its own message
+        if not np.all(np.isfinite(M)):
+            issues.append(spec.issue(path, f"the inertia matrix M is not finite at {label}"))
+            continue
+        lam = np.linalg.eigvalsh((M + M.T) / 2)
+        if not lam[0] > 1e-10 * max(abs(lam[-1]), 1e-300):
+            issues.append(spec.issue(path, f"the inertia matrix M is not positive definite at "
+                                     f"{label} (eigenvalues {', '.join(f'{v:.3g}' for v in lam)})",
+                                     "check for zero or negative masses and inertias, and for a "
+                                     "coordinate that moves nothing"))
+    if issues:
+        raise SpecError(issues)
 
 
 def _check_home(spec: Spec, plant: Plant) -> None:

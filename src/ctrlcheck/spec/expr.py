@@ -9,8 +9,15 @@ naming what was found. Nothing in the text is ever executed: sympy objects are
 built node by node from the checked tree, and `sympify` is never called on
 spec text.
 
-A trailing unit ``deg`` (``45 deg``, ``-pi/4 deg``) multiplies the value by
-pi/180, so angles may be written in degrees at the spec boundary.
+A trailing unit ``deg`` (``45 deg``, ``-pi/4 deg``, ``45deg``) multiplies the value by
+pi/180, so angles may be written in degrees at the spec boundary. ``deg`` is a unit only
+as a separate word or right after a number or a closing parenthesis: ``k*kdeg`` is the
+product of ``k`` and a name ``kdeg``.
+
+Every expression has a bounded cost (`ctrlcheck.spec.limits`): its length, syntax-tree size
+and depth, integer digits, exponents, and the number of terms it would expand to. Spec text
+must be ASCII: Python folds full-width and other NFKC-equivalent letters into ASCII names
+(``ｍ`` would silently mean ``m``), so they are refused.
 """
 
 from __future__ import annotations
@@ -23,6 +30,7 @@ from collections.abc import Callable, Mapping
 import sympy as sp
 
 from ctrlcheck.errors import ExprError
+from ctrlcheck.spec import limits
 
 FUNCTIONS: dict[str, Callable[..., sp.Expr]] = {
     "sin": sp.sin,
@@ -43,13 +51,16 @@ FUNCTIONS: dict[str, Callable[..., sp.Expr]] = {
 }
 _ARITY = {"atan2": 2}
 CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi}
-_MAX_LEN = 20_000
-_MAX_POW = 64
+_MAX_LEN = limits.MAX_EXPR_CHARS
+_MAX_POW = limits.MAX_EXPONENT
 #: deepest nesting of the expression tree (guards the recursive builder)
-_MAX_DEPTH = 200
+_MAX_DEPTH = limits.MAX_EXPR_DEPTH
 #: a numeric power may not exceed 10**_MAX_DIGITS in magnitude (guards against 9**64**64)
-_MAX_DIGITS = 300
-_DEG = re.compile(r"^(?P<body>.*\S)\s*deg\s*$", re.DOTALL)
+_MAX_DIGITS = limits.MAX_POWER_DIGITS
+_DEG = re.compile(r"^(?P<body>.*\S)(?P<sep>\s*)deg\s*$", re.DOTALL)
+#: what may stand right before a ``deg`` written without a space: a number or ``)``
+_DEG_GLUED = re.compile(r"(?:(?<![A-Za-z0-9_.])(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|\))$")
+_LONG_INT = re.compile(rf"\d{{{limits.MAX_INT_DIGITS + 1},}}")
 _BINOPS: dict[type[ast.operator], Callable[[sp.Expr, sp.Expr], sp.Expr]] = {
     ast.Add: lambda a, b: a + b,
     ast.Sub: lambda a, b: a - b,
@@ -122,11 +133,20 @@ def parse_expr(
     if not isinstance(text, str):
         raise ExprError(f"expected a number or an expression string, found {type(text).__name__}")
     if len(text) > _MAX_LEN:
-        raise ExprError(f"expression is {len(text)} characters long; the limit is {_MAX_LEN}")
+        raise ExprError(f"expression is {len(text)} characters long "
+                        f"({limits.named('MAX_EXPR_CHARS')})")
+    if not text.isascii():
+        k, ch = next((k, c) for k, c in enumerate(text) if not c.isascii())
+        raise ExprError(f"non-ASCII character {ch!r} (U+{ord(ch):04X}) in {text[:60]!r}; "
+                        "write names and numbers in ASCII (full-width or other look-alike "
+                        "letters would silently be read as different names)", column=k + 1)
+    if _LONG_INT.search(text):
+        raise ExprError(f"an integer in {text[:40]!r}... has more than "
+                        f"{limits.MAX_INT_DIGITS} digits ({limits.named('MAX_INT_DIGITS')})")
     scale: sp.Expr = sp.Integer(1)
     body = text.strip()
     m = _DEG.match(body) if allow_deg else None
-    if m:
+    if m and (m.group("sep") or _DEG_GLUED.search(m.group("body"))):
         body = m.group("body")
         scale = sp.pi / 180
     if not body:
@@ -138,22 +158,73 @@ def parse_expr(
     except (MemoryError, RecursionError):
         raise ExprError(f"expression is nested too deeply to parse ({len(text)} characters)"
                         ) from None
-    depth = _depth(tree.body)
+    depth, count = _depth(tree.body)
     if depth > _MAX_DEPTH:
-        raise ExprError(f"expression is nested {depth} levels deep; the limit is {_MAX_DEPTH}")
-    return scale * _build(tree.body, names, text)
+        raise ExprError(f"expression is nested more than {_MAX_DEPTH} levels deep "
+                        f"({limits.named('MAX_EXPR_DEPTH')})")
+    if count > limits.MAX_EXPR_NODES:
+        raise ExprError(f"expression has more than {limits.MAX_EXPR_NODES} syntax nodes "
+                        f"({limits.named('MAX_EXPR_NODES')})")
+    result = scale * _build(tree.body, names, text)
+    terms = expanded_terms(result, cap=limits.MAX_EXPANDED_TERMS)
+    if terms > limits.MAX_EXPANDED_TERMS:
+        raise ExprError(f"{text[:60]!r} would expand to more than {limits.MAX_EXPANDED_TERMS} "
+                        f"terms during derivation ({limits.named('MAX_EXPANDED_TERMS')}); "
+                        "write it in expanded form or simplify it")
+    return result
 
 
-def _depth(node: ast.AST) -> int:
-    """Nesting depth of an AST, computed without recursion."""
-    best, stack = 0, [(node, 1)]
+def _depth(node: ast.AST) -> tuple[int, int]:
+    """(nesting depth, node count) of an AST, computed without recursion (stops early)."""
+    best, count, stack = 0, 0, [(node, 1)]
     while stack:
         cur, d = stack.pop()
         best = max(best, d)
-        if d > _MAX_DEPTH:
-            return d
+        count += 1
+        if d > _MAX_DEPTH or count > limits.MAX_EXPR_NODES:
+            return best, count
         stack.extend((child, d + 1) for child in ast.iter_child_nodes(cur))
-    return best
+    return best, count
+
+
+def expanded_terms(e: sp.Basic, *, cap: int) -> int:
+    """Upper bound on the work of expanding ``e``: terms of ``expand(e)`` plus those of the
+    function arguments and bases expanded inside it; stops counting past ``cap``.
+
+    Sums add, products multiply, an integer power n of a sum of t terms gives at most
+    C(n + t - 1, t - 1) terms, and sin(x)**n becomes n//2 + 1 terms once sin² = 1 − cos²
+    is substituted (as the derivation does).
+    """
+    memo: dict[sp.Basic, tuple[int, int]] = {}  # node -> (terms, inner work)
+    stack: list[tuple[sp.Basic, bool]] = [(e, False)]
+    while stack:
+        node, ready = stack.pop()
+        if node in memo:
+            continue
+        if not ready and node.args:
+            stack.append((node, True))
+            stack.extend((a, False) for a in node.args if a not in memo)
+            continue
+        args = [memo[a] for a in node.args]
+        inner = min(cap + 1, sum(w for _, w in args))
+        if isinstance(node, sp.Add):
+            terms = min(cap + 1, sum(t for t, _ in args))
+        elif isinstance(node, sp.Mul):
+            terms = 1
+            for t, _ in args:
+                terms = min(cap + 1, terms * t)
+        elif isinstance(node, sp.Pow) and node.exp.is_Integer and node.exp > 0:
+            t, n = args[0][0], int(node.exp)
+            if isinstance(node.base, sp.Function):
+                terms = n // 2 + 1
+            else:
+                terms = min(cap + 1, math.comb(n + t - 1, t - 1) if t < cap else cap + 1)
+        else:  # atoms, functions, other powers: one term; their insides count as work
+            terms = 1
+            inner = min(cap + 1, inner + sum(t for t, _ in args))
+        memo[node] = (terms, inner)
+    t, w = memo[e]
+    return min(cap + 1, t + w)
 
 
 def _check_power(base: sp.Expr, exponent: sp.Expr, text: str) -> None:

@@ -9,6 +9,7 @@ col)}`` table built from ``yaml.compose``.
 from __future__ import annotations
 
 import hashlib
+import keyword
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,7 +21,8 @@ import yaml
 from pydantic import ValidationError
 
 from ctrlcheck.errors import ExprError, SpecError, SpecIssue
-from ctrlcheck.spec.expr import parse_expr
+from ctrlcheck.spec import limits
+from ctrlcheck.spec.expr import CONSTANTS, FUNCTIONS, parse_expr
 from ctrlcheck.spec.schema import (
     DCMotor,
     LagrangianPlant,
@@ -34,6 +36,12 @@ from ctrlcheck.spec.schema import (
 
 Path_ = tuple[str | int, ...]
 Locations = Mapping[Path_, tuple[int, int]]
+
+
+#: names a parameter or coordinate may not take: the functions and constants of expressions,
+#: time, and Python's keywords and module names (they would clash in generated code)
+RESERVED_NAMES = frozenset({*FUNCTIONS, *CONSTANTS, "t", "oo", "nan", "zoo", "math", "np",
+                            "numpy", "numba", *keyword.kwlist})
 
 
 def dot(name: str) -> str:
@@ -147,6 +155,74 @@ def _line_map(node: yaml.Node, path: Path_, out: dict[Path_, tuple[int, int]],
             _line_map(v, path + (i,), out, issues)
 
 
+_INT_TAG = "tag:yaml.org,2002:int"
+
+
+def _check_yaml_graph(root: yaml.Node, fname: str) -> None:
+    """Bound the document before anything walks it: no recursive alias, at most
+    `limits.MAX_YAML_NODES` nodes once aliases are expanded, at most `limits.MAX_YAML_DEPTH`
+    levels, integers of at most `limits.MAX_INT_DIGITS` digits. Iterative (no recursion)."""
+
+    def err(node: yaml.Node, message: str) -> SpecError:
+        return SpecError.single(fname, (), message, line=node.start_mark.line + 1,
+                                column=node.start_mark.column + 1)
+
+    def children(node: yaml.Node) -> list[yaml.Node]:
+        if isinstance(node, yaml.MappingNode):
+            return [x for kv in node.value for x in kv]
+        if isinstance(node, yaml.SequenceNode):
+            return list(node.value)
+        return []
+
+    size: dict[int, int] = {}  # id(node) -> expanded size
+    on_path: set[int] = set()
+    stack: list[tuple[yaml.Node, int, bool]] = [(root, 1, False)]
+    while stack:
+        node, depth, done = stack.pop()
+        key = id(node)
+        if done:
+            on_path.discard(key)
+            total = 1 + sum(size[id(c)] for c in children(node))
+            if total > limits.MAX_YAML_NODES:
+                raise err(node, f"the YAML expands to more than {limits.MAX_YAML_NODES} nodes "
+                          f"(aliases re-use what an anchor names; "
+                          f"{limits.named('MAX_YAML_NODES')})")
+            size[key] = total
+            continue
+        if key in on_path:
+            raise err(node, "recursive YAML alias (an anchor used inside itself)")
+        if key in size:
+            continue
+        if depth > limits.MAX_YAML_DEPTH:
+            raise err(node, f"the YAML is nested more than {limits.MAX_YAML_DEPTH} levels "
+                      f"deep ({limits.named('MAX_YAML_DEPTH')})")
+        if isinstance(node, yaml.ScalarNode):
+            if node.tag == _INT_TAG and len(node.value) > limits.MAX_INT_DIGITS:
+                raise err(node, f"an integer with {len(node.value)} digits "
+                          f"({limits.named('MAX_INT_DIGITS')})")
+            size[key] = 1
+            continue
+        on_path.add(key)
+        stack.append((node, depth, True))
+        stack.extend((c, depth + 1, False) for c in children(node))
+
+
+def _nonfinite(data: Any) -> list[tuple[Path_, str]]:
+    """Paths of non-finite floats (``.inf``, ``1e999``) anywhere in the document."""
+    out: list[tuple[Path_, str]] = []
+    stack: list[tuple[Any, Path_]] = [(data, ())]
+    seen: set[int] = set()
+    while stack:
+        cur, path = stack.pop()
+        if isinstance(cur, float) and not np.isfinite(cur):
+            out.append((path, f"every number must be finite (found {cur})"))
+        elif isinstance(cur, dict | list) and id(cur) not in seen:
+            seen.add(id(cur))
+            items = cur.items() if isinstance(cur, dict) else enumerate(cur)
+            stack.extend((v, path + (k,)) for k, v in items if isinstance(k, str | int))
+    return sorted(out)
+
+
 def _clean_loc(loc: tuple[Any, ...], data: Any) -> Path_:
     """Drop pydantic's union tags from an error location so it is a key path."""
     out: list[str | int] = []
@@ -209,7 +285,7 @@ def load_spec(path: str | Path) -> Spec:
     """
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = _read_bounded(p)
     except FileNotFoundError:
         raise SpecError.single(str(p), (), "file not found") from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -217,12 +293,43 @@ def load_spec(path: str | Path) -> Spec:
     return load_spec_text(text, path=p)
 
 
+def _read_bounded(p: Path) -> str:
+    """The text of a regular file of at most `limits.MAX_FILE_BYTES` bytes (symlinks followed)."""
+    import os
+    import stat
+
+    fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))  # a FIFO must not block
+    with os.fdopen(fd, "rb") as fh:
+        st = os.fstat(fh.fileno())
+        if not stat.S_ISREG(st.st_mode):
+            raise SpecError.single(str(p), (), "not a regular file (a device, FIFO or "
+                                   "directory); give a YAML spec file", line=1, column=1)
+        if st.st_size > limits.MAX_FILE_BYTES:
+            raise SpecError.single(str(p), (), f"the file has {st.st_size} bytes "
+                                   f"({limits.named('MAX_FILE_BYTES')})", line=1, column=1)
+        raw = fh.read(limits.MAX_FILE_BYTES + 1)
+    if len(raw) > limits.MAX_FILE_BYTES:
+        raise SpecError.single(str(p), (), f"the file has more than {limits.MAX_FILE_BYTES} "
+                               f"bytes ({limits.named('MAX_FILE_BYTES')})", line=1, column=1)
+    return raw.decode("utf-8")
+
+
 def load_spec_text(text: str, *, path: str | Path = "<string>") -> Spec:
     """Validate spec text (see `load_spec`); ``path`` names it in messages."""
     fname = str(path)
+    if len(text) > limits.MAX_FILE_BYTES:
+        raise SpecError.single(fname, (), f"the spec has {len(text)} characters "
+                               f"({limits.named('MAX_FILE_BYTES')})", line=1, column=1)
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
-        data = yaml.safe_load(text)
+        if node is not None:
+            _check_yaml_graph(node, fname)
+            data = yaml.SafeLoader("").construct_document(node)
+        else:
+            data = None
+    except RecursionError:
+        raise SpecError.single(fname, (), f"the YAML is nested too deeply "
+                               f"({limits.named('MAX_YAML_DEPTH')})", line=1, column=1) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         line = mark.line + 1 if mark else None
@@ -237,6 +344,9 @@ def load_spec_text(text: str, *, path: str | Path = "<string>") -> Spec:
     dups: list[tuple[Path_, str, tuple[int, int]]] = []
     _line_map(node, (), locations, dups)
     issues = [SpecIssue(fname, p, lc[0], lc[1], m) for p, m, lc in dups]
+    for p, m in _nonfinite(data):
+        line, col = _locate(locations, p)
+        issues.append(SpecIssue(fname, p, line, col, m))
     try:
         model = SpecModel.model_validate(data)
     except ValidationError as exc:
@@ -265,7 +375,7 @@ def _resolve_parameters(model: SpecModel, text: str, path: Path, locations: Loca
     exprs: dict[str, sp.Expr] = {}
     nominal: dict[str, float] = {}
     ranges: dict[str, tuple[float, float]] = {}
-    reserved = {"pi", "t"}
+    reserved = RESERVED_NAMES
 
     def loc(p: Path_) -> tuple[int | None, int | None]:
         return _locate(locations, p)
@@ -274,7 +384,10 @@ def _resolve_parameters(model: SpecModel, text: str, path: Path, locations: Loca
         ppath: Path_ = ("parameters", name)
         if name in reserved:
             line, col = loc(ppath)
-            issues.append(SpecIssue(str(path), ppath, line, col, f"{name!r} is a reserved name"))
+            what = ("a function of the expression language" if name in FUNCTIONS else
+                    "a constant" if name in CONSTANTS else "reserved")
+            issues.append(SpecIssue(str(path), ppath, line, col,
+                                    f"{name!r} is {what}; choose another parameter name"))
             continue
         value_raw = raw.value if isinstance(raw, UncertainParameter) else raw
         vpath = ppath + (("value",) if isinstance(raw, UncertainParameter) else ())
@@ -362,6 +475,7 @@ class _Checker:
     def run(self) -> None:
         m = self.spec.model
         plant = m.plant
+        self._sizes(plant)
         coords: list[str] = []
         indep: list[str] = []
         if isinstance(plant, SerialDHPlant):
@@ -383,6 +497,7 @@ class _Checker:
         clash = set(coords) & set(self.spec.parameter_exprs)
         for c in sorted(clash):
             self.fail(("plant",), f"coordinate {c!r} has the same name as a parameter")
+        self._name_clashes(coords, plant)
         self._actuators(coords, plant)
         csyms = {c: sp.Symbol(c, real=True) for c in coords}
         for name, op in m.operating_points.items():
@@ -439,9 +554,118 @@ class _Checker:
                     else:
                         extra = {"t": sp.Symbol("t", real=True)} if section == "target" else None
                         self.parse(("task", section, c), v, extra)
-            self.number(("task", "duration"), m.task.duration, positive=True)
+            T = self.number(("task", "duration"), m.task.duration, positive=True)
+            if T is not None and T > limits.MAX_DURATION:
+                self.fail(("task", "duration"), f"{T:g} s is longer than "
+                          f"{limits.MAX_DURATION:g} s ({limits.named('MAX_DURATION')})")
+            elif T is not None and T > 0:
+                self._samples(T)
+        self._options()
         if self.issues:
             raise SpecError(self.issues)
+
+    def _sizes(self, plant: Any) -> None:
+        """Counts that bound the derivation's cost; raised at once (nothing else is checked)."""
+        if isinstance(plant, SerialDHPlant) and len(plant.joints) > limits.MAX_SERIAL_JOINTS:
+            self.fail(("plant", "joints"), f"{len(plant.joints)} joints; symbolic derivation "
+                      f"is limited to {limits.MAX_SERIAL_JOINTS} "
+                      f"({limits.named('MAX_SERIAL_JOINTS')})",
+                      "its cost grows about eightfold per joint")
+        elif isinstance(plant, LagrangianPlant | MatricesPlant) and len(
+                plant.coordinates) > limits.MAX_COORDINATES:
+            self.fail(("plant", "coordinates"), f"{len(plant.coordinates)} coordinates "
+                      f"({limits.named('MAX_COORDINATES')})")
+        elif isinstance(plant, LinearPlant):
+            for key in ("states", "inputs"):
+                if len(getattr(plant, key)) > limits.MAX_STATES:
+                    self.fail(("plant", key), f"{len(getattr(plant, key))} {key} "
+                              f"({limits.named('MAX_STATES')})")
+        if self.issues:
+            raise SpecError(self.issues)
+
+    def _name_clashes(self, coords: list[str], plant: Any) -> None:
+        """A name must mean one thing: ``q1_dot`` is the velocity of ``q1``, never a coordinate
+        or a parameter; coordinates may not take reserved names; inputs may not reuse names."""
+        velocities = {dot(c): c for c in coords}
+        key = "states" if isinstance(plant, LinearPlant) else (
+            "joints" if isinstance(plant, SerialDHPlant) else "coordinates")
+        for i, c in enumerate(coords):
+            path: Path_ = ("plant", key, i) + (("name",) if key == "joints" else ())
+            if c in velocities and not isinstance(plant, LinearPlant):
+                self.fail(path, f"coordinate {c!r} has the name of the velocity of coordinate "
+                          f"{velocities[c]!r} (written {c} in expressions)",
+                          "rename it; a name ending in _dot is read as a velocity")
+            if c in RESERVED_NAMES:
+                self.fail(path, f"{c!r} is a reserved name (a function, constant or keyword); "
+                          "choose another coordinate name")
+        if not isinstance(plant, LinearPlant):
+            for name in self.spec.parameter_exprs:
+                if name in velocities:
+                    self.fail(("parameters", name), f"parameter {name!r} has the name of the "
+                              f"velocity of coordinate {velocities[name]!r}")
+        inputs = list(getattr(plant, "inputs", {}).values()) if isinstance(
+            getattr(plant, "inputs", None), dict) else list(getattr(plant, "inputs", []))
+        inputs += [a.input for a in self.spec.model.actuators.values() if a.input]
+        taken = set(coords) | set(self.spec.parameter_exprs) | set(velocities)
+        for u in inputs:
+            if u in taken or u in RESERVED_NAMES:
+                self.fail(("plant", "inputs"), f"input name {u!r} is already the name of a "
+                          "coordinate, velocity or parameter, or is reserved")
+
+    def _sample_times(self) -> list[tuple[Path_, float]]:
+        out = []
+        for name, ctrl in self.spec.model.controllers.items():
+            if ctrl.sample_time is not None:
+                path: Path_ = ("controllers", name, "sample_time")
+                try:
+                    h = self.spec.value(path, ctrl.sample_time)
+                except SpecError:
+                    continue
+                out.append((path, h))
+        return out
+
+    def _samples(self, T: float) -> None:
+        """Every controller period is at least `MIN_SAMPLE_TIME` and the task at most
+        `MAX_SAMPLES` periods long (1 ms when a controller gives no period)."""
+        periods = self._sample_times()
+        for path, h in periods:
+            if 0 < h < limits.MIN_SAMPLE_TIME:
+                self.fail(path, f"{h:g} s is shorter than {limits.MIN_SAMPLE_TIME:g} s "
+                          f"({limits.named('MIN_SAMPLE_TIME')})")
+            elif h > 0 and T / h > limits.MAX_SAMPLES:
+                self.fail(path, f"the task's {T:g} s are {T / h:.3g} samples of {h:g} s "
+                          f"({limits.named('MAX_SAMPLES')})")
+        if len(periods) < len(self.spec.model.controllers) and T / 1e-3 > limits.MAX_SAMPLES:
+            self.fail(("task", "duration"), f"{T:g} s are {T / 1e-3:.3g} samples of the "
+                      f"default 1 ms period ({limits.named('MAX_SAMPLES')})")
+
+    def _options(self) -> None:
+        """Bound the numeric ``verify:`` options that set how much work a check does."""
+        caps: dict[str, tuple[str, float, str]] = {
+            "simulations": ("MAX_SIMULATIONS", limits.MAX_SIMULATIONS, "<="),
+            "samples": ("MAX_OPTION_SAMPLES", limits.MAX_OPTION_SAMPLES, "<="),
+            "duration": ("MAX_DURATION", limits.MAX_DURATION, "<="),
+            "horizon": ("MAX_DURATION", limits.MAX_DURATION, "<="),
+            "substeps": ("MAX_SUBSTEPS", limits.MAX_SUBSTEPS, "<="),
+            "sample_time": ("MIN_SAMPLE_TIME", limits.MIN_SAMPLE_TIME, ">="),
+        }
+        for key, entry in self.spec.model.verify.items():
+            opts = entry.options
+            for k, v in opts.items():
+                path: Path_ = ("verify", key, "options", k)
+                if isinstance(v, list) and len(v) > limits.MAX_OPTION_LIST:
+                    self.fail(path, f"{len(v)} entries ({limits.named('MAX_OPTION_LIST')})")
+                if k not in caps or isinstance(v, bool) or not isinstance(v, int | float):
+                    continue
+                name, cap, sense = caps[k]
+                if (sense == "<=" and v > cap) or (sense == ">=" and 0 < v < cap):
+                    self.fail(path, f"{v:g} is {'above' if sense == '<=' else 'below'} "
+                              f"{cap:g} ({limits.named(name)})")
+            T, h = opts.get("duration"), opts.get("sample_time")
+            if (isinstance(T, int | float) and isinstance(h, int | float) and h > 0
+                    and T / h > limits.MAX_SAMPLES):
+                self.fail(("verify", key, "options"), f"duration / sample_time = {T / h:.3g} "
+                          f"samples ({limits.named('MAX_SAMPLES')})")
 
     def _unique(self, names: list[str], path: Path_) -> None:
         seen: set[str] = set()
@@ -462,11 +686,19 @@ class _Checker:
             if all(v is not None for v in vals):
                 ixx, iyy, izz, ixy, iyz, ixz = (float(v) for v in vals)  # type: ignore[arg-type]
                 tensor = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-                lam = np.linalg.eigvalsh(tensor).min()
-                if lam < -1e-12 * max(1.0, abs(tensor).max()):
+                lams = np.linalg.eigvalsh(tensor)
+                tol = 1e-9 * max(1e-12, float(abs(tensor).max()))
+                hint = "order is [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] about the centre of mass"
+                if lams[0] < -tol:
                     self.fail(base + ("inertia",), f"the inertia tensor must be positive "
-                              f"semidefinite (smallest eigenvalue {lam:g})",
-                              "order is [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] about the centre of mass")
+                              f"semidefinite (smallest eigenvalue {lams[0]:g})", hint)
+                elif lams[0] + lams[1] < lams[2] - tol:
+                    # principal moments of a rigid body: I1 + I2 >= I3 (each is a sum of
+                    # two non-negative second moments of the mass distribution)
+                    self.fail(base + ("inertia",), f"the principal moments "
+                              f"{', '.join(f'{v:.6g}' for v in lams)} violate the triangle "
+                              f"inequality ({lams[0]:.6g} + {lams[1]:.6g} < {lams[2]:.6g}); no "
+                              "rigid body has this inertia", hint)
             dh = j.dh
             if j.type == "revolute" and dh.theta is not None:
                 self.fail(base + ("dh", "theta"), "a revolute joint's theta is the joint "

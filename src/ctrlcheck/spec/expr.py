@@ -156,8 +156,8 @@ def parse_expr(
     except SyntaxError as exc:
         raise ExprError(f"cannot parse {text!r}: {exc.msg}", column=exc.offset) from None
     except (MemoryError, RecursionError):
-        raise ExprError(f"expression is nested too deeply to parse ({len(text)} characters)"
-                        ) from None
+        raise ExprError(f"expression is nested too deeply to parse ({len(text)} characters; "
+                        f"{limits.named('MAX_EXPR_DEPTH')})") from None
     depth, count = _depth(tree.body)
     if depth > _MAX_DEPTH:
         raise ExprError(f"expression is nested more than {_MAX_DEPTH} levels deep "
@@ -235,12 +235,14 @@ def _check_power(base: sp.Expr, exponent: sp.Expr, text: str) -> None:
         raise ExprError(f"the exponent {exponent} in {text!r} is not a finite real number")
     e = float(exponent)
     if abs(e) > _MAX_POW:
-        raise ExprError(f"exponent {exponent} is larger than {_MAX_POW} in {text!r}")
+        raise ExprError(f"exponent {exponent} is larger than {_MAX_POW} in {text[:60]!r} "
+                        f"({limits.named('MAX_EXPONENT')})")
     if base.is_number and base.is_real and base != 0:
         digits = abs(e) * math.log10(max(abs(float(sp.Abs(base).evalf(15))), 1e-300))
         if abs(digits) > _MAX_DIGITS:
-            raise ExprError(f"{text!r} has a power of about 10^{digits:.0f}; numbers in "
-                            f"specs are limited to 10^{_MAX_DIGITS}")
+            raise ExprError(f"{text[:60]!r} has a power of about 10^{digits:.0f}; numbers in "
+                            f"specs are limited to 10^{_MAX_DIGITS} "
+                            f"({limits.named('MAX_POWER_DIGITS')})")
 
 
 def _build(node: ast.AST, names: Mapping[str, sp.Expr], text: str) -> sp.Expr:

@@ -396,7 +396,8 @@ def _resolve_parameters(model: SpecModel, text: str, path: Path, locations: Loca
         except ExprError as exc:
             line, col = loc(vpath)
             issues.append(SpecIssue(str(path), vpath, line, col, str(exc),
-                                    "a parameter may use only parameters defined above it"))
+                                    "a parameter may use only parameters defined above it"
+                                    if str(exc).startswith("undefined name") else None))
             continue
         try:
             val = float(e.subs({symbols[n]: nominal[n] for n in symbols}))

@@ -1,0 +1,24 @@
+# expect: verify.lyapunov.options.simulations: 1e+09 is above
+# Hostile/wrong spec (issue 11): options: {simulations: 1e9}; limit MAX_SIMULATIONS.
+name: option-simulations-1e9
+title: Pendulum (option-simulations-1e9)
+source: "ctrlcheck test data"
+parameters:
+  m: 1.0
+  l: 0.5
+  g0: 9.81
+plant:
+  kind: lagrangian
+  coordinates: [th]
+  kinetic: "m*l**2*th_dot**2/2"
+  potential: "-m*g0*l*cos(th)"
+  inputs: {th: tau}
+controllers:
+  pd: {kind: pd, Kp: [9], Kv: [1.5]}
+task:
+  initial: {th: 0}
+  target: {th: 1}
+  duration: 10
+verify:
+  lyapunov:
+    options: {simulations: 1000000000}

@@ -40,3 +40,49 @@ def test_write_new_controller_appends_and_reloads(runner, tmp_path):
     A, B = np.array([[0.0, 1], [0, 0]]), np.array([[0.0], [1]])
     S = scipy.linalg.solve_continuous_are(A, B, np.diag([4.0, 1.0]), np.eye(1))
     np.testing.assert_allclose(K, B.T @ S, rtol=1e-5)  # written with 6 significant digits
+
+
+# ----- safe writes (issue 11) -------------------------------------------------------------
+
+def _double_integrator(path):
+    path.write_text("name: double-integrator\nplant:\n  kind: linear\n  states: [x, v]\n"
+                    "  inputs: [u]\n  A: [[0, 1], [0, 0]]\n  B: [[0], [1]]\n")
+    return path
+
+
+def test_dry_run_prints_a_diff_and_writes_nothing(runner, tmp_path):
+    spec = _double_integrator(tmp_path / "di.yaml")
+    before = spec.read_bytes()
+    res = runner.invoke(app, ["tune", str(spec), "--Q", "diag(4, 1)", "--dry-run"])
+    assert res.exit_code == 0, res.stdout + res.stderr
+    assert spec.read_bytes() == before
+    assert f"--- a/{spec}" in res.stdout and f"+++ b/{spec}" in res.stdout
+    added = [ln for ln in res.stdout.splitlines() if ln.startswith("+") and
+             not ln.startswith("+++")]
+    assert "+controllers:" in added and any(ln.startswith("+    K:") for ln in added)
+    # K = B^T S of the Riccati solution, closed form for the double integrator with
+    # Q = diag(4, 1), R = 1: k1 = sqrt(q1) = 2, k2 = sqrt(q2 + 2 k1) = sqrt(5)
+    assert "[2.0, 2.23607]" in res.stdout
+
+
+def test_write_keeps_mode_and_symlink(runner, tmp_path):
+    real = _double_integrator(tmp_path / "real.yaml")
+    real.chmod(0o640)
+    link = tmp_path / "link.yaml"
+    link.symlink_to(real)
+    res = runner.invoke(app, ["tune", str(link), "--Q", "diag(4, 1)", "--write"])
+    assert res.exit_code == 0, res.stdout + res.stderr
+    assert link.is_symlink()
+    assert "controllers:" in real.read_text()
+    assert oct(real.stat().st_mode & 0o777) == "0o640"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.yaml", "real.yaml"]
+
+
+def test_write_refuses_a_read_only_spec(runner, tmp_path):
+    spec = _double_integrator(tmp_path / "di.yaml")
+    spec.chmod(0o444)
+    before = spec.read_bytes()
+    res = runner.invoke(app, ["tune", str(spec), "--Q", "diag(4, 1)", "--write"])
+    assert res.exit_code == 2
+    assert "read-only" in res.stderr and "Traceback" not in res.stderr
+    assert spec.read_bytes() == before

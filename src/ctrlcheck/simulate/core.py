@@ -299,6 +299,7 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
         else DEFAULT_DURATION)
     if not T > 0:
         raise UsageError(f"the duration must be > 0; found {T}")
+    _check_cost(T, h)
     nsamp = max(1, round(T / h))
     if abs(nsamp * h - T) > 1e-9 * max(1.0, T):
         notes.append(f"duration rounded to {nsamp * h:g} s (a whole number of samples)")
@@ -361,6 +362,21 @@ def _difference(a: dict[str, Array], b: dict[str, Array]) -> float:
         return math.inf
     k = int(a["stats"][1]) + 1
     return float(np.abs(a["q"][:k] - b["q"][:k]).max())
+
+
+def _check_cost(T: float, h: float) -> None:
+    """Duration and sample count within `ctrlcheck.spec.limits` (bounded time and memory)."""
+    from ctrlcheck.spec import limits
+
+    if not math.isfinite(T) or T > limits.MAX_DURATION:
+        raise UsageError(f"the duration {T:g} s is longer than {limits.MAX_DURATION:g} s "
+                         f"({limits.named('MAX_DURATION')})")
+    if h < limits.MIN_SAMPLE_TIME:
+        raise UsageError(f"the sample time {h:g} s is shorter than {limits.MIN_SAMPLE_TIME:g} s "
+                         f"({limits.named('MIN_SAMPLE_TIME')})")
+    if T / h > limits.MAX_SAMPLES:
+        raise UsageError(f"{T:g} s at {h:g} s are {T / h:.3g} samples "
+                         f"({limits.named('MAX_SAMPLES')})")
 
 
 def _integrate(setup: _Setup, *, substeps: int | None, max_step: float, tol: float,

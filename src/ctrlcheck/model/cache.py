@@ -33,6 +33,7 @@ from ctrlcheck.model.derive import DERIVATION_VERSION, SymbolicLinear, SymbolicM
 MAGIC = b"ctrlcheck-model-cache 1 "
 #: an entry larger than this is ignored (bytes)
 MAX_ENTRY_BYTES = 256 * 1024 * 1024
+_CLEANED: set[Path] = set()
 
 
 def cache_dir() -> Path:
@@ -64,7 +65,11 @@ def models_dir() -> Path | None:
     root = cachedir.trusted_dir(cache_dir())
     if root is None:
         return None
-    return cachedir.trusted_dir(root / "models", private=True)
+    folder = cachedir.trusted_dir(root / "models", private=True)
+    if folder is not None and folder not in _CLEANED:
+        _CLEANED.add(folder)
+        cachedir.clean_legacy(folder, ("*.pkl", "tmp*.tmp"))  # pickles are never read
+    return folder
 
 
 def _entry(folder: Path, key: str) -> Path:

@@ -31,6 +31,7 @@ from pathlib import Path
 
 log = logging.getLogger("ctrlcheck.cache")
 _WARNED: set[str] = set()
+_CLEANED: set[Path] = set()
 #: seconds a process waits for another one computing the same cache key
 LOCK_TIMEOUT = 600.0
 #: a temporary file whose writer is gone (or older than this, in seconds) is removed
@@ -112,6 +113,9 @@ def code_dir(folder: Path) -> Path | None:
     d = trusted_dir(folder, private=True)
     if d is None:
         return None
+    if d not in _CLEANED:
+        _CLEANED.add(d)
+        clean_legacy(d, ("tmp*.tmp",))  # mkstemp leftovers of versions before 0700 folders
     numba_dir = os.environ.get("NUMBA_CACHE_DIR")
     if numba_dir and trusted_dir(Path(numba_dir), private=True) is None:
         return None
@@ -158,6 +162,28 @@ def clean_stale_temps(folder: Path, name: str) -> None:
         except (OSError, ValueError, IndexError):
             continue
         if not _pid_alive(pid) or now - st.st_mtime > STALE_TEMP_AGE:
+            with contextlib.suppress(OSError):
+                p.unlink()
+
+
+def clean_legacy(folder: Path, patterns: tuple[str, ...]) -> None:
+    """Remove files of older ctrlcheck versions (ours, regular, matching ``patterns``) that are
+    never read any more, e.g. pickled model entries and their ``tmp*.tmp`` leftovers."""
+    now = time.time()
+    for pattern in patterns:
+        try:
+            entries = list(folder.glob(pattern))
+        except OSError:
+            continue
+        for p in entries:
+            try:
+                st = p.lstat()
+            except OSError:
+                continue
+            if st.st_uid != os.getuid() or not stat.S_ISREG(st.st_mode):
+                continue
+            if p.suffix == ".tmp" and now - st.st_mtime < 3600:
+                continue  # perhaps an older version writing right now
             with contextlib.suppress(OSError):
                 p.unlink()
 

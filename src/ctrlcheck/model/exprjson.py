@@ -95,8 +95,9 @@ class _Encoder:
             if e._prec != 53:
                 raise Unsupported(f"Float of precision {e._prec}")
             v = float(e)
-            if not math.isfinite(v):
-                raise Unsupported("non-finite Float")
+            if not math.isfinite(v) or sp.Float(v)._mpf_ != e._mpf_:
+                raise Unsupported("a Float that is not exactly a double (non-finite, or a "
+                                  "subnormal rounded by arithmetic)")
             return ["Float", repr(v)]
         if type(e) is sp.Symbol:
             orig = dict(e._assumptions_orig)  # the assumptions it was created with

@@ -295,3 +295,34 @@ def test_four_processes_derive_once_and_agree(tmp_path):
     M22 = m2 * lc2**2 + I2
     got = json.loads(outs[0][0])
     np.testing.assert_allclose(got, [[M11, M12], [M12, M22]], rtol=1e-9)
+
+
+def test_unreadable_entry_is_ignored_with_one_warning(tmp_path, monkeypatch, caplog):
+    """Another user's entry we may not read (simulated: root reads every file)."""
+    monkeypatch.setenv("CTRLCHECK_CACHE_DIR", str(tmp_path))
+    spec = load_spec_text(SPEC, path="a.yaml")
+    derive_plant(spec)
+    (entry,) = (tmp_path / "models").glob("*.json")
+    real_open = Path.open
+
+    def deny(self, *a, **k):
+        if self == entry:
+            raise PermissionError(13, "Permission denied", str(self))
+        return real_open(self, *a, **k)
+
+    monkeypatch.setattr(Path, "open", deny)
+    with caplog.at_level(logging.WARNING, logger="ctrlcheck.cache"):
+        plant = derive_plant(spec)
+    assert plant.M([0.0])[0, 0] == pytest.approx(0.25)
+    msgs = [r.getMessage() for r in caplog.records if r.name == "ctrlcheck.cache"]
+    assert len(msgs) == 1 and "cannot read" in msgs[0]
+
+
+def test_legacy_pickles_are_removed_not_read(tmp_path, monkeypatch):
+    monkeypatch.setenv("CTRLCHECK_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(cache, "_CLEANED", set())
+    models = tmp_path / "models"
+    models.mkdir(mode=0o700)
+    (models / "0123.pkl").write_bytes(pickle.dumps(1))
+    derive_plant(load_spec_text(SPEC, path="a.yaml"))
+    assert not (models / "0123.pkl").exists()

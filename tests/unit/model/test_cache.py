@@ -326,3 +326,47 @@ def test_legacy_pickles_are_removed_not_read(tmp_path, monkeypatch):
     (models / "0123.pkl").write_bytes(pickle.dumps(1))
     derive_plant(load_spec_text(SPEC, path="a.yaml"))
     assert not (models / "0123.pkl").exists()
+
+
+_VOLATILE = {"command", "duration_s", "elapsed", "simulate_s", "solve_time", "total_time",
+             "construction_time", "linearization_time"}
+
+
+def _strip(x):
+    """A verify JSON record without wall-clock times and the command line."""
+    if isinstance(x, dict):
+        return {k: _strip(v) for k, v in x.items() if k not in _VOLATILE}
+    if isinstance(x, list):
+        return [_strip(v) for v in x]
+    return x
+
+
+@pytest.mark.slow
+def test_four_verify_processes_on_an_empty_cache_agree(tmp_path):
+    """Four `ctrlcheck verify --json` at once on one empty cache: identical results (all but
+    wall-clock times), one model entry, one compiled module, no temporary files left."""
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[3]
+    env = dict(os.environ, CTRLCHECK_CACHE_DIR=str(tmp_path / "cache"),
+               PYTHONPATH=str(root / "src"))
+    env.pop("CTRLCHECK_NO_CACHE", None)
+    env.pop("CTRLCHECK_SIM_CACHE_DIR", None)
+    spec = SPECS / "pendulum-1dof.yaml"
+    code = "from ctrlcheck.cli.app import main; main()"
+    procs = [subprocess.Popen([sys.executable, "-c", code, "verify", str(spec), "--json",
+                               str(tmp_path / f"out{i}.json")], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+             for i in range(4)]
+    errs = [p.communicate(timeout=1200)[1] for p in procs]
+    assert all(p.returncode == 0 for p in procs), errs
+    assert all("warning" not in e for e in errs), errs
+    outs = [_strip(json.loads((tmp_path / f"out{i}.json").read_text())) for i in range(4)]
+    assert all(o == outs[0] for o in outs[1:])
+    cache_root = tmp_path / "cache"
+    assert len(list((cache_root / "models").glob("*.json"))) == 1
+    assert len(list((cache_root / "sim").glob("ctrlcheck_sim_*.py"))) == 1
+    assert not list(cache_root.rglob("*.tmp"))
+    entry = next((cache_root / "models").glob("*.json"))
+    assert cache.load(entry.stem, cache_root / "models") is not None

@@ -56,7 +56,8 @@ def test_dry_run_prints_a_diff_and_writes_nothing(runner, tmp_path):
     res = runner.invoke(app, ["tune", str(spec), "--Q", "diag(4, 1)", "--dry-run"])
     assert res.exit_code == 0, res.stdout + res.stderr
     assert spec.read_bytes() == before
-    assert f"--- a/{spec}" in res.stdout and f"+++ b/{spec}" in res.stdout
+    name = str(spec).lstrip("/")
+    assert f"--- a/{name}" in res.stdout and f"+++ b/{name}" in res.stdout
     added = [ln for ln in res.stdout.splitlines() if ln.startswith("+") and
              not ln.startswith("+++")]
     assert "+controllers:" in added and any(ln.startswith("+    K:") for ln in added)
@@ -86,3 +87,19 @@ def test_write_refuses_a_read_only_spec(runner, tmp_path):
     assert res.exit_code == 2
     assert "read-only" in res.stderr and "Traceback" not in res.stderr
     assert spec.read_bytes() == before
+
+
+def test_new_controller_in_an_existing_section_keeps_every_line_once(runner, tmp_path):
+    """A comment between `controllers:` and the next section stays where it was, once."""
+    spec = tmp_path / "pendulum-1dof.yaml"
+    shutil.copy(SPECS / "pendulum-1dof.yaml", spec)
+    before = spec.read_text().splitlines()
+    res = runner.invoke(app, ["tune", str(spec), "--write"])
+    assert res.exit_code == 0, res.stdout + res.stderr
+    after = spec.read_text().splitlines()
+    # every original line is still there in order, and nothing else is duplicated
+    it = iter(after)
+    assert all(line in it for line in before)
+    added = len(after) - len(before)
+    assert added == 5  # "  lqr:", kind, "K:", one row, states
+    load_spec(spec)

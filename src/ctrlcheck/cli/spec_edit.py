@@ -68,6 +68,12 @@ def _section_end(text: str, section: str) -> int | None:
     return None
 
 
+def _is_filler(line: str) -> bool:
+    """A blank or comment-only line."""
+    t = line.strip()
+    return not t or t.startswith("#")
+
+
 def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
     """New spec text with ``controllers.<name>`` updated by ``fields`` (created if absent).
 
@@ -117,7 +123,14 @@ def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
         if ob is None:
             pos = _section_end(spec.text, "controllers")
             assert pos is not None
-            out = "".join(old_lines[:pos] + new_lines[nb[0]:nb[1]] + old_lines[pos:])
+            # blank and comment lines at the end of the section belong to what follows it
+            # (ruamel moves them after the new entry): insert before them, copy them once
+            while pos > 0 and _is_filler(old_lines[pos - 1]):
+                pos -= 1
+            end = nb[1]
+            while end > nb[0] + 1 and _is_filler(new_lines[end - 1]):
+                end -= 1
+            out = "".join(old_lines[:pos] + new_lines[nb[0]:end] + old_lines[pos:])
         else:
             out = "".join(old_lines[:ob[0]] + new_lines[nb[0]:nb[1]] + old_lines[ob[1]:])
     if not out.endswith("\n"):
@@ -129,7 +142,7 @@ def spec_diff(spec: Spec, text: str) -> str:
     """Unified diff from the spec's current text to ``text`` (empty when they are equal)."""
     import difflib
 
-    name = str(spec.path)
+    name = str(spec.path).lstrip("/")
     return "".join(difflib.unified_diff(spec.text.splitlines(keepends=True),
                                         text.splitlines(keepends=True),
                                         fromfile=f"a/{name}", tofile=f"b/{name}"))

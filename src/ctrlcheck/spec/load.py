@@ -467,6 +467,9 @@ class _Checker:
         except TypeError:
             self.fail(path, f"expected a number or a parameter expression, found {value!r}")
             return None
+        if not np.isfinite(v):
+            self.fail(path, f"every number must be finite (found {v} from {value!r})")
+            return None
         if positive and not v > 0:
             self.fail(path, f"must be > 0 (got {v:g})")
         if nonnegative and not v >= 0:

@@ -9,9 +9,9 @@ and the control law (`codegen`), so a 10 s run at 1 kHz takes milliseconds
 and `simulate_batch` runs a thousand parameter samples in a second or two.
 """
 
-from ctrlcheck.simulate.batch import BatchResult, simulate_batch
+from ctrlcheck.simulate.batch import BatchResult, GainBatchResult, simulate_batch, simulate_gains
 from ctrlcheck.simulate.core import Measurement, Status, Trajectory, prepare, simulate
 from ctrlcheck.simulate.metrics import Metrics, compute_metrics
 
-__all__ = ["BatchResult", "Measurement", "Metrics", "Status", "Trajectory", "compute_metrics",
-           "prepare", "simulate", "simulate_batch"]
+__all__ = ["BatchResult", "GainBatchResult", "Measurement", "Metrics", "Status", "Trajectory",
+           "compute_metrics", "prepare", "simulate", "simulate_batch", "simulate_gains"]

@@ -222,4 +222,157 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         simulate_s=wall)
 
 
-__all__ = ["BatchResult", "sample_parameters", "simulate_batch"]
+@dataclass(frozen=True)
+class GainBatchResult:
+    """Indices of runs of one task for many controller gains (and plant parameter values).
+
+    Row ``g * len(params) + s`` is gain set ``g`` on parameter set ``s``.
+    """
+
+    coordinates: tuple[str, ...]
+    inputs: tuple[str, ...]
+    gain_count: int
+    param_count: int
+    l2_rad: Array
+    settling_time: Array
+    overshoot: Array
+    steady_state_error: Array
+    peak_effort: Array
+    peak_command: Array
+    itae: Array
+    status: tuple[Status, ...]
+    limits: Array
+    duration: float
+    sample_time: float
+    substeps: int
+    simulate_s: float
+
+
+def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
+                   gains: Sequence[Mapping[str, Any]], *,
+                   params: Sequence[Mapping[str, float]] | None = None,
+                   substeps: int | None = None, tol: float = DEFAULT_TOL,
+                   friction: FrictionMode = "full", measurement: Measurement | None = None,
+                   threads: int | None = None) -> GainBatchResult:
+    """Simulate the spec's task with many gain sets of one PD / PID / hyperbolic-PID law.
+
+    Parameters
+    ----------
+    controller
+        The law whose structure is kept (kind, gravity compensation, anti-windup,
+        sample time): a controller name of the spec or a schema object.
+    gains
+        One mapping per run with ``Kp``, ``Kv`` (n x n), optionally ``Ki`` (n x n)
+        and ``alpha`` (hyperbolic PID).
+    params
+        Values of base parameters of the simulated plant, one mapping per parameter
+        set (default: the nominal plant only); the controller keeps the nominal model.
+    substeps
+        RK4 substeps per period (default: chosen by step halving for the first gain
+        set on the nominal plant).
+    Other parameters
+        As in `ctrlcheck.simulate.simulate`.
+
+    Returns
+    -------
+    GainBatchResult
+        Per run: the indices of `ctrlcheck.simulate.Metrics`, the peak command
+        max_k |u_cmd,k| per input (before saturation) and ITAE = Σ_i ∫ t |q̃_i| dt.
+    """
+    from dataclasses import replace
+
+    setup = prepare(plant, spec, controller, friction=friction, measurement=measurement)
+    law0 = setup.law
+    if law0.kind not in {"pd", "pid", "pid_tanh"}:
+        raise UsageError(f"simulate_gains needs a pd, pid or pid_tanh law; found {law0.kind}")
+    n, m = plant.n, plant.m
+    mu = max(m, 1)
+
+    def law_of(g: Mapping[str, Any]) -> Any:
+        Kp = np.asarray(g["Kp"], float)
+        Kv = np.asarray(g["Kv"], float)
+        Ki = np.asarray(g.get("Ki", np.zeros((n, n))), float)
+        ki, kv = np.diag(Ki), np.diag(Kv)
+        Tt = np.where(ki > 0, np.sqrt(np.where(ki > 0, kv / np.where(ki > 0, ki, 1.0), 1.0)),
+                      1.0)
+        return replace(law0, Kp=Kp, Kv=Kv, Ki=Ki, Tt=Tt,
+                       alpha=float(g.get("alpha", law0.alpha)))
+
+    laws = [law_of(g) for g in gains]
+    order = [str(s) for s in plant.symbolic.params]
+    psets = list(params) if params else [{}]
+    P = np.tile(setup.p, (len(psets), 1))
+    for r, ps in enumerate(psets):
+        for k, v in ps.items():
+            if k not in order:
+                raise UsageError(f"params: {k!r} is not a base parameter of {plant.name}")
+            P[r, order.index(k)] = float(v)
+    if substeps is None:
+        _, substeps, _, _ = _integrate(replace(setup, law=laws[0]) if laws else setup,
+                                       substeps=None, max_step=DEFAULT_MAX_STEP, tol=tol,
+                                       estimate_error=False)
+    G, S = len(laws), len(psets)
+    B = G * S
+    out = {"l2": np.zeros((B, 1)), "ts": np.zeros((B, n)), "os": np.zeros((B, n)),
+           "sse": np.zeros((B, n)), "peak": np.zeros((B, mu)), "cmd": np.zeros((B, mu)),
+           "rms": np.zeros((B, mu)), "sat": np.zeros((B, mu)), "tilt": np.zeros((B, 2)),
+           "itae": np.zeros(B), "status": np.zeros(B, dtype=np.int64)}
+    mod = setup.mod
+    n_all = len(plant.all_coordinates)
+    frictions = [_friction(mod, np.ascontiguousarray(P[s]), n_all, setup.fmode)
+                 for s in range(S)]
+    limits = []
+    for s in range(S):
+        lim = np.zeros(mu)
+        mod.limits_all(np.ascontiguousarray(P[s]), lim)
+        limits.append(lim)
+    t = np.arange(setup.nsamp + 1) * setup.h
+
+    def one(b: int) -> None:
+        g, s = divmod(b, S)
+        args = replace(setup, law=laws[g]).args(substeps)
+        p = np.ascontiguousarray(P[s])
+        visc, coul, stat = frictions[s]
+        lim = limits[s]
+        rows = setup.nsamp + 1
+        tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
+        tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
+        stats = np.zeros(5)
+        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, tq, tqd, tu,
+                     tuc, stats)
+        k = int(stats[1]) + 1
+        e = np.zeros((k, n))
+        mod.errors(tq, setup.qref, k, e)
+        if k >= 2:
+            mod.indices(setup.h, e, tu, tuc, lim, setup.unactuated, k, out["l2"][b],
+                        out["ts"][b], out["os"][b], out["sse"][b], out["peak"][b],
+                        out["rms"][b], out["sat"][b], out["tilt"][b])
+            out["cmd"][b] = np.abs(tuc[:k - 1]).max(axis=0)
+            w = t[:k, None] * np.abs(e)
+            out["itae"][b] = float(np.sum(0.5 * setup.h * (w[1:] + w[:-1])))
+        else:
+            out["l2"][b] = math.nan
+            out["itae"][b] = math.nan
+        out["status"][b] = st
+
+    t0 = time.perf_counter()
+    workers = max(1, min(B, os.cpu_count() or 1)) if threads is None else threads
+    if workers == 1 or B == 1:
+        for b in range(B):
+            one(b)
+    else:
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            list(pool.map(one, range(B)))
+    wall = time.perf_counter() - t0
+    return GainBatchResult(
+        coordinates=plant.coordinates, inputs=plant.inputs, gain_count=G, param_count=S,
+        l2_rad=out["l2"][:, 0], settling_time=out["ts"], overshoot=out["os"],
+        steady_state_error=out["sse"], peak_effort=out["peak"][:, :m],
+        peak_command=out["cmd"][:, :m], itae=out["itae"],
+        status=tuple(_STATUS[int(x)] for x in out["status"]),
+        limits=np.array(limits)[:, :m], duration=setup.nsamp * setup.h,
+        sample_time=setup.h, substeps=int(substeps), simulate_s=wall)
+
+
+__all__ = ["BatchResult", "GainBatchResult", "sample_parameters", "simulate_batch",
+           "simulate_gains"]

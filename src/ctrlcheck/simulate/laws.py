@@ -184,7 +184,9 @@ def _state_feedback(plant: Plant, spec: Spec, name: str, c: StateFeedback,
         K = spec.matrix(base + ("K",), c.K)
         names = tuple(c.states) if c.states is not None else ss.states
     else:
-        K, names = _design(spec, name, c, ss, h)
+        lim = dict(zip(plant.inputs, np.asarray(plant.input_limits, float), strict=True))
+        K, names = _design(spec, name, c, ss, h,
+                           np.array([lim.get(u, np.nan) for u in ss.inputs], float))
     n = plant.n
     if K.shape[0] != plant.m:
         raise spec.error(base + ("K",), f"K has {K.shape[0]} rows; the plant has {plant.m} "
@@ -217,41 +219,11 @@ def _state_feedback(plant: Plant, spec: Spec, name: str, c: StateFeedback,
                details={"K": Kx.tolist(), "states": list(ss.states)})
 
 
-def _design(spec: Spec, name: str, c: StateFeedback, ss: StateSpace, h: float | None
-            ) -> tuple[Array, tuple[str, ...]]:
+def _design(spec: Spec, name: str, c: StateFeedback, ss: StateSpace, h: float | None,
+            limits: Array | None = None) -> tuple[Array, tuple[str, ...]]:
     """K from the controller's ``design:`` block (same rules as ``ctrlcheck tune``)."""
-    from ctrlcheck.synthesize import design_dlqr, design_lqr, place_poles
+    from ctrlcheck.synthesize.spec_design import design_from_spec
 
-    base: tuple[str | int, ...] = ("controllers", name, "design")
-    d = c.design
-    assert d is not None
-    if d.coordinates == "outputs" or (d.coordinates == "auto" and ss.T is not None):
-        ss = ss.in_output_coordinates()
-
-    def weights(key: str, value: Any) -> Any:
-        if value is None:
-            return None
-        if isinstance(value, list):
-            if value and isinstance(value[0], list):
-                return np.array([[spec.value(base + (key, i, j), v) for j, v in enumerate(r)]
-                                 for i, r in enumerate(value)])
-            return np.diag([spec.value(base + (key, i), v) for i, v in enumerate(value)])
-        return spec.value(base + (key,), value)
-
-    if d.method == "lqr":
-        des = design_lqr(ss, Q=weights("Q", d.Q), R=weights("R", d.R), per_block=d.per_block)
-    elif d.method == "dlqr":
-        if h is None:
-            raise spec.error(("controllers", name), "a dlqr design needs the controller's "
-                             "sample_time")
-        des = design_dlqr(ss, sample_time=h, Q=weights("Q", d.Q), R=weights("R", d.R),
-                          per_block=d.per_block)
-    else:
-        if d.poles is None:
-            raise spec.error(base, "method place needs `poles:`")
-        poles = [complex(spec.value(base + ("poles", i, 0), p[0]),
-                         spec.value(base + ("poles", i, 1), p[1])) if isinstance(p, list)
-                 else complex(spec.value(base + ("poles", i), p))
-                 for i, p in enumerate(d.poles)]
-        des = place_poles(ss, poles)
+    des = design_from_spec(spec, name, ss, sample_time=h, input_limits=limits)
     return np.asarray(des.K, float), tuple(des.states)
+

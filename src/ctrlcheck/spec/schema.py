@@ -169,6 +169,20 @@ class OperatingPoint(Strict):
     description: str | None = None
 
 
+class Bryson(Strict):
+    """LQR weights by Bryson's rule: Q_ii = 1/x_i,max², R_jj = 1/u_j,max² (inputs: the limits)."""
+
+    max_state: dict[Ident, Expr]
+    max_input: dict[Ident, Expr] | None = None
+
+
+class PoleRequirement(Strict):
+    """Pole placement from a damping ratio and a closed-loop bandwidth (rad/s)."""
+
+    damping: Expr
+    bandwidth: Expr
+
+
 class Design(Strict):
     """How `ctrlcheck tune` designs a state-feedback controller."""
 
@@ -178,6 +192,23 @@ class Design(Strict):
     poles: list[Expr | Annotated[list[Expr], Field(min_length=2, max_length=2)]] | None = None
     coordinates: Literal["auto", "q", "outputs"] = "auto"
     per_block: bool = True
+    bryson: Bryson | None = None
+    place: PoleRequirement | None = None
+    #: version of ctrlcheck that wrote the gain (provenance, written by ``tune --write``)
+    ctrlcheck: str | None = None
+
+
+class PIDTuning(Strict):
+    """How `ctrlcheck tune` made a PD / PID gain set (provenance, written by ``--write``)."""
+
+    method: Literal["performance", "conditions"] = "performance"
+    objective: str | None = None
+    constraints: Literal["certified", "local"] | None = None
+    robust: bool = False
+    seed: int | None = None
+    rule: str | None = None
+    ctrlcheck: str | None = None
+    note: str | None = None
 
 
 class StateFeedback(Strict):
@@ -197,6 +228,7 @@ class _PDBase(Strict):
     Kv: list[Expr] | list[list[Expr]]
     gravity_compensation: bool = True
     sample_time: Expr | None = None
+    design: PIDTuning | None = None
     note: str | None = None
 
 

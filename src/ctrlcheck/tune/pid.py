@@ -1,0 +1,491 @@
+"""Performance tuning of PD / PID / hyperbolic-PID gains on the nonlinear sampled loop.
+
+The objective (a weighted sum of indices, `ctrlcheck.tune.objective`) is measured on
+the simulation of the spec's task as the hardware runs it (`simulate_gains`: zero-order
+hold, saturation, Coulomb and static friction), worst over the vertices of the
+parameters' ``range:`` box with ``robust``. It is minimized subject to
+
+* the certified tuning conditions of `ctrlcheck.verify.pid_conditions.check_pid` that
+  apply to the law (``constraints="certified"``; for the hyperbolic PID, Pérez Méndez
+  2022 proves none, so only the gains, α and the linearization are required), or the
+  local stability of the closed loop linearized at q_d only (``constraints="local"``);
+* the peak command within the effort limits at every sample, max_k |u_cmd,j,k| <= u_max,j;
+* diagonal positive gains (the search space).
+
+The search is scipy's differential evolution (fixed seed, a population evaluated per
+batch of simulations) followed by a Nelder-Mead polish, both on log10 of the gains.
+Constraints enter as a penalty that ranks every feasible point before every infeasible
+one. The region-of-attraction condition (``task_in_region``), the expensive one, is
+evaluated only for a point that would become the best so far, so the best point
+returned has passed every condition.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import differential_evolution, minimize
+
+from ctrlcheck.errors import UsageError
+from ctrlcheck.model import Plant
+from ctrlcheck.simulate import GainBatchResult, Status, simulate_gains
+from ctrlcheck.spec import Spec
+from ctrlcheck.spec.schema import PD, PID, PIDTanh
+from ctrlcheck.verify.pid_conditions import (
+    Constants,
+    Gains,
+    StepTask,
+    check_pid,
+    controller_gains,
+    model_constants,
+    step_task,
+)
+from ctrlcheck.verify.result import CheckResult, Verdict
+from ctrlcheck.tune.objective import INDICES, Objective
+
+Array = NDArray[np.float64]
+Kind = Literal["pd", "pid", "pid_tanh"]
+ConstraintMode = Literal["certified", "local"]
+
+#: checks that do not depend on the gains (reported, never constraints)
+_GAIN_FREE = {"friction_model"}
+#: conditions Pérez Méndez 2022, §3.5.2 does not prove for the hyperbolic PID (always
+#: inconclusive): not applicable, so not constraints
+_TANH_UNPROVED = {"kp_condition", "kv_condition", "lyapunov_decrease", "task_in_region"}
+#: the only conditions of ``constraints="local"``
+_LOCAL = {"gains_positive_definite", "local_linearization"}
+#: checks that need the step (expensive or covered by the simulation during the search)
+_TASK_CHECKS = {"task_in_region", "initial_torque"}
+_INFEASIBLE = 1e6
+_FAILED_RUN = 1e8
+MAX_VERTICES = 256
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """One gain set: its indices (worst over the vertices), conditions and objective."""
+
+    gains: Gains
+    indices: dict[str, float]
+    per_coordinate: dict[str, list[float]]
+    objective: float
+    conditions: tuple[CheckResult, ...]
+    violation: float
+    ok: bool
+
+    @property
+    def feasible(self) -> bool:
+        """Every constraint holds and every run finished."""
+        return self.ok and self.violation == 0.0
+
+
+@dataclass(frozen=True)
+class PerformanceDesign:
+    """The outcome of `tune_performance`."""
+
+    kind: Kind
+    controller: str
+    objective: Objective
+    constraints: ConstraintMode
+    robust: bool
+    seed: int
+    best: Evaluation
+    baseline: Evaluation | None
+    vertices: tuple[dict[str, float], ...]
+    evaluations: int
+    generations: int
+    wall_s: float
+    simulate_s: float
+    substeps: int
+    sample_time: float
+    duration: float
+    bounds: dict[str, tuple[list[float], list[float]]]
+    archive: tuple[tuple[dict[str, float], bool], ...] = field(default=(), repr=False)
+
+
+def _template(spec: Spec, plant: Plant, kind: Kind, name: str) -> PD | PID | PIDTanh:
+    """The spec's controller ``name`` if it has this kind, else a default one of that kind."""
+    c = spec.model.controllers.get(name)
+    if c is not None and c.kind == kind:
+        assert isinstance(c, PD | PID | PIDTanh)
+        return c
+    h: Any = None
+    for other in spec.model.controllers.values():
+        if isinstance(other, PD | PID | PIDTanh) and other.sample_time is not None:
+            h = other.sample_time
+            break
+    one = [1.0] * plant.n
+    if kind == "pd":
+        return PD(kind="pd", Kp=one, Kv=one, sample_time=h)
+    if kind == "pid":
+        return PID(kind="pid", Kp=one, Kv=one, Ki=one, sample_time=h)
+    return PIDTanh(kind="pid_tanh", Kp=one, Kv=one, Ki=one, sample_time=h)
+
+
+def vertices(spec: Spec, plant: Plant) -> tuple[dict[str, float], ...]:
+    """Every corner of the box of the base parameters' ``range:`` (sorted by name)."""
+    base = {str(s) for s in plant.symbolic.params}
+    rng = {k: v for k, v in sorted(spec.ranges.items()) if k in base}
+    if not rng:
+        raise UsageError(f"{spec.path}: --robust needs parameter ranges; declare some as "
+                         "`name: {value: ..., range: [lo, hi]}`")
+    if 2 ** len(rng) > MAX_VERTICES:
+        raise UsageError(f"--robust: {len(rng)} uncertain parameters give {2 ** len(rng)} "
+                         f"vertices (at most {MAX_VERTICES})")
+    names = list(rng)
+    return tuple({k: float(v) for k, v in zip(names, combo, strict=True)}
+                 for combo in itertools.product(*(rng[k] for k in names)))
+
+
+class _Problem:
+    """Search space, simulation and constraints of one tuning run."""
+
+    def __init__(self, spec: Spec, plant: Plant, *, kind: Kind, controller: str,
+                 objective: Objective, constraints: ConstraintMode, robust: bool,
+                 threads: int | None) -> None:
+        self.spec, self.plant, self.kind, self.name = spec, plant, kind, controller
+        self.objective, self.constraints = objective, constraints
+        self.template = _template(spec, plant, kind, controller)
+        self.gc = bool(self.template.gravity_compensation)
+        self.vertices: tuple[dict[str, float], ...] = vertices(spec, plant) if robust else ()
+        self.threads = threads
+        task = step_task(spec, plant.coordinates)
+        if task is None:
+            raise UsageError(f"{spec.path}: performance tuning needs a set-point `task:` "
+                             "(initial, constant target, duration)")
+        self.task: StepTask = task
+        self.step = task.q_d - task.q0
+        n = plant.n
+        needs = kind == "pid" or not self.gc
+        self.constants: Constants = (model_constants(plant) if needs and constraints ==
+                                     "certified" else Constants.unavailable("not needed"))
+        lim = np.asarray(plant.input_limits, float)
+        self.limits = lim
+        spec_kp = np.ones(n)
+        c = spec.model.controllers.get(controller)
+        if isinstance(c, PD | PID | PIDTanh) and c.kind == kind:
+            spec_kp = np.diag(controller_gains(spec, controller, n).Kp)
+        # the command at t = 0 is Kp q̃(0) (+ g): Kp above limit/|step| starts saturated
+        e0 = np.maximum(np.abs(self.step), 0.1)
+        hi = np.where(np.isfinite(lim), lim / (1.0 if kind == "pid_tanh" else e0),
+                      100 * np.maximum(spec_kp, 1.0))
+        self.kp_hi = hi
+        lo_parts = [hi / 1e3, hi / 1e4]
+        hi_parts = [hi, hi]
+        self.labels = [f"Kp_{c}" for c in plant.coordinates] + \
+            [f"Kv_{c}" for c in plant.coordinates]
+        if kind != "pd":
+            lo_parts.append(hi / 1e4)
+            hi_parts.append(10 * hi)
+            self.labels += [f"Ki_{c}" for c in plant.coordinates]
+        lo = np.concatenate(lo_parts)
+        up = np.concatenate(hi_parts)
+        if kind == "pid_tanh":
+            lo, up = np.append(lo, 0.5), np.append(up, 50.0)
+            self.labels.append("alpha")
+        self.lo, self.up = np.log10(lo), np.log10(up)
+        self.evaluations = 0
+        self.simulate_s = 0.0
+        self.substeps: int | None = None
+        self.best_f = math.inf
+        self.best: Evaluation | None = None
+        self.archive: list[tuple[dict[str, float], bool]] = []
+        self.meta: GainBatchResult | None = None
+
+    # --- gains ------------------------------------------------------------------------
+    def gains_of(self, x: Array) -> Gains:
+        n = self.plant.n
+        v = 10.0 ** np.asarray(x, float)
+        Kp, Kv = np.diag(v[:n]), np.diag(v[n:2 * n])
+        Ki = np.diag(v[2 * n:3 * n]) if self.kind != "pd" else None
+        alpha = float(v[3 * n]) if self.kind == "pid_tanh" else None
+        return Gains(self.name, self.kind, Kp, Kv, Ki, alpha, None, self.gc)
+
+    @staticmethod
+    def x_of(g: Gains) -> Array:
+        parts = [np.diag(g.Kp), np.diag(g.Kv)]
+        if g.Ki is not None:
+            parts.append(np.diag(g.Ki))
+        if g.alpha is not None:
+            parts.append(np.array([g.alpha]))
+        return np.log10(np.concatenate(parts))
+
+    # --- conditions --------------------------------------------------------------------
+    def _applies(self, check_id: str) -> bool:
+        short = check_id.rsplit(".", 1)[-1]
+        if short in _GAIN_FREE:
+            return False
+        if self.kind == "pid_tanh" and short in _TANH_UNPROVED:
+            return False
+        if self.constraints == "local":
+            return short in _LOCAL
+        return True
+
+    def conditions(self, g: Gains, *, full: bool) -> tuple[list[CheckResult], float]:
+        res = check_pid(self.plant, g, self.constants, task=self.task if full else None)
+        viol = 0.0
+        for r in res:
+            if not self._applies(r.check_id):
+                continue
+            if not full and r.check_id.rsplit(".", 1)[-1] in _TASK_CHECKS:
+                continue
+            if r.verdict is Verdict.PASS:
+                continue
+            m = r.margin if r.margin is not None and math.isfinite(r.margin) else -1.0
+            scale = max(abs(r.bound) if math.isfinite(r.bound) else 0.0,
+                        abs(r.measured) if math.isfinite(r.measured) else 0.0, 1e-9)
+            viol += max(1e-6, -m / scale) if m <= 0 or r.verdict is not Verdict.PASS else 0.0
+        return res, viol
+
+    # --- simulation and indices -------------------------------------------------------
+    def indices(self, res: GainBatchResult) -> list[tuple[dict[str, float], dict[str, list[float]],
+                                                           bool]]:
+        S = res.param_count
+        T = res.duration
+        band = 0.02 * np.abs(self.step)
+        has_step = np.abs(self.step) > 0
+        lim = self.limits
+        out = []
+        for gi in range(res.gain_count):
+            rows = slice(gi * S, (gi + 1) * S)
+            ok = all(s is Status.OK for s in res.status[rows])
+            ts = res.settling_time[rows].copy()
+            sse = np.abs(res.steady_state_error[rows])
+            not_settled = has_step[None, :] & ~np.isfinite(ts)
+            ts = np.where(not_settled,
+                          T * (1 + sse / np.where(band > 0, band, 1.0)), ts)
+            ts = np.where(has_step[None, :], ts, 0.0)
+            os_ = np.where(has_step[None, :], np.nan_to_num(res.overshoot[rows]), 0.0)
+            cmd = res.peak_command[rows]
+            ratio = np.where(np.isfinite(lim), cmd / np.where(np.isfinite(lim), lim, 1.0), cmd)
+            per = {"settling": ts.max(axis=0).tolist(), "overshoot": os_.max(axis=0).tolist(),
+                   "sse": sse.max(axis=0).tolist(), "effort": ratio.max(axis=0).tolist(),
+                   "peak_command": cmd.max(axis=0).tolist(),
+                   "peak_effort": res.peak_effort[rows].max(axis=0).tolist()}
+            vals = {"l2": float(np.max(res.l2_rad[rows])), "settling": float(ts.max()),
+                    "overshoot": float(os_.max()), "sse": float(sse.max()),
+                    "effort": float(ratio.max()), "itae": float(np.max(res.itae[rows]))}
+            ok = ok and all(math.isfinite(v) for v in vals.values())
+            out.append((vals, per, ok))
+        return out
+
+    def simulate(self, gains: Sequence[Gains]) -> GainBatchResult:
+        mats = []
+        for g in gains:
+            d: dict[str, Any] = {"Kp": g.Kp, "Kv": g.Kv}
+            if g.Ki is not None:
+                d["Ki"] = g.Ki
+            if g.alpha is not None:
+                d["alpha"] = g.alpha
+            mats.append(d)
+        res = simulate_gains(self.plant, self.spec, self.template, mats,
+                             params=list(self.vertices) or None, substeps=self.substeps,
+                             threads=self.threads)
+        self.substeps = res.substeps
+        self.meta = res
+        self.simulate_s += res.simulate_s
+        self.evaluations += len(gains)
+        return res
+
+    def evaluate(self, gains: Sequence[Gains], *, full: bool = False,
+                 track: bool = True) -> list[Evaluation]:
+        res = self.simulate(gains)
+        out: list[Evaluation] = []
+        for g, (vals, per, ok) in zip(gains, self.indices(res), strict=True):
+            conds, viol = self.conditions(g, full=full)
+            viol += max(0.0, vals["effort"] - 1.0) if np.isfinite(self.limits).any() else 0.0
+            f = float(self.objective.value({k: np.array(vals[k]) for k in INDICES}))
+            out.append(Evaluation(g, vals, per, f, tuple(conds), viol, ok))
+        if track:
+            self._track(out)
+        return out
+
+    def penalized(self, e: Evaluation) -> float:
+        if not e.ok or not math.isfinite(e.objective):
+            return _FAILED_RUN
+        if e.violation > 0:
+            return _INFEASIBLE * (1.0 + e.violation)
+        return e.objective
+
+    def _track(self, evs: list[Evaluation]) -> None:
+        """Check the task conditions of points that would become the best (lazily)."""
+        for e in evs:
+            self.archive.append(({**e.indices}, e.feasible))
+        order = sorted(range(len(evs)), key=lambda i: self.penalized(evs[i]))
+        for i in order:
+            e = evs[i]
+            if not e.feasible or e.objective >= self.best_f:
+                break
+            conds, viol = self.conditions(e.gains, full=True)
+            viol += max(0.0, e.indices["effort"] - 1.0) if np.isfinite(self.limits).any() \
+                else 0.0
+            full = Evaluation(e.gains, e.indices, e.per_coordinate, e.objective, tuple(conds),
+                              viol, e.ok)
+            evs[i] = full
+            if full.feasible:
+                self.best_f, self.best = e.objective, full
+                break
+
+    def values(self, X: Array) -> Array:
+        """Penalized objective of each column of X (D x S), as scipy's vectorized DE wants."""
+        X = np.atleast_2d(np.asarray(X, float))
+        if X.shape[0] != len(self.lo):
+            X = X.T
+        gains = [self.gains_of(X[:, j]) for j in range(X.shape[1])]
+        evs = self.evaluate(gains)
+        return np.array([self.penalized(e) for e in evs])
+
+
+def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objective,
+                     controller: str | None = None, constraints: ConstraintMode = "certified",
+                     robust: bool = False, seed: int = 0, maxiter: int = 40,
+                     popsize: int = 8, polish: bool = True, threads: int | None = None,
+                     progress: Callable[[int, int], None] | None = None) -> PerformanceDesign:
+    """Minimize ``objective`` over diagonal positive gains subject to the certified conditions.
+
+    Parameters
+    ----------
+    spec, plant
+        The spec (its ``task:`` is the step) and its derived model.
+    kind
+        ``pd``, ``pid`` (Pérez Méndez 2022, eq. (3.43)) or ``pid_tanh`` (eq. (3.57)).
+    objective
+        `ctrlcheck.tune.objective.parse_objective` output.
+    controller
+        Name of the spec's controller whose structure (gravity compensation,
+        anti-windup, sample time) is kept and whose gains are the baseline
+        (default: ``kind``).
+    constraints
+        ``certified``: every condition of `check_pid` that applies to the law;
+        ``local``: gains positive definite and the linearization at q_d Hurwitz.
+    robust
+        Objective and simulated constraints worst over the vertices of the
+        parameters' ``range:`` box.
+    seed, maxiter, popsize
+        Differential evolution settings (scipy.optimize.differential_evolution).
+    polish
+        Refine the best point with Nelder-Mead.
+    progress
+        Called as ``progress(done, total)`` after each generation.
+
+    Returns
+    -------
+    PerformanceDesign
+        The best feasible gains (``best.feasible`` is False when none was found).
+    """
+    t0 = time.perf_counter()
+    name = controller or kind
+    prob = _Problem(spec, plant, kind=kind, controller=name, objective=objective,
+                    constraints=constraints, robust=robust, threads=threads)
+    baseline = None
+    c = spec.model.controllers.get(name)
+    if isinstance(c, PD | PID | PIDTanh) and c.kind == kind:
+        g0 = controller_gains(spec, name, plant.n)
+        baseline = prob.evaluate([g0], full=True, track=False)[0]
+    # substeps from the spec's gains (or the middle of the box) on the nominal plant
+    prob.simulate([prob.gains_of(0.5 * (prob.lo + prob.up))]) if baseline is None else None
+    bounds = list(zip(prob.lo, prob.up, strict=True))
+    total = maxiter + (1 if polish else 0)
+    gen = [0]
+
+    def cb(*_a: Any, **_k: Any) -> None:
+        gen[0] += 1
+        if progress is not None:
+            progress(gen[0], total)
+
+    res = differential_evolution(prob.values, bounds, seed=seed, maxiter=maxiter,
+                                 popsize=popsize, tol=1e-3, mutation=(0.5, 1.0),
+                                 recombination=0.7, init="sobol", polish=False,
+                                 updating="deferred", vectorized=True, callback=cb)
+    if polish:
+        x0 = prob.x_of(prob.best.gains) if prob.best is not None else np.asarray(res.x)
+
+        def f1(x: Array) -> float:
+            x = np.clip(x, prob.lo, prob.up)
+            return float(prob.values(x.reshape(-1, 1))[0])
+
+        minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
+                 options={"maxfev": 60 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
+        if progress is not None:
+            progress(total, total)
+    best = prob.best
+    if best is None:  # nothing feasible: report the least infeasible point
+        g = prob.gains_of(np.asarray(res.x))
+        best = prob.evaluate([g], full=True, track=False)[0]
+    return PerformanceDesign(
+        kind=kind, controller=name, objective=objective, constraints=constraints,
+        robust=robust, seed=seed, best=best, baseline=baseline, vertices=prob.vertices,
+        evaluations=prob.evaluations, generations=gen[0], wall_s=time.perf_counter() - t0,
+        simulate_s=prob.simulate_s, substeps=int(prob.substeps or 0),
+        sample_time=prob.meta.sample_time if prob.meta else math.nan,
+        duration=prob.meta.duration if prob.meta else math.nan,
+        bounds={lab: ([float(10 ** lo)], [float(10 ** up)])
+                for lab, lo, up in zip(prob.labels, prob.lo, prob.up, strict=True)},
+        archive=tuple(prob.archive))
+
+
+def gains_fields(g: Gains) -> dict[str, Any]:
+    """The spec fields of a gain set (diagonals, 6 significant digits)."""
+    def diag(K: Array) -> list[float]:
+        return [float(f"{v:.6g}") for v in np.diag(K)]
+
+    out: dict[str, Any] = {"Kp": diag(g.Kp), "Kv": diag(g.Kv)}
+    if g.Ki is not None:
+        out["Ki"] = diag(g.Ki)
+    if g.alpha is not None:
+        out["alpha"] = float(f"{g.alpha:.6g}")
+    return out
+
+
+def rounded(g: Gains) -> Gains:
+    """The gains as `gains_fields` writes them (what a spec written with --write holds)."""
+    f = gains_fields(g)
+    return Gains(g.name, g.kind, np.diag(f["Kp"]), np.diag(f["Kv"]),
+                 np.diag(f["Ki"]) if "Ki" in f else None, f.get("alpha"), g.lyapunov_alpha,
+                 g.gravity_compensation)
+
+
+def summary(d: PerformanceDesign) -> dict[str, Any]:
+    """JSON-ready summary of a design."""
+    def ev(e: Evaluation | None) -> Any:
+        if e is None:
+            return None
+        return {"gains": gains_fields(e.gains), "objective": e.objective,
+                "indices": e.indices, "per_coordinate": e.per_coordinate,
+                "feasible": e.feasible, "violation": e.violation,
+                "conditions": [r.to_dict() for r in e.conditions]}
+
+    return {"kind": d.kind, "controller": d.controller, "objective": d.objective.text,
+            "constraints": d.constraints, "robust": d.robust, "seed": d.seed,
+            "vertices": list(d.vertices), "evaluations": d.evaluations,
+            "generations": d.generations, "sample_time": d.sample_time,
+            "duration": d.duration, "substeps": d.substeps,
+            "tuned": ev(d.best), "baseline": ev(d.baseline),
+            "timing": {"wall_s": d.wall_s, "simulate_s": d.simulate_s}}
+
+
+def applicable(d: PerformanceDesign, r: CheckResult) -> bool:
+    """Whether a condition of the result was a constraint of the design."""
+    short = r.check_id.rsplit(".", 1)[-1]
+    if short in _GAIN_FREE:
+        return False
+    if d.kind == "pid_tanh" and short in _TANH_UNPROVED:
+        return False
+    return d.constraints != "local" or short in _LOCAL
+
+
+def values_of(evs: Sequence[Evaluation], name: str) -> Array:
+    """One index over several evaluations."""
+    return np.array([e.indices[name] for e in evs])
+
+
+__all__ = ["Evaluation", "PerformanceDesign", "applicable", "gains_fields", "rounded",
+           "summary", "tune_performance", "values_of", "vertices"]
+

@@ -86,7 +86,26 @@ def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
         entry = CommentedMap()
         ctrls[name] = entry
     for key, value in fields.items():
-        if isinstance(value, list) and value and isinstance(value[0], list):
+        if isinstance(value, Mapping):
+            # a nested mapping (``design:``) is merged into the existing one so its
+            # comments stay; a None value removes that key; new mappings are flow style
+            sub = entry.get(key)
+            if not isinstance(sub, CommentedMap):
+                sub = CommentedMap()
+                sub.fa.set_flow_style()
+                entry[key] = sub
+            for k, v in value.items():
+                if v is None:
+                    sub.pop(k, None)
+                elif isinstance(v, list):
+                    seq = CommentedSeq(v)
+                    seq.fa.set_flow_style()
+                    sub[k] = seq
+                else:
+                    sub[k] = v
+        elif value is None:
+            entry.pop(key, None)
+        elif isinstance(value, list) and value and isinstance(value[0], list):
             seq = CommentedSeq()
             for row in value:
                 r = CommentedSeq(row)
@@ -122,6 +141,18 @@ def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
     if not out.endswith("\n"):
         out += "\n"
     return out
+
+
+def controller_diff(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
+    """Unified diff of the edit `write_controller` would make (validated, nothing written)."""
+    import difflib
+
+    text = update_controller(spec, name, fields)
+    load_spec_text(text, path=spec.path)
+    path = str(spec.path)
+    return "".join(difflib.unified_diff(spec.text.splitlines(keepends=True),
+                                        text.splitlines(keepends=True),
+                                        fromfile=f"a/{path}", tofile=f"b/{path}"))
 
 
 def write_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:

@@ -251,7 +251,9 @@ class GainBatchResult:
 def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
                    gains: Sequence[Mapping[str, Any]], *,
                    params: Sequence[Mapping[str, float]] | None = None,
+                   friction_scale: Sequence[float] | None = None,
                    substeps: int | None = None, tol: float = DEFAULT_TOL,
+                   max_step: float = DEFAULT_MAX_STEP,
                    friction: FrictionMode = "full", measurement: Measurement | None = None,
                    threads: int | None = None) -> GainBatchResult:
     """Simulate the spec's task with many gain sets of one PD / PID / hyperbolic-PID law.
@@ -267,6 +269,10 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
     params
         Values of base parameters of the simulated plant, one mapping per parameter
         set (default: the nominal plant only); the controller keeps the nominal model.
+    friction_scale
+        Factors applied to the Coulomb and static friction of every parameter set
+        (default: 1 only); each factor is one more case per parameter set. Row
+        ``g * S + s * F + f`` is gain set g, parameter set s, factor f.
     substeps
         RK4 substeps per period (default: chosen by step halving for the first gain
         set on the nominal plant).
@@ -300,7 +306,10 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
 
     laws = [law_of(g) for g in gains]
     order = [str(s) for s in plant.symbolic.params]
-    psets = list(params) if params else [{}]
+    psets0 = list(params) if params else [{}]
+    scales = [float(f) for f in friction_scale] if friction_scale else [1.0]
+    psets = [ps for ps in psets0 for _ in scales]
+    fscale = [f for _ in psets0 for f in scales]
     P = np.tile(setup.p, (len(psets), 1))
     for r, ps in enumerate(psets):
         for k, v in ps.items():
@@ -309,7 +318,7 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
             P[r, order.index(k)] = float(v)
     if substeps is None:
         _, substeps, _, _ = _integrate(replace(setup, law=laws[0]) if laws else setup,
-                                       substeps=None, max_step=DEFAULT_MAX_STEP, tol=tol,
+                                       substeps=None, max_step=max_step, tol=tol,
                                        estimate_error=False)
     G, S = len(laws), len(psets)
     B = G * S
@@ -319,8 +328,10 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
            "itae": np.zeros(B), "status": np.zeros(B, dtype=np.int64)}
     mod = setup.mod
     n_all = len(plant.all_coordinates)
-    frictions = [_friction(mod, np.ascontiguousarray(P[s]), n_all, setup.fmode)
-                 for s in range(S)]
+    frictions = []
+    for s in range(S):
+        visc, coul, stat = _friction(mod, np.ascontiguousarray(P[s]), n_all, setup.fmode)
+        frictions.append((visc, coul * fscale[s], stat * fscale[s]))
     limits = []
     for s in range(S):
         lim = np.zeros(mu)

@@ -63,7 +63,7 @@ def design_weights(spec: Spec, name: str, ss: StateSpace, *,
 
 
 def design_poles(spec: Spec, name: str, ss: StateSpace) -> list[complex]:
-    """The poles of a ``place`` design: ``poles:`` as written or from ``place: {damping, bandwidth}``."""
+    """Poles of a ``place`` design: ``poles:`` as written, or from ``place:`` requirements."""
     c = spec.model.controllers[name]
     assert isinstance(c, StateFeedback) and c.design is not None
     d = c.design

@@ -36,8 +36,10 @@ from scipy.optimize import differential_evolution, minimize
 from ctrlcheck.errors import UsageError
 from ctrlcheck.model import Plant
 from ctrlcheck.simulate import GainBatchResult, Status, simulate_gains
+from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import PD, PID, PIDTanh
+from ctrlcheck.tune.objective import INDICES, Objective
 from ctrlcheck.verify.pid_conditions import (
     Constants,
     Gains,
@@ -48,7 +50,6 @@ from ctrlcheck.verify.pid_conditions import (
     step_task,
 )
 from ctrlcheck.verify.result import CheckResult, Verdict
-from ctrlcheck.tune.objective import INDICES, Objective
 
 Array = NDArray[np.float64]
 Kind = Literal["pd", "pid", "pid_tanh"]
@@ -66,6 +67,8 @@ _TASK_CHECKS = {"task_in_region", "initial_torque"}
 _INFEASIBLE = 1e6
 _FAILED_RUN = 1e8
 MAX_VERTICES = 256
+#: integration tolerance of the search (rad); the result is re-simulated at the default 1e-6
+SEARCH_TOL = 1e-4
 
 
 @dataclass(frozen=True)
@@ -99,6 +102,7 @@ class PerformanceDesign:
     best: Evaluation
     baseline: Evaluation | None
     vertices: tuple[dict[str, float], ...]
+    friction_scale: tuple[float, ...]
     evaluations: int
     generations: int
     wall_s: float
@@ -149,7 +153,13 @@ class _Problem:
 
     def __init__(self, spec: Spec, plant: Plant, *, kind: Kind, controller: str,
                  objective: Objective, constraints: ConstraintMode, robust: bool,
-                 threads: int | None) -> None:
+                 threads: int | None, effort_cap: float = 1.0,
+                 friction_scale: Sequence[float] = (1.0,)) -> None:
+        self.effort_cap = effort_cap
+        self.tol = SEARCH_TOL
+        # the search starts the step halving at one RK4 step per sample
+        self.max_step = math.inf
+        self.friction_scale = tuple(float(f) for f in friction_scale)
         self.spec, self.plant, self.kind, self.name = spec, plant, kind, controller
         self.objective, self.constraints = objective, constraints
         self.template = _template(spec, plant, kind, controller)
@@ -164,8 +174,8 @@ class _Problem:
         self.step = task.q_d - task.q0
         n = plant.n
         needs = kind == "pid" or not self.gc
-        self.constants: Constants = (model_constants(plant) if needs and constraints ==
-                                     "certified" else Constants.unavailable("not needed"))
+        self.constants: Constants = (model_constants(plant) if needs else
+                                     Constants.unavailable("not needed"))
         lim = np.asarray(plant.input_limits, float)
         self.limits = lim
         spec_kp = np.ones(n)
@@ -285,8 +295,10 @@ class _Problem:
             if g.alpha is not None:
                 d["alpha"] = g.alpha
             mats.append(d)
-        res = simulate_gains(self.plant, self.spec, self.template, mats,
-                             params=list(self.vertices) or None, substeps=self.substeps,
+        res = simulate_gains(self.plant, self.spec, self.template, mats, tol=self.tol,
+                             max_step=self.max_step,
+                             params=list(self.vertices) or None,
+                             friction_scale=self.friction_scale, substeps=self.substeps,
                              threads=self.threads)
         self.substeps = res.substeps
         self.meta = res
@@ -300,12 +312,17 @@ class _Problem:
         out: list[Evaluation] = []
         for g, (vals, per, ok) in zip(gains, self.indices(res), strict=True):
             conds, viol = self.conditions(g, full=full)
-            viol += max(0.0, vals["effort"] - 1.0) if np.isfinite(self.limits).any() else 0.0
+            viol += self._effort_violation(vals["effort"])
             f = float(self.objective.value({k: np.array(vals[k]) for k in INDICES}))
             out.append(Evaluation(g, vals, per, f, tuple(conds), viol, ok))
         if track:
             self._track(out)
         return out
+
+    def _effort_violation(self, effort: float) -> float:
+        if not np.isfinite(self.limits).any() and self.effort_cap >= 1.0:
+            return 0.0
+        return max(0.0, effort - self.effort_cap)
 
     def penalized(self, e: Evaluation) -> float:
         if not e.ok or not math.isfinite(e.objective):
@@ -324,8 +341,7 @@ class _Problem:
             if not e.feasible or e.objective >= self.best_f:
                 break
             conds, viol = self.conditions(e.gains, full=True)
-            viol += max(0.0, e.indices["effort"] - 1.0) if np.isfinite(self.limits).any() \
-                else 0.0
+            viol += self._effort_violation(e.indices["effort"])
             full = Evaluation(e.gains, e.indices, e.per_coordinate, e.objective, tuple(conds),
                               viol, e.ok)
             evs[i] = full
@@ -347,6 +363,7 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
                      controller: str | None = None, constraints: ConstraintMode = "certified",
                      robust: bool = False, seed: int = 0, maxiter: int = 40,
                      popsize: int = 8, polish: bool = True, threads: int | None = None,
+                     effort_cap: float = 1.0, friction_scale: Sequence[float] = (1.0, 0.75),
                      progress: Callable[[int, int], None] | None = None) -> PerformanceDesign:
     """Minimize ``objective`` over diagonal positive gains subject to the certified conditions.
 
@@ -372,6 +389,14 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         Differential evolution settings (scipy.optimize.differential_evolution).
     polish
         Refine the best point with Nelder-Mead.
+    friction_scale
+        Each run is repeated with the Coulomb and static friction scaled by these
+        factors and the worst case counts: where stiction stops a joint depends on the
+        friction level, so the optimizer cannot tune the gains to make a weak loop stop
+        exactly at q_d by coincidence (it must reach it by integral action).
+    effort_cap
+        Largest admissible peak command over its limit (1: the limits themselves;
+        the ε of the ε-constraint runs of `ctrlcheck.tune.pareto`).
     progress
         Called as ``progress(done, total)`` after each generation.
 
@@ -383,7 +408,8 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
     t0 = time.perf_counter()
     name = controller or kind
     prob = _Problem(spec, plant, kind=kind, controller=name, objective=objective,
-                    constraints=constraints, robust=robust, threads=threads)
+                    constraints=constraints, robust=robust, threads=threads,
+                    effort_cap=effort_cap, friction_scale=friction_scale)
     baseline = None
     c = spec.model.controllers.get(name)
     if isinstance(c, PD | PID | PIDTanh) and c.kind == kind:
@@ -415,13 +441,19 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
                  options={"maxfev": 60 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
         if progress is not None:
             progress(total, total)
-    best = prob.best
-    if best is None:  # nothing feasible: report the least infeasible point
-        g = prob.gains_of(np.asarray(res.x))
-        best = prob.evaluate([g], full=True, track=False)[0]
+    g = prob.best.gains if prob.best is not None else prob.gains_of(np.asarray(res.x))
+    # the result (and the baseline, for the comparison) re-simulated at the default
+    # tolerance, with the substeps chosen for these gains, and every condition re-checked
+    prob.tol, prob.max_step = DEFAULT_TOL, DEFAULT_MAX_STEP
+    if baseline is not None:
+        prob.substeps = None
+        baseline = prob.evaluate([baseline.gains], full=True, track=False)[0]
+    prob.substeps = None
+    best = prob.evaluate([rounded(g)], full=True, track=False)[0]
     return PerformanceDesign(
         kind=kind, controller=name, objective=objective, constraints=constraints,
         robust=robust, seed=seed, best=best, baseline=baseline, vertices=prob.vertices,
+        friction_scale=prob.friction_scale,
         evaluations=prob.evaluations, generations=gen[0], wall_s=time.perf_counter() - t0,
         simulate_s=prob.simulate_s, substeps=int(prob.substeps or 0),
         sample_time=prob.meta.sample_time if prob.meta else math.nan,
@@ -464,7 +496,8 @@ def summary(d: PerformanceDesign) -> dict[str, Any]:
 
     return {"kind": d.kind, "controller": d.controller, "objective": d.objective.text,
             "constraints": d.constraints, "robust": d.robust, "seed": d.seed,
-            "vertices": list(d.vertices), "evaluations": d.evaluations,
+            "vertices": list(d.vertices), "friction_scale": list(d.friction_scale),
+            "evaluations": d.evaluations,
             "generations": d.generations, "sample_time": d.sample_time,
             "duration": d.duration, "substeps": d.substeps,
             "tuned": ev(d.best), "baseline": ev(d.baseline),

@@ -11,9 +11,10 @@ import numpy as np
 import typer
 from rich.table import Table
 
+import ctrlcheck
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import handles_errors, matrix_list
-from ctrlcheck.cli.spec_edit import write_controller
+from ctrlcheck.cli.spec_edit import controller_diff, write_controller
 from ctrlcheck.errors import UsageError
 from ctrlcheck.linearize import StateSpace, controller_gain, decouple, linearize
 from ctrlcheck.model import derive_plant
@@ -111,8 +112,13 @@ def _design_summary(d: StateFeedbackDesign, ss: StateSpace) -> dict[str, Any]:
     }
 
 
-def _write_controller(spec: Spec, name: str, summary: dict[str, Any]) -> None:
-    """Store the gains in the spec's ``controllers:`` (only that entry's lines change)."""
+def _write_controller(spec: Spec, name: str, summary: dict[str, Any],
+                      provenance: dict[str, Any] | None = None, *,
+                      dry_run: bool = False) -> str | None:
+    """Store the gains (and how they were made, in ``design:``) in the spec's ``controllers:``.
+
+    Only that entry's lines change. With ``dry_run`` the unified diff is returned instead.
+    """
     c = summary["controller"]
     fields: dict[str, Any] = {"kind": "state_feedback",
                               "K": [[float(f"{v:.6g}") for v in row] for row in c["K"]],
@@ -121,7 +127,62 @@ def _write_controller(spec: Spec, name: str, summary: dict[str, Any]) -> None:
         fields["sample_time"] = c["sample_time"]
     if summary.get("point") not in (None, "home"):
         fields["point"] = summary["point"]
+    if provenance:
+        fields["design"] = provenance
+    if dry_run:
+        return controller_diff(spec, name, fields)
     write_controller(spec, name, fields)
+    return None
+
+
+def _provenance_weights(text: str | None, value: Any) -> Any:
+    """A weight as `design:` records it: the diagonal when diagonal, else the matrix."""
+    if value is None:
+        return None
+    a = np.asarray(value, float)
+    if a.ndim == 0:
+        return float(f"{float(a):.6g}")
+    if np.allclose(a, np.diag(np.diag(a))):
+        return [float(f"{v:.6g}") for v in np.diag(a)]
+    return [[float(f"{v:.6g}") for v in row] for row in a]
+
+
+def _simulate_design(spec: Spec, name: str, d: StateFeedbackDesign, ss: StateSpace,
+                     entry: Any) -> dict[str, Any] | None:
+    """The spec's task simulated on the nonlinear plant with the new gain (None without task)."""
+    from ctrlcheck.simulate import simulate
+
+    if spec.model.task is None:
+        return None
+    plant = derive_plant(spec)
+    h = d.sample_time
+    if h is None and isinstance(entry, StateFeedback) and entry.sample_time is not None:
+        h = spec.value(("controllers", name, "sample_time"), entry.sample_time)
+    ctrl = StateFeedback(kind="state_feedback", K=[[float(v) for v in row] for row in d.K],
+                         states=list(d.states), sample_time=h,
+                         point=None if ss.point == "home" else ss.point)
+    tr = simulate(plant, spec, ctrl)
+    return {"status": str(tr.status), "metrics": tr.metrics.to_dict(),
+            "sample_time": tr.sample_time, "coordinates": list(tr.coordinates),
+            "inputs": list(tr.inputs)}
+
+
+def _print_simulation(sim: dict[str, Any]) -> None:
+    m = sim["metrics"]
+    t = Table(title=f"nonlinear simulation of the task with the new gain ({sim['status']}, "
+                    f"h = {sim['sample_time']:g} s)")
+    for col in ("coordinate", "settling 2 % (s)", "overshoot (%)", "q̃(T)"):
+        t.add_column(col, justify="right" if col != "coordinate" else "left")
+    for i, c in enumerate(sim["coordinates"]):
+        def at(key: str, i: int = i) -> str:
+            v = m.get(key)
+            return console.fmt(v[i], 4) if isinstance(v, list | tuple) and i < len(v) \
+                and v[i] is not None else "—"
+        t.add_row(c, at("settling_time"), at("overshoot"), at("steady_state_error"))
+    console.out.print(t)
+    pk = m.get("peak_effort") or []
+    console.out.print("peak input: " + ", ".join(f"{u} {console.fmt(v, 4)}" for u, v in
+                                                 zip(sim["inputs"], pk, strict=False)))
 
 
 def register(app: typer.Typer) -> None:
@@ -222,9 +283,44 @@ def register(app: typer.Typer) -> None:
         write: Annotated[bool, typer.Option("--write", help="Store the gains in the spec's "
                                             "controllers: section (comments kept).")] = False,
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
+        objective: Annotated[str | None, typer.Option(
+            "--objective", help="For pd/pid/pid_tanh: weighted sum of l2, settling, overshoot, "
+            "sse, effort, itae measured on the nonlinear simulation of the task (default "
+            "'settling+0.1*effort'); 'margins' maximizes the conditions' margins "
+            "instead (pd/pid).")] = None,
+        constraints: Annotated[str, typer.Option(
+            "--constraints", help="certified: every certified condition that applies; "
+            "local: closed-loop linearization Hurwitz only.")] = "certified",
+        robust: Annotated[bool, typer.Option("--robust", help="Worst case over the vertices "
+                                             "of the parameters' range: box.")] = False,
+        seed: Annotated[int, typer.Option("--seed", help="Seed of the optimizer.")] = 0,
+        maxiter: Annotated[int, typer.Option("--maxiter", help="Generations of the "
+                                             "differential evolution.")] = 40,
+        popsize: Annotated[int, typer.Option("--popsize", help="Population per gain "
+                                             "(scipy's popsize).")] = 8,
+        pareto: Annotated[int | None, typer.Option(
+            "--pareto", help="Also sample N points of the settling-time / peak-effort front "
+            "and write an SVG plot.")] = None,
+        plot: Annotated[Path | None, typer.Option(
+            "--plot", help="Where --pareto writes its SVG (default "
+            "<spec>-<controller>-pareto.svg).")] = None,
+        zeta: Annotated[float | None, typer.Option(
+            "--damping", help="For place: damping ratio of the closed-loop poles.")] = None,
+        bandwidth: Annotated[float | None, typer.Option(
+            "--bandwidth", help="For place: closed-loop bandwidth (rad/s).")] = None,
+        dry_run: Annotated[bool, typer.Option("--dry-run", help="Print the unified diff "
+                                              "--write would make; write nothing.")] = False,
     ) -> None:
-        """Design a controller: state feedback (lqr, dlqr, place; per decoupled block) or pid."""
-        if method == "pid":
+        """Design a controller: state feedback (lqr, dlqr, place; per decoupled block) or PD/PID."""
+        if method in ("pd", "pid", "pid_tanh") and rule is None and objective != "margins":
+            from ctrlcheck.cli.commands.tuning import run_tune_performance
+
+            run_tune_performance(spec_path, kind=method, controller=controller,
+                                 objective=objective, constraints=constraints, robust=robust,
+                                 seed=seed, maxiter=maxiter, popsize=popsize, pareto=pareto,
+                                 plot=plot, write=write, dry_run=dry_run, as_json=as_json)
+            return
+        if method in ("pd", "pid"):
             try:
                 from ctrlcheck.cli.commands.pid import run_tune_pid
             except ImportError:
@@ -239,9 +335,14 @@ def register(app: typer.Typer) -> None:
         if controller is not None and entry is None and not write:
             raise UsageError(f"the spec has no controller {controller!r}; its controllers are "
                              f"{sorted(spec.model.controllers)} (add --write to create it)")
+        provenance: dict[str, Any] = {}
+        from_spec = design is not None and Q is None and R is None and poles is None \
+            and zeta is None and bandwidth is None
         if design is not None:
             base = ("controllers", name, "design")
-            method = method or design.method
+            method = method or ("place" if design.place is not None and design.poles is None
+                                and design.Q is None and design.bryson is None
+                                else design.method)
             coordinates = design.coordinates if coordinates == "auto" else coordinates
             Qv = _weights_arg(Q, "--Q") if Q is not None else _spec_weights(spec, base + ("Q",),
                                                                               design.Q)
@@ -250,8 +351,26 @@ def register(app: typer.Typer) -> None:
             per_block = design.per_block and not no_blocks
         else:
             Qv, Rv, per_block = _weights_arg(Q, "--Q"), _weights_arg(R, "--R"), not no_blocks
+        if zeta is not None or bandwidth is not None:
+            method = "place"
         method = method or "lqr"
         ss = linear_model(spec, point, coordinates)
+        if (design is not None and design.bryson is not None and Q is None and R is None
+                and method in ("lqr", "dlqr")):
+            from ctrlcheck.synthesize.spec_design import design_weights
+
+            plant0 = derive_plant(spec)
+            lim = dict(zip(plant0.inputs, np.asarray(getattr(
+                plant0, "input_limits", np.full(len(plant0.inputs), np.nan)), float),
+                strict=True))
+            Qv, Rv = design_weights(spec, name, ss, input_limits=[lim.get(u, np.nan)
+                                                                  for u in ss.inputs])
+        if not from_spec:
+            provenance = {"method": method, "Q": _provenance_weights(Q, Qv),
+                          "R": _provenance_weights(R, Rv), "bryson": None, "place": None,
+                          "poles": None}
+            if method == "place":
+                provenance.update({"Q": None, "R": None})
         if method == "lqr":
             d = design_lqr(ss, Q=Qv, R=Rv, per_block=per_block)
         elif method == "dlqr":
@@ -269,16 +388,38 @@ def register(app: typer.Typer) -> None:
                       for i, p in enumerate(design.poles)]
             elif poles is not None:
                 pl = _poles_arg(poles)
+                provenance["poles"] = [[z.real, z.imag] if z.imag else z.real for z in pl]
+            elif zeta is not None or bandwidth is not None:
+                from ctrlcheck.synthesize.requirements import poles_from_requirements
+
+                if zeta is None or bandwidth is None:
+                    raise UsageError("place from requirements needs both --damping and "
+                                     "--bandwidth")
+                pl = poles_from_requirements(ss.n, damping=zeta, bandwidth=bandwidth)
+                provenance["place"] = {"damping": zeta, "bandwidth": bandwidth}
+            elif design is not None and design.place is not None:
+                from ctrlcheck.synthesize.spec_design import design_poles
+
+                pl = design_poles(spec, name, ss)
             else:
-                raise UsageError("place needs --poles (or `design: {poles: [...]}`)")
+                raise UsageError("place needs --poles, --damping and --bandwidth, or `design: "
+                                 "{poles: [...]}` / `design: {place: {damping, bandwidth}}`")
             d = place_poles(ss, pl)
         else:
             raise UsageError(f"--method must be lqr, dlqr, place or pid; found {method!r}")
         summary = _design_summary(d, ss)
         checks = check_closed_loop(ss, d.K, name=name, sample_time=d.sample_time)
         summary["results"] = [r.to_dict() for r in checks]
-        if write:
-            _write_controller(spec, name, summary)
+        provenance["ctrlcheck"] = ctrlcheck.__version__
+        sim = _simulate_design(spec, name, d, ss, entry)
+        if sim is not None:
+            summary["simulation"] = sim
+        diff = None
+        if dry_run:
+            diff = _write_controller(spec, name, summary, provenance, dry_run=True)
+            summary["diff"] = diff
+        elif write:
+            _write_controller(spec, name, summary, provenance)
             summary["written"] = {"spec": str(spec.path), "controller": name}
         if as_json:
             console.print_json(summary)
@@ -304,8 +445,12 @@ def register(app: typer.Typer) -> None:
         o.print(console.results_table(checks))
         if "riccati_residual" in d.details:
             o.print(f"Riccati residual (relative): {d.details['riccati_residual']:.2e}")
-        if write:
-            o.print(f"wrote controllers.{name} to {spec.path}")
+        if sim is not None:
+            _print_simulation(sim)
+        if diff is not None:
+            o.print(diff or "(no change)", end="" if diff else "\n")
+        if write and not dry_run:
+            o.print(f"wrote controllers.{name} (K and design:) to {spec.path}")
 
     @app.command("audit")
     @handles_errors

@@ -1,0 +1,128 @@
+"""Trade-off between settling time and peak effort: ε-constraint runs and a deterministic SVG.
+
+Each point of the front minimizes the settling time subject to the tuning constraints
+and a peak command of at most ε times the effort limit, for ε evenly spaced in
+[ε_min, 1] (the ε-constraint method, Haimes, Lasdon & Wismer 1971). The points every
+run evaluated are filtered for the non-dominated ones too, so the front is sampled
+between the ε levels as well.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ctrlcheck.model import Plant
+from ctrlcheck.spec import Spec
+from ctrlcheck.tune.objective import parse_objective
+from ctrlcheck.tune.pid import ConstraintMode, Evaluation, Kind, gains_fields, tune_performance
+
+X_INDEX, Y_INDEX = "settling", "effort"
+
+
+@dataclass(frozen=True)
+class ParetoFront:
+    """Non-dominated (settling, effort) points, the ε levels and every feasible point seen."""
+
+    x: str
+    y: str
+    points: list[dict[str, Any]]
+    levels: list[float]
+    cloud: list[tuple[float, float]]
+
+
+def non_dominated(pts: Sequence[tuple[float, float]]) -> list[int]:
+    """Indices of the points no other point beats in both coordinates (minimization)."""
+    order = sorted(range(len(pts)), key=lambda i: (pts[i][0], pts[i][1]))
+    keep: list[int] = []
+    best_y = np.inf
+    for i in order:
+        if pts[i][1] < best_y:
+            keep.append(i)
+            best_y = pts[i][1]
+    return keep
+
+
+def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
+                 constraints: ConstraintMode, robust: bool, seed: int, points: int,
+                 maxiter: int = 12, popsize: int = 8, eps_min: float = 0.3,
+                 archive: Sequence[tuple[dict[str, float], bool]] = (),
+                 progress: Callable[[int], None] | None = None) -> ParetoFront:
+    """Sample the settling-time / peak-effort front with ``points`` ε-constraint runs.
+
+    Parameters
+    ----------
+    archive
+        (indices, feasible) of points evaluated before (e.g. by the main tuning run),
+        added to the cloud the non-dominated filter sees.
+    """
+    obj = parse_objective(X_INDEX)
+    levels = [float(v) for v in np.linspace(eps_min, 1.0, points)]
+    cloud: list[tuple[float, float]] = [(a[X_INDEX], a[Y_INDEX]) for a, ok in archive if ok]
+    runs: list[tuple[float, Evaluation]] = []
+    for k, eps in enumerate(levels):
+        d = tune_performance(spec, plant, kind=kind, objective=obj, controller=controller,
+                             constraints=constraints, robust=robust, seed=seed,
+                             maxiter=maxiter, popsize=popsize, polish=False, effort_cap=eps)
+        cloud += [(a[X_INDEX], a[Y_INDEX]) for a, ok in d.archive
+                  if ok and a[Y_INDEX] <= 1.0]
+        if d.best.feasible:
+            runs.append((eps, d.best))
+        if progress is not None:
+            progress(k + 1)
+    cand = [(e.indices[X_INDEX], e.indices[Y_INDEX]) for _, e in runs]
+    front = []
+    for i in non_dominated(cand):
+        eps, e = runs[i]
+        front.append({"epsilon": eps, X_INDEX: e.indices[X_INDEX], Y_INDEX: e.indices[Y_INDEX],
+                      "gains": gains_fields(e.gains), "indices": e.indices})
+    # the cloud's own front (between the ε levels)
+    cloud = [cloud[i] for i in non_dominated(cloud)] if cloud else []
+    return ParetoFront(X_INDEX, Y_INDEX, front, levels, cloud)
+
+
+def pareto_svg(front: ParetoFront, *, tuned: Evaluation | None = None,
+               baseline: Evaluation | None = None, title: str = "") -> str:
+    """The front as SVG text (matplotlib Agg; fixed hash salt and no date: byte-identical)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    with plt.rc_context({"svg.hashsalt": "ctrlcheck-pareto", "svg.fonttype": "none",
+                         "font.size": 9, "figure.dpi": 96}):
+        fig, ax = plt.subplots(figsize=(5.2, 3.6))
+        if front.cloud:
+            c = np.array(front.cloud)
+            ax.plot(c[:, 0], c[:, 1], ".", color="0.7", ms=4,
+                    label="non-dominated points evaluated")
+        if front.points:
+            p = np.array([[q[front.x], q[front.y]] for q in front.points])
+            ax.plot(p[:, 0], p[:, 1], "o-", color="C0", ms=5,
+                    label="ε-constraint optima (front)")
+        if tuned is not None and tuned.feasible:
+            ax.plot([tuned.indices[front.x]], [tuned.indices[front.y]], "*", color="C3",
+                    ms=11, label="tuned")
+        if baseline is not None:
+            ax.plot([baseline.indices[front.x]], [baseline.indices[front.y]], "s", color="C2",
+                    ms=6, label="spec's gains")
+        ax.set_xlabel("largest 2 % settling time (s)")
+        ax.set_ylabel("peak command / effort limit")
+        ax.set_xscale("log")
+        ax.grid(True, which="both", lw=0.4, color="0.9")
+        if title:
+            ax.set_title(title)
+        ax.legend(fontsize=7, loc="best")
+        buf = io.StringIO()
+        fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
+        plt.close(fig)
+    text = buf.getvalue()
+    start = text.find("<svg")
+    return text[start:] if start >= 0 else text
+
+
+__all__ = ["ParetoFront", "non_dominated", "pareto_front", "pareto_svg"]

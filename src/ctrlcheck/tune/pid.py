@@ -159,7 +159,11 @@ class _Problem:
         self.tol = SEARCH_TOL
         # the search starts the step halving at one RK4 step per sample
         self.max_step = math.inf
-        self.friction_scale = tuple(float(f) for f in friction_scale)
+        fr = plant.friction
+        dry = np.concatenate([np.abs(fr["coulomb"]), np.nan_to_num(np.abs(fr["static"]))])
+        # without Coulomb or static friction the scaled cases are the nominal one
+        self.friction_scale = tuple(float(f) for f in friction_scale) if np.any(dry > 0) \
+            else (1.0,)
         self.spec, self.plant, self.kind, self.name = spec, plant, kind, controller
         self.objective, self.constraints = objective, constraints
         self.template = _template(spec, plant, kind, controller)
@@ -438,7 +442,7 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
             return float(prob.values(x.reshape(-1, 1))[0])
 
         minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
-                 options={"maxfev": 60 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
+                 options={"maxfev": 30 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
         if progress is not None:
             progress(total, total)
     g = prob.best.gains if prob.best is not None else prob.gains_of(np.asarray(res.x))

@@ -255,7 +255,7 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
                    substeps: int | None = None, tol: float = DEFAULT_TOL,
                    max_step: float = DEFAULT_MAX_STEP,
                    friction: FrictionMode = "full", measurement: Measurement | None = None,
-                   threads: int | None = None) -> GainBatchResult:
+                   threads: int | None = None, prepared: Any = None) -> GainBatchResult:
     """Simulate the spec's task with many gain sets of one PD / PID / hyperbolic-PID law.
 
     Parameters
@@ -276,6 +276,10 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
     substeps
         RK4 substeps per period (default: chosen by step halving for the first gain
         set on the nominal plant).
+    prepared
+        The output of `prepare` for this plant, spec and controller, to reuse
+        between calls (preparing looks up the compiled module, which costs more
+        than a run).
     Other parameters
         As in `ctrlcheck.simulate.simulate`.
 
@@ -287,7 +291,8 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
     """
     from dataclasses import replace
 
-    setup = prepare(plant, spec, controller, friction=friction, measurement=measurement)
+    setup = prepared if prepared is not None else prepare(
+        plant, spec, controller, friction=friction, measurement=measurement)
     law0 = setup.law
     if law0.kind not in {"pd", "pid", "pid_tanh"}:
         raise UsageError(f"simulate_gains needs a pd, pid or pid_tanh law; found {law0.kind}")

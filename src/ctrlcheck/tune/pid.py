@@ -35,7 +35,7 @@ from scipy.optimize import differential_evolution, minimize
 
 from ctrlcheck.errors import UsageError
 from ctrlcheck.model import Plant
-from ctrlcheck.simulate import GainBatchResult, Status, simulate_gains
+from ctrlcheck.simulate import GainBatchResult, Status, prepare, simulate_gains
 from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import PD, PID, PIDTanh
@@ -167,6 +167,7 @@ class _Problem:
         self.spec, self.plant, self.kind, self.name = spec, plant, kind, controller
         self.objective, self.constraints = objective, constraints
         self.template = _template(spec, plant, kind, controller)
+        self.prepared = prepare(plant, spec, self.template)
         self.gc = bool(self.template.gravity_compensation)
         self.vertices: tuple[dict[str, float], ...] = vertices(spec, plant) if robust else ()
         self.threads = threads
@@ -211,6 +212,8 @@ class _Problem:
         self.best_f = math.inf
         self.best: Evaluation | None = None
         self.archive: list[tuple[dict[str, float], bool]] = []
+        self.lazy = True
+        self.pending: list[Evaluation] = []
         self.meta: GainBatchResult | None = None
 
     # --- gains ------------------------------------------------------------------------
@@ -303,6 +306,7 @@ class _Problem:
                              max_step=self.max_step,
                              params=list(self.vertices) or None,
                              friction_scale=self.friction_scale, substeps=self.substeps,
+                             prepared=self.prepared,
                              threads=self.threads)
         self.substeps = res.substeps
         self.meta = res
@@ -344,6 +348,10 @@ class _Problem:
             e = evs[i]
             if not e.feasible or e.objective >= self.best_f:
                 break
+            if not self.lazy:
+                # polish: many small improvements; checked once at the end (`settle`)
+                self.pending.append(e)
+                break
             conds, viol = self.conditions(e.gains, full=True)
             viol += self._effort_violation(e.indices["effort"])
             full = Evaluation(e.gains, e.indices, e.per_coordinate, e.objective, tuple(conds),
@@ -352,6 +360,20 @@ class _Problem:
             if full.feasible:
                 self.best_f, self.best = e.objective, full
                 break
+
+    def settle(self) -> None:
+        """Full check of the polish's improvements, best first, until one passes."""
+        for e in sorted(self.pending, key=lambda e: e.objective):
+            if e.objective >= self.best_f:
+                break
+            conds, viol = self.conditions(e.gains, full=True)
+            viol += self._effort_violation(e.indices["effort"])
+            if viol == 0.0:
+                self.best_f = e.objective
+                self.best = Evaluation(e.gains, e.indices, e.per_coordinate, e.objective,
+                                       tuple(conds), viol, e.ok)
+                break
+        self.pending = []
 
     def values(self, X: Array) -> Array:
         """Penalized objective of each column of X (D x S), as scipy's vectorized DE wants."""
@@ -441,8 +463,10 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
             x = np.clip(x, prob.lo, prob.up)
             return float(prob.values(x.reshape(-1, 1))[0])
 
+        prob.lazy = False
         minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
                  options={"maxfev": 30 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
+        prob.settle()
         if progress is not None:
             progress(total, total)
     g = prob.best.gains if prob.best is not None else prob.gains_of(np.asarray(res.x))

@@ -89,7 +89,8 @@ def test_bounds_rejects_a_nonpositive_gap():
 
 
 def test_tune_pid_pendulum_satisfies_the_conditions():
-    r = _run("tune", SPECS / "pendulum-1dof.yaml", "--method", "pid", "--json")
+    r = _run("tune", SPECS / "pendulum-1dof.yaml", "--method", "pid", "--objective", "margins",
+             "--json")
     assert r.exit_code == 0, (r.stdout, r.stderr)
     data = json.loads(r.stdout)
     assert data["controller"] == {"name": "pid", "kind": "pid", "gravity_compensation": True}
@@ -137,7 +138,7 @@ def test_tune_pid_bad_rules_are_usage_errors(rule, message):
 
 def test_tune_pid_refuses_the_hyperbolic_pid():
     r = _run("tune", SPECS / "planar-2dof-arm.yaml", "--method", "pid", "--controller",
-             "pid_tanh")
+             "pid_tanh", "--objective", "margins")
     assert r.exit_code == 2
     assert "§3.5.2" in r.stderr
 

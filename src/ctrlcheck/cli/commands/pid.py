@@ -174,6 +174,12 @@ def _write_gains(spec: Spec, name: str, kind: str, d: PIDDesign) -> None:
     for key, vals in (("Kp", d.kp), ("Kv", d.kv), ("Ki", d.ki)):
         if vals is not None:
             fields[key] = [float(f"{v:.6g}") for v in vals]
+    import ctrlcheck
+
+    # provenance (issue 15): how the gains were made, in the same edit
+    fields["design"] = {"method": "conditions", "rule": d.rule, "objective": None,
+                        "constraints": "certified", "robust": None, "seed": None,
+                        "ctrlcheck": ctrlcheck.__version__}
     write_controller(spec, name, fields)
 
 

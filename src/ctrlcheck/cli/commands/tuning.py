@@ -76,6 +76,10 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
         raise UsageError(f"{spec.path}: {bad}")
     name = controller or kind
     existing = spec.model.controllers.get(name)
+    if controller is not None and existing is None and not (write or dry_run):
+        raise UsageError(f"the spec has no controller {controller!r}; its controllers are "
+                         f"{sorted(spec.model.controllers)} (add --write to create it as a "
+                         f"{kind})")
     if existing is not None and existing.kind != kind:
         raise UsageError(f"controller {name!r} is a {existing.kind}, not a {kind}; pick another "
                          "--controller or --method")

@@ -32,6 +32,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import differential_evolution, minimize
+from scipy.stats import qmc
 
 from ctrlcheck.errors import UsageError
 from ctrlcheck.model import Plant
@@ -452,9 +453,17 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         if progress is not None:
             progress(gen[0], total)
 
+    # a Latin-hypercube population (seeded) with the spec's gains as one member: when
+    # the certified region is thin, the search starts from a point inside it
+    D = len(bounds)
+    size = max(5, popsize * D)
+    init = qmc.LatinHypercube(d=D, seed=seed).random(size)
+    init = prob.lo + init * (prob.up - prob.lo)
+    if baseline is not None:
+        init[0] = np.clip(prob.x_of(baseline.gains), prob.lo, prob.up)
     res = differential_evolution(prob.values, bounds, seed=seed, maxiter=maxiter,
                                  popsize=popsize, tol=1e-3, mutation=(0.5, 1.0),
-                                 recombination=0.7, init="sobol", polish=False,
+                                 recombination=0.7, init=init, polish=False,
                                  updating="deferred", vectorized=True, callback=cb)
     if polish:
         x0 = prob.x_of(prob.best.gains) if prob.best is not None else np.asarray(res.x)

@@ -23,8 +23,14 @@ def test_write_changes_only_the_controller_block(runner, tmp_path):
     after = dst.read_text().splitlines()
     assert len(after) == len(before)
     changed = [i for i, (a, b) in enumerate(zip(before, after, strict=True)) if a != b]
-    assert changed and all(after[i].lstrip().startswith("- [") for i in changed)
-    assert len(changed) == 2  # the two rows of K
+    rows = [i for i in changed if after[i].lstrip().startswith("- [")]
+    assert len(rows) == 2  # the two rows of K
+    # and the design line, which now records the weights the gain was made with
+    (design,) = [i for i in changed if i not in rows]
+    assert after[design].strip() == ("design: {method: lqr, Q: [1, 1, 100, 100, 1, 1, 1, 1], "
+                                     "R: 1, ctrlcheck: 0.1.0}")
+    d = load_spec(dst).model.controllers["lqr"].design
+    assert d is not None and d.Q == [1, 1, 100, 100, 1, 1, 1, 1]
 
 
 def test_write_new_controller_appends_and_reloads(runner, tmp_path):

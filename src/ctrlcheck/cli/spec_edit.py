@@ -150,9 +150,9 @@ def controller_diff(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
     text = update_controller(spec, name, fields)
     load_spec_text(text, path=spec.path)
     path = str(spec.path)
+    a, b = (path, path) if Path(path).is_absolute() else (f"a/{path}", f"b/{path}")
     return "".join(difflib.unified_diff(spec.text.splitlines(keepends=True),
-                                        text.splitlines(keepends=True),
-                                        fromfile=f"a/{path}", tofile=f"b/{path}"))
+                                        text.splitlines(keepends=True), fromfile=a, tofile=b))
 
 
 def write_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:

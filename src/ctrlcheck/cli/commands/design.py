@@ -139,12 +139,17 @@ def _provenance_weights(text: str | None, value: Any) -> Any:
     """A weight as `design:` records it: the diagonal when diagonal, else the matrix."""
     if value is None:
         return None
+
+    def num(v: float) -> float | int:
+        r = float(f"{float(v):.6g}")
+        return int(r) if r.is_integer() and abs(r) < 1e15 else r
+
     a = np.asarray(value, float)
     if a.ndim == 0:
-        return float(f"{float(a):.6g}")
+        return num(float(a))
     if np.allclose(a, np.diag(np.diag(a))):
-        return [float(f"{v:.6g}") for v in np.diag(a)]
-    return [[float(f"{v:.6g}") for v in row] for row in a]
+        return [num(v) for v in np.diag(a)]
+    return [[num(v) for v in row] for row in a]
 
 
 def _simulate_design(spec: Spec, name: str, d: StateFeedbackDesign, ss: StateSpace,

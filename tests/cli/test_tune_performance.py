@@ -6,7 +6,11 @@ eqs. (5.3)-(5.5), numbers of Table 5.1), the sampled PID law of Pérez Méndez 2
 eq. (3.43) with gravity compensation, zero-order hold at h = 2.5 ms, saturation at the
 effort limits, viscous friction plus Coulomb friction regularized as f_c tanh(q̇/ε)
 (a smooth stand-in for the spec's stick-slip model), each sample interval integrated
-by scipy's solve_ivp. Then ``--write`` followed by ``verify`` must pass.
+by scipy's solve_ivp. The transient (settling time, overshoot, peak command) must be the
+one the tuner reports; the final error near zero velocity depends on how friction is
+modelled there (stick-slip holds, tanh creeps), so integral action is checked on the
+viscous-only loop, where a stable PID must drive q̃ to 0. Then ``--write`` followed by
+``verify`` must pass.
 """
 
 from __future__ import annotations
@@ -53,8 +57,8 @@ def pelican_g(q: np.ndarray) -> np.ndarray:
     return G0 * np.array([(M1 * LC1 + M2 * L1) * math.sin(q[0]) + M2 * LC2 * s12, M2 * LC2 * s12])
 
 
-def simulate_pid(kp: np.ndarray, kv: np.ndarray, ki: np.ndarray, eps: float = 0.02
-                 ) -> dict[str, np.ndarray]:
+def simulate_pid(kp: np.ndarray, kv: np.ndarray, ki: np.ndarray, *, eps: float = 1e-3,
+                 coulomb: bool = True) -> dict[str, np.ndarray]:
     """Sampled PID + g(q), ZOH, saturation; friction B q̇ + f_c tanh(q̇/ε); solve_ivp."""
     n = round(T / H)
     q, qd, z = Q0.copy(), np.zeros(2), np.zeros(2)
@@ -62,7 +66,7 @@ def simulate_pid(kp: np.ndarray, kv: np.ndarray, ki: np.ndarray, eps: float = 0.
 
     def rhs(_t: float, x: np.ndarray, tau: np.ndarray) -> np.ndarray:
         p, v = x[:2], x[2:]
-        f = B * v + FC * np.tanh(v / eps)
+        f = B * v + (FC * np.tanh(v / eps) if coulomb else 0.0)
         acc = np.linalg.solve(pelican_M(p), tau - pelican_C(p, v) @ v - pelican_g(p) - f)
         return np.concatenate([v, acc])
 
@@ -109,15 +113,16 @@ def test_tuned_pid_meets_the_response_and_verify_passes(tmp_path: Path) -> None:
     # the command never exceeds the limits in the independent simulation either
     assert np.all(np.abs(sim["cmd"]).max(axis=0) <= LIMIT * (1 + 1e-3))
     for i in range(2):
+        # the tuner reports the worst of the nominal friction and 75 % of it; this is the
+        # nominal one with smooth friction: the same transient, up to a few samples
         ts = settling_time(t, q, i)
-        # the tuner's settling time (stick-slip friction) and this one (smooth friction)
-        # describe the same loop: within 0.15 s + 20 %
-        assert ts <= 1.2 * tuned["per_coordinate"]["settling"][i] + 0.15, (i, ts)
+        assert ts <= tuned["per_coordinate"]["settling"][i] + 0.05, (i, ts)
         step = QD[i] - Q0[i]
         overshoot = max(0.0, float(np.max((q[:, i] - QD[i]) * np.sign(step)))) / abs(step) * 100
-        assert overshoot <= tuned["per_coordinate"]["overshoot"][i] + 3.0
-        # with integral action the error vanishes under any friction model
-        assert abs(QD[i] - q[-1, i]) <= math.radians(0.05)
+        assert overshoot <= tuned["per_coordinate"]["overshoot"][i] + 2.0
+    # integral action: without Coulomb friction the error vanishes
+    v = simulate_pid(kp, kv, ki, coulomb=False)
+    assert np.all(np.abs(QD - v["q"][-1]) <= math.radians(0.05))
 
     # --constraints local does not ask for the certified conditions, and the spec's
     # `verify:` documents that its own PID does not settle (an expected failure the tuned

@@ -134,6 +134,17 @@ def _template(spec: Spec, plant: Plant, kind: Kind, name: str) -> PD | PID | PID
     return PIDTanh(kind="pid_tanh", Kp=one, Kv=one, Ki=one, sample_time=h)
 
 
+_CONSTANTS: dict[tuple[str, tuple[float, ...]], Constants] = {}
+
+
+def _constants(plant: Plant) -> Constants:
+    """`model_constants`, computed once per model (the Pareto runs reuse them)."""
+    key = (plant.name, tuple(float(v) for v in plant.parameter_vector))
+    if key not in _CONSTANTS:
+        _CONSTANTS[key] = model_constants(plant)
+    return _CONSTANTS[key]
+
+
 def vertices(spec: Spec, plant: Plant) -> tuple[dict[str, float], ...]:
     """Every corner of the box of the base parameters' ``range:`` (sorted by name)."""
     base = {str(s) for s in plant.symbolic.params}
@@ -180,7 +191,7 @@ class _Problem:
         self.step = task.q_d - task.q0
         n = plant.n
         needs = kind == "pid" or not self.gc
-        self.constants: Constants = (model_constants(plant) if needs else
+        self.constants: Constants = (_constants(plant) if needs else
                                      Constants.unavailable("not needed"))
         lim = np.asarray(plant.input_limits, float)
         self.limits = lim

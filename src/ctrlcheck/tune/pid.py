@@ -126,7 +126,7 @@ def _template(spec: Spec, plant: Plant, kind: Kind, name: str) -> PD | PID | PID
         if isinstance(other, PD | PID | PIDTanh) and other.sample_time is not None:
             h = other.sample_time
             break
-    one = [1.0] * plant.n
+    one: list[Any] = [1.0] * plant.n
     if kind == "pd":
         return PD(kind="pd", Kp=one, Kv=one, sample_time=h)
     if kind == "pid":
@@ -399,8 +399,8 @@ class _Problem:
 
 def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objective,
                      controller: str | None = None, constraints: ConstraintMode = "certified",
-                     robust: bool = False, seed: int = 0, maxiter: int = 40,
-                     popsize: int = 8, polish: bool = True, threads: int | None = None,
+                     robust: bool = False, seed: int = 0, maxiter: int = 60,
+                     popsize: int = 10, polish: bool = True, threads: int | None = None,
                      effort_cap: float = 1.0, friction_scale: Sequence[float] = (1.0, 0.75),
                      progress: Callable[[int, int], None] | None = None) -> PerformanceDesign:
     """Minimize ``objective`` over diagonal positive gains subject to the certified conditions.

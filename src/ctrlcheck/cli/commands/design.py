@@ -300,9 +300,9 @@ def register(app: typer.Typer) -> None:
                                              "of the parameters' range: box.")] = False,
         seed: Annotated[int, typer.Option("--seed", help="Seed of the optimizer.")] = 0,
         maxiter: Annotated[int, typer.Option("--maxiter", help="Generations of the "
-                                             "differential evolution.")] = 40,
+                                             "differential evolution.")] = 60,
         popsize: Annotated[int, typer.Option("--popsize", help="Population per gain "
-                                             "(scipy's popsize).")] = 8,
+                                             "(scipy's popsize).")] = 10,
         pareto: Annotated[int | None, typer.Option(
             "--pareto", help="Also sample N points of the settling-time / peak-effort front "
             "and write an SVG plot.")] = None,

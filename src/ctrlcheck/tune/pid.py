@@ -70,6 +70,9 @@ _FAILED_RUN = 1e8
 MAX_VERTICES = 256
 #: integration tolerance of the search (rad); the result is re-simulated at the default 1e-6
 SEARCH_TOL = 1e-4
+#: relative margin every constraint keeps during the search, so that the gains rounded to
+#: the 6 digits ``--write`` stores and re-simulated at the finer tolerance still satisfy it
+MARGIN_REL = 1e-3
 
 
 @dataclass(frozen=True)
@@ -265,12 +268,17 @@ class _Problem:
                 continue
             if not full and r.check_id.rsplit(".", 1)[-1] in _TASK_CHECKS:
                 continue
-            if r.verdict is Verdict.PASS:
-                continue
             m = r.margin if r.margin is not None and math.isfinite(r.margin) else -1.0
             scale = max(abs(r.bound) if math.isfinite(r.bound) else 0.0,
                         abs(r.measured) if math.isfinite(r.measured) else 0.0, 1e-9)
-            viol += max(1e-6, -m / scale) if m <= 0 or r.verdict is not Verdict.PASS else 0.0
+            if r.verdict is Verdict.PASS:
+                if math.isinf(r.margin) or m >= MARGIN_REL * scale - 1e-15:
+                    continue
+                # passing, but too close to the bound: rounding the gains to the digits
+                # written, or the finer re-simulation, could flip it
+                viol += MARGIN_REL - m / scale
+                continue
+            viol += max(1e-6, -m / scale)
         return res, viol
 
     # --- simulation and indices -------------------------------------------------------
@@ -342,7 +350,7 @@ class _Problem:
     def _effort_violation(self, effort: float) -> float:
         if not np.isfinite(self.limits).any() and self.effort_cap >= 1.0:
             return 0.0
-        return max(0.0, effort - self.effort_cap)
+        return max(0.0, effort - self.effort_cap * (1 - MARGIN_REL))
 
     def penalized(self, e: Evaluation) -> float:
         if not e.ok or not math.isfinite(e.objective):

@@ -112,10 +112,7 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
     diff = None
     if dry_run:
         diff = controller_diff(spec, name, fields)
-    elif write:
-        if not d.best.feasible:
-            raise UsageError("no gain set satisfies every constraint; nothing written (see "
-                             "the conditions above, or try --constraints local)")
+    elif write and d.best.feasible:
         write_controller(spec, name, fields)
         data["written"] = {"spec": str(spec.path), "controller": name}
     if as_json:
@@ -134,7 +131,8 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
     if not d.best.feasible:
         if not as_json:
             console.err.print("no gain set satisfies every constraint (the least infeasible "
-                              "one is shown)")
+                              "one is shown" + ("; nothing written" if write else "")
+                              + "); try a larger --maxiter or --constraints local")
         raise typer.Exit(code=1)
 
 

@@ -96,7 +96,7 @@ def test_tuned_pid_meets_the_response_and_verify_passes(tmp_path: Path) -> None:
     shutil.copy(ARM, spec)
     r = CliRunner().invoke(app, ["tune", str(spec), "--method", "pid", "--objective",
                                  "settling+0.2*overshoot+1000*sse", "--constraints", "local",
-                                 "--maxiter", "12", "--json", "--write"])
+                                 "--json", "--write"])
     assert r.exit_code == 0, (r.stdout, r.stderr, r.exception)
     data = json.loads(r.stdout)
     tuned = data["tuned"]
@@ -114,9 +114,10 @@ def test_tuned_pid_meets_the_response_and_verify_passes(tmp_path: Path) -> None:
     assert np.all(np.abs(sim["cmd"]).max(axis=0) <= LIMIT * (1 + 1e-3))
     for i in range(2):
         # the tuner reports the worst of the nominal friction and 75 % of it; this is the
-        # nominal one with smooth friction: the same transient, up to a few samples
+        # nominal one with smooth friction: the same transient (a slowly settling loop
+        # ends by creeping, where the friction models differ: 5 % + 0.05 s)
         ts = settling_time(t, q, i)
-        assert ts <= tuned["per_coordinate"]["settling"][i] + 0.05, (i, ts)
+        assert ts <= 1.05 * tuned["per_coordinate"]["settling"][i] + 0.05, (i, ts)
         step = QD[i] - Q0[i]
         overshoot = max(0.0, float(np.max((q[:, i] - QD[i]) * np.sign(step)))) / abs(step) * 100
         assert overshoot <= tuned["per_coordinate"]["overshoot"][i] + 2.0

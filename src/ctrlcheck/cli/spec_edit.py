@@ -93,7 +93,26 @@ def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
         entry = CommentedMap()
         ctrls[name] = entry
     for key, value in fields.items():
-        if isinstance(value, list) and value and isinstance(value[0], list):
+        if isinstance(value, Mapping):
+            # a nested mapping (``design:``) is merged into the existing one so its
+            # comments stay; a None value removes that key; new mappings are flow style
+            sub = entry.get(key)
+            if not isinstance(sub, CommentedMap):
+                sub = CommentedMap()
+                sub.fa.set_flow_style()
+                entry[key] = sub
+            for k, v in value.items():
+                if v is None:
+                    sub.pop(k, None)
+                elif isinstance(v, list):
+                    seq = CommentedSeq(v)
+                    seq.fa.set_flow_style()
+                    sub[k] = seq
+                else:
+                    sub[k] = v
+        elif value is None:
+            entry.pop(key, None)
+        elif isinstance(value, list) and value and isinstance(value[0], list):
             seq = CommentedSeq()
             for row in value:
                 r = CommentedSeq(row)
@@ -142,10 +161,15 @@ def spec_diff(spec: Spec, text: str) -> str:
     """Unified diff from the spec's current text to ``text`` (empty when they are equal)."""
     import difflib
 
-    name = str(spec.path).lstrip("/")
+    path = str(spec.path)
+    a, b = (path, path) if Path(path).is_absolute() else (f"a/{path}", f"b/{path}")
     return "".join(difflib.unified_diff(spec.text.splitlines(keepends=True),
-                                        text.splitlines(keepends=True),
-                                        fromfile=f"a/{name}", tofile=f"b/{name}"))
+                                        text.splitlines(keepends=True), fromfile=a, tofile=b))
+
+
+def controller_diff(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
+    """Unified diff of the edit `write_controller` would make (validated, nothing written)."""
+    return spec_diff(spec, write_controller(spec, name, fields, dry_run=True))
 
 
 def write_spec_text(spec: Spec, text: str, *, dry_run: bool = False) -> str:

@@ -175,6 +175,12 @@ def _write_gains(spec: Spec, name: str, kind: str, d: PIDDesign, *,
     for key, vals in (("Kp", d.kp), ("Kv", d.kv), ("Ki", d.ki)):
         if vals is not None:
             fields[key] = [float(f"{v:.6g}") for v in vals]
+    import ctrlcheck
+
+    # provenance (issue 15): how the gains were made, in the same edit
+    fields["design"] = {"method": "conditions", "rule": d.rule, "objective": None,
+                        "constraints": "certified", "robust": None, "seed": None,
+                        "ctrlcheck": ctrlcheck.__version__}
     return write_controller(spec, name, fields, dry_run=dry_run)
 
 
@@ -222,7 +228,7 @@ def run_tune_pid(spec_path: Path, *, controller: str | None, rule: str | None, w
     except SynthesisError:
         table = None
     diff = None
-    if write:
+    if write or dry_run:
         new_text = _write_gains(spec, name, kind, d, dry_run=dry_run)
         diff = spec_diff(spec, new_text) if dry_run else None
     if as_json:

@@ -107,5 +107,5 @@ def test_new_controller_in_an_existing_section_keeps_every_line_once(runner, tmp
     it = iter(after)
     assert all(line in it for line in before)
     added = len(after) - len(before)
-    assert added == 5  # "  lqr:", kind, "K:", one row, states
+    assert added == 6  # "  lqr:", kind, "K:", one row, states, design (provenance)
     load_spec(spec)

@@ -68,7 +68,8 @@ def test_write_records_provenance_and_verify_passes(tmp_path: Path) -> None:
                "--bandwidth", "2", "--dry-run")
     assert dry.exit_code == 0, dry.stderr
     assert spec.read_text() == before  # --dry-run writes nothing
-    assert f"--- {spec}" in dry.stdout and f"+++ {spec}" in dry.stdout
+    name = str(spec).lstrip("/")
+    assert f"--- a/{name}" in dry.stdout and f"+++ b/{name}" in dry.stdout
     assert "+    design: {method: place, place: {damping: 0.5, bandwidth: 2.0}" in dry.stdout
     r = _run("tune", spec, "--controller", "placed", "--method", "place", "--damping", "0.5",
              "--bandwidth", "2", "--write")

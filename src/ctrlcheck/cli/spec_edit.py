@@ -161,8 +161,8 @@ def spec_diff(spec: Spec, text: str) -> str:
     """Unified diff from the spec's current text to ``text`` (empty when they are equal)."""
     import difflib
 
-    path = str(spec.path)
-    a, b = (path, path) if Path(path).is_absolute() else (f"a/{path}", f"b/{path}")
+    name = str(spec.path).lstrip("/")  # git's a/ b/ prefixes (apply with patch -p1)
+    a, b = f"a/{name}", f"b/{name}"
     return "".join(difflib.unified_diff(spec.text.splitlines(keepends=True),
                                         text.splitlines(keepends=True), fromfile=a, tofile=b))
 

@@ -1,0 +1,595 @@
+"""Certified region of attraction of the nonlinear, saturated closed loop (check ``roa.<c>.certified``).
+
+For the closed loop ẋ = f(x) of a controller (the derived nonlinear plant, the
+controller as it runs in continuous time, actuator saturation, viscous
+friction) and the quadratic Lyapunov candidate V(x) = (x − x*)ᵀP(x − x*) of the
+linear certificate, the check proves the largest level ρ it can such that
+
+    V̇(x) = ∇V(x)·f(x) < 0   for every x with 0 < V(x) ≤ ρ,
+
+so that the sublevel set Ω_ρ = {V ≤ ρ} is positively invariant and every
+trajectory starting in it converges to x* (Khalil, *Nonlinear Systems*, 3rd ed.,
+Prentice Hall 2002, Thm 4.1 and the estimate of the region of attraction of
+sec. 8.2: Ω_ρ ⊂ region of attraction). The proof is a branch and bound over
+boxes covering Ω_ρ (`ctrlcheck.verify._roa_search`): every box is either
+outside Ω_ρ or carries an interval enclosure of V̇ below zero (a certified
+linearization remainder near x*, where V̇ → 0). The search runs in float
+intervals; every box it closes is then re-proved in ``arb`` ball arithmetic
+(python-flint, outward rounding), and only that proof makes the result pass.
+
+Bisection on ρ is done by the branch and bound itself: it minimizes V over the
+boxes where V̇ < 0 is not proved, so it returns a bracket ρ ≤ ρ* < ρ_refuted,
+where ρ_refuted is V at a state with V̇ ≥ 0 (a counterexample, re-evaluated in
+arb) and ρ is within the requested relative gap of it; the level reported is
+the one proved in arb.
+
+P is the solution of the continuous Lyapunov equation A_clᵀP + PA_cl = −Q of
+the linearized closed loop (`ctrlcheck.verify.lyapunov.closed_loop`), with
+Q = I by default (``options: {lyapunov_q: decay}`` uses the P of the
+``lyapunov.<c>.decay`` certificate instead).
+
+Applies to unconstrained mechanical plants without Coulomb friction, under a
+``state_feedback`` controller written over (q, q̇) or a ``pd`` / ``pid``
+controller (not ``pid_tanh``); other loops are reported as not applicable
+(inconclusive with the reason).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import scipy.linalg
+import sympy as sp
+from numpy.typing import NDArray
+
+from ctrlcheck.errors import ModelError
+from ctrlcheck.verify import _roa_search as S
+from ctrlcheck.verify._intervals import arb_description
+from ctrlcheck.verify.registry import CheckContext, register
+from ctrlcheck.verify.result import CheckResult, Verdict
+
+Array = NDArray[np.float64]
+
+EQUATION = ("V̇ = ∇V·f < 0 on {0 < V ≤ ρ}, V = (x − x*)ᵀP(x − x*): Ω_ρ lies in the region of "
+            "attraction (Khalil, Nonlinear Systems, 3rd ed., 2002, Thm 4.1, sec. 8.2)")
+#: Default time budget of one certificate (seconds): search and proof together.
+TIME_BUDGET = 60.0
+#: Default box budget of the search.
+MAX_BOXES = 400_000
+#: Requested relative gap between the proved level and the refuted one.
+GAP = 0.02
+#: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
+DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
+
+#: Options accepted under ``verify: {roa.<c>.certified: {options: {...}}}``.
+OPTIONS: dict[str, type | tuple[type, ...]] = {
+    "candidate": str, "time_budget": (int, float), "max_boxes": int, "gap": (int, float),
+    "search_box": dict, "lyapunov_q": str, "min_extent": dict,
+}
+
+
+class NotApplicable(Exception):
+    """The loop is outside what the certificate handles (reported, never raised to users)."""
+
+
+@dataclass(frozen=True)
+class RoaLoop:
+    """A closed loop ready for the certificate."""
+
+    name: str
+    kind: str
+    states: tuple[str, ...]
+    x_star: Array
+    A_cl: Array
+    loop: S.LoopExpressions
+    units: tuple[str, ...]  # "rad", "m", "rad/s", "m/s", "rad s", "m s"
+    box_kind: tuple[str, ...]
+    linear: Any = None  # the `ctrlcheck.verify.lyapunov.ClosedLoop` it linearizes to
+
+
+def _e_symbols(n: int) -> tuple[sp.Symbol, ...]:
+    return tuple(sp.Symbol(f"roa_e{j}", real=True) for j in range(n))
+
+
+def _plant_dynamics(plant: Any) -> tuple[Any, Any, Any, Any]:
+    """(q̈ as a function of q, q̇, u; u symbols; E; g) symbolic, with actuator inertia and viscous friction."""
+    sym = plant.symbolic
+    n, m = plant.n, plant.m
+    coords = list(sym.coordinates)
+    M = sp.Matrix(sym.M)
+    E = sp.zeros(n, m)
+    for j, a in enumerate(sym.actuators):
+        i = coords.index(a.coordinate)
+        M[i, i] = M[i, i] + a.inertia
+        E[i, j] = a.gain
+    u = tuple(sp.Symbol(f"roa_u{k}", real=True) for k in range(m))
+    qd = sp.Matrix(sym.qd)
+    b = sp.diag(*sym.viscous) if n else sp.zeros(0, 0)
+    r = E * sp.Matrix(u) - sp.Matrix(sym.C) * qd - sp.Matrix(sym.g) - b * qd
+    if n == 1:
+        qdd = sp.Matrix([r[0] / M[0, 0]])
+    else:
+        qdd = M.adjugate() * r / M.det()
+    return qdd, u, E, sp.Matrix(sym.g)
+
+
+def loop_of(ctx: CheckContext, name: str) -> RoaLoop:
+    """The nonlinear closed loop of controller ``name`` in error coordinates.
+
+    Raises
+    ------
+    NotApplicable
+        For a loop the certificate does not handle (with the reason).
+    """
+    from ctrlcheck.model import Plant
+    from ctrlcheck.spec.schema import PD, PID, StateFeedback
+    from ctrlcheck.verify.lyapunov import closed_loop
+
+    spec = ctx.spec
+    c = spec.model.controllers[name]
+    plant = ctx.model
+    if not isinstance(plant, Plant):
+        raise NotApplicable("the spec is a linear model: there is no nonlinear loop")
+    if plant.constrained:
+        raise NotApplicable("constrained plants (holonomic constraints) are not handled yet")
+    if np.any(np.asarray(plant.friction["coulomb"], float) != 0):
+        raise NotApplicable("Coulomb friction is discontinuous at q̇ = 0; not handled")
+    if not isinstance(c, StateFeedback | PD | PID) or c.kind == "pid_tanh":
+        raise NotApplicable(f"controller kind {c.kind!r} is not handled")
+    sym = plant.symbolic
+    n = plant.n
+    coords = list(plant.coordinates)
+    qdd, u, E, g = _plant_dynamics(plant)
+    limits = tuple(float(x) if np.isfinite(x) else math.inf
+                   for x in np.asarray(plant.input_limits, float))
+    pvals = tuple(float(v) for v in plant.parameter_vector)
+    cl = closed_loop(ctx, name)
+    lin_types = [sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
+                 for i in range(n)]
+    if isinstance(c, StateFeedback):
+        if c.states is not None and sorted(c.states) != sorted(cl.states):
+            raise NotApplicable("the gain is written over output coordinates; the law then "
+                                "uses the nonlinear output map, not handled yet")
+        states = tuple(cl.states)
+        if list(states) != coords + [f"{s}_dot" for s in coords]:
+            raise NotApplicable(f"unexpected state order {list(states)}")
+        assert cl.K is not None and cl.x0 is not None and cl.u0 is not None
+        e = _e_symbols(2 * n)
+        x_star = np.asarray(cl.x0, float)
+        qsub = {sym.q[i]: float(x_star[i]) + e[i] for i in range(n)}
+        qsub.update({sym.qd[i]: e[n + i] for i in range(n)})
+        K = np.asarray(cl.K, float)
+        w = [float(cl.u0[k]) - sum((float(K[k, j]) * e[j] for j in range(2 * n) if K[k, j]),
+                                    sp.Integer(0)) for k in range(plant.m)]
+        F = list(e[n:]) + [qdd[i].xreplace(qsub) for i in range(n)]
+        units = tuple(("m" if t == "prismatic" else "rad") for t in lin_types) + \
+            tuple(("m/s" if t == "prismatic" else "rad/s") for t in lin_types)
+        kinds = tuple(("prismatic" if t == "prismatic" else "revolute") for t in lin_types) + \
+            ("velocity",) * n
+    else:
+        info = cl.info
+        q_d = np.asarray(info["q_d"], float)
+        q_star = np.asarray(info["q_star"], float)
+        Kp, Kv = np.asarray(info["Kp"], float), np.asarray(info["Kv"], float)
+        Ki = np.asarray(info["Ki"], float) if info.get("Ki") is not None else None
+        zstar = (np.asarray(info["integrator_equilibrium"], float)
+                 if Ki is not None else np.zeros(0))
+        ni = n if Ki is not None else 0
+        e = _e_symbols(ni + 2 * n)
+        ez, eq, ev = e[:ni], e[ni:ni + n], e[ni + n:]
+        qsub = {sym.q[i]: float(q_star[i]) - eq[i] for i in range(n)}
+        qsub.update({sym.qd[i]: ev[i] for i in range(n)})
+        qtil = [float(q_d[i] - q_star[i]) + eq[i] for i in range(n)]
+        tau = []
+        for i in range(n):
+            t = sum((float(Kp[i, j]) * qtil[j] - float(Kv[i, j]) * ev[j] for j in range(n)),
+                    sp.Integer(0))
+            if Ki is not None:
+                t += sum((float(Ki[i, j]) * (float(zstar[j]) + ez[j]) for j in range(n)),
+                         sp.Integer(0))
+            if c.gravity_compensation:
+                t += g[i].xreplace(qsub)
+            tau.append(t)
+        Enum = np.asarray(plant.input_map_full(), float)
+        if Enum.shape != (n, n):
+            raise NotApplicable("a PD/PID law needs one input per coordinate")
+        Einv = np.linalg.inv(Enum)
+        w = [sum((float(Einv[k, i]) * tau[i] for i in range(n) if Einv[k, i]), sp.Integer(0))
+             for k in range(n)]
+        F = (list(qtil) if ni else []) + [-v for v in ev] + \
+            [qdd[i].xreplace(qsub) for i in range(n)]
+        states = tuple(cl.states)
+        x_star = np.concatenate([zstar, q_d - q_star, np.zeros(n)]) if ni else \
+            np.concatenate([q_d - q_star, np.zeros(n)])
+        unit = ["m" if t == "prismatic" else "rad" for t in lin_types]
+        units = tuple(f"{x} s" for x in unit[:ni]) + tuple(unit) + tuple(f"{x}/s" for x in unit)
+        kinds = ("integral",) * ni + tuple(("prismatic" if t == "prismatic" else "revolute")
+                                           for t in lin_types) + ("velocity",) * n
+    loop = S.LoopExpressions(e=e, u=u, params=tuple(sym.params), param_values=pvals,
+                             F=tuple(sp.sympify(f) for f in F),
+                             w=tuple(sp.sympify(x) for x in w), limits=limits)
+    return RoaLoop(name, c.kind, states, x_star, np.asarray(cl.A_cl, float), loop, units, kinds,
+                   cl)
+
+
+#: Decay rate fraction of the saturated-ellipsoid candidate: a P with a decay margin (the
+#: default 1e-2 of the lyapunov family gives a nearly marginal V̇ that no nonlinear
+#: remainder survives; measured on the cart-pole: 0.3 certifies 7.4°, 0.6 less).
+SATURATED_RATE = 0.3
+
+
+def default_candidate(rl: RoaLoop) -> str:
+    """``saturated`` for a state feedback with input limits, else ``identity``."""
+    cl = rl.linear
+    if rl.kind == "state_feedback" and cl is not None and cl.limits is not None and \
+            cl.limits.size and np.all(np.isfinite(cl.limits)):
+        return "saturated"
+    return "identity"
+
+
+def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
+    """P of V = eᵀPe from a linear certificate of the loop.
+
+    ``identity``: A_clᵀP + PA_cl = −I (Lyapunov equation); ``decay``: the P of the
+    ``lyapunov.<c>.decay`` certificate; ``saturated``: the P of the saturated
+    ellipsoid certificate (`ctrlcheck.verify.lyapunov.certify_saturated`, largest
+    invariant ellipsoid along the unactuated coordinates, decay fraction
+    `SATURATED_RATE`); ``auto``: `default_candidate`.
+    """
+    if lyapunov_q == "auto":
+        lyapunov_q = default_candidate(rl)
+    if lyapunov_q == "saturated":
+        from ctrlcheck.verify.lyapunov import certify_saturated
+
+        cl = rl.linear
+        n = len(rl.states) // 2
+        Bq = cl.B[n:]
+        dirs = [i for i in range(n) if not np.any(np.abs(Bq[i]) > 1e-12 * np.abs(Bq).max())]
+        dirs = dirs or list(range(n))
+        D = np.zeros((len(dirs), len(rl.states)))
+        for r, i in enumerate(dirs):
+            D[r, i] = 1.0
+        _, cert = certify_saturated(cl.A, cl.B, cl.K, cl.limits - np.abs(cl.u0), D,
+                                    rate_fraction=SATURATED_RATE)
+        if cert is None:
+            raise ModelError(f"{rl.name}: the saturated ellipsoid certificate gave no P")
+        P = np.asarray(cert["P"], float)
+    elif lyapunov_q == "decay":
+        from ctrlcheck.verify.lyapunov import certify_decay
+
+        r = certify_decay(rl.A_cl, states=rl.states)
+        P = r.details.get("P")
+        if P is None:
+            raise ModelError(f"{rl.name}: the decay certificate gave no P")
+        P = np.asarray(P, float)
+    elif lyapunov_q == "identity":
+        P = scipy.linalg.solve_continuous_lyapunov(rl.A_cl.T, -np.eye(len(rl.states)))
+    else:
+        raise ModelError("lyapunov_q must be 'auto', 'identity', 'decay' or 'saturated' "
+                         f"(got {lyapunov_q!r})")
+    P = 0.5 * (P + P.T)
+    return P / float(np.abs(P).max())
+
+
+@dataclass(frozen=True)
+class RoaCertificate:
+    """The certificate of one loop (the JSON contract of ``ctrlcheck roa``)."""
+
+    controller: str
+    states: tuple[str, ...]
+    units: tuple[str, ...]
+    x_star: Array
+    P: Array
+    level: float
+    level_refuted: float
+    counterexample: Array | None
+    verdict: Verdict
+    reason: str
+    arithmetic: str
+    boxes: int
+    time_s: float
+    search_box: Array
+    proof: Mapping[str, Any]
+
+    @property
+    def extent(self) -> dict[str, float]:
+        """Largest certified deviation along each state axis, other states at x* (SI)."""
+        return {s: float(math.sqrt(max(self.level, 0.0) / self.P[i, i]))
+                for i, s in enumerate(self.states)}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON contract: states, candidate, P, level, certified_extent, verdict, ..."""
+        ext = self.extent
+        deg = {s: math.degrees(v) for (s, v), u in zip(ext.items(), self.units, strict=True)
+               if u == "rad"}
+        cex = None
+        if self.counterexample is not None:
+            cex = {s: float(v) for s, v in zip(self.states, self.counterexample + self.x_star,
+                                               strict=True)}
+        return {"states": list(self.states), "candidate": "quadratic", "P": self.P.tolist(),
+                "level": self.level, "certified_extent": ext, "verdict": self.verdict.value,
+                "arithmetic": self.arithmetic, "boxes": self.boxes,
+                "time_s": round(self.time_s, 3),
+                "certified_extent_deg": deg, "units": dict(zip(self.states, self.units,
+                                                               strict=True)),
+                "x_star": self.x_star.tolist(),
+                "level_refuted": None if not math.isfinite(self.level_refuted)
+                else self.level_refuted,
+                "counterexample": cex, "search_box": self.search_box.tolist(),
+                "proof": dict(self.proof), "reason": self.reason}
+
+
+def _box(rl: RoaLoop, given: Mapping[str, Any] | None) -> Array:
+    half = np.array([DEFAULT_BOX[k] for k in rl.box_kind], float)
+    for k, v in (given or {}).items():
+        if k not in rl.states:
+            raise ModelError(f"search_box: {k!r} is not a state; the states are "
+                             f"{list(rl.states)}")
+        half[rl.states.index(k)] = float(v)
+    return half
+
+
+def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = None,
+            time_budget: float = TIME_BUDGET, max_boxes: int = MAX_BOXES, gap: float = GAP
+            ) -> RoaCertificate:
+    """Prove the largest level ρ with V̇ < 0 on {0 < V ≤ ρ} (see the module docstring).
+
+    Parameters
+    ----------
+    rl
+        The loop (`loop_of`).
+    P
+        The candidate (symmetric; it need not be a Lyapunov matrix: a candidate
+        that is not is refuted with a counterexample).
+    search_box
+        Half-width per state (SI) of the region searched; the level is capped at
+        the largest sublevel set inside it.
+    time_budget, max_boxes, gap
+        Budget of the whole certificate (search and proof), and the relative gap
+        between the proved and the refuted level at which the search stops.
+
+    Returns
+    -------
+    RoaCertificate
+        PASS only when the level is proved in arb and the search closed; FAIL
+        when the linearized loop is unstable or the candidate is refuted at every
+        level (a counterexample arbitrarily close to x*); INCONCLUSIVE otherwise.
+    """
+    t0 = time.monotonic()
+    P = np.asarray(P, float)
+    P = 0.5 * (P + P.T)
+    enc = S.Enclosures(rl.loop)
+    half = _box(rl, search_box)
+    ar = arb_description()
+    common = dict(controller=rl.name, states=rl.states, units=rl.units, x_star=rl.x_star,
+                  P=P, arithmetic=ar, search_box=half)
+    # the equilibrium and the linearization must be those of the linear certificate
+    f0 = enc.f_points(np.zeros((1, len(rl.states))))[0]
+    J0 = enc.jacobian_at_zero()
+    if np.abs(f0).max() > 1e-8 * max(1.0, float(np.abs(J0).max())):
+        raise ModelError(f"{rl.name}: x* is not an equilibrium of the nonlinear loop "
+                         f"(|f(x*)| = {np.abs(f0).max():.3g})")
+    if np.abs(J0 - rl.A_cl).max() > 1e-6 * max(1.0, float(np.abs(rl.A_cl).max())):
+        raise ModelError(f"{rl.name}: the Jacobian of the nonlinear loop differs from the "
+                         f"linearized A_cl by {np.abs(J0 - rl.A_cl).max():.3g}")
+    wstar = enc.w_at_zero()
+    lam = np.linalg.eigvals(rl.A_cl)
+    if np.max(lam.real) >= 0:
+        return RoaCertificate(**common, level=0.0, level_refuted=0.0, counterexample=None,
+                              verdict=Verdict.FAIL, reason="the linearized closed loop has an "
+                              f"eigenvalue with Re = {np.max(lam.real):.4g} >= 0: x* is not "
+                              "asymptotically stable", boxes=0,
+                              time_s=time.monotonic() - t0, proof={})
+    eigP = np.linalg.eigvalsh(P)
+    Q = P @ rl.A_cl + rl.A_cl.T @ P
+    wq, vq = np.linalg.eigh(Q)
+    if eigP[0] <= 0 or wq[-1] >= 0:
+        # refuted near x*: V is not positive definite or V̇ is not negative definite there
+        v = vq[:, -1] if eigP[0] > 0 else np.linalg.eigh(P)[1][:, 0]
+        for scale in 10.0 ** -np.arange(2, 9):
+            e = v * scale
+            ok, Vu, vdl = S.confirm_counterexample(enc, P, e)
+            if ok or eigP[0] <= 0:
+                return RoaCertificate(**common, level=0.0, level_refuted=max(Vu, 0.0),
+                                      counterexample=e, verdict=Verdict.FAIL,
+                                      reason="the candidate is refuted at every level: "
+                                      + ("P is not positive definite" if eigP[0] <= 0 else
+                                         f"V̇ >= 0 (lower end {vdl:.3g}, arb) at a state with "
+                                         f"V = {Vu:.3g} next to x*"),
+                                      boxes=0, time_s=time.monotonic() - t0, proof={})
+        return RoaCertificate(**common, level=0.0, level_refuted=math.inf, counterexample=None,
+                              verdict=Verdict.INCONCLUSIVE, reason="PA + AᵀP is not negative "
+                              "definite but no counterexample was confirmed", boxes=0,
+                              time_s=time.monotonic() - t0, proof={})
+    frame = S.Frame.of(P, J0)
+    Pinv = np.linalg.inv(P)
+    rho_max = float(np.min(half**2 / np.diag(Pinv)))
+    res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
+                   time_budget=0.5 * time_budget, wstar=wstar)
+    # prove a level a hair below the one the float search closed (boxes touching its boundary)
+    level = res.level_lower * (1 - 1e-6)
+    cex = res.counterexample
+    if cex is not None:
+        ok, Vu, _ = S.confirm_counterexample(enc, P, cex)
+        if not ok:
+            cex = None  # not confirmed in arb: keep the bracket from the search only
+    remaining = max(1.0, time_budget - (time.monotonic() - t0))
+    proof = S.prove(enc, frame, res.leaves, level, wstar=wstar, time_budget=remaining)
+    if proof.proved and not S.covered_cube_ok(frame, level, res.cube):
+        proof = S.ProofResult(False, proof.boxes, proof.by_tag, np.zeros(len(P)), proof.time_s)
+    by = dict(proof.by_tag)
+    pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
+             "proof_boxes": proof.boxes, "proof_s": round(proof.time_s, 3),
+             "leaves_by_method": by, "search_closed": res.closed,
+             "gap": gap, "level_search": res.level_lower, "restarts": res.restarts,
+             "frame": "z = Lᵀ(x − x*), P = L Lᵀ (boxes in z)"}
+    boxes = res.boxes + proof.boxes
+    elapsed = time.monotonic() - t0
+    if not proof.proved:
+        why = ("the arb pass ran out of time" if proof.failed_at is None else
+               "the arb enclosure did not close a box the float search closed at "
+               f"{(proof.failed_at + rl.x_star).round(6).tolist()}")
+        return RoaCertificate(**common, level=0.0, level_refuted=res.level_upper,
+                              counterexample=cex, verdict=Verdict.INCONCLUSIVE, reason=why,
+                              boxes=boxes, time_s=elapsed, proof=pinfo)
+    if not res.closed:
+        return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
+                              counterexample=cex, verdict=Verdict.INCONCLUSIVE,
+                              reason=f"the budget ran out (boxes {res.boxes}, "
+                              f"{res.time_s:.1f} s) before the gap {gap} was reached; the "
+                              "level given is proved", boxes=boxes, time_s=elapsed,
+                              proof=pinfo)
+    full = res.level_lower >= rho_max
+    refuted_close = math.isfinite(res.level_upper) and \
+        res.level_lower >= (1 - gap) * res.level_upper
+    if full:
+        why = "the largest sublevel set inside the search box is certified"
+    elif refuted_close:
+        why = (f"V̇ >= 0 at a state with V = {res.level_upper:.4g} (the refuted level), within "
+               f"the gap {gap} of the proved level")
+    else:
+        why = ("the level above the proved one could not be decided within its share of the "
+               "budget (no counterexample found); the level given is proved")
+    ok = level > 0 and (full or refuted_close)
+    return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
+                          counterexample=cex, verdict=Verdict.PASS if ok else
+                          Verdict.INCONCLUSIVE, reason=why, boxes=boxes, time_s=elapsed,
+                          proof=pinfo)
+
+
+# ===== the check family =======================================================================
+def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
+    """Options of ``roa.<name>.*`` entries of the spec's ``verify:`` (validated)."""
+    out: dict[str, Any] = {}
+    for e in ctx.entries:
+        key = str(e.get("key", ""))
+        if not key.startswith("roa"):
+            continue
+        parts = key.split(".")
+        if len(parts) > 1 and parts[1] not in ("*", name):
+            continue
+        for k, v in (e.get("options") or {}).items():
+            if k not in OPTIONS:
+                raise ctx.spec.error(("verify", key, "options", k),
+                                     f"unknown option {k!r} for the roa checks; known: "
+                                     f"{sorted(OPTIONS)}")
+            typ = OPTIONS[k]
+            if not isinstance(v, typ) or isinstance(v, bool):
+                raise ctx.spec.error(("verify", key, "options", k),
+                                     f"option {k!r}: expected {typ}, found {v!r}")
+            out[k] = v
+    return out
+
+
+def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None
+                    ) -> RoaCertificate:
+    """The certificate of controller ``name`` with the spec's options (memoized per context).
+
+    Raises
+    ------
+    NotApplicable
+        When the loop is outside what the certificate handles.
+    """
+    o = dict(options_for(ctx, name)) if opts is None else dict(opts)
+    if o.get("candidate", "quadratic") != "quadratic":
+        raise NotApplicable(f"candidate {o['candidate']!r} is not implemented (quadratic only)")
+
+    def run() -> RoaCertificate:
+        rl = loop_of(ctx, name)
+        P = candidate_P(rl, lyapunov_q=str(o.get("lyapunov_q", "auto")))
+        box = {k: ctx.spec.value(("verify", "roa", "options", "search_box", k), v)
+               for k, v in (o.get("search_box") or {}).items()}
+        return certify(rl, P, search_box=box, time_budget=float(o.get("time_budget",
+                                                                      TIME_BUDGET)),
+                       max_boxes=int(o.get("max_boxes", MAX_BOXES)),
+                       gap=float(o.get("gap", GAP)))
+
+    key = ("roa", name, tuple(sorted((k, repr(v)) for k, v in o.items())))
+    return ctx.memo(key, run)  # type: ignore[no-any-return]
+
+
+def result_of(cert: RoaCertificate, check_id: str, min_extent: Mapping[str, float] | None = None
+              ) -> CheckResult:
+    """The `CheckResult` of a certificate: measured = proved level ρ (or extent ratio)."""
+    d = cert.to_dict()
+    details = {k: v for k, v in d.items() if k not in ("verdict",)}
+    details["equation"] = EQUATION
+    if cert.verdict is Verdict.FAIL:
+        return CheckResult.from_bound(check_id, measured=-1.0 if cert.level <= 0 else 0.0,
+                                      bound=0.0, sense=">=", equation=EQUATION,
+                                      details={**details, "measured_is": "−1: refuted"})
+    if min_extent and cert.level > 0:
+        ext = cert.extent
+        ratio = min(ext[s] / float(v) for s, v in min_extent.items())
+        details["min_extent"] = dict(min_extent)
+        if ratio >= 1:
+            return CheckResult.from_bound(check_id, measured=ratio, bound=1.0, sense=">=",
+                                          equation=EQUATION, details=details)
+    if cert.verdict is Verdict.INCONCLUSIVE:
+        return CheckResult.inconclusive(check_id, reason=cert.reason, equation=EQUATION,
+                                        measured=cert.level, bound=0.0, sense=">=",
+                                        details=details)
+    if min_extent:
+        ext = cert.extent
+        ratio = min(ext[s] / float(v) for s, v in min_extent.items())
+        details["min_extent"] = dict(min_extent)
+        if ratio < 1 and math.isfinite(cert.level_refuted):
+            return CheckResult.from_bound(check_id, measured=ratio, bound=1.0, sense=">=",
+                                          equation=EQUATION, details=details)
+        if ratio < 1:
+            return CheckResult.inconclusive(check_id, reason="the certified extent is below "
+                                            "min_extent", equation=EQUATION, measured=ratio,
+                                            bound=1.0, sense=">=", details=details)
+        return CheckResult.from_bound(check_id, measured=ratio, bound=1.0, sense=">=",
+                                      equation=EQUATION, details=details)
+    return CheckResult.from_bound(check_id, measured=cert.level, bound=0.0, sense=">=",
+                                  equation=EQUATION, details=details)
+
+
+def _asked(spec: Any) -> bool:
+    return any(str(k).startswith("roa") for k in spec.model.verify)
+
+
+@register("roa", applies=_asked, default=False, order=70)
+def roa_family(ctx: CheckContext) -> list[CheckResult]:
+    """Certified regions of attraction of the nonlinear closed loops (asked for in ``verify:``)."""
+    out: list[CheckResult] = []
+    for name in asked_controllers(ctx):
+        cid = f"roa.{name}.certified"
+        opts = options_for(ctx, name)
+        try:
+            cert = certificate_for(ctx, name, opts)
+        except NotApplicable as exc:
+            out.append(CheckResult.inconclusive(cid, reason=f"not applicable: {exc}",
+                                                equation=EQUATION))
+            continue
+        me = opts.get("min_extent")
+        if me is not None:
+            me = {k: ctx.spec.value(("verify", cid, "options", "min_extent", k), v)
+                  for k, v in me.items()}
+        out.append(result_of(cert, cid, me))
+        ctx.artifacts.setdefault("roa", {})[name] = cert.to_dict()
+    return out
+
+
+def asked_controllers(ctx: CheckContext) -> list[str]:
+    """Controllers named by ``roa.<c>...`` entries (``roa.*`` or ``roa``: every one with a loop)."""
+    from ctrlcheck.spec.schema import StateFeedback
+
+    names: list[str] = []
+    every = [n for n, c in ctx.spec.model.controllers.items()
+             if not (isinstance(c, StateFeedback) and c.K is None)]
+    for k in ctx.spec.model.verify:
+        parts = str(k).split(".")
+        if parts[0] != "roa":
+            continue
+        if len(parts) == 1 or parts[1] == "*":
+            names += [n for n in every if n not in names]
+        elif parts[1] in ctx.spec.model.controllers and parts[1] not in names:
+            names.append(parts[1])
+    return names

@@ -467,7 +467,7 @@ def _vdot_upper(enc: Enclosures, frame: Frame, zb: _ZBox) -> tuple[Any, Any]:
         cz = [arb(float(x)) for x in zb.zc]
         Ta = [[arb(float(x)) for x in row] for row in T]
         ce = _matvec(Ta, cz, ops)
-        Wc, Uc = _inputs(enc, ops, ce)
+        _, Uc = _inputs(enc, ops, ce)
         Fc = _run(enc.f_prog, ops, enc._env(ce, Uc, pv))
         Pc = _matvec(frame.arb_matrices()[0], cz, ops)
         cen = ops.point(0.0)

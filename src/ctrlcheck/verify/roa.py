@@ -1,4 +1,4 @@
-"""Certified region of attraction of the nonlinear, saturated closed loop (check ``roa.<c>.certified``).
+"""Certified region of attraction of the nonlinear, saturated loop (``roa.<c>.certified``).
 
 For the closed loop ẋ = f(x) of a controller (the derived nonlinear plant, the
 controller as it runs in continuous time, actuator saturation, viscous
@@ -97,7 +97,7 @@ def _e_symbols(n: int) -> tuple[sp.Symbol, ...]:
 
 
 def _plant_dynamics(plant: Any) -> tuple[Any, Any, Any, Any]:
-    """(q̈ as a function of q, q̇, u; u symbols; E; g) symbolic, with actuator inertia and viscous friction."""
+    """(q̈(q, q̇, u), u symbols, E, g) symbolic, with actuator inertia and viscous friction."""
     sym = plant.symbolic
     n, m = plant.n, plant.m
     coords = list(sym.coordinates)
@@ -144,7 +144,7 @@ def loop_of(ctx: CheckContext, name: str) -> RoaLoop:
     sym = plant.symbolic
     n = plant.n
     coords = list(plant.coordinates)
-    qdd, u, E, g = _plant_dynamics(plant)
+    qdd, u, _, g = _plant_dynamics(plant)
     limits = tuple(float(x) if np.isfinite(x) else math.inf
                    for x in np.asarray(plant.input_limits, float))
     pvals = tuple(float(v) for v in plant.parameter_vector)

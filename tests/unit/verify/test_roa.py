@@ -1,0 +1,142 @@
+"""Certified regions of attraction (`ctrlcheck.verify.roa`) and the interval walker.
+
+Oracles: numpy eigenvalues (an unstable linearization, a candidate whose V̇ is
+not negative definite), the plant's own numeric forward dynamics
+(`Plant.forward_dynamics`, lambdify, independent of the interval walker) for the
+counterexample, lambdify for the enclosures, and mpmath at 60 digits for the
+outward rounding.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mpmath
+import numpy as np
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ctrlcheck.spec import load_spec
+from ctrlcheck.verify import _roa_search as S
+from ctrlcheck.verify import roa
+from ctrlcheck.verify._intervals import FloatBoxes, Program, arb_interval, lower, upper
+from ctrlcheck.verify.registry import CheckContext
+from ctrlcheck.verify.result import Verdict
+
+SPECS = Path(__file__).resolve().parents[3] / "specs"
+
+
+def _ctx(text: str | None = None, tmp_path: Path | None = None) -> CheckContext:
+    path = SPECS / "pendulum-1dof.yaml"
+    if text is not None:
+        assert tmp_path is not None
+        path = tmp_path / "p.yaml"
+        path.write_text(text)
+    return CheckContext(load_spec(path))
+
+
+def test_unstable_controller_is_never_certified(tmp_path: Path) -> None:
+    text = (SPECS / "pendulum-1dof.yaml").read_text().replace(
+        "pd: {kind: pd, Kp: [9], Kv: [1.5]", "pd: {kind: pd, Kp: [-9], Kv: [1.5]")
+    ctx = _ctx(text, tmp_path)
+    rl = roa.loop_of(ctx, "pd")
+    assert np.max(np.linalg.eigvals(rl.A_cl).real) > 0  # numpy: the linearization is unstable
+    P = np.eye(2)
+    cert = roa.certify(rl, P, time_budget=5)
+    assert cert.verdict is Verdict.FAIL
+    assert cert.level == 0.0
+    r = roa.result_of(cert, "roa.pd.certified")
+    assert r.verdict is Verdict.FAIL and r.margin < 0
+
+
+def test_perturbed_candidate_is_refuted_with_a_counterexample() -> None:
+    ctx = _ctx()
+    rl = roa.loop_of(ctx, "pd")
+    # V = e_q² + 1e-4 q̇²: along q̇ alone, V̇ = 2e-4 q̇ q̈ + 2 e_q ė_q has the sign of
+    # −q̇² (1e-4 (Kv + b)/M + ...) but the cross term −2 e_q q̇ dominates: not a Lyapunov P
+    P = np.diag([1.0, 1e-4])
+    Q = P @ rl.A_cl + rl.A_cl.T @ P
+    assert np.linalg.eigvalsh(Q).max() > 0  # numpy: V̇ is indefinite near x*
+    cert = roa.certify(rl, P, time_budget=5)
+    assert cert.verdict is Verdict.FAIL
+    assert cert.counterexample is not None
+    # re-evaluate V̇ at the counterexample with the plant's numeric model (lambdify path)
+    plant = ctx.model
+    e = cert.counterexample
+    q_d = np.pi / 2  # the task's target, 90 degrees
+    q = np.array([q_d - e[0]])
+    qd = np.array([e[1]])
+    tau = 9 * (q_d - q) - 1.5 * qd + plant.g(q)
+    tau = np.clip(tau, -15, 15)
+    qdd = plant.forward_dynamics(q, qd, tau)
+    f = np.array([-qd[0], qdd[0]])
+    assert 2 * e @ P @ f >= 0
+
+
+def test_pendulum_pd_region_is_certified_in_arb() -> None:
+    ctx = _ctx()
+    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    assert cert.verdict is Verdict.PASS
+    assert "arb" in cert.arithmetic
+    # the extent along q̃ exceeds the unsaturated band |Kp q̃| <= 15 − m g lc (closed form)
+    m, g0, lc = 1.2, 9.81, 0.2
+    assert cert.extent["e_q1"] > 0.5 * (15 - m * g0 * lc) / 9
+
+
+_x, _y = sp.symbols("x y", real=True)
+_EXPRS = [sp.sin(_x) * sp.cos(_y) ** 2 + _x * _y / (2 + sp.cos(_x)),
+          (3 * _x**2 - _y) / (5 + sp.sin(_y) ** 2), sp.Rational(1, 3) * _x**3 - 0.1 * _y]
+
+
+@settings(max_examples=60, deadline=None)
+@given(cx=st.floats(-3, 3), cy=st.floats(-3, 3), rx=st.floats(0, 1), ry=st.floats(0, 1),
+       tx=st.floats(0, 1), ty=st.floats(0, 1))
+def test_enclosures_contain_point_values(cx: float, cy: float, rx: float, ry: float,
+                                         tx: float, ty: float) -> None:
+    prog = Program(_EXPRS)
+    f = sp.lambdify([_x, _y], _EXPRS, modules="numpy")
+    px, py = cx - rx + 2 * rx * tx, cy - ry + 2 * ry * ty
+    vals = f(px, py)
+    fl = prog.floats({_x: FloatBoxes(np.array([cx - rx]), np.array([cx + rx])),
+                      _y: FloatBoxes(np.array([cy - ry]), np.array([cy + ry]))})
+    ab = prog.arb({_x: arb_interval(cx - rx, cx + rx), _y: arb_interval(cy - ry, cy + ry)})
+    for v, a, b in zip(vals, fl, ab, strict=True):
+        tol = 1e-12 * max(1.0, abs(v))
+        assert float(a.lo[0]) - tol <= v <= float(a.hi[0]) + tol
+        assert lower(b) - tol <= v <= upper(b) + tol
+
+
+def test_arb_is_outward_rounded() -> None:
+    # sin(0.1)·3 − 0.3 cos(0.1)... at 60 digits (mpmath) lies inside the 53-bit arb ball,
+    # whose float ends straddle it; plain float evaluation is off the exact value
+    prog = Program([sp.sin(_x) * 3 - sp.Rational(3, 10) * sp.cos(_x) + _x**7 / 7])
+    (b,) = prog.arb({_x: arb_interval(0.1, 0.1)})
+    mpmath.mp.dps = 60
+    x = mpmath.mpf(0.1)  # the double nearest 0.1, exactly
+    exact = mpmath.sin(x) * 3 - mpmath.mpf(3) / 10 * mpmath.cos(x) + x**7 / 7
+    assert mpmath.mpf(lower(b)) <= exact <= mpmath.mpf(upper(b))
+    assert lower(b) < upper(b)
+    assert b.rad() > 0  # rounding is carried in the radius, not dropped
+
+
+def test_negative_definite_check_agrees_with_numpy() -> None:
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        A = rng.normal(size=(3, 3))
+        S_ = A + A.T - rng.uniform(0, 6) * np.eye(3)
+        ball = [[arb_interval(float(v), float(v)) for v in row] for row in S_]
+        lam = np.linalg.eigvalsh(S_).max()
+        if abs(lam) > 1e-9:
+            assert S.arb_negative_definite(ball) == (lam < 0)
+
+
+def test_json_contract_fields() -> None:
+    cert = roa.certificate_for(_ctx(), "pd", {"time_budget": 20})
+    d = cert.to_dict()
+    for k in ("states", "candidate", "P", "level", "certified_extent", "verdict", "arithmetic",
+              "boxes", "time_s"):
+        assert k in d
+    assert d["states"] == ["e_q1", "q1_dot"]
+    assert d["candidate"] == "quadratic"
+    np.testing.assert_allclose(np.array(d["P"]), np.array(d["P"]).T)

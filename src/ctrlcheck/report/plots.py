@@ -84,3 +84,37 @@ def ellipse(P: Sequence[Sequence[float]], *, labels: tuple[str, str], title: str
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7)
     return _svg(fig)
+
+
+def roa_slice(sim: dict[str, Any], *, title: str) -> str:
+    """A 2-D slice of a certified region of attraction with the simulated starts.
+
+    ``sim`` is the artifact of ``roa.<c>.simulated``: the slice's state names,
+    ``P_slice`` (the slice of P/ρ, so the certified set is {xᵀP_slice x ≤ 1}),
+    the equilibrium on the slice, and the runs (start, converged, where).
+    """
+    Pm = np.asarray(sim["P_slice"], dtype=float)
+    i_names = sim["slice"]
+    x0 = np.asarray(sim["x_star_slice"], dtype=float)
+    w, V = np.linalg.eigh(Pm)
+    th = np.linspace(0, 2 * np.pi, 200)
+    pts = V @ (np.stack([np.cos(th), np.sin(th)]) / np.sqrt(np.maximum(w, 1e-300))[:, None])
+    fig, ax = plt.subplots(figsize=(4.4, 3.8))
+    ax.plot(pts[0] + x0[0], pts[1] + x0[1], lw=1.4, color="C0", label="certified (slice)")
+    idx = [sim["states"].index(s) for s in i_names] if "states" in sim else None
+    for conv, color, label in ((True, "C2", "converges"), (False, "C3", "diverges")):
+        sel = [r for r in sim["runs"] if r["converged"] is conv
+               and (r["where"] != "boundary")]
+        if not sel:
+            continue
+        if idx is None:
+            continue
+        p = np.array([[r["start"][idx[0]], r["start"][idx[1]]] for r in sel])
+        ax.scatter(p[:, 0], p[:, 1], s=12, color=color, marker="o" if conv else "x",
+                   label=label)
+    ax.set_xlabel(i_names[0])
+    ax.set_ylabel(i_names[1])
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    return _svg(fig)

@@ -185,6 +185,13 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
                                                        points=ell.get("points"))
         except (KeyError, ValueError, TypeError, np.linalg.LinAlgError):
             pass
+    for cname, sim in sorted((ctx.artifacts.get("roa_slices") or {}).items()):
+        try:  # certified region of attraction, slice with simulated starts (roa.<c>.simulated)
+            view["plots"][f"roa-{cname}"] = plots.roa_slice(
+                sim, title=f"{cname}: certified region of attraction (slice)")
+        except (KeyError, ValueError, TypeError, np.linalg.LinAlgError):
+            pass
+    view["roa_plots"] = [k for k in view["plots"] if k.startswith("roa-")]
     view["constants"] = _constants(ctx, model)
     return view
 

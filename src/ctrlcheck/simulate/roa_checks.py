@@ -1,0 +1,175 @@
+"""Check ``roa.<c>.simulated``: the certified region of attraction against the nonlinear simulator.
+
+Starts (seeded) on the boundary of the certified set Ω_ρ = {V ≤ ρ} of
+``roa.<c>.certified`` (`ctrlcheck.verify.roa`), in the whole state space and on
+a 2-D slice, and on a grid of the slice reaching twice the certified extent.
+Every run is the nonlinear plant under the controller as the simulator runs it
+(`ctrlcheck.simulate.simulate`, sampled at 1 ms unless the controller has its own
+period, saturated). A start *converges* when the final error state has
+V ≤ 10⁻³ρ (or |e| ≤ 10⁻⁶). measured = the number of starts inside Ω_ρ that do
+not converge, bound 0: the certificate predicts none. Starts beyond Ω_ρ are
+reported (converged or not) and plotted, not judged.
+
+For a PID loop the integral state starts at its equilibrium (the simulator
+starts the integral at zero, which is the equilibrium with gravity
+compensation); the boundary starts are taken on the slice ζ̃ = 0.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ctrlcheck.errors import ModelError, SpecError
+from ctrlcheck.verify.registry import CheckContext, register
+from ctrlcheck.verify.result import CheckResult, Verdict
+
+Array = NDArray[np.float64]
+EQUATION = ("every simulated start inside the certified Ω_ρ = {V ≤ ρ} of roa.<c>.certified "
+            "converges to x* (the certificate's prediction)")
+BOUNDARY_STARTS = 16
+SLICE_STARTS = 16
+GRID = 9
+
+
+def _asked(spec: Any) -> bool:
+    return any(str(k).startswith("roa") for k in spec.model.verify)
+
+
+def _slice_axes(cert: Any) -> tuple[int, int]:
+    """The first angle (unactuated if any: largest certified tilt) and its velocity."""
+    states = list(cert.states)
+    n_int = sum(1 for u in cert.units if u.endswith(" s"))
+    n = (len(states) - n_int) // 2
+    # the coordinate with the smallest extent relative to a radian is the binding one
+    coords = list(range(n_int, n_int + n))
+    ext = cert.extent
+    i = min(coords, key=lambda k: ext[states[k]]) if coords else 0
+    return i, i + n
+
+
+def _to_qqd(cert: Any, e: Array, kind: str, n: int) -> tuple[Array, Array]:
+    x = e + cert.x_star
+    n_int = len(e) - 2 * n
+    if kind == "state_feedback":
+        return x[:n], x[n:]
+    # PD/PID states (ζ̃, q̃, q̇) around the equilibrium: q = q_d − q̃
+    return x[n_int:n_int + n], x[n_int + n:]
+
+
+def _converged(cert: Any, P: Array, e_final: Array) -> bool:
+    if not np.all(np.isfinite(e_final)):
+        return False
+    return bool(e_final @ P @ e_final <= 1e-3 * cert.level or np.abs(e_final).max() <= 1e-6)
+
+
+def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int = 0,
+                         duration: float | None = None) -> dict[str, Any]:
+    """Run the starts for one certificate; returns the runs and the slice for the plot."""
+    from ctrlcheck.simulate import Status, simulate
+    from ctrlcheck.verify.roa import loop_of
+
+    rl = loop_of(ctx, name)
+    plant = ctx.model
+    n = plant.n
+    P = np.asarray(cert.P, float)
+    nx = len(cert.states)
+    n_int = nx - 2 * n
+    rng = np.random.default_rng(seed)
+    starts: list[tuple[Array, str]] = []
+    free = [k for k in range(nx) if k >= n_int]
+    # boundary of Ω_ρ (integral coordinates at equilibrium)
+    Pf = P[np.ix_(free, free)]
+    for _ in range(BOUNDARY_STARTS):
+        d = rng.normal(size=len(free))
+        d *= math.sqrt(cert.level / float(d @ Pf @ d)) * (1 - 1e-6)
+        e = np.zeros(nx)
+        e[free] = d
+        starts.append((e, "boundary"))
+    i, j = _slice_axes(cert)
+    Ps = P[np.ix_([i, j], [i, j])]
+    for t in np.linspace(0, 2 * math.pi, SLICE_STARTS, endpoint=False):
+        d = np.array([math.cos(t), math.sin(t)])
+        d *= math.sqrt(cert.level / float(d @ Ps @ d)) * (1 - 1e-6)
+        e = np.zeros(nx)
+        e[[i, j]] = d
+        starts.append((e, "slice boundary"))
+    ext = cert.extent
+    gi = np.linspace(-2, 2, GRID) * ext[cert.states[i]]
+    gj = np.linspace(-2, 2, GRID) * ext[cert.states[j]]
+    for a in gi:
+        for b in gj:
+            e = np.zeros(nx)
+            e[[i, j]] = (a, b)
+            if e @ P @ e > cert.level:
+                starts.append((e, "beyond"))
+    lam = np.linalg.eigvals(rl.A_cl).real.max()
+    T = duration if duration is not None else float(min(40.0, max(10.0, 12.0 / -lam)))
+    c = ctx.spec.model.controllers[name]
+    h = 1e-3 if c.sample_time is None else None
+    runs = []
+    for e, where in starts:
+        q, qd = _to_qqd(cert, e, rl.kind, n)
+        init = dict(zip(plant.coordinates, map(float, q), strict=True))
+        vel = dict(zip(plant.coordinates, map(float, qd), strict=True))
+        target = None
+        if rl.kind == "state_feedback":
+            target = dict(zip(plant.coordinates, map(float, cert.x_star[:n]), strict=True))
+        try:
+            traj = simulate(plant, ctx.spec, name, duration=T, initial=init,
+                            initial_velocity=vel, target=target, sample_time=h, substeps=4,
+                            estimate_error=False, friction="viscous")
+            qf, qdf = traj.q[-1], traj.qd[-1]
+            if rl.kind == "state_feedback":
+                ef = np.concatenate([qf, qdf]) - cert.x_star
+            else:  # the integral is not judged (it settles with q̃ and q̇)
+                ef = np.concatenate([np.zeros(n_int), traj.q_ref[-1] - qf, qdf]) - cert.x_star
+                ef[:n_int] = 0.0
+            ok = traj.status == Status.OK and _converged(cert, P, ef)
+        except (ModelError, SpecError, FloatingPointError) as exc:
+            ok, ef = False, np.full(nx, np.nan)
+            where = f"{where} (error: {exc})"
+        runs.append({"start": (e + cert.x_star).tolist(), "where": where, "converged": bool(ok),
+                     "V0_over_level": float(e @ P @ e / cert.level) if cert.level > 0
+                     else math.inf})
+    return {"runs": runs, "slice": [cert.states[i], cert.states[j]],
+            "states": list(cert.states),
+            "P_slice": (Ps / cert.level).tolist() if cert.level > 0 else None,
+            "x_star_slice": [float(cert.x_star[i]), float(cert.x_star[j])],
+            "duration": T, "sample_time": h or c.sample_time}
+
+
+@register("roa_simulated", prefixes=("roa.",), applies=_asked, default=False, order=85)
+def roa_simulated_family(ctx: CheckContext) -> list[CheckResult]:
+    """Simulated starts on and beyond the certified regions of attraction."""
+    from ctrlcheck.verify.roa import NotApplicable, asked_controllers, certificate_for
+
+    out: list[CheckResult] = []
+    for name in asked_controllers(ctx):
+        cid = f"roa.{name}.simulated"
+        try:
+            cert = certificate_for(ctx, name)
+        except NotApplicable as exc:
+            out.append(CheckResult.inconclusive(cid, reason=f"not applicable: {exc}",
+                                                equation=EQUATION))
+            continue
+        if cert.verdict is Verdict.FAIL or cert.level <= 0:
+            out.append(CheckResult.inconclusive(cid, reason="no certified region to simulate",
+                                                equation=EQUATION))
+            continue
+        sim = simulate_certificate(ctx, name, cert)
+        inside = [r for r in sim["runs"] if r["where"] != "beyond"]
+        bad = [r for r in inside if not r["converged"]]
+        beyond = [r for r in sim["runs"] if r["where"] == "beyond"]
+        details = {"inside": len(inside), "inside_diverged": len(bad),
+                   "beyond": len(beyond),
+                   "beyond_converged": sum(r["converged"] for r in beyond),
+                   "first_failure": bad[0] if bad else None, "duration": sim["duration"],
+                   "slice": sim["slice"], "level": cert.level}
+        out.append(CheckResult.from_bound(cid, measured=float(len(bad)), bound=0.0, sense="<=",
+                                          equation=EQUATION, details=details))
+        ctx.artifacts.setdefault("roa_slices", {})[name] = sim
+    return out

@@ -176,20 +176,98 @@ class Program:
 
     def __init__(self, exprs: Sequence[sp.Expr]):
         self.replacements, self.reduced = sp.cse([sp.sympify(e) for e in exprs])
+        self._compile()
 
     def floats(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
         """Evaluate with `FloatBoxes` (or plain float arrays for point evaluation)."""
-        return self._run(env, _float_const)
+        return self._exec(env, self._fconsts)
 
     def arb(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
         """Evaluate with ``arb`` balls (rigorous)."""
-        return self._run(env, _arb_const)
+        if self._aconsts is None:
+            self._aconsts = [_arb_const(c) for c in self._consts]
+        return self._exec(env, self._aconsts)
 
-    def _run(self, env: Mapping[sp.Symbol, Any], const: Callable[[sp.Expr], Any]) -> list[Any]:
-        memo: dict[Any, Any] = dict(env)
+    # a flat instruction list: walking sympy trees (hashing every node) cost ~15 µs a node
+    def _compile(self) -> None:
+        slots: dict[Any, int] = {}
+        code: list[tuple[int, int, Any]] = []  # (op, out slot, args)
+        consts: list[sp.Expr] = []
+        inputs: list[sp.Symbol] = []
+
+        def emit(e: sp.Expr) -> int:
+            if e in slots:
+                return slots[e]
+            if e.is_Number or e is sp.pi or e is sp.E:
+                consts.append(e)
+                k = len(slots)
+                slots[e] = k
+                code.append((_CONST, k, len(consts) - 1))
+                return k
+            if isinstance(e, sp.Symbol):
+                k = len(slots)
+                slots[e] = k
+                inputs.append(e)
+                code.append((_INPUT, k, e))
+                return k
+            if isinstance(e, sp.Add | sp.Mul):
+                args = tuple(emit(a) for a in e.args)
+                op = _ADD if isinstance(e, sp.Add) else _MUL
+            elif isinstance(e, sp.Pow):
+                args = (emit(e.base), e.exp)
+                op = _POW
+            elif isinstance(e, sp.sin):
+                args = (emit(e.args[0]),)
+                op = _SIN
+            elif isinstance(e, sp.cos):
+                args = (emit(e.args[0]),)
+                op = _COS
+            else:
+                raise ModelError(f"interval evaluation: unsupported operation "
+                                 f"{type(e).__name__} in {e}")
+            k = len(slots)
+            slots[e] = k
+            code.append((op, k, args))
+            return k
+
         for sym, e in self.replacements:
-            memo[sym] = _walk(e, memo, const)
-        return [_walk(e, memo, const) for e in self.reduced]
+            k = emit(e)
+            slots[sym] = k
+        self._outputs = [emit(e) for e in self.reduced]
+        self._code = code
+        self._nslots = len(slots)
+        self._consts = consts
+        self._fconsts = [float(c) for c in consts]
+        self._aconsts: list[Any] | None = None
+
+    def _exec(self, env: Mapping[sp.Symbol, Any], consts: list[Any]) -> list[Any]:
+        v: list[Any] = [None] * self._nslots
+        for op, k, a in self._code:
+            if op == _ADD:
+                r = v[a[0]]
+                for j in a[1:]:
+                    r = r + v[j]
+            elif op == _MUL:
+                r = v[a[0]]
+                for j in a[1:]:
+                    r = r * v[j]
+            elif op == _CONST:
+                r = consts[a]
+            elif op == _INPUT:
+                if a not in env:
+                    raise ModelError(f"interval evaluation: no value for the symbol {a}")
+                r = env[a]
+            elif op == _POW:
+                r = _pow(v[a[0]], a[1], _float_const)
+            elif op == _SIN:
+                r = _sin(v[a[0]])
+            else:
+                r = _cos(v[a[0]])
+            v[k] = r
+        return [v[k] for k in self._outputs]
+
+
+_ADD, _MUL, _POW, _SIN, _COS, _CONST, _INPUT = range(7)
 
 
 def _sin(x: Any) -> Any:

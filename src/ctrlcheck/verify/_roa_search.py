@@ -87,6 +87,8 @@ class Enclosures:
                                 + (list(wm.jacobian(e)) if m else []))
         self.limits = np.asarray(loop.limits, dtype=float)
         self.pvals = list(loop.param_values)
+        #: arb results per (rounded) hull box, shared by the leaves of the proof
+        self.cache: dict[Any, Any] = {}
 
     # environments -----------------------------------------------------------------------
     def _env(self, evals: Sequence[Any], uvals: Sequence[Any] | None, pvals: Sequence[Any]
@@ -460,6 +462,21 @@ def _vdot_upper(enc: Enclosures, frame: Frame, zb: _ZBox) -> tuple[Any, Any]:
                 acc = acc + F[i] * float(P[j, i])
             acc = acc + D[i][j] * Pe[i]
         Ge.append(acc * 2.0)
+    # gradient of the remainder R = V̇ + eᵀQe: ∇_e R = 2(P g + (Df − A0)ᵀ P e), g = F − A0 e
+    A0 = frame.A0
+    Gr = []
+    for j in range(nx):
+        acc = ops.point(0.0)
+        for i in range(nx):
+            gi = F[i]
+            for k in range(nx):
+                if A0[i, k] != 0.0:
+                    gi = gi - ev[k] * float(A0[i, k])
+            if P[j, i] != 0.0:
+                acc = acc + gi * float(P[j, i])
+            acc = acc + (D[i][j] - float(A0[i, j])) * Pe[i]
+        Gr.append(acc * 2.0)
+    quad = _quad_lower(frame, zb)
     T = frame.T
     if ops.rigorous:
         from flint import arb
@@ -474,22 +491,68 @@ def _vdot_upper(enc: Enclosures, frame: Frame, zb: _ZBox) -> tuple[Any, Any]:
         for i in range(nx):
             cen = cen + Pc[i] * Fc[i]
         cen = cen * 2.0
+        # R(c) = V̇(c) + cᵀQc, Qc = −(P A0 + A0ᵀP) in e coordinates
+        A0a = [[arb(float(x)) for x in row] for row in A0]
+        Pa = [[arb(float(x)) for x in row] for row in P]
+        A0c = _matvec(A0a, ce, ops)
+        Pce = _matvec(Pa, ce, ops)
+        cQc = arb(0)
+        for i in range(nx):
+            cQc = cQc - 2 * Pce[i] * A0c[i]
+        qc = cen + cQc - quad
         for k in range(nx):
             gk = ops.point(0.0)
+            gr = ops.point(0.0)
             for j in range(nx):
                 gk = gk + Ge[j] * Ta[j][k]
+                gr = gr + Gr[j] * Ta[j][k]
             cen = cen + gk * ops.sym(float(zb.zr[k]))
+            qc = qc + gr * ops.sym(float(zb.zr[k]))
     else:
         ce = zb.zc @ T.T
         fc = enc.f_points(ce)
         cen = FloatBoxes(2 * np.einsum("bi,bi->b", ce @ P, fc))
+        cQc = -2 * np.einsum("bi,bi->b", ce @ P, ce @ A0.T)
+        qc = FloatBoxes(cen.lo + cQc - quad, cen.hi + cQc - quad)
         for k in range(nx):
             gk = ops.point(0.0)
+            gr = ops.point(0.0)
             for j in range(nx):
                 if T[j, k] != 0.0:
                     gk = gk + Ge[j] * float(T[j, k])
+                    gr = gr + Gr[j] * float(T[j, k])
             cen = cen + gk * ops.sym(zb.zr[:, k])
-    return ops.up(nat), ops.up(cen)
+            qc = qc + gr * ops.sym(zb.zr[:, k])
+    # the quadratic+centred-remainder bound counts as "centred"
+    return ops.up(nat), min(ops.up(cen), ops.up(qc)) if ops.rigorous else \
+        np.minimum(ops.up(cen), ops.up(qc))
+
+
+def _quad_lower(frame: Frame, zb: _ZBox) -> Any:
+    """Lower end of zᵀQz z on the z-box (Qz ≈ diagonal): Σ Qz_ii min zᵢ² − Σ_{i≠j} |Qz_ij||zᵢ||zⱼ|."""
+    ops = zb.ops
+    nx = len(zb.zc) if not ops.rigorous else len(zb.z)
+    if ops.rigorous:
+        from flint import arb
+
+        frame.arb_matrices()
+        Qz = frame.arb_Qz
+        zmin = [arb(0) if (zb.zlo[i] <= 0 <= zb.zhi[i]) else
+                arb(min(abs(float(zb.zlo[i])), abs(float(zb.zhi[i])))) for i in range(nx)]
+        zmax = [arb(max(abs(float(zb.zlo[i])), abs(float(zb.zhi[i])))) for i in range(nx)]
+        quad = arb(0)
+        for i in range(nx):
+            quad = quad + Qz[i][i].lower() * zmin[i] ** 2
+            for j in range(nx):
+                if j != i:
+                    quad = quad - abs(Qz[i][j]).upper() * zmax[i] * zmax[j]
+        return quad
+    Qz = frame.Qz
+    lo_z, hi_z = zb.zlo, zb.zhi
+    zmin = np.where((lo_z <= 0) & (hi_z >= 0), 0.0, np.minimum(np.abs(lo_z), np.abs(hi_z)))
+    zmax = np.maximum(np.abs(lo_z), np.abs(hi_z))
+    off = np.abs(Qz - np.diag(np.diag(Qz)))
+    return zmin**2 @ np.diag(Qz) - np.einsum("bi,ij,bj->b", zmax, off, zmax)
 
 
 def _remainder_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> Any:
@@ -500,41 +563,26 @@ def _remainder_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> A
     (Σ Qz_ii min zᵢ² − Σ_{i≠j} |Qz_ij| |zᵢ| |zⱼ|), the remainder by magnitudes.
     """
     ops = zb.ops
-    nx, m = enc.nx, enc.m
-    hlo, hhi = np.minimum(zb.elo, 0.0), np.maximum(zb.ehi, 0.0)
-    ev = ops.box(hlo, hhi) if ops.rigorous else [ops.box(hlo[:, j], hhi[:, j])
-                                                  for j in range(nx)]
-    W, U = _inputs(enc, ops, ev)
-    Fe, Fu, We = _jac(enc, ops, ev, U)
-    sig = [ops.sigma(W[k], float(wstar[k]), float(enc.limits[k])) for k in range(m)]
-    A = _closed_jacobian(enc, Fe, Fu, We, sig)
+    nx = enc.nx
+    hlo, hhi = _hull(zb)
+    quad = _quad_lower(frame, zb)
     if ops.rigorous:
         from flint import arb
 
-        frame.arb_matrices()
-        Qz = frame.arb_Qz
-        zmin = [arb(0) if (zb.zlo[i] <= 0 <= zb.zhi[i]) else
-                arb(min(abs(float(zb.zlo[i])), abs(float(zb.zhi[i])))) for i in range(nx)]
-        zmax = [zb.z[i].abs_upper() for i in range(nx)]
-        quad = arb(0)
-        for i in range(nx):
-            quad = quad + Qz[i][i].lower() * zmin[i] ** 2
-            for j in range(nx):
-                if j != i:
-                    quad = quad - abs(Qz[i][j]).upper() * zmax[i] * zmax[j]
+        key = ("rem", tuple(hlo.tolist()), tuple(hhi.tolist()))
+        dmag = enc.cache.get(key)
+        if dmag is None:
+            A = _hull_jacobian(enc, ops, hlo, hhi, wstar)
+            dmag = [[upper((A[i][j] - float(frame.A0[i, j])).abs_upper()) for j in range(nx)]
+                    for i in range(nx)]
+            enc.cache[key] = dmag
         rem = arb(0)
         for i in range(nx):
             pm = zb.PTz[i].abs_upper()
             for j in range(nx):
-                d = (A[i][j] - float(frame.A0[i, j])).abs_upper()
-                rem = rem + pm * d * zb.e[j].abs_upper()
+                rem = rem + pm * dmag[i][j] * zb.e[j].abs_upper()
         return upper(-quad + 2 * rem)
-    Qz = frame.Qz
-    lo_z, hi_z = zb.zc - zb.zr, zb.zc + zb.zr
-    zmin = np.where((lo_z <= 0) & (hi_z >= 0), 0.0, np.minimum(np.abs(lo_z), np.abs(hi_z)))
-    zmax = np.maximum(np.abs(lo_z), np.abs(hi_z))
-    off = np.abs(Qz - np.diag(np.diag(Qz)))
-    quad = zmin**2 @ np.diag(Qz) - np.einsum("bi,ij,bj->b", zmax, off, zmax)
+    A = _hull_jacobian(enc, ops, hlo, hhi, wstar)
     emax = np.maximum(np.abs(zb.elo), np.abs(zb.ehi))
     rem = np.zeros(len(zb.zc))
     for i in range(nx):
@@ -545,20 +593,51 @@ def _remainder_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> A
     return -quad + 2 * rem
 
 
-def _linear_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> Any:
-    """True where every member of P𝒜 + 𝒜ᵀP over hull(e-box ∪ {0}) is negative definite."""
-    ops = zb.ops
+#: Hull boxes are rounded outward to a geometric grid (ratio 2^(1/8)) so that the arb
+#: pass evaluates the Jacobian once per distinct hull (leaves share them) instead of once
+#: per leaf; the float search uses the same rounded hulls, so both see the same box.
+_HULL_STEPS = 8.0
+
+
+def _round_out(a: Array) -> Array:
+    """Round |a| up to the grid 2^(k/8) (0 stays 0)."""
+    a = np.asarray(a, dtype=float)
+    out = np.zeros_like(a)
+    pos = a > 0
+    k = np.ceil(np.log2(a[pos]) * _HULL_STEPS)
+    out[pos] = np.exp2(k / _HULL_STEPS)
+    bump = out[pos] < a[pos]  # guard the rounding of exp2 / log2
+    out[pos] = np.where(bump, np.exp2((k + 1) / _HULL_STEPS), out[pos])
+    return out
+
+
+def _hull(zb: _ZBox) -> tuple[Array, Array]:
+    """hull(e-box ∪ {0}), rounded outward to the grid."""
+    return -_round_out(-np.minimum(zb.elo, 0.0)), _round_out(np.maximum(zb.ehi, 0.0))
+
+
+def _hull_jacobian(enc: Enclosures, ops: Any, hlo: Array, hhi: Array, wstar: Array
+                   ) -> list[list[Any]]:
+    """𝒜 = F_e + F_u diag(σ) W_e over the hull box (σ the saturation quotient)."""
     nx, m = enc.nx, enc.m
-    P = frame.P
-    hlo, hhi = np.minimum(zb.elo, 0.0), np.maximum(zb.ehi, 0.0)
-    if ops.rigorous:
-        ev = ops.box(hlo, hhi)
-    else:
-        ev = [ops.box(hlo[:, j], hhi[:, j]) for j in range(nx)]
+    ev = ops.box(hlo, hhi) if ops.rigorous else [ops.box(hlo[:, j], hhi[:, j])
+                                                  for j in range(nx)]
     W, U = _inputs(enc, ops, ev)
     Fe, Fu, We = _jac(enc, ops, ev, U)
     sig = [ops.sigma(W[k], float(wstar[k]), float(enc.limits[k])) for k in range(m)]
-    A = _closed_jacobian(enc, Fe, Fu, We, sig)
+    return _closed_jacobian(enc, Fe, Fu, We, sig)
+
+
+def _linear_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> Any:
+    """True where every member of P𝒜 + 𝒜ᵀP over hull(e-box ∪ {0}) is negative definite."""
+    ops = zb.ops
+    nx = enc.nx
+    P = frame.P
+    hlo, hhi = _hull(zb)
+    key = ("lin", tuple(np.asarray(hlo).tolist()), tuple(np.asarray(hhi).tolist()))
+    if ops.rigorous and key in enc.cache:
+        return enc.cache[key]
+    A = _hull_jacobian(enc, ops, hlo, hhi, wstar)
     S = [[ops.point(0.0) for _ in range(nx)] for _ in range(nx)]
     for i in range(nx):
         for j in range(nx):
@@ -569,7 +648,10 @@ def _linear_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> Any:
                 if P[k, j] != 0.0:
                     acc = acc + A[k][i] * float(P[k, j])
             S[i][j] = acc
-    return ops.neg_definite(S)
+    out = ops.neg_definite(S)
+    if ops.rigorous:
+        enc.cache[key] = out
+    return out
 
 
 # ==== the search ==========================================================================
@@ -587,6 +669,9 @@ class SearchResult:
     time_s: float = 0.0
     restarts: int = 0
     cube: float = 0.0  # half-width of the z-cube the leaves cover
+    #: every closed level with its leaves and cube, highest first (the proof falls back)
+    closed_levels: list[tuple[float, list[tuple[Array, Array, int]], float]] = \
+        field(default_factory=list)
 
 
 def cube_half(frame: Frame, rho: float) -> float:
@@ -689,6 +774,7 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     tries = 0
     rho = rho_max * 1e-4
     closed_any = False
+    closed_levels: list[tuple[float, list[tuple[Array, Array, int]], float]] = []
     while True:
         tries += 1
         per = max(20_000, (max_boxes - boxes) // 4)
@@ -697,6 +783,7 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
         boxes += nb
         if status == "closed":
             lo_level, best, closed_any = rho, (leaves, h), True
+            closed_levels.append((rho, leaves, h))
         elif status == "refuted":
             hi_level = min(hi_level, vbad)
             if vbad < hi_refuted:
@@ -718,8 +805,9 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
             rho = rho / 8
     done = closed_any and (lo_level >= hi_level * (1 - gap) or lo_level >= rho_max)
     leaves_out, h_out = best if best is not None else ([], 0.0)
+    closed_levels.sort(key=lambda t: -t[0])
     return SearchResult(lo_level, hi_refuted, cex, done, leaves_out, boxes,
-                        time.monotonic() - t0, tries, h_out)
+                        time.monotonic() - t0, tries, h_out, closed_levels)
 
 
 # ==== the proof (arb) =====================================================================

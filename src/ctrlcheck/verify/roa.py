@@ -63,6 +63,11 @@ TIME_BUDGET = 60.0
 MAX_BOXES = 400_000
 #: Requested relative gap between the proved level and the refuted one.
 GAP = 0.02
+#: Share of the time budget the float search may use (the arb proof gets the rest).
+SEARCH_SHARE = 0.35
+#: Measured cost of the arb proof per leaf box (cart-pole, this machine), to pick the
+#: highest closed level whose proof fits the remaining time.
+PROOF_S_PER_BOX = 2.0e-3
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
 
@@ -410,51 +415,63 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     Pinv = np.linalg.inv(P)
     rho_max = float(np.min(half**2 / np.diag(Pinv)))
     res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
-                   time_budget=0.5 * time_budget, wstar=wstar)
-    # prove a level a hair below the one the float search closed (boxes touching its boundary)
-    level = res.level_lower * (1 - 1e-6)
+                   time_budget=SEARCH_SHARE * time_budget, wstar=wstar)
     cex = res.counterexample
     if cex is not None:
         ok, Vu, _ = S.confirm_counterexample(enc, P, cex)
         if not ok:
             cex = None  # not confirmed in arb: keep the bracket from the search only
-    remaining = max(1.0, time_budget - (time.monotonic() - t0))
-    proof = S.prove(enc, frame, res.leaves, level, wstar=wstar, time_budget=remaining)
-    if proof.proved and not S.covered_cube_ok(frame, level, res.cube):
-        proof = S.ProofResult(False, proof.boxes, proof.by_tag, np.zeros(len(P)), proof.time_s)
+    # prove the highest closed level whose leaves fit the remaining time (arb costs about
+    # PROOF_S_PER_BOX a box); fall back to lower closed levels (fewer leaves)
+    proof = S.ProofResult(False, 0, {}, None, 0.0)
+    level = 0.0
+    tried: list[dict[str, Any]] = []
+    for lev, leaves, cube in res.closed_levels:
+        remaining = time_budget - (time.monotonic() - t0)
+        if remaining <= 0.5:
+            break
+        if len(leaves) * PROOF_S_PER_BOX > remaining and lev != res.closed_levels[-1][0]:
+            tried.append({"level": lev, "leaves": len(leaves), "skipped": "too many leaves"})
+            continue
+        cand = lev * (1 - 1e-6)  # a hair below: boxes touching the level set's boundary
+        pr = S.prove(enc, frame, leaves, cand, wstar=wstar, time_budget=remaining)
+        if pr.proved and not S.covered_cube_ok(frame, cand, cube):
+            pr = S.ProofResult(False, pr.boxes, pr.by_tag, np.zeros(len(P)), pr.time_s)
+        tried.append({"level": lev, "leaves": len(leaves), "proved": pr.proved,
+                      "boxes": pr.boxes, "s": round(pr.time_s, 3)})
+        proof = S.ProofResult(pr.proved, proof.boxes + pr.boxes, pr.by_tag, pr.failed_at,
+                              proof.time_s + pr.time_s)
+        if pr.proved:
+            level = cand
+            break
     by = dict(proof.by_tag)
     pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
              "proof_boxes": proof.boxes, "proof_s": round(proof.time_s, 3),
              "leaves_by_method": by, "search_closed": res.closed,
              "gap": gap, "level_search": res.level_lower, "restarts": res.restarts,
+             "levels_tried": tried,
              "frame": "z = Lᵀ(x − x*), P = L Lᵀ (boxes in z)"}
     boxes = res.boxes + proof.boxes
     elapsed = time.monotonic() - t0
     if not proof.proved:
-        why = ("the arb pass ran out of time" if proof.failed_at is None else
+        why = ("no closed level to prove" if not res.closed_levels else
+               "the arb pass ran out of time" if proof.failed_at is None else
                "the arb enclosure did not close a box the float search closed at "
                f"{(proof.failed_at + rl.x_star).round(6).tolist()}")
         return RoaCertificate(**common, level=0.0, level_refuted=res.level_upper,
                               counterexample=cex, verdict=Verdict.INCONCLUSIVE, reason=why,
                               boxes=boxes, time_s=elapsed, proof=pinfo)
-    if not res.closed:
-        return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
-                              counterexample=cex, verdict=Verdict.INCONCLUSIVE,
-                              reason=f"the budget ran out (boxes {res.boxes}, "
-                              f"{res.time_s:.1f} s) before the gap {gap} was reached; the "
-                              "level given is proved", boxes=boxes, time_s=elapsed,
-                              proof=pinfo)
-    full = res.level_lower >= rho_max
-    refuted_close = math.isfinite(res.level_upper) and \
-        res.level_lower >= (1 - gap) * res.level_upper
+    full = level >= rho_max * (1 - 1e-5)
+    refuted_close = math.isfinite(res.level_upper) and level >= (1 - gap) * res.level_upper
     if full:
         why = "the largest sublevel set inside the search box is certified"
     elif refuted_close:
         why = (f"V̇ >= 0 at a state with V = {res.level_upper:.4g} (the refuted level), within "
                f"the gap {gap} of the proved level")
     else:
-        why = ("the level above the proved one could not be decided within its share of the "
-               "budget (no counterexample found); the level given is proved")
+        why = ("the levels above the proved one were not decided within the budget (no "
+               f"counterexample closer than the gap {gap}; best level closed by the float "
+               f"search {res.level_lower:.4g}); the level given is proved")
     ok = level > 0 and (full or refuted_close)
     return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
                           counterexample=cex, verdict=Verdict.PASS if ok else

@@ -113,17 +113,34 @@ def main() -> list[dict[str, Any]]:
     e = list(rl.loop.e)
     u = list(rl.loop.u)
     subs = dict(zip(rl.loop.params, rl.loop.param_values, strict=True))
-    t = sp.Symbol("t")
     t1 = time.perf_counter()
+    zero = dict.fromkeys(e, 0)
     F = []
     for f in rl.loop.F:
-        g = f.xreplace({uk: wk for uk, wk in zip(u, rl.loop.w, strict=True)}).xreplace(subs)
-        g = g.xreplace({x: t * x for x in e})
-        ser = sp.series(g, t, 0, 4).removeO().subs(t, 1)
-        F.append(sp.expand(ser))
-    xs = e
-    V = sum(float(P[i, j]) * xs[i] * xs[j] for i in range(4) for j in range(4))
-    Vdot = sum(sp.diff(V, xs[i]) * F[i] for i in range(4))
+        g = f.xreplace(dict(zip(u, rl.loop.w, strict=True))).xreplace(subs)
+        # Taylor polynomial of degree 3 at 0 from the derivatives (sympy's series of the
+        # rational trigonometric expression fails)
+        poly = sp.Integer(0)
+        derivs: dict[tuple[int, ...], sp.Expr] = {(0,) * len(e): g}
+        for m in _monomials(len(e), 3):
+            if m not in derivs:
+                j = next(i for i in range(len(e)) if m[i] > 0)
+                prev = tuple(a - (1 if i == j else 0) for i, a in enumerate(m))
+                derivs[m] = sp.diff(derivs[prev], e[j])
+            c = float(derivs[m].xreplace(zero))
+            if c != 0.0:
+                fac = math.prod(math.factorial(a) for a in m)
+                poly += c / fac * sp.Mul(*[x**a for x, a in zip(e, m, strict=True)])
+        F.append(poly)
+    # in the coordinates z with e = T z, TᵀPT = I (V = |z|²): a well-scaled SDP
+    L = np.linalg.cholesky(P)
+    T = np.linalg.inv(L).T
+    zs = list(sp.symbols("z0:4", real=True))
+    ez = {e[i]: sum(float(T[i, k]) * zs[k] for k in range(4)) for i in range(4)}
+    Vdot = sp.expand(2 * sum(float(P[i, j]) * e[i] * F[j] for i in range(4)
+                             for j in range(4)).xreplace(ez))
+    V = sum(z**2 for z in zs)
+    xs = zs
     t_taylor = time.perf_counter() - t1
     rho_sos, t_sos = sos_level(sp.expand(V), sp.expand(Vdot), xs)
     tilt_sos = math.degrees(math.sqrt(rho_sos / P[1, 1])) if rho_sos > 0 else math.nan

@@ -753,7 +753,8 @@ def _attempt(enc: Enclosures, frame: Frame, rho: float, *, max_boxes: int, deadl
 
 
 def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_boxes: int,
-           time_budget: float, wstar: Array, batch: int = 2048) -> SearchResult:
+           time_budget: float, wstar: Array, batch: int = 2048,
+           max_leaves: int | None = None) -> SearchResult:
     """Bisection on ρ, each level tried by a branch and bound (float intervals).
 
     Boxes (in z) cover the cube around {V <= ρ}; a box is closed when V > ρ on it
@@ -761,8 +762,10 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     *refuted* by a box centre with V <= ρ and V̇ >= 0 (the next upper end of the
     bracket is its V), *closed* when no box is left, and *undecided* when its
     share of the budget runs out (then the bisection goes down, but the level is
-    not refuted). Stops when the bracket [closed, refuted or undecided] is within
-    the relative ``gap``, or the budget is spent.
+    not refuted). A level closed with more than ``max_leaves`` leaves counts as
+    undecided (its arb proof would not fit the budget) but is kept in
+    ``closed_levels``. Stops when the bracket [closed, refuted or undecided] is
+    within the relative ``gap``, or the budget is spent.
     """
     t0 = time.monotonic()
     deadline = t0 + time_budget
@@ -781,6 +784,10 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
         status, leaves, vbad, c, nb, h = _attempt(enc, frame, rho, max_boxes=per,
                                                   deadline=deadline, wstar=wstar, batch=batch)
         boxes += nb
+        if status == "closed" and max_leaves is not None and len(leaves) > max_leaves:
+            # closed, but its proof would not fit the budget: an upper end for the bisection
+            closed_levels.append((rho, leaves, h))
+            status = "budget"
         if status == "closed":
             lo_level, best, closed_any = rho, (leaves, h), True
             closed_levels.append((rho, leaves, h))

@@ -60,14 +60,14 @@ EQUATION = ("V̇ = ∇V·f < 0 on {0 < V ≤ ρ}, V = (x − x*)ᵀP(x − x*): 
 #: Default time budget of one certificate (seconds): search and proof together.
 TIME_BUDGET = 60.0
 #: Default box budget of the search.
-MAX_BOXES = 400_000
+MAX_BOXES = 3_000_000
 #: Requested relative gap between the proved level and the refuted one.
 GAP = 0.02
 #: Share of the time budget the float search may use (the arb proof gets the rest).
-SEARCH_SHARE = 0.35
+SEARCH_SHARE = 0.4
 #: Measured cost of the arb proof per leaf box (cart-pole, this machine), to pick the
 #: highest closed level whose proof fits the remaining time.
-PROOF_S_PER_BOX = 2.0e-3
+PROOF_S_PER_BOX = 1.2e-3
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
 
@@ -123,6 +123,22 @@ def _plant_dynamics(plant: Any) -> tuple[Any, Any, Any, Any]:
     return qdd, u, E, sp.Matrix(sym.g)
 
 
+def _joint_type(plant: Any, i: int) -> str:
+    """``revolute`` or ``prismatic``; a ``lagrangian`` coordinate is taken as an angle
+    when it enters a trigonometric function of M, g or the potential (the cart of a
+    cart-pole does not; a cyclic wheel angle is then also reported in m)."""
+    sym = plant.symbolic
+    if sym.kind != "lagrangian":
+        return sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
+    s = sym.q[i]
+    exprs = list(sym.M) + list(sym.g) + ([sym.potential] if sym.potential is not None else [])
+    for e in exprs:
+        for f in sp.sympify(e).atoms(sp.sin, sp.cos):
+            if s in f.free_symbols:
+                return "revolute"
+    return "prismatic"
+
+
 def loop_of(ctx: CheckContext, name: str) -> RoaLoop:
     """The nonlinear closed loop of controller ``name`` in error coordinates.
 
@@ -154,8 +170,7 @@ def loop_of(ctx: CheckContext, name: str) -> RoaLoop:
                    for x in np.asarray(plant.input_limits, float))
     pvals = tuple(float(v) for v in plant.parameter_vector)
     cl = closed_loop(ctx, name)
-    lin_types = [sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
-                 for i in range(n)]
+    lin_types = [_joint_type(plant, i) for i in range(n)]
     if isinstance(c, StateFeedback):
         if c.states is not None and sorted(c.states) != sorted(cl.states):
             raise NotApplicable("the gain is written over output coordinates; the law then "
@@ -414,8 +429,10 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     frame = S.Frame.of(P, J0)
     Pinv = np.linalg.inv(P)
     rho_max = float(np.min(half**2 / np.diag(Pinv)))
+    proof_time = (1 - SEARCH_SHARE) * time_budget
     res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
-                   time_budget=SEARCH_SHARE * time_budget, wstar=wstar)
+                   time_budget=SEARCH_SHARE * time_budget, wstar=wstar,
+                   max_leaves=int(0.8 * proof_time / PROOF_S_PER_BOX))
     cex = res.counterexample
     if cex is not None:
         ok, Vu, _ = S.confirm_counterexample(enc, P, cex)

@@ -529,7 +529,7 @@ def _vdot_upper(enc: Enclosures, frame: Frame, zb: _ZBox) -> tuple[Any, Any]:
 
 
 def _quad_lower(frame: Frame, zb: _ZBox) -> Any:
-    """Lower end of zᵀQz z on the z-box (Qz ≈ diagonal): Σ Qz_ii min zᵢ² − Σ_{i≠j} |Qz_ij||zᵢ||zⱼ|."""
+    """Lower end of zᵀQz z on the z-box: Σ Qz_ii min zᵢ² − Σ_{i≠j} |Qz_ij| |zᵢ| |zⱼ|."""
     ops = zb.ops
     nx = len(zb.zc) if not ops.rigorous else len(zb.z)
     if ops.rigorous:

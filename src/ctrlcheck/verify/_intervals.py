@@ -341,14 +341,22 @@ def upper(x: Any) -> float:
     """A float >= every value of the ball ``x`` (+inf when it is not finite)."""
     if not x.is_finite():
         return _INF
-    return math.nextafter(float(x.upper()), _INF)
+    u = x.upper()
+    f = float(u)
+    if u.is_exact() and arb(f) == u:  # exactly representable: no rounding to cover
+        return f
+    return math.nextafter(f, _INF)
 
 
 def lower(x: Any) -> float:
     """A float <= every value of the ball ``x`` (−inf when it is not finite)."""
     if not x.is_finite():
         return -_INF
-    return math.nextafter(float(x.lower()), -_INF)
+    lo = x.lower()
+    f = float(lo)
+    if lo.is_exact() and arb(f) == lo:
+        return f
+    return math.nextafter(f, -_INF)
 
 
 def arb_negative_definite(S: Sequence[Sequence[Any]]) -> bool:

@@ -22,8 +22,13 @@ range). For each constant two numbers are reported:
 
   The overestimate shrinks like the square of the box size, so boxes are split
   (largest one first) until ``(upper − lower) <= gap · max(|upper|, |lower|)``.
-  Floating-point rounding is covered by inflating the final guaranteed bound by
-  a relative 1e-9.
+  The search runs in floats; the guaranteed end is then re-proved in ``arb`` ball
+  arithmetic (python-flint, outward rounding) on the boxes left at the end: F(c),
+  ∂F(c) and the Hessian enclosure in balls, λmax bounded by an arb LDLᵀ of μI − A
+  (`_arb_upper`). A box is dropped during the search only when its float bound is
+  below the best value found by a relative 1e-9 (`DROP_MARGIN`), far beyond the
+  rounding of the float evaluation. ``k_C1`` is not re-proved in arb yet: its
+  float bound is inflated by a relative 1e-9, and its ``details.arithmetic`` says so.
 
 ``k_C1`` (2.24) also needs a supremum over unit vectors:
 k_C1 = sup_q sup_{‖x‖=‖y‖=‖z‖=1} zᵀ C(q, x) y = sup_q sup_{‖z‖=1} ‖A(q, z)‖₂
@@ -88,8 +93,12 @@ CONSTANTS: dict[str, str] = {
     "k_prime": "k' = sup_q ‖g(q)‖, Pérez Méndez 2022, eq. (2.33)",
 }
 
-#: Relative inflation of every guaranteed bound (covers floating-point rounding).
+#: Relative inflation of a guaranteed bound that is not re-proved in arb (k_C1).
 ROUNDING = 1e-9
+#: Boxes whose float upper bound is below the best value by this relative margin are dropped.
+DROP_MARGIN = 1e-9
+#: At most this many final boxes are re-proved in arb (else: float + ROUNDING, stated).
+ARB_MAX_BOXES = 20_000
 
 ProgressFn = Callable[[str, float, float, float], None]
 
@@ -133,6 +142,8 @@ class ConstantBound:
     nodes: int
     at: Mapping[str, float] = field(default_factory=dict)
     unbounded: str | None = None
+    #: which arithmetic proved the guaranteed end
+    arithmetic: str = "float, inflated by a relative 1e-9"
 
     @property
     def search(self) -> float:
@@ -152,7 +163,8 @@ class ConstantBound:
         """Everything else, JSON-ready."""
         return {"kind": self.kind, "equation": self.equation,
                 "gap": _finite_or_none(self.gap), "converged": self.converged,
-                "nodes": self.nodes, "at": dict(self.at), "unbounded": self.unbounded}
+                "nodes": self.nodes, "at": dict(self.at), "unbounded": self.unbounded,
+                "arithmetic": self.arithmetic}
 
 
 @dataclass(frozen=True)
@@ -646,6 +658,8 @@ class _Result:
     converged: bool
     at: Array
     at_extra: Array | None = None
+    #: the boxes left at the end (centres, half-widths, tags, float upper bounds)
+    final: tuple[Array, Array, Array, Array] | None = None
 
 
 def _gap(lo: float, hi: float) -> float:
@@ -681,7 +695,10 @@ def _branch_and_bound(
     C, R, T, U = centers, halfwidths, tags, ub
     converged = False
     while True:
-        keep = U >= best_lb - 1e-300
+        # a box is dropped only when its float bound is below the best value by a relative
+        # DROP_MARGIN, far beyond the rounding of these float evaluations (~1e-14), so the
+        # boxes left at the end carry the guaranteed end (re-proved in arb, `_arb_upper`)
+        keep = U >= best_lb - DROP_MARGIN * abs(best_lb) - 1e-300
         C, R, T, U = C[keep], R[keep], T[keep], U[keep]
         top = float(U.max()) if len(U) else best_lb
         top = max(top, best_lb)
@@ -717,7 +734,7 @@ def _branch_and_bound(
         R = np.concatenate([R[mask], rr])
         T = np.concatenate([T[mask], tt])
         U = np.concatenate([U[mask], nub])
-    return _Result(best_lb, top, nodes, converged, best_pt)
+    return _Result(best_lb, top, nodes, converged, best_pt, None, (C, R, T, U))
 
 
 # ==== domains =============================================================================
@@ -873,7 +890,7 @@ def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
 
 def _renamed(b: ConstantBound, name: str) -> ConstantBound:
     return ConstantBound(name, b.lower, b.upper, b.kind, CONSTANTS[name], b.gap, b.converged,
-                         b.nodes, b.at, b.unbounded)
+                         b.nodes, b.at, b.unbounded, b.arithmetic)
 
 
 def _reporter(progress: ProgressFn | None, name: str, target: float
@@ -994,13 +1011,163 @@ def _bound_phi(plant: Plant, prep: _Prepared, doms: list[Any], name: str, *, gap
     res = _branch_and_bound(evaluate, c0, r0, np.zeros(len(c0), dtype=int), _scales(sub),
                             gap=gap, max_nodes=max_nodes, time_limit=time_limit, report=shown)
     at = {plant.coordinates[i]: float(res.at[k]) for k, i in enumerate(t.dims)}
-    lo, hi = res.lower * factor, res.upper * factor
-    hi = hi + ROUNDING * abs(hi)
+    rig = _arb_upper(t, p, kind, n, res, slack)
+    if rig is not None:
+        top, arithmetic = rig
+        hi = max(top, res.lower) * factor
+        lo = res.lower * factor
+    else:
+        lo, hi = res.lower * factor, res.upper * factor
+        hi = hi + ROUNDING * abs(hi)
+        arithmetic = ROUNDED_FLOATS
     if sense == "inf":
         lo, hi = -hi, -lo
     eq = CONSTANTS[name] if label is None else f"sup_q |g_i(q)| ({label})"
     return ConstantBound(label or name, lo, hi, sense, eq, _gap(lo, hi), res.converged,
-                         res.nodes, at)
+                         res.nodes, at, arithmetic=arithmetic)
+
+
+ROUNDED_FLOATS = "float Taylor models, guaranteed end inflated by a relative 1e-9 (not in arb)"
+
+
+def _arb_programs(t: _Target) -> tuple[Any, Any, Any]:
+    """arb programs of F, ∂F and the Hessian entries of a target (built once per target)."""
+    progs = getattr(t, "_arb", None)
+    if progs is None:
+        from ctrlcheck.verify._intervals import Program
+
+        grads = [sp.diff(e, s) for e in t.exprs for s in t.qsyms]
+        hess = [sp.diff(e, t.qsyms[a], t.qsyms[b]) for e in t.exprs for a, b in t.pairs]
+        progs = (Program(t.exprs), Program(grads), Program(hess))
+        t._arb = progs  # type: ignore[attr-defined]
+    return progs  # type: ignore[no-any-return]
+
+
+def _arb_lam_max(A: list[list[Any]], guess: float) -> float | None:
+    """A float μ >= λmax of every symmetric matrix in the ball matrix A (arb LDLᵀ of μI − A)."""
+    from flint import arb
+
+    from ctrlcheck.verify._intervals import arb_negative_definite
+
+    n = len(A)
+    if all(A[i][j].is_exact() and A[i][j].is_zero() for i in range(n) for j in range(n)):
+        return 0.0  # the zero matrix (e.g. a constant gravity vector's Jacobian)
+    scale = max(1e-300, max(abs(float(A[i][j].mid())) for i in range(n) for j in range(n)))
+    mu = guess
+    for k in range(8):
+        mu_k = mu + scale * 1e-15 * 4**k
+        M = [[A[i][j] - (arb(mu_k) if i == j else 0) for j in range(n)] for i in range(n)]
+        if arb_negative_definite(M):
+            return math.nextafter(mu_k, math.inf)
+    return None
+
+
+def _arb_phi(kind: str, vals: list[Any], n: int, guess: float) -> float | None:
+    """A float upper bound of Φ over the ball vector ``vals`` (flattened F)."""
+    from ctrlcheck.verify._intervals import upper
+
+    if kind in ("lam_max", "neg_lam_min"):
+        sgn = 1 if kind == "lam_max" else -1
+        A = [[(vals[i * n + j] + vals[j * n + i]) * (0.5 * sgn) for j in range(n)]
+             for i in range(n)]
+        return _arb_lam_max(A, guess)
+    if kind == "spec_norm":
+        A = [[vals[i * n + j] for j in range(n)] for i in range(n)]
+        AtA = [[sum((A[k][i] * A[k][j] for k in range(n)), 0 * A[0][0]) for j in range(n)]
+               for i in range(n)]
+        lam = _arb_lam_max(AtA, guess * guess)
+        if lam == 0.0:
+            return 0.0
+        return None if lam is None else math.nextafter(math.sqrt(max(lam, 0.0)), math.inf) \
+            * (1 + 4e-16)
+    if kind == "norm2":
+        return upper(sum((v * v for v in vals), 0 * vals[0]).sqrt())
+    raise ValueError(kind)
+
+
+def _arb_upper(t: _Target, p: Array, kind: str, n: int, res: _Result, slack: float
+               ) -> tuple[float, str] | None:
+    """The guaranteed end re-proved in arb on the boxes left by the branch and bound.
+
+    On each box c ± r: F(c), ∂F(c) and the Hessian enclosure over the box in ball
+    arithmetic; the remainder R = ½ Σ |H_ab| r_a r_b (+ the split-off slack); Φ at the
+    2^d vertices of the affine part bounded by arb LDLᵀ (λmax) or ball sums, plus
+    ‖R‖₂ (= λmax of the non-negative symmetric R, or √λmax(RᵀR)). Boxes dropped during
+    the search had a float bound below the best value by the relative `DROP_MARGIN`.
+    Returns None when there are too many boxes (the caller then inflates the float bound).
+    """
+    if res.final is None:
+        return None
+    from flint import arb
+
+    from ctrlcheck.verify._intervals import arb_description, arb_interval, upper
+
+    C, R, _, _ = res.final
+    if len(C) > ARB_MAX_BOXES:
+        return None
+    fprog, gprog, hprog = _arb_programs(t)
+    d = len(t.dims)
+    m = len(t.exprs)
+    verts = _vertices(d)
+    pv = {s: arb(float(v)) for s, v in zip(t.psyms, p, strict=True)}
+    best = -math.inf
+    for c, r in zip(C, R, strict=True):
+        env_c = dict(pv)
+        env_c.update({s: arb(float(c[a])) for a, s in enumerate(t.qsyms)})
+        F = fprog.arb(env_c)
+        G = gprog.arb(env_c)
+        env_b = dict(pv)
+        env_b.update({s: arb_interval(float(c[a] - r[a]), float(c[a] + r[a]))
+                      for a, s in enumerate(t.qsyms)})
+        H = hprog.arb(env_b)
+        # entrywise remainder magnitudes (floats, rounded up)
+        Rm = []
+        for i in range(m):
+            acc = arb(0)
+            for k, (a, b) in enumerate(t.pairs):
+                w = arb(float(r[a])) * arb(float(r[b])) * (0.5 if a == b else 1.0)
+                acc = acc + H[i * len(t.pairs) + k].abs_upper() * w
+            Rm.append(upper(acc) + float(t.slack[i]) * (1 + 1e-12) if m else 0.0)
+        if any(not math.isfinite(x) for x in Rm):
+            return None
+        top = -math.inf
+        for v in verts:
+            aff = [F[i] + sum((G[i * d + a] * float(v[a] * r[a]) for a in range(d)), arb(0))
+                   for i in range(m)]
+            if kind == "max_abs":
+                val = max(upper(abs(aff[i])) + Rm[i] for i in range(m))
+            else:
+                mids = np.array([float(x.mid()) for x in aff])
+                guess = float(_phi(kind, mids[None, :], n)[0])
+                ph = _arb_phi(kind, aff, n, guess)
+                if ph is None:
+                    return None
+                val = ph
+            top = max(top, val)
+        if kind != "max_abs":
+            Rb = [arb(x) for x in Rm]
+            if kind in ("lam_max", "neg_lam_min"):
+                Rs = [[Rb[i * n + j] for j in range(n)] for i in range(n)]
+                rn = _arb_lam_max(Rs, float(np.linalg.norm(np.reshape(Rm, (n, n)), 2)))
+            elif kind == "spec_norm":
+                Rs = [[Rb[i * n + j] for j in range(n)] for i in range(n)]
+                RtR = [[sum((Rs[k][i] * Rs[k][j] for k in range(n)), arb(0)) for j in range(n)]
+                       for i in range(n)]
+                lam = _arb_lam_max(RtR, float(np.linalg.norm(np.reshape(Rm, (n, n)), 2)) ** 2)
+                rn = None if lam is None else 0.0 if lam == 0.0 else \
+                    math.nextafter(math.sqrt(max(lam, 0.0)), math.inf) * (1 + 4e-16)
+            else:  # norm2
+                rn = upper(sum((x * x for x in Rb), arb(0)).sqrt())
+            if rn is None:
+                return None
+            if rn != 0.0:
+                top = math.nextafter(top + rn, math.inf)
+        best = max(best, top)
+    # the slack of lb (float) was subtracted from the search value; Φ(F_true) <= bound + slack
+    # is already in R (entrywise slack), so nothing more is added here
+    return best, (arb_description() + "; search boxes in floats, the boxes left at the end "
+                  f"({len(C)}) re-proved in arb, dropped boxes below the best value by a "
+                  f"relative {DROP_MARGIN:g}")
 
 
 def _face_frames(n: int) -> list[tuple[int, list[int]]]:
@@ -1093,7 +1260,7 @@ def _bound_kc1(plant: Plant, prep: _Prepared, doms: list[Any], *, gap: float, ma
     at.update({f"z{k + 1}": float(res.at[dq + k]) for k in range(n)})
     hi = res.upper + ROUNDING * abs(res.upper)
     return ConstantBound("k_C1", res.lower, hi, "sup", CONSTANTS["k_C1"], _gap(res.lower, hi),
-                         res.converged, res.nodes, at)
+                         res.converged, res.nodes, at, arithmetic=ROUNDED_FLOATS)
 
 
 __all__ = ["CONSTANTS", "ConstantBound", "ModelBounds", "certified_bounds",

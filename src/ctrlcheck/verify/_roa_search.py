@@ -514,6 +514,7 @@ def _vdot_upper(enc: Enclosures, frame: Frame, zb: _ZBox) -> tuple[Any, Any]:
         cen = FloatBoxes(2 * np.einsum("bi,bi->b", ce @ P, fc))
         cQc = -2 * np.einsum("bi,bi->b", ce @ P, ce @ A0.T)
         qc = FloatBoxes(cen.lo + cQc - quad, cen.hi + cQc - quad)
+        zb.width = np.zeros_like(zb.zr)  # |∂V̇/∂z_k| r_k: where splitting helps most
         for k in range(nx):
             gk = ops.point(0.0)
             gr = ops.point(0.0)
@@ -523,6 +524,7 @@ def _vdot_upper(enc: Enclosures, frame: Frame, zb: _ZBox) -> tuple[Any, Any]:
                     gr = gr + Gr[j] * float(T[j, k])
             cen = cen + gk * ops.sym(zb.zr[:, k])
             qc = qc + gr * ops.sym(zb.zr[:, k])
+            zb.width[:, k] = gk.mag * zb.zr[:, k]
     # the quadratic+centred-remainder bound counts as "centred"
     return ops.up(nat), min(ops.up(cen), ops.up(qc)) if ops.rigorous else \
         np.minimum(ops.up(cen), ops.up(qc))
@@ -597,6 +599,8 @@ def _remainder_form(enc: Enclosures, frame: Frame, zb: _ZBox, wstar: Array) -> A
 #: pass evaluates the Jacobian once per distinct hull (leaves share them) instead of once
 #: per leaf; the float search uses the same rounded hulls, so both see the same box.
 _HULL_STEPS = 8.0
+#: A box side this many times wider than the side chosen for the split is split instead.
+SLIVER = 4.0
 
 
 def _round_out(a: Array) -> Array:
@@ -703,9 +707,11 @@ def _attempt(enc: Enclosures, frame: Frame, rho: float, *, max_boxes: int, deadl
             nat = np.full(k, np.inf)
             cen = np.full(k, np.inf)
             idx_in = np.nonzero(~outside)[0]
+            width = np.zeros((k, nx))
             if len(idx_in):
                 zs = _ZBox(frame, lo[idx_in], hi[idx_in], _FloatOps(len(idx_in)))
                 nat[idx_in], cen[idx_in] = _vdot_upper(enc, frame, zs)
+                width[idx_in] = np.where(np.isfinite(zs.width), zs.width, np.inf)
         boxes += k
         up = np.minimum(nat, cen)
         proved = ~outside & (up < 0)
@@ -741,8 +747,13 @@ def _attempt(enc: Enclosures, frame: Frame, rho: float, *, max_boxes: int, deadl
             j = int(np.argmin(np.where(bad, V, np.inf)))
             return "refuted", leaves, float(V[j]), ce[j].copy(), boxes, h
         sl, sh = lo[idx], hi[idx]
-        dim = np.argmax(sh - sl, axis=1)
+        # split where the centred form loses most (|∂V̇/∂z_k| r_k), unless a side is much
+        # wider than the others (keeps boxes from degenerating into slivers)
+        ext = sh - sl
+        dim = np.argmax(width[idx], axis=1)
         rows = np.arange(len(idx))
+        wide = ext.max(axis=1) > SLIVER * ext[rows, dim]
+        dim = np.where(wide | ~np.isfinite(width[idx]).all(axis=1), np.argmax(ext, axis=1), dim)
         mid = 0.5 * (sl[rows, dim] + sh[rows, dim])
         h1, l2 = sh.copy(), sl.copy()
         h1[rows, dim] = mid

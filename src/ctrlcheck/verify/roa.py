@@ -67,7 +67,7 @@ GAP = 0.02
 SEARCH_SHARE = 0.4
 #: Measured cost of the arb proof per leaf box (cart-pole, this machine), to pick the
 #: highest closed level whose proof fits the remaining time.
-PROOF_S_PER_BOX = 1.2e-3
+PROOF_S_PER_BOX = 1.6e-3
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
 
@@ -443,15 +443,19 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     proof = S.ProofResult(False, 0, {}, None, 0.0)
     level = 0.0
     tried: list[dict[str, Any]] = []
-    for lev, leaves, cube in res.closed_levels:
+    levels = res.closed_levels
+    for k, (lev, leaves, cube) in enumerate(levels):
         remaining = time_budget - (time.monotonic() - t0)
         if remaining <= 0.5:
             break
-        if len(leaves) * PROOF_S_PER_BOX > remaining and lev != res.closed_levels[-1][0]:
+        # keep enough time for the next lower level, should this one not close in time
+        reserve = len(levels[k + 1][1]) * PROOF_S_PER_BOX if k + 1 < len(levels) else 0.0
+        if len(leaves) * PROOF_S_PER_BOX > remaining - reserve and k + 1 < len(levels):
             tried.append({"level": lev, "leaves": len(leaves), "skipped": "too many leaves"})
             continue
         cand = lev * (1 - 1e-6)  # a hair below: boxes touching the level set's boundary
-        pr = S.prove(enc, frame, leaves, cand, wstar=wstar, time_budget=remaining)
+        pr = S.prove(enc, frame, leaves, cand, wstar=wstar,
+                     time_budget=max(0.5, remaining - reserve))
         if pr.proved and not S.covered_cube_ok(frame, cand, cube):
             pr = S.ProofResult(False, pr.boxes, pr.by_tag, np.zeros(len(P)), pr.time_s)
         tried.append({"level": lev, "leaves": len(leaves), "proved": pr.proved,

@@ -67,7 +67,7 @@ GAP = 0.02
 SEARCH_SHARE = 0.4
 #: Measured cost of the arb proof per leaf box (cart-pole, this machine), to pick the
 #: highest closed level whose proof fits the remaining time.
-PROOF_S_PER_BOX = 1.6e-3
+PROOF_S_PER_BOX = 1.2e-3
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
 
@@ -449,7 +449,8 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         if remaining <= 0.5:
             break
         # keep enough time for the next lower level, should this one not close in time
-        reserve = len(levels[k + 1][1]) * PROOF_S_PER_BOX if k + 1 < len(levels) else 0.0
+        reserve = 0.5 * len(levels[k + 1][1]) * PROOF_S_PER_BOX if k + 1 < len(levels) \
+            else 0.0
         if len(leaves) * PROOF_S_PER_BOX > remaining - reserve and k + 1 < len(levels):
             tried.append({"level": lev, "leaves": len(leaves), "skipped": "too many leaves"})
             continue

@@ -140,3 +140,44 @@ def test_json_contract_fields() -> None:
     assert d["states"] == ["e_q1", "q1_dot"]
     assert d["candidate"] == "quadratic"
     np.testing.assert_allclose(np.array(d["P"]), np.array(d["P"]).T)
+
+
+@settings(max_examples=40, deadline=None)
+@given(u=st.lists(st.floats(-1, 1), min_size=4, max_size=4),
+       t=st.lists(st.floats(0, 1), min_size=4, max_size=4), r=st.floats(0.0, 0.3))
+def test_loop_enclosures_contain_the_plants_own_dynamics(u: list[float], t: list[float],
+                                                         r: float) -> None:
+    """Float-box and arb enclosures of ė on a box contain Plant.forward_dynamics (lambdify)."""
+    ctx = _cartpole()
+    rl = roa.loop_of(ctx, "lqr")
+    enc = S.Enclosures(rl.loop)
+    plant = ctx.model
+    scale = np.array([0.5, 0.6, 1.0, 2.0])
+    c = np.array(u) * scale
+    lo, hi = c - r * scale, c + r * scale
+    pt = lo + np.array(t) * (hi - lo)
+    K = np.asarray(rl.linear.K, float)
+    force = np.clip(-K @ pt, -10, 10)
+    qdd = plant.forward_dynamics(pt[:2], pt[2:], force)
+    f = np.concatenate([pt[2:], qdd])
+    ops = S._ArbOps()
+    ev = ops.box(lo, hi)
+    _, U = S._inputs(enc, ops, ev)
+    F = S._run(enc.f_prog, ops, enc._env(ev, U, S._pv(enc, ops)))
+    fops = S._FloatOps(1)
+    evf = [fops.box(lo[j:j + 1], hi[j:j + 1]) for j in range(4)]
+    _, Uf = S._inputs(enc, fops, evf)
+    Ff = S._run(enc.f_prog, fops, enc._env(evf, Uf, enc.pvals))
+    for i in range(4):
+        tol = 1e-9 * max(1.0, abs(f[i]))
+        assert lower(F[i]) - tol <= f[i] <= upper(F[i]) + tol
+        assert float(Ff[i].lo[0]) - tol <= f[i] <= float(Ff[i].hi[0]) + tol
+
+
+_CTX: dict[str, CheckContext] = {}
+
+
+def _cartpole() -> CheckContext:
+    if "cp" not in _CTX:
+        _CTX["cp"] = CheckContext(load_spec(SPECS / "cart-pole.yaml"))
+    return _CTX["cp"]

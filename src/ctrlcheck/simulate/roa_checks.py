@@ -70,9 +70,9 @@ def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int =
                          duration: float | None = None) -> dict[str, Any]:
     """Run the starts for one certificate; returns the runs and the slice for the plot."""
     from ctrlcheck.simulate import Status, simulate
-    from ctrlcheck.verify.roa import loop_of
+    from ctrlcheck.verify.roa import loop_of, options_for
 
-    rl = loop_of(ctx, name)
+    rl = loop_of(ctx, name, coulomb=str(options_for(ctx, name).get("coulomb", "refuse")))
     plant = ctx.model
     n = plant.n
     P = np.asarray(cert.P, float)

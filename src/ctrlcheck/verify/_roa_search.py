@@ -792,8 +792,11 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     while True:
         tries += 1
         per = max(20_000, (max_boxes - boxes) // 4)
+        now = time.monotonic()
+        # one level may use a quarter of the remaining time (at least a second)
+        dl = min(deadline, now + max(1.0, 0.25 * (deadline - now)))
         status, leaves, vbad, c, nb, h = _attempt(enc, frame, rho, max_boxes=per,
-                                                  deadline=deadline, wstar=wstar, batch=batch)
+                                                  deadline=dl, wstar=wstar, batch=batch)
         boxes += nb
         if status == "closed" and max_leaves is not None and len(leaves) > max_leaves:
             # closed, but its proof would not fit the budget: an upper end for the bisection

@@ -74,7 +74,7 @@ DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integra
 #: Options accepted under ``verify: {roa.<c>.certified: {options: {...}}}``.
 OPTIONS: dict[str, type | tuple[type, ...]] = {
     "candidate": str, "time_budget": (int, float), "max_boxes": int, "gap": (int, float),
-    "search_box": dict, "lyapunov_q": str, "min_extent": dict,
+    "search_box": dict, "lyapunov_q": str, "min_extent": dict, "coulomb": str,
 }
 
 
@@ -139,8 +139,11 @@ def _joint_type(plant: Any, i: int) -> str:
     return "prismatic"
 
 
-def loop_of(ctx: CheckContext, name: str) -> RoaLoop:
+def loop_of(ctx: CheckContext, name: str, *, coulomb: str = "refuse") -> RoaLoop:
     """The nonlinear closed loop of controller ``name`` in error coordinates.
+
+    ``coulomb="ignore"`` leaves Coulomb friction out (as the linearization does); the
+    certificate is then about the loop with viscous friction only, and says so.
 
     Raises
     ------
@@ -158,8 +161,10 @@ def loop_of(ctx: CheckContext, name: str) -> RoaLoop:
         raise NotApplicable("the spec is a linear model: there is no nonlinear loop")
     if plant.constrained:
         raise NotApplicable("constrained plants (holonomic constraints) are not handled yet")
-    if np.any(np.asarray(plant.friction["coulomb"], float) != 0):
-        raise NotApplicable("Coulomb friction is discontinuous at q̇ = 0; not handled")
+    if np.any(np.asarray(plant.friction["coulomb"], float) != 0) and coulomb != "ignore":
+        raise NotApplicable("Coulomb friction is discontinuous at q̇ = 0 (and makes a PD "
+                            "loop stop short of x*); not handled. `options: {coulomb: "
+                            "ignore}` certifies the loop with viscous friction only")
     if not isinstance(c, StateFeedback | PD | PID) or c.kind == "pid_tanh":
         raise NotApplicable(f"controller kind {c.kind!r} is not handled")
     sym = plant.symbolic
@@ -262,7 +267,10 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
     `SATURATED_RATE`); ``auto``: `default_candidate`.
     """
     if lyapunov_q == "auto":
-        lyapunov_q = default_candidate(rl)
+        try:
+            return candidate_P(rl, lyapunov_q=default_candidate(rl))
+        except ModelError:
+            return candidate_P(rl, lyapunov_q="identity")
     if lyapunov_q == "saturated":
         from ctrlcheck.verify.lyapunov import certify_saturated
 
@@ -539,14 +547,24 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         raise NotApplicable(f"candidate {o['candidate']!r} is not implemented (quadratic only)")
 
     def run() -> RoaCertificate:
-        rl = loop_of(ctx, name)
+        coul = str(o.get("coulomb", "refuse"))
+        if coul not in ("refuse", "ignore"):
+            raise ModelError(f"option coulomb must be 'refuse' or 'ignore' (got {coul!r})")
+        rl = loop_of(ctx, name, coulomb=coul)
         P = candidate_P(rl, lyapunov_q=str(o.get("lyapunov_q", "auto")))
         box = {k: ctx.spec.value(("verify", "roa", "options", "search_box", k), v)
                for k, v in (o.get("search_box") or {}).items()}
-        return certify(rl, P, search_box=box, time_budget=float(o.get("time_budget",
+        cert = certify(rl, P, search_box=box, time_budget=float(o.get("time_budget",
                                                                       TIME_BUDGET)),
                        max_boxes=int(o.get("max_boxes", MAX_BOXES)),
                        gap=float(o.get("gap", GAP)))
+        if coul == "ignore" and np.any(np.asarray(ctx.model.friction["coulomb"]) != 0):
+            from dataclasses import replace
+
+            cert = replace(cert, reason=cert.reason + "; Coulomb friction left out "
+                           "(options: coulomb: ignore): the certificate is about the loop "
+                           "with viscous friction only")
+        return cert
 
     key = ("roa", name, tuple(sorted((k, repr(v)) for k, v in o.items())))
     return ctx.memo(key, run)  # type: ignore[no-any-return]

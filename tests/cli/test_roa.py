@@ -12,6 +12,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 from typer.testing import CliRunner
 
 from ctrlcheck.cli.app import app
@@ -50,6 +51,7 @@ def test_roa_unknown_controller_is_usage_error() -> None:
     assert r.exit_code == 2
 
 
+@pytest.mark.slow
 def test_verify_runs_roa_when_asked() -> None:
     r = _run("verify", GOOD / "roa-pendulum.yaml", "--only", "roa.*", "--json", "-")
     assert r.exit_code == 0, r.stdout + r.stderr

@@ -27,6 +27,10 @@ def derive_plant(spec: Spec, *, use_cache: bool = True) -> Plant | LinearModel:
     Plant or LinearModel
         `LinearModel` for ``kind: linear`` specs, `Plant` otherwise.
     """
+    from ctrlcheck.model.rigid import chain_plant, uses_chain
+
+    if uses_chain(spec):  # numeric rigid-body backend: nothing symbolic to derive or cache
+        return chain_plant(spec)  # type: ignore[no-any-return]
     sym: SymbolicModel | SymbolicLinear | None = None
     key = cache.cache_key(spec.text)
     if use_cache and cache.enabled():

@@ -125,7 +125,15 @@ class Plant:
     params
         Nominal value of every parameter.
     symbolic
-        The `SymbolicModel` (in all coordinates, before reduction).
+        The `SymbolicModel` (in all coordinates, before reduction). For plants
+        evaluated by the numeric rigid-body backend (`ctrlcheck.model.rigid`) its
+        ``M``, ``C`` and ``g`` are None: only the coordinates, inputs, friction and
+        limits are there.
+    chain
+        The rigid-body tree (`ChainData`) of ``urdf`` and Pinocchio-backed
+        ``serial_dh`` plants, else None.
+    chain_extras
+        Friction and limits per joint of a chain plant (`ChainExtras`), else None.
     """
 
     name: str
@@ -139,6 +147,9 @@ class Plant:
     _p: Array = field(repr=False)
     _indep_idx: tuple[int, ...] = field(repr=False)
     _dep_idx: tuple[int, ...] = field(repr=False)
+    chain: Any = None  # ChainData | None (typed loosely: chain.py stays import-free)
+    chain_extras: Any = None
+    _rebuild: Callable[[Mapping[str, float]], Plant] | None = field(default=None, repr=False)
 
     # ----- construction -------------------------------------------------------------------
     @classmethod
@@ -160,6 +171,8 @@ class Plant:
             raise ModelError(f"{self.name}: not a base parameter: {sorted(unknown)}")
         params = dict(self.params)
         params.update(values)
+        if self._rebuild is not None:  # a chain plant: rebuild the chain at the new values
+            return self._rebuild(params)
         p = np.array([params[str(s)] for s in self.symbolic.params], dtype=float)
         return replace(self, params=params, _p=p)
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import hashlib
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -30,7 +30,9 @@ from ctrlcheck.spec.schema import (
     SpecModel,
     StateFeedback,
     UncertainParameter,
+    UrdfPlant,
 )
+from ctrlcheck.spec.urdf import UrdfProblem, UrdfSource, read_urdf
 
 Path_ = tuple[str | int, ...]
 Locations = Mapping[Path_, tuple[int, int]]
@@ -62,6 +64,8 @@ class Spec:
         Every parameter as a sympy expression of the base symbols.
     ranges
         Uncertainty ranges of the parameters that declare one.
+    urdf
+        For ``kind: urdf``: the URDF file read and checked (`UrdfSource`), else None.
     """
 
     path: Path
@@ -73,6 +77,7 @@ class Spec:
     nominal: dict[str, float]
     parameter_exprs: dict[str, sp.Expr]
     ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
+    urdf: UrdfSource | None = None
 
     @property
     def name(self) -> str:
@@ -159,7 +164,7 @@ def _clean_loc(loc: tuple[Any, ...], data: Any) -> Path_:
             out.append(part)
             cur = cur[part]
         elif isinstance(cur, Mapping) and isinstance(part, str) and part not in cur and (
-            part in {"serial_dh", "lagrangian", "matrices", "linear", "torque", "dc_motor",
+            part in {"serial_dh", "lagrangian", "matrices", "linear", "urdf", "torque", "dc_motor",
                      "state_feedback", "pd", "pid", "pid_tanh"}
             or part.startswith(("list[", "str", "int", "float", "function-", "UncertainParameter"))
         ):
@@ -255,6 +260,11 @@ def load_spec_text(text: str, *, path: str | Path = "<string>") -> Spec:
     if issues:
         raise SpecError(issues)
     spec = _resolve_parameters(model, text, Path(path), locations)
+    if isinstance(model.plant, UrdfPlant):
+        try:
+            spec = replace(spec, urdf=read_urdf(Path(path), model.plant.file))
+        except UrdfProblem as exc:
+            raise spec.error(("plant", "file"), str(exc), exc.hint) from None
     _Checker(spec).run()
     return spec
 
@@ -379,6 +389,9 @@ class _Checker:
             coords = list(plant.states)
             indep = coords
             self._linear(plant)
+        elif isinstance(plant, UrdfPlant):
+            coords = self._urdf(plant)
+            indep = coords
         self._unique(coords, ("plant", "coordinates"))
         clash = set(coords) & set(self.spec.parameter_exprs)
         for c in sorted(clash):
@@ -455,7 +468,12 @@ class _Checker:
             self.number(("plant", "gravity", k), gv)
         for i, j in enumerate(plant.joints):
             base: Path_ = ("plant", "joints", i)
-            self.number(base + ("mass",), j.mass, positive=True)
+            mass = self.number(base + ("mass",), j.mass)
+            if mass is not None and not mass >= 0:
+                self.fail(base + ("mass",), f"must be > 0, or 0 for a massless link "
+                          f"(got {mass:g})")
+            if j.motor is not None:
+                self._motor(j.motor, base + ("motor",))
             for k, c in enumerate(j.com):
                 self.number(base + ("com", k), c)
             vals = [self.number(base + ("inertia", k), v) for k, v in enumerate(j.inertia)]
@@ -485,6 +503,90 @@ class _Checker:
                         self.number(base + ("friction", key), v, nonnegative=True)
             if j.limits:
                 self._limits(j.limits, base + ("limits",))
+        self._base_tool(plant.base, plant.tool)
+        extended = (plant.dh_convention != "standard" or plant.base is not None
+                    or plant.tool is not None or any(j.motor for j in plant.joints))
+        if plant.backend == "sympy" and extended:
+            self.fail(("plant", "backend"), "the sympy backend supports standard DH rows only; "
+                      "dh_convention: modified, motor:, base: and tool: need the Pinocchio "
+                      "backend", "use `backend: auto` or `backend: pinocchio`")
+
+    def _motor(self, motor: Any, base: Path_) -> None:
+        self.number(base + ("inertia",), motor.inertia, nonnegative=True)
+        ratio = self.number(base + ("ratio",), motor.ratio)
+        if ratio is not None and ratio == 0:
+            self.fail(base + ("ratio",), "the gear ratio must be nonzero (negative values "
+                      "reverse the motor's direction)")
+        if motor.friction is not None:
+            for key in ("viscous", "coulomb"):
+                self.number(base + ("friction", key), getattr(motor.friction, key),
+                            nonnegative=True)
+
+    def _base_tool(self, base: Any, tool: Any) -> None:
+        if base is not None:
+            for key in ("xyz", "rpy"):
+                for k, v in enumerate(getattr(base, key)):
+                    self.number(("plant", "base", key, k), v)
+        if tool is not None:
+            self.number(("plant", "tool", "mass"), tool.mass, nonnegative=True)
+            for k, v in enumerate(tool.com):
+                self.number(("plant", "tool", "com", k), v)
+            vals = [self.number(("plant", "tool", "inertia", k), v)
+                    for k, v in enumerate(tool.inertia)]
+            if all(v is not None for v in vals):
+                ixx, iyy, izz, ixy, iyz, ixz = (float(v) for v in vals)  # type: ignore[arg-type]
+                tensor = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+                if np.linalg.eigvalsh(tensor).min() < -1e-12 * max(1.0, abs(tensor).max()):
+                    self.fail(("plant", "tool", "inertia"), "the inertia tensor must be "
+                              "positive semidefinite",
+                              "order is [Ixx, Iyy, Izz, Ixy, Iyz, Ixz] about the centre of mass")
+
+    def _urdf(self, plant: UrdfPlant) -> list[str]:
+        """Coordinates of a URDF plant: its movable joints (or the `joints:` subset)."""
+        src = self.spec.urdf
+        assert src is not None
+        movable = list(src.movable)
+        keep = movable
+        if plant.joints is not None:
+            keep = []
+            for i, name in enumerate(plant.joints):
+                if name not in movable:
+                    self.fail(("plant", "joints", i), f"{name!r} is not a movable joint of "
+                              f"{src.path}; its movable joints are {movable}")
+                else:
+                    keep.append(name)
+            self._unique(list(plant.joints), ("plant", "joints"))
+            keep = [m for m in movable if m in keep]  # Pinocchio's order
+            if not keep:
+                self.fail(("plant", "joints"), "keep at least one joint")
+        for name, v in plant.locked.items():
+            if name not in movable:
+                self.fail(("plant", "locked", name), f"{name!r} is not a movable joint of "
+                          f"{src.path}; its movable joints are {movable}")
+            elif name in keep:
+                self.fail(("plant", "locked", name), f"{name!r} is kept in `joints:`; only "
+                          "the joints left out are locked")
+            else:
+                self.number(("plant", "locked", name), v)
+        if plant.gravity is not None:
+            for k, gv in enumerate(plant.gravity):
+                self.number(("plant", "gravity", k), gv)
+        self._base_tool(plant.base, plant.tool)
+        for section in ("friction", "limits", "motors"):
+            for c in getattr(plant, section):
+                if c not in keep:
+                    self.fail(("plant", section, c), f"{c!r} is not a coordinate (a kept "
+                              f"movable joint of the URDF); expected one of {keep}")
+        for c, fr in plant.friction.items():
+            for key in ("viscous", "coulomb", "static"):
+                v = getattr(fr, key)
+                if v is not None:
+                    self.number(("plant", "friction", c, key), v, nonnegative=True)
+        for c, lim in plant.limits.items():
+            self._limits(lim, ("plant", "limits", c))
+        for c, mot in plant.motors.items():
+            self._motor(mot, ("plant", "motors", c))
+        return keep
 
     def _limits(self, lim: Any, base: Path_) -> None:
         if lim.effort is not None:

@@ -67,6 +67,42 @@ class DH(Strict):
     offset: Expr = 0
 
 
+class MotorFriction(Strict):
+    """Friction measured on the motor side: viscous B_m and Coulomb Tc_m (before the gears)."""
+
+    viscous: Expr = 0
+    coulomb: Expr = 0
+
+
+class Motor(Strict):
+    """Drive train of one joint: rotor inertia Jm and gear ratio G (roboticstoolbox's Jm, G).
+
+    Adds G²·Jm to M's diagonal; motor-side friction is reflected as G²·B_m
+    (viscous) and |G|·Tc_m (Coulomb). G may be negative (Puma 560 joint 1).
+    """
+
+    inertia: Expr
+    ratio: Expr = 1
+    friction: MotorFriction | None = None
+
+
+class Transform(Strict):
+    """A fixed transform: translation ``xyz`` then rotation ``rpy`` (URDF's roll-pitch-yaw)."""
+
+    xyz: Vector3 = Field(default_factory=lambda: [0, 0, 0])
+    rpy: Vector3 = Field(default_factory=lambda: [0, 0, 0])
+
+
+class Payload(Strict):
+    """A rigid tool or payload fixed to the last link (centre of mass in that link's frame)."""
+
+    mass: Expr
+    com: Vector3 = Field(default_factory=lambda: [0, 0, 0])
+    inertia: Annotated[list[Expr], Field(min_length=6, max_length=6)] = Field(
+        default_factory=lambda: [0, 0, 0, 0, 0, 0]
+    )
+
+
 class Joint(Strict):
     """One joint and the link it moves (standard DH: link i carries frame i)."""
 
@@ -80,14 +116,46 @@ class Joint(Strict):
     )
     friction: Friction | None = None
     limits: Limits | None = None
+    motor: Motor | None = None
 
 
 class SerialDHPlant(Strict):
-    """A serial chain described by standard DH rows."""
+    """A serial chain described by DH rows (standard, or Craig's modified convention).
+
+    ``backend``: ``sympy`` derives M, C, g symbolically (Euler-Lagrange);
+    ``pinocchio`` evaluates them numerically (CRBA, RNEA and their derivatives);
+    ``auto`` uses sympy for up to 3 joints without the drive-train / base /
+    tool / modified-DH extensions, Pinocchio otherwise.
+    """
 
     kind: Literal["serial_dh"]
     gravity: Vector3 = Field(default_factory=lambda: [0, 0, -9.81])
     joints: Annotated[list[Joint], Field(min_length=1)]
+    dh_convention: Literal["standard", "modified"] = "standard"
+    base: Transform | None = None
+    tool: Payload | None = None
+    backend: Literal["auto", "sympy", "pinocchio"] = "auto"
+
+
+class UrdfPlant(Strict):
+    """A fixed-base robot read from a URDF file (path relative to the spec file).
+
+    Coordinates are the URDF's movable joints in Pinocchio's kinematic order;
+    ``joints`` keeps a subset (the others are locked at ``locked`` positions,
+    default 0). ``friction`` and ``limits`` override the URDF's
+    ``<dynamics damping friction>`` and ``<limit>`` per joint.
+    """
+
+    kind: Literal["urdf"]
+    file: str
+    joints: list[str] | None = None
+    locked: dict[str, Expr] = Field(default_factory=dict)
+    gravity: Vector3 | None = None
+    base: Transform | None = None
+    tool: Payload | None = None
+    friction: dict[str, Friction] = Field(default_factory=dict)
+    limits: dict[str, Limits] = Field(default_factory=dict)
+    motors: dict[str, Motor] = Field(default_factory=dict)
 
 
 class LagrangianPlant(Strict):
@@ -133,7 +201,8 @@ class LinearPlant(Strict):
 
 
 PlantModel = Annotated[
-    SerialDHPlant | LagrangianPlant | MatricesPlant | LinearPlant, Field(discriminator="kind")
+    SerialDHPlant | LagrangianPlant | MatricesPlant | LinearPlant | UrdfPlant,
+    Field(discriminator="kind"),
 ]
 
 

@@ -1,0 +1,189 @@
+"""Read the URDF file a ``kind: urdf`` spec points at (the only place URDF files are read).
+
+The text is scanned once with the standard library's expat parser to locate
+every ``<joint>`` (line numbers for messages, kinds we do not support), then
+parsed by Pinocchio (`pinocchio.buildModelFromXML`, kinematics and inertias
+only: mesh files are never opened) to learn the movable joints in Pinocchio's
+kinematic (depth-first) order, which is the order of the coordinates.
+
+Every problem becomes a `SpecIssue` located at the spec's ``plant.file`` line
+whose message names the URDF file, the element and its line.
+"""
+
+from __future__ import annotations
+
+import xml.parsers.expat
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+#: URDF joint types that carry one degree of freedom (``continuous`` = unlimited revolute).
+SUPPORTED = {"revolute", "prismatic", "fixed"}
+#: A URDF file larger than this is refused (a robot description is tens of KB).
+MAX_BYTES = 20_000_000
+
+
+class UrdfProblem(Exception):
+    """One problem in a URDF file (message already names the file and element)."""
+
+    def __init__(self, message: str, hint: str | None = None):
+        super().__init__(message)
+        self.hint = hint
+
+
+@dataclass(frozen=True)
+class UrdfJoint:
+    """A ``<joint>`` element as written."""
+
+    name: str
+    type: str
+    line: int
+
+
+@dataclass(frozen=True)
+class UrdfSource:
+    """A URDF file read and checked by `read_urdf`.
+
+    Attributes
+    ----------
+    path
+        The file (resolved relative to the spec file).
+    text
+        Its content (the model stage parses this, never the file).
+    robot
+        The ``<robot name>``.
+    movable
+        Movable joints in Pinocchio's order (the candidate coordinates).
+    kinds
+        ``revolute`` or ``prismatic`` for each of `movable`.
+    elements
+        Every ``<joint>`` element with its line, by name.
+    """
+
+    path: Path
+    text: str
+    robot: str
+    movable: tuple[str, ...]
+    kinds: tuple[str, ...]
+    elements: dict[str, UrdfJoint]
+
+    def where(self, joint: str) -> str:
+        """``file:line: <joint name=...>`` for messages."""
+        el = self.elements.get(joint)
+        if el is None:
+            return f"{self.path}"
+        return f"{self.path}:{el.line}: <joint name={el.name!r} type={el.type!r}>"
+
+
+def _scan(path: Path, text: str) -> tuple[str, dict[str, UrdfJoint]]:
+    """Locate ``<robot>`` and every ``<joint>`` with expat (raises `UrdfProblem`)."""
+    parser = xml.parsers.expat.ParserCreate()
+    joints: dict[str, UrdfJoint] = {}
+    depth = [0]
+    robot: list[str] = []
+
+    def start(tag: str, attrs: dict[str, str]) -> None:
+        depth[0] += 1
+        line = parser.CurrentLineNumber
+        if depth[0] == 1:
+            if tag != "robot":
+                raise UrdfProblem(f"{path}:{line}: the root element is <{tag}>; a URDF file "
+                                  "has <robot name=...> at its root")
+            robot.append(attrs.get("name", ""))
+        if tag == "joint" and depth[0] == 2:
+            name = attrs.get("name")
+            typ = attrs.get("type")
+            if not name or not typ:
+                raise UrdfProblem(f"{path}:{line}: <joint> needs both `name` and `type` "
+                                  f"attributes (found {dict(attrs)})")
+            joints[name] = UrdfJoint(name, typ, line)
+
+    def end(tag: str) -> None:
+        depth[0] -= 1
+
+    parser.StartElementHandler = start
+    parser.EndElementHandler = end
+    try:
+        parser.Parse(text, True)
+    except xml.parsers.expat.ExpatError as exc:
+        raise UrdfProblem(f"{path}:{exc.lineno}:{exc.offset + 1}: malformed XML: "
+                          f"{xml.parsers.expat.ErrorString(exc.code)}",
+                          "the URDF must be well-formed XML (check the tags near that line)"
+                          ) from None
+    if not robot:
+        raise UrdfProblem(f"{path}: no <robot> element")
+    return robot[0], joints
+
+
+def _check_kinds(path: Path, joints: dict[str, UrdfJoint]) -> None:
+    for j in joints.values():
+        if j.type in SUPPORTED:
+            continue
+        where = f"{path}:{j.line}: <joint name={j.name!r} type={j.type!r}>"
+        if j.type == "floating":
+            raise UrdfProblem(f"{where}: a floating joint (a free-flying base) is not supported; "
+                              "ctrlcheck models fixed-base robots",
+                              "remove the floating joint so that the robot is fixed to the world")
+        if j.type == "continuous":
+            raise UrdfProblem(f"{where}: continuous (unlimited revolute) joints are not "
+                              "supported",
+                              "declare it type=\"revolute\" with <limit lower=\"-6.2832\" "
+                              "upper=\"6.2832\" effort=... velocity=...>, or lock it with "
+                              "the spec's `joints:`")
+        raise UrdfProblem(f"{where}: joint type {j.type!r} is not supported; expected one of "
+                          "revolute, prismatic, fixed")
+
+
+def build_pinocchio(text: str, path: Path) -> Any:
+    """Pinocchio model of the URDF text (no geometry); raises `UrdfProblem` on failure."""
+    import pinocchio as pin
+
+    try:
+        return pin.buildModelFromXML(text)
+    except (ValueError, RuntimeError, IndexError) as exc:
+        raise UrdfProblem(f"{path}: Pinocchio cannot build the model: {exc}") from None
+
+
+def read_urdf(spec_path: Path, file: str) -> UrdfSource:
+    """Read and check the URDF ``file`` (relative to the spec file ``spec_path``).
+
+    Raises
+    ------
+    UrdfProblem
+        Missing or unreadable file, malformed XML, or an unsupported joint.
+    """
+    path = Path(file)
+    if not path.is_absolute():
+        path = spec_path.parent / path
+    try:
+        size = path.stat().st_size
+    except FileNotFoundError:
+        raise UrdfProblem(f"URDF file not found: {path}",
+                          "`file:` is relative to the spec file's folder") from None
+    except OSError as exc:
+        raise UrdfProblem(f"cannot read the URDF file {path}: {exc}") from None
+    if size > MAX_BYTES:
+        raise UrdfProblem(f"{path}: {size} bytes is too large for a robot description "
+                          f"(limit {MAX_BYTES})")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UrdfProblem(f"cannot read the URDF file {path}: {exc}") from None
+    robot, joints = _scan(path, text)
+    _check_kinds(path, joints)
+    model = build_pinocchio(text, path)
+    movable, kinds = [], []
+    for jid in range(1, model.njoints):
+        name = str(model.names[jid])
+        jm = model.joints[jid]
+        if jm.nq != 1 or jm.nv != 1:
+            el = joints.get(name)
+            where = f"{path}:{el.line}: <joint name={name!r}>" if el else f"{path}: {name!r}"
+            raise UrdfProblem(f"{where}: has {jm.nq} position coordinates; only 1-DOF revolute "
+                              "and prismatic joints are supported")
+        movable.append(name)
+        kinds.append("prismatic" if "Prismatic" in jm.shortname()
+                     or jm.shortname().startswith("JointModelP") else "revolute")
+    if not movable:
+        raise UrdfProblem(f"{path}: the robot {robot!r} has no revolute or prismatic joint")
+    return UrdfSource(path, text, robot, tuple(movable), tuple(kinds), joints)

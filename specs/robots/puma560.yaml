@@ -78,3 +78,16 @@ plant:
       inertia: [0.15e-3, 0.15e-3, 0.04e-3, 0, 0, 0]
       motor: {inertia: 33e-6, ratio: 76.686, friction: {viscous: 36.7e-6, coulomb: 7.23e-3}}
       limits: {position: [-266 deg, 266 deg], effort: 21.3}
+operating_points:
+  ready:
+    coordinates: {q1: 0, q2: pi/2, q3: -pi/2, q4: 0, q5: 0, q6: 0}
+    description: Corke's qr, the arm pointing up; gravity held by the inputs
+controllers:
+  # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
+  pd: {kind: pd, Kp: [200, 300, 150, 20, 20, 20], Kv: [40, 60, 30, 4, 4, 4], sample_time: 0.001}
+  pid: {kind: pid, Kp: [200, 300, 150, 20, 20, 20], Kv: [40, 60, 30, 4, 4, 4],
+        Ki: [5, 8, 4, 0.5, 0.5, 0.5], sample_time: 0.001}
+task:
+  initial: {q1: 0, q2: 0.785, q3: 3.1416, q4: 0, q5: 0.785, q6: 0}
+  target: {q1: 0.3, q2: 0.6, q3: 2.9, q4: 0.2, q5: 0.5, q6: 0.2}
+  duration: 5

@@ -191,6 +191,15 @@ def linearize(model: Plant | LinearModel, spec: Spec, *, point: str = "home") ->
     Mt = plant.M(q, with_actuators=True)
     Kq = plant.generalized_force_jacobian(q, u)
     Bv = plant.viscous_matrix(q)
+    cond = np.linalg.cond(Mt) if n else 1.0
+    if not np.isfinite(cond) or cond > 1e12:
+        eig = np.linalg.eigvalsh((Mt + Mt.T) / 2) if n else np.zeros(0)
+        raise LinearizationError(
+            f"{spec.path}: the inertia matrix M(q) is singular at operating point {point!r} "
+            f"{where} (smallest eigenvalue {eig.min(initial=0.0):.3g}, condition number "
+            f"{cond:.3g}); the accelerations are not determined there. Check for links "
+            "without mass or inertia about their joint axis (e.g. a massless last link), "
+            "or add the drive-train inertia with `motor:`")
     Minv = np.linalg.inv(Mt)
     A = np.zeros((2 * n, 2 * n))
     A[:n, n:] = np.eye(n)
@@ -210,7 +219,9 @@ def linearize(model: Plant | LinearModel, spec: Spec, *, point: str = "home") ->
     return StateSpace(
         states=states, inputs=tuple(plant.inputs), A=A, B=B, C=C, D=np.zeros((C.shape[0], m)),
         outputs=outs, point=point, x0=np.concatenate([q, qd]), u0=np.asarray(u, float),
-        method="exact Jacobian of the symbolic model at an equilibrium (q̇* = 0)" + friction,
+        method=("exact Jacobian of the symbolic model" if plant.chain is None else
+                "exact Jacobian (Pinocchio's analytical RNEA derivatives)")
+        + " at an equilibrium (q̇* = 0)" + friction,
         equilibrium_residual=residual, T=T,
         output_states=tuple(outs) + tuple(dot(o) for o in outs) if T is not None else (),
         input_limits=plant.input_limits,

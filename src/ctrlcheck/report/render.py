@@ -91,7 +91,7 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     except PkgError as exc:
         model = None
         view["model_error"] = str(exc)
-    if model is not None and model.kind != "linear":
+    if model is not None and model.kind != "linear" and model.symbolic.M is not None:
         sym = model.symbolic  # type: ignore[union-attr]
         coords = list(sym.coordinates)
         view["model"] = {

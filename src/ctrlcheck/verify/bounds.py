@@ -746,6 +746,11 @@ def _domains(plant: Plant, prep: _Prepared) -> list[tuple[float, float, bool] | 
         typ = sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
         lim = sym.position_limits[i] if i < len(sym.position_limits) else None
         periodic = typ == "revolute" and all(_periodic_in(e, s) for e in every)
+        if periodic and lim is not None:  # a revolute joint's declared range is searched
+            lo, hi = (float(sp.sympify(b).subs(subs)) for b in lim)
+            if hi - lo < 2 * math.pi:
+                out.append((lo, hi, False))
+                continue
         if periodic:
             out.append((-math.pi, math.pi, True))
         elif lim is not None:
@@ -758,6 +763,10 @@ def _domains(plant: Plant, prep: _Prepared) -> list[tuple[float, float, bool] | 
 
 def domain_description(plant: Plant) -> dict[str, tuple[float, float] | str]:
     """How each coordinate is searched: its interval, or why it is unbounded."""
+    if plant.chain is not None:
+        from ctrlcheck.verify.chain_bounds import chain_domains
+
+        return dict(zip(plant.coordinates, chain_domains(plant), strict=True))
     prep = _prepared(plant)
     out: dict[str, tuple[float, float] | str] = {}
     for c, dom in zip(plant.coordinates, _domains(plant, prep), strict=True):
@@ -823,9 +832,17 @@ def certified_bounds(
                          "this one is reduced through holonomic constraints")
     if not gap > 0:
         raise ModelError(f"the requested gap must be > 0 (got {gap})")
+    wanted = list(names) if names is not None else list(CONSTANTS)
+    if plant.chain is not None:  # no symbolic model: searched values, honestly unbounded
+        from ctrlcheck.verify.chain_bounds import chain_domains, searched_constants
+
+        for name in wanted:
+            if name not in CONSTANTS:
+                raise ModelError(f"unknown constant {name!r}; known: {list(CONSTANTS)}")
+        return ModelBounds(plant.name, gap, searched_constants(plant, wanted, CONSTANTS),
+                           dict(zip(plant.coordinates, chain_domains(plant), strict=True)))
     prep = _prepared(plant)
     doms = _domains(plant, prep)
-    wanted = list(names) if names is not None else list(CONSTANTS)
     out: dict[str, ConstantBound] = {}
     cache: dict[str, ConstantBound] = {}
     for name in wanted:
@@ -861,6 +878,8 @@ def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
     """
     if plant.constrained:
         raise ModelError(f"{plant.name}: certified bounds need an unconstrained model")
+    if plant.chain is not None:
+        return _chain_gravity_sup(plant)
     prep = _prepared(plant)
     doms = _domains(plant, prep)
     out = []
@@ -868,6 +887,24 @@ def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
         out.append(_bound_phi(plant, prep, doms, "k_prime", gap=gap, max_nodes=max_nodes,
                               time_limit=time_limit, report=None, entry=i,
                               label=f"g_max_{c}"))
+    return out
+
+
+def _chain_gravity_sup(plant: Plant) -> list[ConstantBound]:
+    """Searched sup |g_i| of a chain plant (no guaranteed bound; see `chain_bounds`)."""
+    from ctrlcheck.verify.chain_bounds import SAMPLES, chain_domains
+
+    doms = chain_domains(plant)
+    lo, hi = np.array([d[0] for d in doms]), np.array([d[1] for d in doms])
+    Q = lo + (hi - lo) * np.random.default_rng(0).uniform(size=(SAMPLES, plant.n))
+    G = np.abs(np.array([plant.g(q) for q in Q]))
+    out = []
+    for i, c in enumerate(plant.coordinates):
+        k = int(np.argmax(G[:, i]))
+        out.append(ConstantBound(
+            f"g_max_{c}", float(G[k, i]), math.inf, "sup", CONSTANTS["k_prime"], math.inf,
+            False, SAMPLES, dict(zip(plant.coordinates, Q[k].tolist(), strict=True)),
+            "no guaranteed bound (numeric Pinocchio model): searched value only"))
     return out
 
 

@@ -79,15 +79,18 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
         details={**base, "metric": "max |M − Mᵀ| / max(1, max |M|)", "at": _where(plant, at)}))
 
     # M positive definite (sampled: the certified bound is `ctrlcheck bounds`)
-    lam_min, at = np.inf, pts[0]
+    lam_min, lam_max, at = np.inf, 0.0, pts[0]
     for q in pts:
         M = plant.M(q)
-        lam = float(np.linalg.eigvalsh((M + M.T) / 2).min())
-        if lam < lam_min:
-            lam_min, at = lam, q
+        eig = np.linalg.eigvalsh((M + M.T) / 2)
+        lam_max = max(lam_max, float(eig[-1]))
+        if float(eig[0]) < lam_min:
+            lam_min, at = float(eig[0]), q
+    # strict: λmin must exceed float64 accuracy of M (a singular M is never a pass)
+    tol = IDENTITY_TOL * max(1.0, lam_max)
     results.append(CheckResult.from_bound(
         "model.M_positive_definite", measured=lam_min, bound=0.0, sense=">=",
-        equation="λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))",
+        equation="λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))", tolerance=tol,
         details={**base, "metric": "smallest eigenvalue of M over the samples",
                  "at": _where(plant, at),
                  "note": "sampled, not certified over the whole space"}))

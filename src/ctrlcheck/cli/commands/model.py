@@ -122,7 +122,10 @@ def register(app: typer.Typer) -> None:
         o.print(f"{spec.name}: {plant.kind} model, coordinates {names}, "
                 f"inputs {list(plant.inputs)}")
         sym = plant.symbolic
-        show_symbolic = at is None and velocity is None
+        show_symbolic = at is None and velocity is None and sym.M is not None
+        if plant.chain is not None and at is None and velocity is None:
+            o.print(f"numeric rigid-body model ({plant.chain.n} joints, Pinocchio: CRBA, RNEA "
+                    "and its derivatives); no symbolic form, shown at the configuration below")
         if show_symbolic:
             allc = list(sym.coordinates)
             label = "" if not plant.constrained else " (all coordinates, before reduction)"

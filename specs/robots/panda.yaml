@@ -1,0 +1,40 @@
+name: panda
+title: Franka Emika Panda (7 joints) from its URDF, fingers locked
+source: >-
+  URDF robots/panda_description/urdf/panda.urdf of Gepetto/example-robot-data (Apache-2.0,
+  see urdf/LICENSE.panda), upstream frankaemika/franka_ros franka_description; committed
+  unchanged as urdf/panda.urdf (meshes are not needed).
+references:
+  - >-
+    Franka Emika, Panda datasheet (joint torque limits 87 N m for joints 1-4 and 12 N m for
+    5-7; the values of the URDF's <limit> tags).
+  - >-
+    J. Carpentier et al., "The Pinocchio C++ library", IEEE/SICE SII, 2019 (URDF parser and
+    rigid-body algorithms used for M, C, g and their derivatives).
+notes:
+  - >-
+    The two prismatic finger joints are locked at 0 (`joints:` keeps the seven arm joints);
+    their masses stay on the hand. Damping 0.003 N m s/rad per joint comes from the URDF.
+plant:
+  kind: urdf
+  file: urdf/panda.urdf
+  joints: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6,
+           panda_joint7]
+  locked: {panda_finger_joint1: 0, panda_finger_joint2: 0}
+operating_points:
+  ready:
+    coordinates: {panda_joint1: 0, panda_joint2: -0.785, panda_joint3: 0, panda_joint4: -2.356,
+                  panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785}
+    description: Franka's "ready" pose; gravity held by the inputs
+controllers:
+  # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
+  pd: {kind: pd, Kp: [600, 600, 600, 600, 250, 150, 50], Kv: [50, 50, 50, 50, 30, 25, 15],
+       sample_time: 0.001}
+  pid: {kind: pid, Kp: [600, 600, 600, 600, 250, 150, 50], Kv: [50, 50, 50, 50, 30, 25, 15],
+        Ki: [20, 20, 20, 20, 8, 5, 2], sample_time: 0.001}
+task:
+  initial: {panda_joint1: 0, panda_joint2: -0.785, panda_joint3: 0, panda_joint4: -2.356,
+            panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785}
+  target: {panda_joint1: 0.3, panda_joint2: -0.5, panda_joint3: 0.2, panda_joint4: -2.0,
+           panda_joint5: 0.2, panda_joint6: 1.8, panda_joint7: 0.5}
+  duration: 5

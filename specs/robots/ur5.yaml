@@ -1,0 +1,37 @@
+name: ur5
+title: Universal Robots UR5 (6 joints) from its URDF
+source: >-
+  URDF robots/ur_description/urdf/ur5_robot.urdf of Gepetto/example-robot-data (BSD-3-Clause,
+  see urdf/LICENSE.example-robot-data), upstream ros-industrial/universal_robot
+  ur_description (BSD); committed unchanged as urdf/ur5_robot.urdf (meshes are not needed).
+references:
+  - >-
+    Universal Robots, UR5 technical specifications (joint torques 150 N m base, shoulder and
+    elbow, 28 N m wrists; joint speeds 180 deg/s), the values of the URDF's <limit> tags.
+  - >-
+    J. Carpentier et al., "The Pinocchio C++ library", IEEE/SICE SII, 2019 (URDF parser and
+    rigid-body algorithms used for M, C, g and their derivatives).
+notes:
+  - >-
+    Coordinates are the URDF joint names in Pinocchio's kinematic order. Effort, velocity
+    and position limits come from the URDF; its <dynamics damping="0" friction="0"> gives no
+    friction.
+plant:
+  kind: urdf
+  file: urdf/ur5_robot.urdf
+operating_points:
+  home:
+    coordinates: {shoulder_pan_joint: 0, shoulder_lift_joint: 0, elbow_joint: 0,
+                  wrist_1_joint: 0, wrist_2_joint: 0, wrist_3_joint: 0}
+    description: all joints at zero (arm stretched horizontally); gravity held by the inputs
+controllers:
+  # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
+  pd: {kind: pd, Kp: [300, 300, 200, 30, 30, 10], Kv: [60, 60, 40, 6, 6, 2], sample_time: 0.001}
+  pid: {kind: pid, Kp: [300, 300, 200, 30, 30, 10], Kv: [60, 60, 40, 6, 6, 2],
+        Ki: [10, 10, 5, 1, 1, 0.3], sample_time: 0.001}
+task:
+  initial: {shoulder_pan_joint: 0, shoulder_lift_joint: -1.2, elbow_joint: 1.0,
+            wrist_1_joint: 0, wrist_2_joint: 0, wrist_3_joint: 0}
+  target: {shoulder_pan_joint: 0.3, shoulder_lift_joint: -1.0, elbow_joint: 1.2,
+           wrist_1_joint: -0.2, wrist_2_joint: 0.2, wrist_3_joint: 0.2}
+  duration: 5

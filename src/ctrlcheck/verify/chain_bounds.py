@@ -1,0 +1,118 @@
+"""Model constants of Pérez Méndez 2022, §2.6 for plants without a symbolic model (Pinocchio chains).
+
+The branch and bound of `ctrlcheck.verify.bounds` encloses symbolic Hessians by
+interval arithmetic; a chain plant evaluated by Pinocchio has no expressions to
+enclose, so here every constant is **searched** only: evaluated exactly at
+reproducible random configurations inside the declared joint ranges (revolute
+``limits.position``, else [−π, π]). M(q) does not depend on the coordinate of a
+joint attached to the base (rotating or sliding the whole tree does not change
+its kinetic energy), so that coordinate is fixed at 0 for the M constants.
+
+The search value is a lower bound of a supremum (an upper bound of an infimum);
+the other side is reported as unbounded (±inf) with the reason, so that
+everything built on these constants is inconclusive rather than a false pass.
+Memory is O(samples · n³) floats (a few MB for 7 joints).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from ctrlcheck.model import Plant
+
+#: Random configurations evaluated per constant.
+SAMPLES = 400
+
+
+def chain_domains(plant: Plant) -> list[tuple[float, float]]:
+    """Per coordinate: its declared position range, else [−π, π] (revolute) / ±1 m."""
+    out = []
+    for typ, lim in zip(plant.symbolic.joint_types, plant.symbolic.position_limits,
+                        strict=True):
+        if lim is not None:
+            out.append((float(lim[0]), float(lim[1])))
+        elif typ == "revolute":
+            out.append((-math.pi, math.pi))
+        else:
+            out.append((-1.0, 1.0))
+    return out
+
+
+def _christoffel_tensor(plant: Plant, q: np.ndarray) -> np.ndarray:
+    """c[i, j, k] with (C(q, x) y)_k = Σ_ij c_ijk x_i y_j (Pérez Méndez 2022, eq. (2.17))."""
+    D = plant._fn.C.__self__.dM(q)  # D[i, k, j] = ∂M_kj/∂q_i
+    # c_ijk = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k)
+    return 0.5 * (np.einsum("ikj->ijk", D) + np.einsum("jki->ijk", D) - np.einsum("kij->ijk", D))
+
+
+def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, str],
+                       *, seed: int = 0) -> dict[str, Any]:
+    """Search values of the constants ``names`` (see the module docstring)."""
+    from ctrlcheck.verify.bounds import ConstantBound
+
+    doms = chain_domains(plant)
+    n = plant.n
+    lo = np.array([d[0] for d in doms])
+    hi = np.array([d[1] for d in doms])
+    rng = np.random.default_rng(seed)
+    Q = lo + (hi - lo) * rng.uniform(size=(SAMPLES, n))
+    roots = [i for i, p in enumerate(plant.chain.parents) if p < 0]
+    QM = Q.copy()
+    QM[:, roots] = np.clip(0.0, lo[roots], hi[roots])
+    reason = ("no guaranteed bound: this plant is evaluated numerically (Pinocchio) and has no "
+              "symbolic model for the interval branch and bound; the value is the extreme "
+              f"found over {SAMPLES} random configurations in the joint ranges (seed {seed})")
+    cache: dict[str, tuple[float, np.ndarray]] = {}
+
+    def best(key: str, values: np.ndarray, pts: np.ndarray, *, minimize: bool = False
+             ) -> tuple[float, np.ndarray]:
+        i = int(np.argmin(values) if minimize else np.argmax(values))
+        cache[key] = (float(values[i]), pts[i])
+        return cache[key]
+
+    out: dict[str, Any] = {}
+    for name in names:
+        kind = "inf" if name == "lambda_min_M" else "sup"
+        if name in ("lambda_min_M", "lambda_max_M", "k_M", "beta"):
+            if "eig" not in cache:
+                Ms = np.array([plant.M(q, with_actuators=True) for q in QM])
+                eig = np.linalg.eigvalsh(Ms)
+                cache["eig"] = (0.0, eig)
+                cache["Ms"] = (0.0, Ms)
+            eig = cache["eig"][1]
+            if name == "lambda_min_M":
+                v, at = best(name, eig[:, 0], QM, minimize=True)
+            elif name == "beta":
+                v, at = best(name, n * np.abs(cache["Ms"][1]).max(axis=(1, 2)), QM)
+            else:
+                v, at = best(name, eig[:, -1], QM)
+        elif name in ("k_g", "k_g_elementwise"):
+            J = np.array([plant.g_full_jacobian(q) for q in Q])
+            vals = (np.linalg.norm(J, ord=2, axis=(1, 2)) if name == "k_g"
+                    else n * np.abs(J).max(axis=(1, 2)))
+            v, at = best(name, vals, Q)
+        elif name == "k_prime":
+            v, at = best(name, np.array([np.linalg.norm(plant.g(q)) for q in Q]), Q)
+        elif name == "k_C1":
+            vals = []
+            for q in QM[: max(20, SAMPLES // 10)]:
+                c = _christoffel_tensor(plant, q)
+                z = rng.normal(size=(16, n))
+                z /= np.linalg.norm(z, axis=1, keepdims=True)
+                A = np.einsum("ijk,sk->sij", c, z)
+                vals.append(float(np.linalg.norm(A, ord=2, axis=(1, 2)).max()))
+            v, at = best(name, np.array(vals), QM[: len(vals)])
+        else:
+            continue
+        where = {c: float(x) for c, x in zip(plant.coordinates, at, strict=True)}
+        if kind == "inf":
+            out[name] = ConstantBound(name, -math.inf, v, "inf", constants[name], math.inf,
+                                      False, SAMPLES, where, reason)
+        else:
+            out[name] = ConstantBound(name, v, math.inf, "sup", constants[name], math.inf,
+                                      False, SAMPLES, where, reason)
+    return out

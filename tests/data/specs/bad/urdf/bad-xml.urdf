@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="broken">
+  <link name="base"/>
+  <link name="l1">
+    <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>
+  </link>
+</robot>

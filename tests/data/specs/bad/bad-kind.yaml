@@ -1,4 +1,4 @@
-# expect: plant: unknown kind 'urdf'
+# expect: plant: unknown kind 'mjcf'
 # Loader test: a plant kind the format does not know.
 # Otherwise a valid spec: a 1-link pendulum hanging along +x0 (serial_dh).
 name: bad-kind
@@ -8,7 +8,7 @@ parameters:
   m1: 1.0
   l1: 0.5
 plant:
-  kind: urdf
+  kind: mjcf
   gravity: [9.81, 0, 0]
   joints:
     - name: q1

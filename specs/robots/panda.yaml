@@ -28,10 +28,8 @@ operating_points:
     description: Franka's "ready" pose; gravity held by the inputs
 controllers:
   # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
-  pd: {kind: pd, Kp: [600, 600, 600, 600, 250, 150, 50], Kv: [50, 50, 50, 50, 30, 25, 15],
-       sample_time: 0.001}
-  pid: {kind: pid, Kp: [600, 600, 600, 600, 250, 150, 50], Kv: [50, 50, 50, 50, 30, 25, 15],
-        Ki: [20, 20, 20, 20, 8, 5, 2], sample_time: 0.001}
+  pd: {kind: pd, Kp: [261.0, 76.2118, 242.176, 155.579, 39.171, 34.6381, 2.11164], Kv: [30.7166, 8.96921, 28.5013, 18.3097, 4.60996, 4.07649, 0.248515], sample_time: 0.001}
+  pid: {kind: pid, Kp: [34.6381, 34.6382, 34.6381, 34.6384, 34.6381, 34.6381, 34.6384], Kv: [17.582, 17.582, 17.582, 17.5822, 17.582, 17.582, 17.5822], Ki: [0.351641, 0.351641, 0.351641, 0.351644, 0.351641, 0.351641, 0.351644], sample_time: 0.001}
 task:
   initial: {panda_joint1: 0, panda_joint2: -0.785, panda_joint3: 0, panda_joint4: -2.356,
             panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785}

@@ -84,9 +84,8 @@ operating_points:
     description: Corke's qr, the arm pointing up; gravity held by the inputs
 controllers:
   # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
-  pd: {kind: pd, Kp: [200, 300, 150, 20, 20, 20], Kv: [40, 60, 30, 4, 4, 4], sample_time: 0.001}
-  pid: {kind: pid, Kp: [200, 300, 150, 20, 20, 20], Kv: [40, 60, 30, 4, 4, 4],
-        Ki: [5, 8, 4, 0.5, 0.5, 0.5], sample_time: 0.001}
+  pd: {kind: pd, Kp: [292.8, 658.526, 296.714, 108.76, 63.3747, 95.85], Kv: [32.2299, 72.4871, 32.6608, 11.9717, 6.97596, 10.5507], sample_time: 0.001}
+  pid: {kind: pid, Kp: [63.3749, 63.3747, 63.3747, 63.3749, 63.3747, 63.3749], Kv: [7.54124, 7.54121, 7.54121, 7.54124, 7.54121, 7.54124], Ki: [0.150825, 0.150824, 0.150824, 0.150825, 0.150824, 0.150825], sample_time: 0.001}
 task:
   initial: {q1: 0, q2: 0.785, q3: 3.1416, q4: 0, q5: 0.785, q6: 0}
   target: {q1: 0.3, q2: 0.6, q3: 2.9, q4: 0.2, q5: 0.5, q6: 0.2}

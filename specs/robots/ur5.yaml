@@ -26,9 +26,8 @@ operating_points:
     description: all joints at zero (arm stretched horizontally); gravity held by the inputs
 controllers:
   # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
-  pd: {kind: pd, Kp: [300, 300, 200, 30, 30, 10], Kv: [60, 60, 40, 6, 6, 2], sample_time: 0.001}
-  pid: {kind: pid, Kp: [300, 300, 200, 30, 30, 10], Kv: [60, 60, 40, 6, 6, 2],
-        Ki: [10, 10, 5, 1, 1, 0.3], sample_time: 0.001}
+  pd: {kind: pd, Kp: [450.0, 378.46, 595.739, 125.128, 126.0, 6.70097], Kv: [47.9989, 40.3681, 63.5441, 13.3466, 13.4397, 0.714754], sample_time: 0.001}
+  pid: {kind: pid, Kp: [125.128, 125.128, 125.128, 125.128, 125.128, 125.128], Kv: [13.3359, 13.3359, 13.3359, 13.3359, 13.3359, 13.3359], Ki: [0.266717, 0.266717, 0.266717, 0.266717, 0.266717, 0.266717], sample_time: 0.001}
 task:
   initial: {shoulder_pan_joint: 0, shoulder_lift_joint: -1.2, elbow_joint: 1.0,
             wrist_1_joint: 0, wrist_2_joint: 0, wrist_3_joint: 0}

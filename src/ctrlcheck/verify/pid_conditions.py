@@ -259,6 +259,7 @@ class Constants:
         bad = [b[k].unbounded for k in vals if b[k].unbounded]
         if not bad and not (vals["lambda_min_M"][0] > 0):
             bad.append(f"the certified λmin{{M}} is not positive ({vals['lambda_min_M'][0]:g})")
+        bad = list(dict.fromkeys(bad))  # one reason shared by every constant is said once
         return cls(**vals, reason="; ".join(str(x) for x in bad) if bad else None)
 
     @classmethod

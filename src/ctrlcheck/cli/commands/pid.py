@@ -155,6 +155,22 @@ def _problem(plant: Plant, consts: Constants, task: StepTask, kind: str, gc: boo
         tau_max=np.where(np.isfinite(lim), lim, np.inf))
 
 
+def _searched_constants(plant: Plant, consts: Constants) -> Constants:
+    """Design-only constants of a plant without certified bounds: the searched values.
+
+    Raises `SynthesisError` when there are none (the certified ones are missing for
+    another reason, e.g. an unbounded coordinate, and no search value exists).
+    """
+    if plant.chain is None:
+        raise SynthesisError(f"the model constants are not available: {consts.reason}")
+    b = certified_bounds(plant, names=["lambda_min_M", "lambda_max_M", "k_C1", "k_g"])
+    vals = {k: (b[k].search, b[k].search) for k in ("lambda_min_M", "lambda_max_M", "k_C1",
+                                                     "k_g")}
+    if not all(math.isfinite(v[0]) for v in vals.values()) or not vals["lambda_min_M"][0] > 0:
+        raise SynthesisError(f"the model constants are not available: {consts.reason}")
+    return Constants(**vals)
+
+
 def _design_json(d: PIDDesign, results: list[CheckResult]) -> dict[str, Any]:
     return {
         "Kp": d.kp.tolist(), "Kv": d.kv.tolist(),
@@ -196,10 +212,17 @@ def run_tune_pid(spec_path: Path, *, controller: str | None, rule: str | None, w
                          "coordinates and a constant target)")
     with console.err.status("certified model constants ..."):
         consts = model_constants(plant)
+        design_consts = consts
         if not consts.available:
-            raise SynthesisError(f"the model constants are not available: {consts.reason}")
-        gmax = np.array([b.upper for b in gravity_sup(plant)])
-    prob = _problem(plant, consts, task, kind, gc, gmax)
+            design_consts = _searched_constants(plant, consts)
+        gsup = gravity_sup(plant)
+        gmax = np.array([b.upper if math.isfinite(b.upper) else b.lower for b in gsup])
+    if design_consts is not consts:
+        console.err.print(
+            "warning: the model constants are searched, not certified (no symbolic model to "
+            "bound); the gains are designed with the searched values and every condition "
+            "that needs a certified constant is re-checked as inconclusive")
+    prob = _problem(plant, design_consts, task, kind, gc, gmax)
     with console.err.status("tuning ..."):
         d = tune_pid(prob, rule=rule)
     design_prob = replace(prob, b=np.zeros(prob.n))  # the tuner's margins leave friction out

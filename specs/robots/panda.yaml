@@ -27,7 +27,8 @@ operating_points:
                   panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785}
     description: Franka's "ready" pose; gravity held by the inputs
 controllers:
-  # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
+  # PD + gravity compensation (Pérez Méndez 2022, sec. 4.1) and PID (eq. (3.43)); gains tuned with
+  # `ctrlcheck tune SPEC --method pid --controller pd|pid --write` (searched model constants)
   pd: {kind: pd, Kp: [261.0, 76.2118, 242.176, 155.579, 39.171, 34.6381, 2.11164], Kv: [30.7166, 8.96921, 28.5013, 18.3097, 4.60996, 4.07649, 0.248515], sample_time: 0.001}
   pid: {kind: pid, Kp: [34.6381, 34.6382, 34.6381, 34.6384, 34.6381, 34.6381, 34.6384], Kv: [17.582, 17.582, 17.582, 17.5822, 17.582, 17.582, 17.5822], Ki: [0.351641, 0.351641, 0.351641, 0.351644, 0.351641, 0.351641, 0.351644], sample_time: 0.001}
 task:

@@ -83,7 +83,8 @@ operating_points:
     coordinates: {q1: 0, q2: pi/2, q3: -pi/2, q4: 0, q5: 0, q6: 0}
     description: Corke's qr, the arm pointing up; gravity held by the inputs
 controllers:
-  # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
+  # PD + gravity compensation (Pérez Méndez 2022, sec. 4.1) and PID (eq. (3.43)); gains tuned with
+  # `ctrlcheck tune SPEC --method pid --controller pd|pid --write` (searched model constants)
   pd: {kind: pd, Kp: [292.8, 658.526, 296.714, 108.76, 63.3747, 95.85], Kv: [32.2299, 72.4871, 32.6608, 11.9717, 6.97596, 10.5507], sample_time: 0.001}
   pid: {kind: pid, Kp: [63.3749, 63.3747, 63.3747, 63.3749, 63.3747, 63.3749], Kv: [7.54124, 7.54121, 7.54121, 7.54124, 7.54121, 7.54124], Ki: [0.150825, 0.150824, 0.150824, 0.150825, 0.150824, 0.150825], sample_time: 0.001}
 task:

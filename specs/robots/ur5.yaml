@@ -25,7 +25,8 @@ operating_points:
                   wrist_1_joint: 0, wrist_2_joint: 0, wrist_3_joint: 0}
     description: all joints at zero (arm stretched horizontally); gravity held by the inputs
 controllers:
-  # PD + gravity compensation, Pérez Méndez 2022, sec. 4.1
+  # PD + gravity compensation (Pérez Méndez 2022, sec. 4.1) and PID (eq. (3.43)); gains tuned with
+  # `ctrlcheck tune SPEC --method pid --controller pd|pid --write` (searched model constants)
   pd: {kind: pd, Kp: [450.0, 378.46, 595.739, 125.128, 126.0, 6.70097], Kv: [47.9989, 40.3681, 63.5441, 13.3466, 13.4397, 0.714754], sample_time: 0.001}
   pid: {kind: pid, Kp: [125.128, 125.128, 125.128, 125.128, 125.128, 125.128], Kv: [13.3359, 13.3359, 13.3359, 13.3359, 13.3359, 13.3359], Ki: [0.266717, 0.266717, 0.266717, 0.266717, 0.266717, 0.266717], sample_time: 0.001}
 task:

@@ -37,3 +37,14 @@ task:
   target: {panda_joint1: 0.3, panda_joint2: -0.5, panda_joint3: 0.2, panda_joint4: -2.0,
            panda_joint5: 0.2, panda_joint6: 1.8, panda_joint7: 0.5}
   duration: 5
+
+verify:
+  # Numeric (Pinocchio) model: the constants of Pérez Méndez 2022, §2.6 are searched, not certified
+  # (ctrlcheck bounds), so the PID conditions that need them cannot be decided.
+  "pid.pid.kp_condition": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.kv_condition": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.alpha_interval": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.alpha_choice": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.bound_matrix": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.region_radius": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.task_in_region": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}

@@ -91,3 +91,17 @@ task:
   initial: {q1: 0, q2: 0.785, q3: 3.1416, q4: 0, q5: 0.785, q6: 0}
   target: {q1: 0.3, q2: 0.6, q3: 2.9, q4: 0.2, q5: 0.5, q6: 0.2}
   duration: 5
+
+verify:
+  # Numeric (Pinocchio) model: the constants of Pérez Méndez 2022, §2.6 are searched, not certified
+  # (ctrlcheck bounds), so the PID conditions that need them cannot be decided.
+  "pid.pid.kp_condition": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.kv_condition": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.alpha_interval": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.alpha_choice": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.bound_matrix": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.region_radius": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.pid.task_in_region": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "pid.*.friction_model":
+    expect: inconclusive
+    note: "the reflected motor Coulomb friction |G| Tc (up to 26 N m on joint 1) is outside Pérez Méndez 2022, §3.4, which analyses viscous friction only"

@@ -1,4 +1,4 @@
-"""Model constants of Pérez Méndez 2022, §2.6 for plants without a symbolic model (Pinocchio chains).
+"""Model constants (Pérez Méndez 2022, §2.6) of plants without a symbolic model (Pinocchio).
 
 The branch and bound of `ctrlcheck.verify.bounds` encloses symbolic Hessians by
 interval arithmetic; a chain plant evaluated by Pinocchio has no expressions to
@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from ctrlcheck.model import Plant
+from ctrlcheck.model.rigid import PinocchioDynamics
 
 #: Random configurations evaluated per constant.
 SAMPLES = 400
@@ -42,9 +43,9 @@ def chain_domains(plant: Plant) -> list[tuple[float, float]]:
     return out
 
 
-def _christoffel_tensor(plant: Plant, q: np.ndarray) -> np.ndarray:
+def _christoffel_tensor(dyn: PinocchioDynamics, q: np.ndarray) -> np.ndarray:
     """c[i, j, k] with (C(q, x) y)_k = Σ_ij c_ijk x_i y_j (Pérez Méndez 2022, eq. (2.17))."""
-    D = plant._fn.C.__self__.dM(q)  # D[i, k, j] = ∂M_kj/∂q_i
+    D = dyn.dM(q)  # D[i, k, j] = ∂M_kj/∂q_i
     # c_ijk = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k)
     return 0.5 * (np.einsum("ikj->ijk", D) + np.einsum("jki->ijk", D) - np.einsum("kij->ijk", D))
 
@@ -99,8 +100,9 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
             v, at = best(name, np.array([np.linalg.norm(plant.g(q)) for q in Q]), Q)
         elif name == "k_C1":
             vals = []
+            dyn = PinocchioDynamics(plant.chain)
             for q in QM[: max(20, SAMPLES // 10)]:
-                c = _christoffel_tensor(plant, q)
+                c = _christoffel_tensor(dyn, q)
                 z = rng.normal(size=(16, n))
                 z /= np.linalg.norm(z, axis=1, keepdims=True)
                 A = np.einsum("ijk,sk->sij", c, z)

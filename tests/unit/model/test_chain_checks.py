@@ -76,7 +76,8 @@ def test_sympy_bounds_use_revolute_position_limits():
             ).read_text()
     free = domain_description(derive_plant(load_spec_text(text), use_cache=False))
     assert free["q2"] == (-math.pi, math.pi)
-    limited = text.replace("      mass: 3.2\n", "      mass: 3.2\n      limits: {position: [-1, 0.5]}\n")
+    limited = text.replace("      mass: 3.2\n",
+                           "      mass: 3.2\n      limits: {position: [-1, 0.5]}\n")
     assert limited != text
     dom = domain_description(derive_plant(load_spec_text(limited), use_cache=False))
     assert dom["q2"] == (-1.0, 0.5)

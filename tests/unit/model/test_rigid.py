@@ -138,3 +138,48 @@ def test_standard_dh_pinocchio_matches_sympy_derivation():
         assert _rel(num.g(q), sym.g(q)) < RTOL
         assert _rel(num.C(q, qd), sym.C(q, qd)) < RTOL
         assert _rel(num.g_full_jacobian(q), sym.g_full_jacobian(q)) < RTOL
+
+
+def _ur5_text(extra: str) -> str:
+    return ("name: ur5-variant\nplant:\n  kind: urdf\n"
+            f"  file: {ROBOTS / 'urdf' / 'ur5_robot.urdf'}\n" + extra)
+
+
+def test_base_rotation_rotates_gravity_and_leaves_M():
+    """A base rotation R is the same as gravity Rᵀ g0 in the unrotated base."""
+    r, p, y = 0.3, -0.5, 1.1
+    based = derive_plant(load_spec_text(_ur5_text(f"  base: {{xyz: [0.1, 0.2, 0.3], "
+                                                  f"rpy: [{r}, {p}, {y}]}}\n")))
+    model = pin.buildModelFromUrdf(str(ROBOTS / "urdf" / "ur5_robot.urdf"))
+    R = pin.rpy.rpyToMatrix(r, p, y)  # Pinocchio's own roll-pitch-yaw
+    model.gravity.linear = R.T @ np.array([0, 0, -9.81])
+    data = model.createData()
+    for q, _ in _points(6):
+        M = pin.crba(model, data, q)
+        assert _rel(based.M(q), np.triu(M) + np.triu(M, 1).T) < RTOL
+        assert _rel(based.g(q), pin.computeGeneralizedGravity(model, data, q)) < RTOL
+
+
+def test_tool_payload_on_the_last_link():
+    tool = "  tool: {mass: 1.5, com: [0.01, 0.02, 0.1], inertia: [0.003, 0.004, 0.002, 0, 0, 0]}\n"
+    plant = derive_plant(load_spec_text(_ur5_text(tool)))
+    model = pin.buildModelFromUrdf(str(ROBOTS / "urdf" / "ur5_robot.urdf"))
+    model.appendBodyToJoint(model.njoints - 1, pin.Inertia(
+        1.5, np.array([0.01, 0.02, 0.1]), np.diag([0.003, 0.004, 0.002])), pin.SE3.Identity())
+    data = model.createData()
+    for q, _ in _points(6):
+        M = pin.crba(model, data, q)
+        assert _rel(plant.M(q), np.triu(M) + np.triu(M, 1).T) < RTOL
+        assert _rel(plant.g(q), pin.computeGeneralizedGravity(model, data, q)) < RTOL
+
+
+def test_puma_motor_friction_reflected_like_roboticstoolbox():
+    """Joint-side viscous G²·B and Coulomb |G|·Tc (roboticstoolbox `Link.friction`)."""
+    rtb = pytest.importorskip("roboticstoolbox")
+    plant = derive_plant(load_spec(ROBOTS / "puma560.yaml"))
+    links = rtb.models.DH.Puma560().links
+    np.testing.assert_allclose(plant.friction["viscous"], [lk.B * lk.G**2 for lk in links],
+                               rtol=1e-12)
+    # the spec uses the mean of Corke's asymmetric |Tc+|, |Tc-|
+    np.testing.assert_allclose(plant.friction["coulomb"],
+                               [abs(lk.G) * np.mean(np.abs(lk.Tc)) for lk in links], rtol=1e-3)

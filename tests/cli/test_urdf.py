@@ -53,3 +53,23 @@ def test_linearize_panda_ready_is_controllable():
     r = CliRunner().invoke(app, ["linearize", str(ROBOTS / "panda.yaml"), "--point", "ready"])
     assert r.exit_code == 0, r.stderr
     assert "linear.controllable" in r.stdout
+
+
+@pytest.mark.slow
+def test_tune_pid_on_a_numeric_plant_never_claims_certified_conditions():
+    """Searched constants design the gains; conditions needing certified ones stay inconclusive."""
+    r = CliRunner().invoke(app, ["tune", str(ROBOTS / "ur5.yaml"), "--method", "pid",
+                                 "--controller", "pid", "--json"])
+    assert r.exit_code == 0, r.stderr
+    assert "searched, not certified" in r.stderr
+    res = {x["check_id"]: x["verdict"] for x in json.loads(r.stdout)["results"]}
+    for cid in ("kp_condition", "kv_condition", "task_in_region"):
+        assert res[f"pid.pid.{cid}"] == "inconclusive"
+
+
+def test_bounds_on_a_7_joint_urdf_reports_searched_values_only():
+    r = CliRunner().invoke(app, ["bounds", str(ROBOTS / "panda.yaml"), "--json"])
+    assert r.exit_code in (0, 3), r.stderr
+    data = json.loads(r.stdout)
+    text = json.dumps(data)
+    assert "no guaranteed bound" in text

@@ -183,3 +183,14 @@ def test_puma_motor_friction_reflected_like_roboticstoolbox():
     # the spec uses the mean of Corke's asymmetric |Tc+|, |Tc-|
     np.testing.assert_allclose(plant.friction["coulomb"],
                                [abs(lk.G) * np.mean(np.abs(lk.Tc)) for lk in links], rtol=1e-3)
+
+
+def test_with_params_rebuilds_the_chain_like_an_edited_spec():
+    text = (GOOD / "planar-2link-mdh.yaml").read_text()
+    plant = derive_plant(load_spec_text(text)).with_params(m2=1.7, l1=0.5)
+    edited = derive_plant(load_spec_text(text.replace("  m2: 0.8", "  m2: 1.7")
+                                         .replace("  l1: 0.45", "  l1: 0.5")))
+    for q, qd in _points(2):
+        assert _rel(plant.M(q), edited.M(q)) < 1e-14
+        assert _rel(plant.C(q, qd), edited.C(q, qd)) < 1e-14
+        assert _rel(plant.g(q), edited.g(q)) < 1e-14

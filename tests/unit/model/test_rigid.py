@@ -194,3 +194,46 @@ def test_with_params_rebuilds_the_chain_like_an_edited_spec():
         assert _rel(plant.M(q), edited.M(q)) < 1e-14
         assert _rel(plant.C(q, qd), edited.C(q, qd)) < 1e-14
         assert _rel(plant.g(q), edited.g(q)) < 1e-14
+
+
+def test_spatial_modified_dh_matches_roboticstoolbox():
+    """A 4-joint spatial chain in Craig's convention against roboticstoolbox's RevoluteMDH."""
+    rtb = pytest.importorskip("roboticstoolbox")
+    rng = np.random.default_rng(11)
+    rows, links = [], []
+    for i in range(4):
+        a, d = (float(x) for x in rng.uniform(0.05, 0.4, 2))
+        alpha = float(rng.choice([0.0, np.pi / 2, -np.pi / 2, 0.3]))
+        off = float(rng.uniform(-0.5, 0.5))
+        m = float(rng.uniform(0.5, 3))
+        r = [float(x) for x in rng.uniform(-0.1, 0.1, 3)]
+        inertia = [float(x) for x in rng.uniform(0.01, 0.05, 3)] + [0.001, -0.002, 0.0015]
+        Jm, G = 1e-4 * (i + 1), float(rng.choice([-50.0, 80.0]))
+        rows.append(f"    - {{name: q{i + 1}, type: revolute, dh: {{a: {a!r}, alpha: {alpha!r}, "
+                    f"d: {d!r}, offset: {off!r}}}, mass: {m!r}, com: {r!r}, "
+                    f"inertia: {inertia!r}, motor: {{inertia: {Jm!r}, ratio: {G!r}}}}}")
+        links.append(rtb.RevoluteMDH(a=a, alpha=alpha, d=d, offset=off, m=m, r=r,
+                                     I=inertia, Jm=Jm, G=G))
+    text = ("name: mdh-4\nplant:\n  kind: serial_dh\n  dh_convention: modified\n"
+            "  gravity: [0, 0, -9.81]\n  joints:\n" + "\n".join(rows) + "\n")
+    plant = derive_plant(load_spec_text(text))
+    robot = rtb.DHRobot(links)
+    for q, qd in _points(4):
+        assert _rel(plant.M(q), robot.inertia(q)) < RTOL
+        assert _rel(plant.g(q), robot.gravload(q)) < RTOL
+        assert _rel(plant.C(q, qd) @ qd, robot.coriolis(q, qd) @ qd) < RTOL
+
+
+def test_dh_tool_payload_matches_roboticstoolbox():
+    """A point payload on the Puma's last link frame (roboticstoolbox `DHRobot.payload`)."""
+    rtb = pytest.importorskip("roboticstoolbox")
+    text = (ROBOTS / "puma560.yaml").read_text().replace(
+        "  gravity: [0, 0, -9.81]\n",
+        "  gravity: [0, 0, -9.81]\n  tool: {mass: 2.5, com: [0.02, -0.01, 0.1]}\n", 1)
+    plant = derive_plant(load_spec_text(text))
+    robot = rtb.models.DH.Puma560()
+    robot.payload(2.5, [0.02, -0.01, 0.1])
+    for q, qd in _points(6):
+        assert _rel(plant.M(q), robot.inertia(q)) < RTOL
+        assert _rel(plant.g(q), robot.gravload(q)) < RTOL
+        assert _rel(plant.C(q, qd) @ qd, robot.coriolis(q, qd) @ qd) < RTOL

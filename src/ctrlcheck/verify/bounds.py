@@ -839,7 +839,7 @@ def certified_bounds(
         for name in wanted:
             if name not in CONSTANTS:
                 raise ModelError(f"unknown constant {name!r}; known: {list(CONSTANTS)}")
-        return ModelBounds(plant.name, gap, searched_constants(plant, wanted, CONSTANTS),
+        return ModelBounds(plant.name, gap, searched_constants(plant, wanted, CONSTANTS, gap=gap),
                            dict(zip(plant.coordinates, chain_domains(plant), strict=True)))
     prep = _prepared(plant)
     doms = _domains(plant, prep)

@@ -11,6 +11,10 @@ its kinetic energy), so that coordinate is fixed at 0 for the M constants.
 The search value is a lower bound of a supremum (an upper bound of an infimum);
 the other side is reported as unbounded (±inf) with the reason, so that
 everything built on these constants is inconclusive rather than a false pass.
+One exception is certified: with drive-train (rotor) inertia, M(q) = M_rb(q) + diag(J)
+with M_rb ⪰ 0 (kinetic energy of bodies with m ≥ 0 and inertia tensors ⪰ 0), so
+λmin{M(q)} ≥ λmin{M_rb(q)} + min_i J_i ≥ min_i J_i for every q (Weyl's inequality);
+when min_i J_i > 0 that is the guaranteed lower bound of ``lambda_min_M``.
 Memory is O(samples · n³) floats (a few MB for 7 joints).
 """
 
@@ -50,8 +54,19 @@ def _christoffel_tensor(dyn: PinocchioDynamics, q: np.ndarray) -> np.ndarray:
     return 0.5 * (np.einsum("ikj->ijk", D) + np.einsum("jki->ijk", D) - np.einsum("kij->ijk", D))
 
 
+def rotor_lower_bound(plant: Plant) -> float:
+    """min_i J_i, a certified lower bound of λmin{M(q)} (module docstring), or -inf if unusable."""
+    ch = plant.chain
+    if np.any(ch.masses < 0) or any(np.linalg.eigvalsh(0.5 * (I + I.T)).min() < 0
+                                    for I in ch.inertias):
+        return -math.inf  # M_rb ⪰ 0 is not guaranteed for non-physical bodies
+    J = np.asarray(ch.rotor_inertia, dtype=float) + plant._actuator_inertia()
+    lo = float(J.min(initial=math.inf))
+    return lo if lo > 0 else -math.inf
+
+
 def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, str],
-                       *, seed: int = 0) -> dict[str, Any]:
+                       *, seed: int = 0, gap: float = 1e-3) -> dict[str, Any]:
     """Search values of the constants ``names`` (see the module docstring)."""
     from ctrlcheck.verify.bounds import ConstantBound
 
@@ -112,6 +127,14 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
             continue
         where = {c: float(x) for c, x in zip(plant.coordinates, at, strict=True)}
         if kind == "inf":
+            lo = rotor_lower_bound(plant)
+            if math.isfinite(lo) and lo <= v:
+                lo = lo * (1 - 1e-9)  # rounding
+                g = (v - lo) / max(abs(v), abs(lo))
+                out[name] = ConstantBound(name, lo, v, "inf", constants[name] + "; lower "
+                                          "bound: min rotor inertia (Weyl)", g, g <= gap,
+                                          SAMPLES, where, None)
+                continue
             out[name] = ConstantBound(name, -math.inf, v, "inf", constants[name], math.inf,
                                       False, SAMPLES, where, reason)
         else:

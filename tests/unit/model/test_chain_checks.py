@@ -58,7 +58,8 @@ def test_chain_bounds_search_inside_position_limits_and_are_honest():
     plant = derive_plant(load_spec(ROOT / "specs" / "robots" / "puma560.yaml"))
     b = certified_bounds(plant, names=["lambda_min_M", "lambda_max_M", "k_g"])
     lo, hi = -160 * math.pi / 180, 160 * math.pi / 180
-    for c in b.constants.values():
+    for name in ("lambda_max_M", "k_g"):
+        c = b[name]
         assert not c.converged and c.unbounded  # searched only: never claimed as certified
         assert math.isinf(c.guaranteed)
         assert lo <= c.at["q1"] <= hi
@@ -66,6 +67,17 @@ def test_chain_bounds_search_inside_position_limits_and_are_honest():
     c = b["lambda_min_M"]
     q = np.array([c.at[k] for k in plant.coordinates])
     assert np.linalg.eigvalsh(plant.M(q, with_actuators=True)).min() == pytest.approx(c.upper)
+    # its certified side is the smallest reflected rotor inertia G² Jm (33e-6 · 71.923²)
+    assert c.lower == pytest.approx(33e-6 * 71.923**2, rel=1e-8)
+    rng = np.random.default_rng(5)
+    for q in rng.uniform(-np.pi, np.pi, size=(200, 6)):
+        assert np.linalg.eigvalsh(plant.M(q, with_actuators=True)).min() >= c.lower
+
+
+def test_chain_without_rotor_inertia_has_no_certified_lambda_min():
+    plant = derive_plant(load_spec(ROOT / "specs" / "robots" / "ur5.yaml"))
+    c = certified_bounds(plant, names=["lambda_min_M"])["lambda_min_M"]
+    assert c.lower == -math.inf and c.unbounded and c.upper > 0
 
 
 def test_sympy_bounds_use_revolute_position_limits():

@@ -1,4 +1,4 @@
-"""``ctrlcheck model`` / ``check-spec`` / ``linearize`` on URDF plants (coordinates named by the URDF).
+"""`ctrlcheck model`, `check-spec`, `linearize`, `tune`, `bounds` on URDF plants (URDF joint names).
 
 The oracle is a Pinocchio model built here from the same URDF file with
 `pin.buildModelFromUrdf`, independently of ctrlcheck's spec and model stages.

@@ -12,6 +12,9 @@ whose message names the URDF file, the element and its line.
 
 from __future__ import annotations
 
+import os
+import sys
+import tempfile
 import xml.parsers.expat
 from dataclasses import dataclass
 from pathlib import Path
@@ -134,14 +137,47 @@ def _check_kinds(path: Path, joints: dict[str, UrdfJoint]) -> None:
                           "revolute, prismatic, fixed")
 
 
+def _parser_messages(raw: str) -> list[str]:
+    """urdfdom's ``Error:`` lines (its ``at line N in file.cpp`` continuations dropped)."""
+    out = []
+    for line in raw.splitlines():
+        line = line.strip()
+        if line.startswith("Error:"):
+            out.append(line[len("Error:"):].strip())
+    return out
+
+
 def build_pinocchio(text: str, path: Path) -> Any:
-    """Pinocchio model of the URDF text (no geometry); raises `UrdfProblem` on failure."""
+    """Pinocchio model of the URDF text (no geometry); raises `UrdfProblem` on failure.
+
+    urdfdom (the C++ URDF parser inside Pinocchio) reports problems on the process's
+    standard error and sometimes still returns a model (e.g. an ``<inertial>`` with
+    an unreadable mass is dropped). Its output is captured at the file-descriptor
+    level and any ``Error:`` it reports is a `UrdfProblem`.
+    """
     import pinocchio as pin
 
-    try:
-        return pin.buildModelFromXML(text)
-    except (ValueError, RuntimeError, IndexError) as exc:
-        raise UrdfProblem(f"{path}: Pinocchio cannot build the model: {exc}") from None
+    model, failure = None, None
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            model = pin.buildModelFromXML(text)
+        except (ValueError, RuntimeError, IndexError) as exc:
+            failure = str(exc)
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        tmp.seek(0)
+        raw = tmp.read(1_000_000).decode("utf-8", errors="replace")
+    errors = _parser_messages(raw)
+    if errors or failure is not None or model is None:
+        detail = "; ".join(errors) or failure or "no model"
+        raise UrdfProblem(f"{path}: the URDF parser (urdfdom, in Pinocchio) reports: {detail}",
+                          "fix the element it names; every movable joint needs <limit> and "
+                          "every inertial value must be a number")
+    return model
 
 
 def read_urdf(spec_path: Path, file: str) -> UrdfSource:

@@ -45,7 +45,7 @@ def _mechanical(spec: Spec) -> Plant:
     plant = derive_plant(spec)
     if not isinstance(plant, Plant):
         raise UsageError(f"{spec.path}: {spec.name} is a linear model; model constants and PID "
-                         "conditions need a mechanical plant (serial_dh, lagrangian, matrices)")
+                         "conditions need a mechanical plant (serial_dh, urdf, lagrangian, matrices)")
     return plant
 
 

@@ -48,3 +48,10 @@ verify:
   "pid.pid.bound_matrix": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
   "pid.pid.region_radius": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
   "pid.pid.task_in_region": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "lyapunov.pid.discrete":
+    expect: fail
+    note: >-
+      `tune --method pid` (Pérez Méndez 2022, §3.4 conditions, continuous time) gives equal gains on
+      every joint and ignores the 1 ms sample time; on joint 7 (M77 = 0.0067 kg m² at the target)
+      Kv h / M77 = 17.58 · 0.001 / 0.0067 = 2.6 > 2, so the sampled loop is unstable
+      (ρ(A_d) = 1.74). A faster sampling or a smaller wrist Kv fixes it; kept as tuned to show it.

@@ -127,12 +127,12 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
             continue
         where = {c: float(x) for c, x in zip(plant.coordinates, at, strict=True)}
         if kind == "inf":
-            lo = rotor_lower_bound(plant)
-            if math.isfinite(lo) and lo <= v:
-                lo = lo * (1 - 1e-9)  # rounding
-                g = (v - lo) / max(abs(v), abs(lo))
-                out[name] = ConstantBound(name, lo, v, "inf", constants[name] + "; lower "
-                                          "bound: min rotor inertia (Weyl)", g, g <= gap,
+            cert = rotor_lower_bound(plant)
+            if math.isfinite(cert) and cert <= v:
+                cert = cert * (1 - 1e-9)  # rounding
+                rel = (v - cert) / max(abs(v), abs(cert))
+                out[name] = ConstantBound(name, cert, v, "inf", constants[name] + "; lower "
+                                          "bound: min rotor inertia (Weyl)", rel, rel <= gap,
                                           SAMPLES, where, None)
                 continue
             out[name] = ConstantBound(name, -math.inf, v, "inf", constants[name], math.inf,

@@ -45,7 +45,8 @@ def _mechanical(spec: Spec) -> Plant:
     plant = derive_plant(spec)
     if not isinstance(plant, Plant):
         raise UsageError(f"{spec.path}: {spec.name} is a linear model; model constants and PID "
-                         "conditions need a mechanical plant (serial_dh, urdf, lagrangian, matrices)")
+                         "conditions need a mechanical plant (serial_dh, urdf, lagrangian, "
+                         "matrices)")
     return plant
 
 
@@ -164,11 +165,12 @@ def _searched_constants(plant: Plant, consts: Constants) -> Constants:
     if plant.chain is None:
         raise SynthesisError(f"the model constants are not available: {consts.reason}")
     b = certified_bounds(plant, names=["lambda_min_M", "lambda_max_M", "k_C1", "k_g"])
-    vals = {k: (b[k].search, b[k].search) for k in ("lambda_min_M", "lambda_max_M", "k_C1",
-                                                     "k_g")}
-    if not all(math.isfinite(v[0]) for v in vals.values()) or not vals["lambda_min_M"][0] > 0:
+    v = {k: b[k].search for k in ("lambda_min_M", "lambda_max_M", "k_C1", "k_g")}
+    if not all(math.isfinite(x) for x in v.values()) or not v["lambda_min_M"] > 0:
         raise SynthesisError(f"the model constants are not available: {consts.reason}")
-    return Constants(**vals)
+    return Constants(lambda_min_M=(v["lambda_min_M"], v["lambda_min_M"]),
+                     lambda_max_M=(v["lambda_max_M"], v["lambda_max_M"]),
+                     k_C1=(v["k_C1"], v["k_C1"]), k_g=(v["k_g"], v["k_g"]))
 
 
 def _design_json(d: PIDDesign, results: list[CheckResult]) -> dict[str, Any]:

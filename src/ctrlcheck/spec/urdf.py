@@ -13,6 +13,7 @@ whose message names the URDF file, the element and its line.
 from __future__ import annotations
 
 import os
+import re
 import sys
 import tempfile
 import xml.parsers.expat
@@ -20,8 +21,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-#: URDF joint types that carry one degree of freedom (``continuous`` = unlimited revolute).
-SUPPORTED = {"revolute", "prismatic", "fixed"}
+#: URDF joint types accepted (``continuous`` = revolute without position limits).
+SUPPORTED = {"revolute", "prismatic", "fixed", "continuous"}
 #: A URDF file larger than this is refused (a robot description is tens of KB).
 MAX_BYTES = 20_000_000
 
@@ -41,6 +42,8 @@ class UrdfJoint:
     name: str
     type: str
     line: int
+    offset: int = -1        # byte offset of the start tag in the UTF-8 text
+    has_limit: bool = False
 
 
 @dataclass(frozen=True)
@@ -52,7 +55,10 @@ class UrdfSource:
     path
         The file (resolved relative to the spec file).
     text
-        Its content (the model stage parses this, never the file).
+        Its content as given to Pinocchio (the model stage parses this, never the
+        file): identical to the file except that ``continuous`` joints are rewritten
+        as ``revolute`` ones without position limits (Pinocchio would otherwise give
+        them two coordinates, cos q and sin q).
     robot
         The ``<robot name>``.
     movable
@@ -84,10 +90,14 @@ def _scan(path: Path, text: str) -> tuple[str, dict[str, UrdfJoint]]:
     joints: dict[str, UrdfJoint] = {}
     depth = [0]
     robot: list[str] = []
+    current: list[str] = []
 
     def start(tag: str, attrs: dict[str, str]) -> None:
         depth[0] += 1
         line = parser.CurrentLineNumber
+        if tag == "limit" and depth[0] == 3 and current:
+            j = joints[current[0]]
+            joints[j.name] = UrdfJoint(j.name, j.type, j.line, j.offset, True)
         if depth[0] == 1:
             if tag != "robot":
                 raise UrdfProblem(f"{path}:{line}: the root element is <{tag}>; a URDF file "
@@ -99,9 +109,12 @@ def _scan(path: Path, text: str) -> tuple[str, dict[str, UrdfJoint]]:
             if not name or not typ:
                 raise UrdfProblem(f"{path}:{line}: <joint> needs both `name` and `type` "
                                   f"attributes (found {dict(attrs)})")
-            joints[name] = UrdfJoint(name, typ, line)
+            joints[name] = UrdfJoint(name, typ, line, parser.CurrentByteIndex)
+            current[:] = [name]
 
     def end(tag: str) -> None:
+        if tag == "joint" and depth[0] == 2:
+            current.clear()
         depth[0] -= 1
 
     parser.StartElementHandler = start
@@ -127,12 +140,6 @@ def _check_kinds(path: Path, joints: dict[str, UrdfJoint]) -> None:
             raise UrdfProblem(f"{where}: a floating joint (a free-flying base) is not supported; "
                               "ctrlcheck models fixed-base robots",
                               "remove the floating joint so that the robot is fixed to the world")
-        if j.type == "continuous":
-            raise UrdfProblem(f"{where}: continuous (unlimited revolute) joints are not "
-                              "supported",
-                              "declare it type=\"revolute\" with <limit lower=\"-6.2832\" "
-                              "upper=\"6.2832\" effort=... velocity=...>, or lock it with "
-                              "the spec's `joints:`")
         raise UrdfProblem(f"{where}: joint type {j.type!r} is not supported; expected one of "
                           "revolute, prismatic, fixed")
 
@@ -145,6 +152,29 @@ def _parser_messages(raw: str) -> list[str]:
         if line.startswith("Error:"):
             out.append(line[len("Error:"):].strip())
     return out
+
+
+_CONTINUOUS = re.compile(rb"""(type\s*=\s*)(["'])continuous\2""")
+
+
+def _revolute_text(text: str, joints: dict[str, UrdfJoint]) -> str:
+    """The URDF with every ``continuous`` joint written as a limit-free ``revolute`` one.
+
+    A ``<limit>`` with effort and velocity 0 (meaning: none) is added where the
+    joint has none, because urdfdom requires one on a revolute joint; its
+    lower = upper = 0 means "no position limit" to `ctrlcheck.model.rigid`.
+    """
+    cont = sorted((j for j in joints.values() if j.type == "continuous"),
+                  key=lambda j: j.offset, reverse=True)
+    if not cont:
+        return text
+    data = text.encode("utf-8")
+    for j in cont:
+        end = data.index(b">", j.offset)
+        tag = _CONTINUOUS.sub(rb"\1\2revolute\2", data[j.offset:end], count=1)
+        extra = b"" if j.has_limit else b'<limit effort="0" velocity="0"/>'
+        data = data[:j.offset] + tag + b">" + extra + data[end + 1:]
+    return data.decode("utf-8")
 
 
 def build_pinocchio(text: str, path: Path) -> Any:
@@ -207,6 +237,7 @@ def read_urdf(spec_path: Path, file: str) -> UrdfSource:
         raise UrdfProblem(f"cannot read the URDF file {path}: {exc}") from None
     robot, joints = _scan(path, text)
     _check_kinds(path, joints)
+    text = _revolute_text(text, joints)
     model = build_pinocchio(text, path)
     movable, kinds = [], []
     for jid in range(1, model.njoints):

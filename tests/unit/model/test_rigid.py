@@ -237,3 +237,24 @@ def test_dh_tool_payload_matches_roboticstoolbox():
         assert _rel(plant.M(q), robot.inertia(q)) < RTOL
         assert _rel(plant.g(q), robot.gravload(q)) < RTOL
         assert _rel(plant.C(q, qd) @ qd, robot.coriolis(q, qd) @ qd) < RTOL
+
+
+def test_continuous_joint_is_a_limit_free_revolute():
+    """Pinocchio's own continuous joint (q as cos, sin) is the oracle."""
+    urdf = ROOT / "tests" / "data" / "urdf" / "two-link-continuous.urdf"
+    plant = derive_plant(load_spec_text(
+        f"name: two-link\nplant:\n  kind: urdf\n  file: {urdf}\n"))
+    assert plant.coordinates == ("spin", "elbow")
+    assert plant.symbolic.position_limits[0] is None
+    model = pin.buildModelFromUrdf(str(urdf))
+    assert model.nq == 3 and model.nv == 2  # spin: (cos q, sin q)
+    data = model.createData()
+    for q, qd in _points(2):
+        qp = np.array([np.cos(q[0]), np.sin(q[0]), q[1]])
+        M = pin.crba(model, data, qp)
+        M = np.triu(M) + np.triu(M, 1).T
+        g = pin.computeGeneralizedGravity(model, data, qp)
+        assert _rel(plant.M(q), M) < RTOL
+        assert _rel(plant.g(q), g) < RTOL
+        assert _rel(plant.C(q, qd) @ qd, pin.nonLinearEffects(model, data, qp, qd) - g) < RTOL
+    np.testing.assert_allclose(plant.input_limits, [np.nan, 30.0])

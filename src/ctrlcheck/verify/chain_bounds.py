@@ -15,6 +15,23 @@ One exception is certified: with drive-train (rotor) inertia, M(q) = M_rb(q) + d
 with M_rb ⪰ 0 (kinetic energy of bodies with m ≥ 0 and inertia tensors ⪰ 0), so
 λmin{M(q)} ≥ λmin{M_rb(q)} + min_i J_i ≥ min_i J_i for every q (Weyl's inequality);
 when min_i J_i > 0 that is the guaranteed lower bound of ``lambda_min_M``.
+
+Upper bounds of ``lambda_max_M`` (``k_M``, ``beta``), ``k_g`` (``k_g_elementwise``)
+and ``k_prime`` are certified from the geometry alone (`geometric_bounds`), crude but
+valid for every q. With D(k, b) an upper bound of the distance from joint k's axis
+point to body b's centre of mass (the norms of the fixed placements along the path,
+plus the travel of prismatic joints: rotations preserve lengths):
+
+- λmax{M} ≤ max_i J_i + Σ_b [λmax(I_c,b) · #revolute(path b) + m_b Σ_{k ∈ path b} w_kb],
+  w_kb = D(k, b)² (revolute k) or 1 (prismatic), from λmax{Jᵀ diag(I_c, m) J} ≤
+  λmax(I_c)‖J_ω‖_F² + m‖J_v‖_F²;
+- |∂g_i/∂q_j| ≤ |g₀| Σ_{b ⪰ i, j} m_b e_ijb with e = D(deeper of i, j; b) when both are
+  revolute (∂²p/∂q_i∂q_j = a_i × (a_j × (p − p_j))), 1 when the deeper one is prismatic
+  and the other revolute, 0 otherwise; k_g ≤ ‖B‖₂ for that entrywise bound B
+  (‖A‖₂ ≤ ‖B‖₂ when |A| ≤ B, Perron-Frobenius);
+- |g_i| ≤ |g₀| Σ_{b ⪰ i} m_b D(i, b) (revolute i) or |g₀| Σ_{b ⪰ i} m_b (prismatic).
+
+``k_C1`` has no certified bound here (searched only).
 Memory is O(samples · n³) floats (a few MB for 7 joints).
 """
 
@@ -65,6 +82,83 @@ def rotor_lower_bound(plant: Plant) -> float:
     return lo if lo > 0 else -math.inf
 
 
+def _distances(plant: Plant) -> tuple[np.ndarray, list[list[int]]] | None:
+    """D[k, b] (see the module docstring) and the path (ancestors, root first) of each body."""
+    ch = plant.chain
+    n = ch.n
+    doms = chain_domains(plant)
+    travel = np.zeros(n)
+    for j in range(n):
+        if ch.kinds[j] == "prismatic":
+            lim = plant.symbolic.position_limits[j]
+            if lim is None:
+                return None  # an unlimited prismatic joint: distances are unbounded
+            travel[j] = max(abs(doms[j][0]), abs(doms[j][1]))
+    paths = []
+    for b in range(n):
+        p, j = [], b
+        while j >= 0:
+            p.append(j)
+            j = ch.parents[j]
+        paths.append(p[::-1])
+    D = np.zeros((n, n))
+    for b in range(n):
+        path = paths[b]
+        com = float(np.linalg.norm(ch.coms[b]))
+        for idx, k in enumerate(path):
+            after = path[idx + 1:]
+            d = com + sum(float(np.linalg.norm(ch.placements[j][:3, 3])) for j in after)
+            d += sum(travel[j] for j in after)
+            D[k, b] = d
+    return D, paths
+
+
+def geometric_bounds(plant: Plant) -> dict[str, float]:
+    """Certified upper bounds of λmax{M}, β, k_g, n·max|∂g_i/∂q_j| and k' (module docstring)."""
+    ch = plant.chain
+    n = ch.n
+    inf = {k: math.inf for k in ("lambda_max_M", "k_M", "beta", "k_g", "k_g_elementwise",
+                                 "k_prime")}
+    if np.any(ch.masses < 0):
+        return inf
+    res = _distances(plant)
+    if res is None:
+        return inf
+    D, paths = res
+    rev = [k == "revolute" for k in ch.kinds]
+    J = np.asarray(ch.rotor_inertia, dtype=float) + plant._actuator_inertia()
+    lam = float(J.max(initial=0.0))
+    for b in range(n):
+        Ic = 0.5 * (ch.inertias[b] + ch.inertias[b].T)
+        lam += float(np.linalg.eigvalsh(Ic).max()) * sum(rev[k] for k in paths[b])
+        lam += float(ch.masses[b]) * sum(D[k, b] ** 2 if rev[k] else 1.0 for k in paths[b])
+    g0 = float(np.linalg.norm(ch.gravity))
+    B = np.zeros((n, n))
+    gv = np.zeros(n)
+    for b in range(n):
+        m = float(ch.masses[b])
+        path = paths[b]
+        for ii, i in enumerate(path):
+            gv[i] += m * (D[i, b] if rev[i] else 1.0)
+            for j in path[ii:]:  # j is i or deeper
+                if rev[i] and rev[j]:
+                    e = D[j, b]
+                elif rev[i] and not rev[j]:
+                    e = 1.0
+                else:
+                    e = 0.0  # a prismatic ancestor translates a_j and p − p_j rigidly
+                B[i, j] += m * e
+                if j != i:
+                    B[j, i] += m * e
+    B *= g0
+    gv *= g0
+    lam = lam * (1 + 1e-9)
+    return {"lambda_max_M": lam, "k_M": lam, "beta": n * lam,
+            "k_g": float(np.linalg.norm(B, 2)) * (1 + 1e-9),
+            "k_g_elementwise": n * float(B.max(initial=0.0)) * (1 + 1e-9),
+            "k_prime": float(np.linalg.norm(gv)) * (1 + 1e-9)}
+
+
 def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, str],
                        *, seed: int = 0, gap: float = 1e-3) -> dict[str, Any]:
     """Search values of the constants ``names`` (see the module docstring)."""
@@ -91,6 +185,7 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
         return cache[key]
 
     out: dict[str, Any] = {}
+    upper = geometric_bounds(plant)
     for name in names:
         kind = "inf" if name == "lambda_min_M" else "sup"
         if name in ("lambda_min_M", "lambda_max_M", "k_M", "beta"):
@@ -138,6 +233,13 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
             out[name] = ConstantBound(name, -math.inf, v, "inf", constants[name], math.inf,
                                       False, SAMPLES, where, reason)
         else:
+            ub = upper.get(name, math.inf)
+            if math.isfinite(ub) and ub >= v:
+                rel = (ub - v) / max(abs(ub), abs(v), 1e-300)
+                out[name] = ConstantBound(name, v, ub, "sup", constants[name] + "; upper "
+                                          "bound: geometric (chain_bounds)", rel, rel <= gap,
+                                          SAMPLES, where, None)
+                continue
             out[name] = ConstantBound(name, v, math.inf, "sup", constants[name], math.inf,
                                       False, SAMPLES, where, reason)
     return out

@@ -56,13 +56,17 @@ def test_linearize_singular_M_is_a_clear_error(tmp_path):
 
 def test_chain_bounds_search_inside_position_limits_and_are_honest():
     plant = derive_plant(load_spec(ROOT / "specs" / "robots" / "puma560.yaml"))
-    b = certified_bounds(plant, names=["lambda_min_M", "lambda_max_M", "k_g"])
+    b = certified_bounds(plant, names=["lambda_min_M", "lambda_max_M", "k_g", "k_C1"])
     lo, hi = -160 * math.pi / 180, 160 * math.pi / 180
-    for name in ("lambda_max_M", "k_g"):
+    c = b["k_C1"]
+    assert not c.converged and c.unbounded  # searched only: never claimed as certified
+    assert math.isinf(c.guaranteed)
+    for c in b.constants.values():
+        assert lo <= c.at.get("q1", 0.0) <= hi
+    for name in ("lambda_max_M", "k_g"):  # geometric upper bounds, with the width reported
         c = b[name]
-        assert not c.converged and c.unbounded  # searched only: never claimed as certified
-        assert math.isinf(c.guaranteed)
-        assert lo <= c.at["q1"] <= hi
+        assert c.unbounded is None and c.lower <= c.upper < math.inf
+        assert c.gap == pytest.approx((c.upper - c.lower) / c.upper)
     # the searched λmin is attained: it is an eigenvalue of M at the reported point
     c = b["lambda_min_M"]
     q = np.array([c.at[k] for k in plant.coordinates])
@@ -93,3 +97,40 @@ def test_sympy_bounds_use_revolute_position_limits():
     assert limited != text
     dom = domain_description(derive_plant(load_spec_text(limited), use_cache=False))
     assert dom["q2"] == (-1.0, 0.5)
+
+
+@pytest.mark.parametrize("spec_path", [
+    "specs/robots/puma560.yaml", "specs/robots/ur5.yaml", "specs/robots/panda.yaml",
+    "tests/data/specs/good/anthropomorphic-3dof-test.yaml", "specs/cartesian-3dof.yaml"])
+def test_geometric_upper_bounds_hold_at_random_configurations(spec_path):
+    """The certified sides dominate λmax{M}, ‖∂g/∂q‖₂, n max|∂g_i/∂q_j| and ‖g‖ everywhere."""
+    from ctrlcheck.verify.chain_bounds import chain_domains, geometric_bounds
+
+    text = (ROOT / spec_path).read_text()
+    if "kind: serial_dh" in text:
+        text = text.replace("kind: serial_dh", "kind: serial_dh\n  backend: pinocchio", 1)
+    spec = load_spec_text(text, path=ROOT / spec_path)
+    plant = derive_plant(spec)
+    ub = geometric_bounds(plant)
+    assert all(math.isfinite(v) for v in ub.values())
+    doms = np.array(chain_domains(plant))
+    rng = np.random.default_rng(2)
+    n = plant.n
+    for q in doms[:, 0] + (doms[:, 1] - doms[:, 0]) * rng.uniform(size=(300, n)):
+        M = plant.M(q, with_actuators=True)
+        J = plant.g_full_jacobian(q)
+        assert np.linalg.eigvalsh(M).max() <= ub["lambda_max_M"]
+        assert n * np.abs(M).max() <= ub["beta"]
+        assert np.linalg.norm(J, 2) <= ub["k_g"]
+        assert n * np.abs(J).max() <= ub["k_g_elementwise"]
+        assert np.linalg.norm(plant.g(q)) <= ub["k_prime"]
+
+
+def test_unlimited_prismatic_joint_has_no_geometric_bound():
+    from ctrlcheck.verify.chain_bounds import geometric_bounds
+
+    text = (ROOT / "specs" / "cartesian-3dof.yaml").read_text()
+    text = text.replace("kind: serial_dh", "kind: serial_dh\n  backend: pinocchio", 1)
+    text = text.replace("limits: {effort: 100, position: [0, 0.5]}", "limits: {effort: 100}")
+    plant = derive_plant(load_spec_text(text))
+    assert math.isinf(geometric_bounds(plant)["lambda_max_M"])

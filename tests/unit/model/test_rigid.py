@@ -126,14 +126,18 @@ def test_motor_inertia_on_the_diagonal_only():
                                np.diag([1600 * 1.5e-4, 625 * 1.0e-4]), rtol=0, atol=1e-14)
 
 
-def test_standard_dh_pinocchio_matches_sympy_derivation():
-    text = (GOOD / "anthropomorphic-3dof-test.yaml").read_text()
+@pytest.mark.parametrize("path", [GOOD / "anthropomorphic-3dof-test.yaml",
+                                  ROOT / "specs" / "cartesian-3dof.yaml"],
+                         ids=["revolute", "prismatic"])
+def test_standard_dh_pinocchio_matches_sympy_derivation(path):
+    text = path.read_text()
     assert "backend" not in text
     sym = derive_plant(load_spec_text(text), use_cache=False)
     num = derive_plant(load_spec_text(text.replace("kind: serial_dh",
                                                    "kind: serial_dh\n  backend: pinocchio")))
     assert sym.chain is None and num.chain is not None
     for q, qd in _points(3):
+        q = q / 6 + 0.25 if "cartesian" in path.name else q  # inside the 0..0.5 m travel
         assert _rel(num.M(q), sym.M(q)) < RTOL
         assert _rel(num.g(q), sym.g(q)) < RTOL
         assert _rel(num.C(q, qd), sym.C(q, qd)) < RTOL

@@ -93,15 +93,17 @@ task:
   duration: 5
 
 verify:
-  # Numeric (Pinocchio) model: the constants of Pérez Méndez 2022, §2.6 are searched, not certified
-  # (ctrlcheck bounds), so the PID conditions that need them cannot be decided.
-  "pid.pid.kp_condition": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "pid.pid.kv_condition": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "pid.pid.alpha_interval": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "pid.pid.alpha_choice": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "pid.pid.bound_matrix": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "pid.pid.region_radius": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "pid.pid.task_in_region": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  # The Pinocchio model has no symbolic form for the interval branch and bound; `ctrlcheck
+  # bounds` certifies λmin{M} >= 0.1707 (smallest G²Jm, Weyl) and geometric upper bounds
+  # (λmax{M} <= 34.9, k_C1 <= 112, k_g <= 274) that are 6-75 times the searched values
+  # (5.55, 1.49, 47.7). With those pessimistic constants the PID conditions of Pérez Méndez
+  # 2022, §3.4 cannot be met within the effort limits; with the searched ones they would be.
+  "pid.pid.kv_condition": {expect: inconclusive, note: "fails with the certified k_C1 <= 112, passes with the searched 1.49"}
+  "pid.pid.alpha_interval": {expect: inconclusive, note: "the interval (3.21) is empty with the certified constants, not with the searched ones"}
+  "pid.pid.bound_matrix": {expect: inconclusive, note: "fails with the certified constants, passes with the searched ones"}
+  "pid.pid.alpha_choice":
+    expect: fail
+    note: "no α lies in the interval (3.21) computed with the certified (conservative) constants: it is empty"
   "pid.*.friction_model":
     expect: inconclusive
     note: "the reflected motor Coulomb friction |G| Tc (up to 26 N m on joint 1) is outside Pérez Méndez 2022, §3.4, which analyses viscous friction only"

@@ -2,16 +2,16 @@
 
 The branch and bound of `ctrlcheck.verify.bounds` encloses symbolic Hessians by
 interval arithmetic; a chain plant evaluated by Pinocchio has no expressions to
-enclose, so here every constant is **searched** only: evaluated exactly at
+enclose, so here every constant is **searched**: evaluated exactly at
 reproducible random configurations inside the declared joint ranges (revolute
 ``limits.position``, else [−π, π]). M(q) does not depend on the coordinate of a
 joint attached to the base (rotating or sliding the whole tree does not change
 its kinetic energy), so that coordinate is fixed at 0 for the M constants.
 
-The search value is a lower bound of a supremum (an upper bound of an infimum);
-the other side is reported as unbounded (±inf) with the reason, so that
-everything built on these constants is inconclusive rather than a false pass.
-One exception is certified: with drive-train (rotor) inertia, M(q) = M_rb(q) + diag(J)
+The search value is a lower bound of a supremum (an upper bound of an infimum).
+The other side comes from the closed-form bounds below where they apply, else it is
+reported as unbounded (±inf) with the reason, so that everything built on these
+constants is inconclusive rather than a false pass. The lower side of λmin{M}: with drive-train (rotor) inertia, M(q) = M_rb(q) + diag(J)
 with M_rb ⪰ 0 (kinetic energy of bodies with m ≥ 0 and inertia tensors ⪰ 0), so
 λmin{M(q)} ≥ λmin{M_rb(q)} + min_i J_i ≥ min_i J_i for every q (Weyl's inequality);
 when min_i J_i > 0 that is the guaranteed lower bound of ``lambda_min_M``.
@@ -31,7 +31,10 @@ plus the travel of prismatic joints: rotations preserve lengths):
   (‖A‖₂ ≤ ‖B‖₂ when |A| ≤ B, Perron-Frobenius);
 - |g_i| ≤ |g₀| Σ_{b ⪰ i} m_b D(i, b) (revolute i) or |g₀| Σ_{b ⪰ i} m_b (prismatic).
 
-``k_C1`` has no certified bound here (searched only).
+- k_C1 ≤ ‖c‖_F (Cauchy-Schwarz over the unit z, ‖A‖₂ ≤ ‖A‖_F), with
+  |c_ijk| ≤ ½(T_kji + T_kij + T_ijk) and T_abi ≥ |∂M_ab/∂q_i| from M = Σ_β m_β J_vᵀJ_v
+  + J_ωᵀ I_β J_ω: ‖∂J_v,a/∂q_i‖ ≤ D(a, β) if i ⪯ a, D(i, β) if a ≺ i (revolute
+  a, i; 1 or 0 with prismatic ones), and |∂(a_aᵀ I a_b)/∂q_i| ≤ 4 λmax(I_c,β).
 Memory is O(samples · n³) floats (a few MB for 7 joints).
 """
 
@@ -113,12 +116,57 @@ def _distances(plant: Plant) -> tuple[np.ndarray, list[list[int]]] | None:
     return D, paths
 
 
+def dM_bound(plant: Plant) -> np.ndarray | None:
+    """T[a, b, i] ≥ |∂M_ab/∂q_i| for every q (module docstring), or None when unbounded."""
+    ch = plant.chain
+    n = ch.n
+    res = _distances(plant)
+    if res is None or np.any(ch.masses < 0):
+        return None
+    D, paths = res
+    rev = [k == "revolute" for k in ch.kinds]
+    T = np.zeros((n, n, n))
+    for beta in range(n):
+        P = paths[beta]
+        pos = {j: x for x, j in enumerate(P)}
+        m = float(ch.masses[beta])
+        lam = float(np.linalg.eigvalsh(0.5 * (ch.inertias[beta] + ch.inertias[beta].T)).max())
+        jv = {a: (D[a, beta] if rev[a] else 1.0) for a in P}
+
+        def djv(a: int, i: int, *, pos: dict[int, int] = pos, beta: int = beta) -> float:
+            before = pos[a] < pos[i]  # a ≺ i
+            if rev[a]:
+                if rev[i]:
+                    return float(D[i, beta] if before else D[a, beta])
+                return 1.0 if before else 0.0
+            return 1.0 if rev[i] and pos[i] < pos[a] else 0.0
+
+        for a in P:
+            for b in P:
+                for i in P:
+                    t = m * (djv(a, i) * jv[b] + jv[a] * djv(b, i))
+                    if rev[a] and rev[b] and rev[i]:
+                        t += 4.0 * lam
+                    T[a, b, i] += t
+    return T
+
+
+def kc1_bound(plant: Plant) -> float:
+    """Certified k_C1 ≤ ‖c‖_F with |c_ijk| ≤ ½(T_kji + T_kij + T_ijk) (module docstring)."""
+    T = dM_bound(plant)
+    if T is None:
+        return math.inf
+    # c_ijk = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k); T[a, b, i] bounds |∂M_ab/∂q_i|
+    c = 0.5 * (np.einsum("kji->ijk", T) + np.einsum("kij->ijk", T) + T)
+    return float(np.linalg.norm(c)) * (1 + 1e-9)
+
+
 def geometric_bounds(plant: Plant) -> dict[str, float]:
     """Certified upper bounds of λmax{M}, β, k_g, n·max|∂g_i/∂q_j| and k' (module docstring)."""
     ch = plant.chain
     n = ch.n
     inf = {k: math.inf for k in ("lambda_max_M", "k_M", "beta", "k_g", "k_g_elementwise",
-                                 "k_prime")}
+                                 "k_prime", "k_C1")}
     if np.any(ch.masses < 0):
         return inf
     res = _distances(plant)
@@ -156,7 +204,7 @@ def geometric_bounds(plant: Plant) -> dict[str, float]:
     return {"lambda_max_M": lam, "k_M": lam, "beta": n * lam,
             "k_g": float(np.linalg.norm(B, 2)) * (1 + 1e-9),
             "k_g_elementwise": n * float(B.max(initial=0.0)) * (1 + 1e-9),
-            "k_prime": float(np.linalg.norm(gv)) * (1 + 1e-9)}
+            "k_prime": float(np.linalg.norm(gv)) * (1 + 1e-9), "k_C1": kc1_bound(plant)}
 
 
 def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, str],

@@ -58,12 +58,9 @@ def test_chain_bounds_search_inside_position_limits_and_are_honest():
     plant = derive_plant(load_spec(ROOT / "specs" / "robots" / "puma560.yaml"))
     b = certified_bounds(plant, names=["lambda_min_M", "lambda_max_M", "k_g", "k_C1"])
     lo, hi = -160 * math.pi / 180, 160 * math.pi / 180
-    c = b["k_C1"]
-    assert not c.converged and c.unbounded  # searched only: never claimed as certified
-    assert math.isinf(c.guaranteed)
     for c in b.constants.values():
         assert lo <= c.at.get("q1", 0.0) <= hi
-    for name in ("lambda_max_M", "k_g"):  # geometric upper bounds, with the width reported
+    for name in ("lambda_max_M", "k_g", "k_C1"):  # geometric upper bounds, width reported
         c = b[name]
         assert c.unbounded is None and c.lower <= c.upper < math.inf
         assert c.gap == pytest.approx((c.upper - c.lower) / c.upper)
@@ -134,3 +131,25 @@ def test_unlimited_prismatic_joint_has_no_geometric_bound():
     text = text.replace("limits: {effort: 100, position: [0, 0.5]}", "limits: {effort: 100}")
     plant = derive_plant(load_spec_text(text))
     assert math.isinf(geometric_bounds(plant)["lambda_max_M"])
+
+
+@pytest.mark.parametrize("spec_path", ["specs/robots/puma560.yaml", "specs/robots/panda.yaml",
+                                       "specs/cartesian-3dof.yaml"])
+def test_dM_bound_dominates_pinocchio_derivatives_and_kc1_the_search(spec_path):
+    """T ≥ |∂M_ab/∂q_i| entrywise (Pinocchio's analytical RNEA derivatives) at random q."""
+    from ctrlcheck.model.rigid import PinocchioDynamics
+    from ctrlcheck.verify.chain_bounds import chain_domains, dM_bound, kc1_bound
+
+    text = (ROOT / spec_path).read_text().replace("kind: serial_dh",
+                                                   "kind: serial_dh\n  backend: pinocchio", 1)
+    plant = derive_plant(load_spec_text(text, path=ROOT / spec_path))
+    T = dM_bound(plant)
+    assert T is not None
+    dyn = PinocchioDynamics(plant.chain)
+    doms = np.array(chain_domains(plant))
+    rng = np.random.default_rng(4)
+    for q in doms[:, 0] + (doms[:, 1] - doms[:, 0]) * rng.uniform(size=(100, plant.n)):
+        D = dyn.dM(q)  # D[i, a, b] = ∂M_ab/∂q_i
+        assert np.all(np.abs(np.einsum("iab->abi", D)) <= T + 1e-12)
+    kc1 = certified_bounds(plant, names=["k_C1"])["k_C1"]
+    assert kc1.lower <= kc1.upper == pytest.approx(kc1_bound(plant))

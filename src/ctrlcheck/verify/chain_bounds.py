@@ -11,13 +11,15 @@ its kinetic energy), so that coordinate is fixed at 0 for the M constants.
 The search value is a lower bound of a supremum (an upper bound of an infimum).
 The other side comes from the closed-form bounds below where they apply, else it is
 reported as unbounded (±inf) with the reason, so that everything built on these
-constants is inconclusive rather than a false pass. The lower side of λmin{M}: with drive-train (rotor) inertia, M(q) = M_rb(q) + diag(J)
+constants is inconclusive rather than a false pass.
+
+The lower side of λmin{M}: with drive-train (rotor) inertia, M(q) = M_rb(q) + diag(J)
 with M_rb ⪰ 0 (kinetic energy of bodies with m ≥ 0 and inertia tensors ⪰ 0), so
 λmin{M(q)} ≥ λmin{M_rb(q)} + min_i J_i ≥ min_i J_i for every q (Weyl's inequality);
 when min_i J_i > 0 that is the guaranteed lower bound of ``lambda_min_M``.
 
 Upper bounds of ``lambda_max_M`` (``k_M``, ``beta``), ``k_g`` (``k_g_elementwise``)
-and ``k_prime`` are certified from the geometry alone (`geometric_bounds`), crude but
+``k_prime`` and ``k_C1`` are certified from the geometry alone (`geometric_bounds`), crude but
 valid for every q. With D(k, b) an upper bound of the distance from joint k's axis
 point to body b's centre of mass (the norms of the fixed placements along the path,
 plus the travel of prismatic joints: rotations preserve lengths):
@@ -29,12 +31,12 @@ plus the travel of prismatic joints: rotations preserve lengths):
   revolute (∂²p/∂q_i∂q_j = a_i × (a_j × (p − p_j))), 1 when the deeper one is prismatic
   and the other revolute, 0 otherwise; k_g ≤ ‖B‖₂ for that entrywise bound B
   (‖A‖₂ ≤ ‖B‖₂ when |A| ≤ B, Perron-Frobenius);
-- |g_i| ≤ |g₀| Σ_{b ⪰ i} m_b D(i, b) (revolute i) or |g₀| Σ_{b ⪰ i} m_b (prismatic).
-
+- |g_i| ≤ |g₀| Σ_{b ⪰ i} m_b D(i, b) (revolute i) or |g₀| Σ_{b ⪰ i} m_b (prismatic);
 - k_C1 ≤ ‖c‖_F (Cauchy-Schwarz over the unit z, ‖A‖₂ ≤ ‖A‖_F), with
   |c_ijk| ≤ ½(T_kji + T_kij + T_ijk) and T_abi ≥ |∂M_ab/∂q_i| from M = Σ_β m_β J_vᵀJ_v
   + J_ωᵀ I_β J_ω: ‖∂J_v,a/∂q_i‖ ≤ D(a, β) if i ⪯ a, D(i, β) if a ≺ i (revolute
   a, i; 1 or 0 with prismatic ones), and |∂(a_aᵀ I a_b)/∂q_i| ≤ 4 λmax(I_c,β).
+
 Memory is O(samples · n³) floats (a few MB for 7 joints).
 """
 

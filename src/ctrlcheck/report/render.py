@@ -158,12 +158,17 @@ def _coordinate_units(model: Any) -> dict[str, str]:
     position, x, y, z, d1, ..., that no sine or cosine takes as argument)."""
     if model is None or model.kind == "linear":
         return {}
+    chain = getattr(model, "chain", None)
+    if chain is not None:  # rigid-body plant (URDF / Pinocchio): the joint kinds say it
+        return {c: ("m" if k == "prismatic" else "rad")
+                for c, k in zip(model.coordinates, chain.kinds, strict=False)}
     sym = model.symbolic
     trig_args: set[sp.Symbol] = set()
     exprs = [*sym.M, *sym.g] + ([sym.potential] if sym.potential is not None else [])
     for e in exprs:
-        for f in sp.sympify(e).atoms(sp.sin, sp.cos, sp.tan):
-            trig_args |= f.free_symbols
+        if isinstance(e, sp.Basic):
+            for f in e.atoms(sp.sin, sp.cos, sp.tan):
+                trig_args |= f.free_symbols
     types = sym.joint_types or ("revolute",) * len(sym.coordinates)
     out = {}
     for c, s, typ in zip(sym.coordinates, sym.q, types, strict=False):
@@ -323,7 +328,7 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         view["model_error"] = str(exc)
     units = _units(model)
     view["units"] = units
-    if isinstance(model, Plant):
+    if isinstance(model, Plant) and model.symbolic.M is not None:
         sym = model.symbolic
         coords = list(sym.coordinates)
         view["model"] = {

@@ -26,8 +26,11 @@ MAX_EXPONENT = 64
 MAX_POWER_DIGITS = 300
 #: terms of an expression once expanded (estimated from above), per expression
 MAX_EXPANDED_TERMS = 20_000
-#: joints of a serial_dh chain derived symbolically (5 joints take ~1 min, 6 ~8 min here)
+#: joints of a serial_dh chain derived symbolically (``backend: sympy``; 5 joints take ~1 min,
+#: 6 ~8 min here); chains evaluated by Pinocchio (the default above 3 joints) are not limited by it
 MAX_SERIAL_JOINTS = 6
+#: joints of a chain evaluated numerically (Pinocchio: cost linear to quadratic in the joints)
+MAX_CHAIN_JOINTS = 64
 #: coordinates of a lagrangian or matrices plant
 MAX_COORDINATES = 12
 #: states (and inputs) of a linear plant

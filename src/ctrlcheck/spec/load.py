@@ -583,11 +583,16 @@ class _Checker:
 
     def _sizes(self, plant: Any) -> None:
         """Counts that bound the derivation's cost; raised at once (nothing else is checked)."""
-        if isinstance(plant, SerialDHPlant) and len(plant.joints) > limits.MAX_SERIAL_JOINTS:
+        if isinstance(plant, SerialDHPlant) and plant.backend == "sympy" and len(
+                plant.joints) > limits.MAX_SERIAL_JOINTS:
             self.fail(("plant", "joints"), f"{len(plant.joints)} joints; symbolic derivation "
                       f"is limited to {limits.MAX_SERIAL_JOINTS} "
                       f"({limits.named('MAX_SERIAL_JOINTS')})",
-                      "its cost grows about eightfold per joint")
+                      "its cost grows about eightfold per joint; remove `backend: sympy` to "
+                      "evaluate the chain numerically (Pinocchio)")
+        elif isinstance(plant, SerialDHPlant) and len(plant.joints) > limits.MAX_CHAIN_JOINTS:
+            self.fail(("plant", "joints"), f"{len(plant.joints)} joints; a chain is limited to "
+                      f"{limits.MAX_CHAIN_JOINTS} ({limits.named('MAX_CHAIN_JOINTS')})")
         elif isinstance(plant, LagrangianPlant | MatricesPlant) and len(
                 plant.coordinates) > limits.MAX_COORDINATES:
             self.fail(("plant", "coordinates"), f"{len(plant.coordinates)} coordinates "

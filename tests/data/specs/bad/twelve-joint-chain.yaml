@@ -1,10 +1,11 @@
 # expect: plant.joints: 12 joints
-# Hostile/wrong spec (issue 11): a 12-joint chain (symbolic derivation grows ~8x per joint); limit MAX_SERIAL_JOINTS.
+# Hostile/wrong spec (issue 11): a 12-joint chain derived symbolically (grows ~8x per joint); limit MAX_SERIAL_JOINTS.
 name: twelve-joint-chain
 title: Chain (twelve-joint-chain)
 source: "ctrlcheck test data"
 plant:
   kind: serial_dh
+  backend: sympy
   gravity: [9.81, 0, 0]
   joints:
     - name: q1

@@ -1,5 +1,6 @@
-# expect: plant.joints.0.mass: must be > 0
-# Hostile/wrong spec (issue 11): a massless link.
+# A link of zero mass with a rotational inertia is how published robot data lumps a link that
+# only turns about its own axis (Corke's Puma 560 link 1, issue 17): valid while M stays
+# positive definite (a zero mass that makes M singular is rejected: bad/zero-mass-parameter.yaml).
 name: zero-mass-link
 title: Chain (zero-mass-link)
 source: "ctrlcheck test data"

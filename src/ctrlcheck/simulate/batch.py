@@ -131,7 +131,8 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
                    target: Mapping[str, Any] | None = None, sample_time: float | None = None,
                    substeps: int | None = None, tol: float = DEFAULT_TOL,
                    friction: FrictionMode = "full", measurement: Measurement | None = None,
-                   threads: int | None = None) -> BatchResult:
+                   threads: int | None = None,
+                   initial_states: Array | None = None) -> BatchResult:
     """Simulate the task for many values of the plant's parameters.
 
     Parameters
@@ -141,6 +142,9 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         uniform samples over ``ranges`` (default: the spec's parameter ranges).
     threads
         Worker threads (default: one per CPU); the compiled runs release the GIL.
+    initial_states
+        Optional (samples × 2n) array of (q(0), q̇(0)) per run, in the order of
+        ``plant.coordinates`` (unconstrained plants only); default: the task's.
     Other parameters
         As in `ctrlcheck.simulate.simulate`.
     """
@@ -165,6 +169,14 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
     for j, k in enumerate(names):
         P[:, order.index(k)] = values[:, j]
     B, n, m = len(values), plant.n, plant.m
+    if initial_states is not None:
+        initial_states = np.asarray(initial_states, float)
+        if initial_states.shape != (B, 2 * n):
+            raise UsageError(f"initial_states: expected shape {(B, 2 * n)}, found "
+                             f"{initial_states.shape}")
+        if plant.constrained:
+            raise UsageError(f"{plant.name}: per-run initial states need an unconstrained "
+                             "plant (a constrained one solves its dependent coordinates first)")
     mu = max(m, 1)
     out = {"l2": np.zeros((B, 1)), "ts": np.zeros((B, n)), "os": np.zeros((B, n)),
            "sse": np.zeros((B, n)), "peak": np.zeros((B, mu)), "rms": np.zeros((B, mu)),
@@ -184,7 +196,12 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
         tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
         stats = np.zeros(5)
-        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, tq, tqd, tu,
+        if initial_states is None:
+            x0, rho0 = args[:2], setup.rho0
+        else:
+            q0 = np.ascontiguousarray(initial_states[b, :n])
+            x0, rho0 = (q0, np.ascontiguousarray(initial_states[b, n:])), q0
+        st = mod.run(*x0, p, *args[3:], visc, coul, stat, lim, rho0, tq, tqd, tu,
                      tuc, stats)
         k = int(stats[1]) + 1
         e = np.zeros((k, n))

@@ -23,6 +23,7 @@ from ctrlcheck.errors import ExprError, SpecError, SpecIssue
 from ctrlcheck.spec.expr import parse_expr
 from ctrlcheck.spec.schema import (
     DCMotor,
+    Distribution,
     LagrangianPlant,
     LinearPlant,
     MatricesPlant,
@@ -319,10 +320,53 @@ def _resolve_parameters(model: SpecModel, text: str, path: Path, locations: Loca
                     issues.append(SpecIssue(str(path), ppath + ("range",), line, col,
                                             f"the nominal value {val} is outside [{lo}, {hi}]"))
                 ranges[name] = (lo, hi)
+                if isinstance(raw.distribution, Distribution):
+                    issues += _distribution_issues(raw.distribution, lo, hi, ppath,
+                                                   str(path), loc)
     if issues:
         raise SpecError(issues)
     sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
     return Spec(path, text, sha, model, locations, symbols, nominal, exprs, ranges)
+
+
+def _distribution_issues(d: Distribution, lo: float, hi: float, ppath: Path_, fname: str,
+                         loc: Any) -> list[SpecIssue]:
+    """Problems of a parameter's ``distribution:`` (numbers, positive spreads, support)."""
+    out: list[SpecIssue] = []
+    base = ppath + ("distribution",)
+
+    def issue(p: Path_, msg: str, hint: str | None = None) -> None:
+        line, col = loc(p)
+        out.append(SpecIssue(fname, p, line, col, msg, hint))
+
+    given = [k for k in ("normal", "lognormal") if getattr(d, k) is not None]
+    if len(given) != 1:
+        issue(base, f"give exactly one of normal: [mean, std] or lognormal: [mu, sigma]; found "
+              f"{given or 'neither'}", "or write `distribution: uniform`")
+        return out
+    kind = given[0]
+    vals: list[float] = []
+    for k, b in enumerate(getattr(d, kind)):
+        try:
+            v = float(parse_expr(b, {}).evalf())
+        except (ExprError, TypeError) as exc:
+            issue(base + (kind, k), f"{kind} parameters must be numbers: {exc}")
+            continue
+        if not np.isfinite(v):
+            issue(base + (kind, k), f"must be finite (got {v})")
+            continue
+        vals.append(v)
+    if len(vals) != 2:
+        return out
+    spread = "std" if kind == "normal" else "sigma"
+    if not vals[1] > 0:
+        issue(base + (kind, 1), f"the {spread} must be > 0 (got {vals[1]:g})")
+    if kind == "lognormal" and not lo > 0:
+        issue(ppath + ("range",), f"a lognormal parameter needs a positive range; found "
+              f"[{lo:g}, {hi:g}]", "use normal: [mean, std] for a parameter that may be <= 0")
+    if not lo < hi:
+        issue(ppath + ("range",), f"a distribution needs lo < hi; found [{lo:g}, {hi:g}]")
+    return out
 
 
 class _Checker:
@@ -440,6 +484,16 @@ class _Checker:
                         extra = {"t": sp.Symbol("t", real=True)} if section == "target" else None
                         self.parse(("task", section, c), v, extra)
             self.number(("task", "duration"), m.task.duration, positive=True)
+            for c, pair in (m.task.initial_range or {}).items():
+                rpath: Path_ = ("task", "initial_range", c)
+                if c not in indep and not (c.endswith("_dot") and c[:-4] in indep):
+                    self.fail(rpath, f"{c!r} is neither an independent coordinate nor its "
+                              f"velocity; expected one of {indep} or {[dot(i) for i in indep]}")
+                    continue
+                bounds = [self.number(rpath + (k,), v) for k, v in enumerate(pair)]
+                if None not in bounds and not bounds[0] <= bounds[1]:  # type: ignore[operator]
+                    self.fail(rpath, f"expected [lo, hi] with lo <= hi; found "
+                              f"[{bounds[0]:g}, {bounds[1]:g}]")
         if self.issues:
             raise SpecError(self.issues)
 

@@ -25,6 +25,18 @@ class Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
+class Distribution(Strict):
+    """How a Monte Carlo sweep (`ctrlcheck sweep`) draws a ranged parameter.
+
+    Exactly one of ``normal: [mean, std]`` or ``lognormal: [mu, sigma]`` (of ln x),
+    each truncated to the parameter's ``range:``; ``distribution: uniform`` (the
+    default) draws uniformly over the range.
+    """
+
+    normal: Annotated[list[Expr], Field(min_length=2, max_length=2)] | None = None
+    lognormal: Annotated[list[Expr], Field(min_length=2, max_length=2)] | None = None
+
+
 class UncertainParameter(Strict):
     """A parameter with a nominal value and an uncertainty range ``[lo, hi]``."""
 
@@ -32,6 +44,7 @@ class UncertainParameter(Strict):
     range: Annotated[list[Expr], Field(min_length=2, max_length=2)]
     unit: str | None = None
     note: str | None = None
+    distribution: Literal["uniform"] | Distribution | None = None
 
 
 Parameter = Expr | UncertainParameter
@@ -232,6 +245,9 @@ class Task(Strict):
     target: dict[str, Expr]
     duration: Expr = 10
     initial_velocity: dict[str, Expr] | None = None
+    #: Monte Carlo sweeps draw the initial state uniformly from these ``[lo, hi]`` per
+    #: independent coordinate (or its velocity, ``<coordinate>_dot``)
+    initial_range: dict[str, Annotated[list[Expr], Field(min_length=2, max_length=2)]] | None = None
 
 
 class VerifyEntry(Strict):
@@ -249,6 +265,9 @@ class VerifyEntry(Strict):
     point: str | None = None
     note: str | None = None
     options: dict[str, Any] = Field(default_factory=dict)
+    #: Monte Carlo checks (``montecarlo.<controller>.success_rate``): number of samples and seed
+    samples: StrictInt | None = None
+    seed: StrictInt | None = None
 
 
 class SpecModel(Strict):

@@ -176,6 +176,14 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         view["plots"][key] = svg
         view["simulations"].append({"key": key, "title": sim.get("title", key),
                                     "metrics": sim.get("metrics", {})})
+    # figures a check family made itself (e.g. the Monte Carlo sweep's histograms):
+    # {"key", "title", "caption", "svg"} each, shown under "Figures"
+    view["figures"] = []
+    for fig in ctx.artifacts.get("figures") or []:
+        if isinstance(fig, dict) and isinstance(fig.get("svg"), str) and fig.get("key"):
+            view["plots"][str(fig["key"])] = fig["svg"]
+            view["figures"].append({"key": str(fig["key"]), "title": str(fig.get("title", "")),
+                                    "caption": str(fig.get("caption", ""))})
     ell = ctx.artifacts.get("ellipsoid") or _ellipsoid_slice(outcomes)
     if isinstance(ell, dict) and "P" in ell:
         try:

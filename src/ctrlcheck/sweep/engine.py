@@ -340,7 +340,7 @@ def _dask_client(address: str | None, workers: int, execution: Execution) -> Ite
         return
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                            host="127.0.0.1", dashboard_address=None,
-                           silence_logs=logging.ERROR)
+                           silence_logs=logging.CRITICAL)
     try:
         client = Client(cluster)
         try:

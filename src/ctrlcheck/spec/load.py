@@ -162,11 +162,13 @@ def _clean_loc(loc: tuple[Any, ...], data: Any) -> Path_:
         elif isinstance(cur, Mapping) and isinstance(part, str) and part not in cur and (
             part in {"serial_dh", "lagrangian", "matrices", "linear", "torque", "dc_motor",
                      "state_feedback", "pd", "pid", "pid_tanh"}
-            or part.startswith(("list[", "str", "int", "float", "function-", "UncertainParameter"))
+            or part.startswith(("list[", "str", "int", "float", "function-", "UncertainParameter",
+                                "literal[", "Distribution"))
         ):
             continue  # union member tag
         elif isinstance(part, str) and part.startswith(("list[", "str", "int", "float",
-                                                         "UncertainParameter", "function-")):
+                                                         "UncertainParameter", "function-",
+                                                         "literal[", "Distribution")):
             continue
         else:
             out.append(part)

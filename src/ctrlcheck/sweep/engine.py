@@ -318,6 +318,7 @@ class Execution:
     scheduler: str
     workers: int
     startup_s: float = 0.0
+    shutdown_s: float = 0.0
 
 
 @contextmanager
@@ -341,15 +342,18 @@ def _dask_client(address: str | None, workers: int, execution: Execution) -> Ite
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                            host="127.0.0.1", dashboard_address=None,
                            silence_logs=logging.CRITICAL)
+    t1 = time.perf_counter()
     try:
         client = Client(cluster)
         try:
             execution.startup_s = time.perf_counter() - t0
             yield client
         finally:
+            t1 = time.perf_counter()
             client.close()
     finally:
         cluster.close()
+        execution.shutdown_s = time.perf_counter() - t1
 
 
 def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = None,

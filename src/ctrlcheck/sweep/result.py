@@ -80,15 +80,17 @@ class SweepResult:
         worst = _worst_relative(plan, m, bounds)
         sim = float(sum(p.simulate_s for p in parts))
         per_worker = sim / max(execution.workers, 1)
-        compute = wall_s - execution.startup_s
+        compute = wall_s - execution.startup_s - execution.shutdown_s
         timing = {
             "scheduler": execution.scheduler, "workers": execution.workers,
             "chunks": len(parts), "chunk_size": max(p.stop - p.start for p in parts),
             "wall_s": round(wall_s, 4), "startup_s": round(execution.startup_s, 4),
+            "shutdown_s": round(execution.shutdown_s, 4),
             "chunk_compute_s": round(sim, 4),
             # wall time beyond the chunks' own compute time spread over the workers
             "scheduling_overhead_s": round(compute - per_worker, 4),
             "samples_per_s": round(plan.samples / wall_s, 2) if wall_s > 0 else None,
+            # without starting and closing a LocalCluster (what a long-lived cluster sees)
             "samples_per_s_excluding_startup": round(plan.samples / compute, 2)
             if compute > 0 else None,
             "processes": len({p.pid for p in parts}),

@@ -96,8 +96,9 @@ def main() -> list[dict[str, Any]]:
               f"{r['startup_s']:9.2f} {r['overhead_s']:17.2f}")
     by = {r["run"]: r for r in rows}
     thr, clu = by["threads (2)"], by["LocalCluster, 2 workers"]
-    print(f"LocalCluster(2) / threads(2) throughput: {clu['samples_per_s'] / thr['samples_per_s']:.3f}"
-          f" (excluding the cluster's startup: "
+    ratio = clu["samples_per_s"] / thr["samples_per_s"]
+    print(f"LocalCluster(2) / threads(2) throughput: {ratio:.3f}"
+          f" (excluding the cluster's startup and shutdown: "
           f"{clu['samples_per_s_excl_startup'] / thr['samples_per_s']:.3f}); target >= 0.8")
     one, two = by["LocalCluster, 1 worker"], clu
     print(f"scaling 1 -> 2 workers (LocalCluster, excluding startup): "

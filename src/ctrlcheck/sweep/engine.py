@@ -19,7 +19,7 @@ import time
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -188,7 +188,8 @@ def run_chunk(plan: SweepPlan, start: int, stop: int) -> ChunkResult:
     if not samples:  # only the initial state varies: every run at the nominal parameters
         first = str(plant.symbolic.params[0])
         samples = {first: np.full(stop - start, plant.params[first])}
-    res = simulate_batch(plant, spec, plan.controller, samples=samples, substeps=plan.substeps,
+    res = simulate_batch(plant, spec, plan.controller, samples=cast(Any, samples),
+                         substeps=plan.substeps,
                          duration=plan.duration, threads=1, initial_states=x0)
     n = plant.n
     q0 = x0[:, :n] if x0 is not None else np.tile(setup.q0, (stop - start, 1))
@@ -326,8 +327,11 @@ def _dask_client(address: str | None, workers: int, execution: Execution) -> Ite
     """A distributed Client on ``address``, or on a LocalCluster (127.0.0.1, no dashboard)."""
     import logging
 
-    from distributed import Client, LocalCluster
+    import distributed
 
+    # distributed has no type annotations
+    Client: Any = distributed.Client
+    LocalCluster: Any = distributed.LocalCluster
     t0 = time.perf_counter()
     if address is not None:
         client = Client(address, timeout="20s")
@@ -403,7 +407,9 @@ def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = Non
                 done(f.result())
     elif scheduler == "processes" or scheduler.startswith(("tcp://", "tls://", "ws://",
                                                            "wss://", "inproc://")):
-        from distributed import as_completed as dask_completed
+        import distributed
+
+        dask_completed: Any = distributed.as_completed
 
         address = None if scheduler == "processes" else scheduler
         ex = Execution("processes" if address is None else address, w)

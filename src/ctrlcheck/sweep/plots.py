@@ -10,7 +10,7 @@ import numpy as np
 
 from ctrlcheck.sweep.result import SweepResult
 
-_RC = {"svg.hashsalt": "ctrlcheck-sweep", "svg.fonttype": "none", "font.size": 8,
+_RC: Any = {"svg.hashsalt": "ctrlcheck-sweep", "svg.fonttype": "none", "font.size": 8,
        "figure.dpi": 96}
 
 

@@ -31,14 +31,15 @@ def _relative(plan: SweepPlan, margin: Array, bounds: Array) -> Array:
         if r.kind == "completed":
             # pass/fail only: a completed run says nothing about how close it came
             rel[:, c] = np.where(margin[:, c] < 0, -np.inf, np.inf)
-    return rel  # type: ignore[no-any-return]
+    return rel
 
 
 def _worst_relative(plan: SweepPlan, margin: Array, bounds: Array) -> Array:
     rel = _relative(plan, margin, bounds)
     rel = np.where(np.isnan(rel), -np.inf, rel)
     w = rel.min(axis=1) if rel.shape[1] else np.zeros(len(rel))
-    return np.where(np.isfinite(w), w, np.where(w > 0, math.nan, -np.inf))  # type: ignore[no-any-return]
+    out: Array = np.where(np.isfinite(w), w, np.where(w > 0, math.nan, -np.inf))
+    return out
 
 
 @dataclass(frozen=True)
@@ -107,7 +108,8 @@ class SweepResult:
     @property
     def all_passed(self) -> NDArray[np.bool_]:
         """Per sample: every requirement met."""
-        return self.passed.all(axis=1)  # type: ignore[no-any-return]
+        out: NDArray[np.bool_] = np.asarray(self.passed.all(axis=1), dtype=bool)
+        return out
 
     def success_rate(self) -> tuple[float, tuple[float, float]]:
         """(fraction of samples meeting every requirement, Wilson 95 % interval)."""

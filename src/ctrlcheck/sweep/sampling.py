@@ -47,12 +47,15 @@ class Draw:
             return self.lo + (self.hi - self.lo) * u
         if self.kind == "normal":
             lo, hi, m, s = self.lo, self.hi, self.a, self.b
-            x = truncnorm.ppf(u, (lo - m) / s, (hi - m) / s, loc=m, scale=s)
-            return np.clip(x, lo, hi)
+            x = np.asarray(truncnorm.ppf(u, (lo - m) / s, (hi - m) / s, loc=m, scale=s), float)
+            out: Array = np.clip(x, lo, hi)
+            return out
         if self.kind == "lognormal":
             llo, lhi, m, s = math.log(self.lo), math.log(self.hi), self.a, self.b
-            x = np.exp(truncnorm.ppf(u, (llo - m) / s, (lhi - m) / s, loc=m, scale=s))
-            return np.clip(x, self.lo, self.hi)
+            x = np.exp(np.asarray(truncnorm.ppf(u, (llo - m) / s, (lhi - m) / s, loc=m,
+                                                scale=s), float))
+            out = np.clip(x, self.lo, self.hi)
+            return out
         raise ValueError(f"unknown distribution {self.kind!r}")
 
     def describe(self) -> dict[str, object]:

@@ -378,6 +378,11 @@ def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = Non
         Threads or local worker processes (default: one per CPU).
     progress
         Called as ``progress(done, total, passed)`` after each chunk.
+
+    Returns
+    -------
+    tuple
+        The chunks' results in sample order, and how they ran (`Execution`).
     """
     w = workers or os.cpu_count() or 1
     if scheduler == "auto":

@@ -104,7 +104,25 @@ def select_requirements(spec: Spec, name: str, coordinates: tuple[str, ...],
                         limits: tuple[float, ...], *, degrees: bool, underactuated: bool,
                         constrained: bool, duration: float, linear: bool
                         ) -> tuple[Requirement, ...]:
-    """The requirements of controller ``name`` (see the module docstring)."""
+    """The requirements of controller ``name`` (see the module docstring).
+
+    Parameters
+    ----------
+    spec
+        The spec whose ``verify:`` thresholds apply.
+    name
+        The controller.
+    coordinates, inputs, stepped, limits
+        The plant's independent coordinates, inputs, which coordinates have a step
+        (nonzero q̃(0) or a sampled initial value) and the input limits.
+    degrees, underactuated, constrained, duration, linear
+        L2 in degrees (all revolute), a tilt check, a constraint-residual check, the
+        task's length T, and whether the linear certificate is checked.
+
+    Returns
+    -------
+    tuple of Requirement
+    """
     cands = _candidates(name, coordinates, inputs, stepped, limits, degrees=degrees,
                         underactuated=underactuated, constrained=constrained,
                         duration=duration, linear=linear)
@@ -133,7 +151,20 @@ def select_requirements(spec: Spec, name: str, coordinates: tuple[str, ...],
 
 def margins(reqs: tuple[Requirement, ...], measured: np.ndarray, bounds: np.ndarray
             ) -> tuple[np.ndarray, np.ndarray]:
-    """(margin, passed) per sample (rows) and requirement (columns); NaN never passes."""
+    """(margin, passed) per sample (rows) and requirement (columns); NaN never passes.
+
+    Parameters
+    ----------
+    reqs
+        The requirements (columns).
+    measured, bounds
+        Samples × requirements.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Signed margins (≥ 0 means met) and the boolean pass matrix.
+    """
     sense = np.array([r.sense == "<=" for r in reqs])
     tol = np.array([r.tolerance for r in reqs])
     m = np.where(sense, bounds - measured, measured - bounds)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -95,6 +96,9 @@ class SweepResult:
             "samples_per_s_excluding_startup": round(plan.samples / compute, 2)
             if compute > 0 else None,
             "processes": len({p.pid for p in parts}),
+            # throughput on a shared machine depends on what else runs there
+            "load_average_1min": round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg")
+            else None,
         }
         names = tuple(d.name for d in plan.parameters + plan.initial)
         return cls(plan, names, values, measured, bounds, m, ok, worst, timing)

@@ -74,8 +74,19 @@ def parameter_draws(spec: Spec, base: tuple[str, ...], *,
                     ) -> tuple[Draw, ...]:
     """The ranged base parameters in spec order, with their ``distribution:`` if any.
 
-    ``ranges`` replaces the spec's ranges (parameters not in it are not sampled); a
-    parameter's ``distribution:`` is kept and truncated to the new range.
+    Parameters
+    ----------
+    spec
+        The spec (its ``parameters:``).
+    base
+        The plant's base parameter names.
+    ranges
+        Replaces the spec's ranges (parameters not in it are not sampled); a
+        parameter's ``distribution:`` is kept and truncated to the new range.
+
+    Returns
+    -------
+    tuple of Draw
     """
     rng_map = dict(ranges) if ranges is not None else dict(spec.ranges)
     unknown = set(rng_map) - set(base)
@@ -128,7 +139,22 @@ def uniforms(seed: int, start: int, stop: int, width: int) -> Array:
 
 
 def draw(draws: tuple[Draw, ...], seed: int, start: int, stop: int) -> Array:
-    """The values of samples ``start .. stop − 1`` (rows) of every draw (columns)."""
+    """The values of samples ``start .. stop − 1`` (rows) of every draw (columns).
+
+    Parameters
+    ----------
+    draws
+        What is sampled, in column order (each column consumes one uniform per sample).
+    seed
+        The sweep's seed.
+    start, stop
+        Sample indices.
+
+    Returns
+    -------
+    numpy.ndarray
+        (stop − start) × len(draws) values.
+    """
     u = uniforms(seed, start, stop, len(draws))
     if not draws:
         return u

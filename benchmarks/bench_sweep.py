@@ -6,10 +6,12 @@ l ±10 %), initial tilt uniform in ±5° (the spec's ``task.initial_range``), 5 
 controller's 1 ms period (RK4, the substeps the step-halving search picks), each sample
 checked against the spec's simulate thresholds and its linear certificate.
 
-Rows (``SWEEP_N`` samples, default 10⁵; ``SWEEP_SCALING_N`` for the 1-worker run):
+Rows (``SWEEP_N`` samples, default 10⁵, 0 for the single-chunk rows only;
+``SWEEP_SCALING_N`` for the 1-worker runs):
 
 * one chunk in this thread: the per-core rate with no scheduler at all (with and
-  without the per-sample linear certificate);
+  without the per-sample linear certificate), and the best of several short chunks
+  (the least-interrupted one: what a core does when it is not shared);
 * threads (2): a thread pool in this process (the compiled runs release the GIL);
 * LocalCluster, 1 and 2 one-thread worker processes on 127.0.0.1: startup (spawning
   the workers, importing ctrlcheck, loading the cached compiled model) and the
@@ -36,11 +38,27 @@ sys.path.insert(0, str(ROOT / "src"))
 N = int(os.environ.get("SWEEP_N", "100000"))
 N_SCALING = int(os.environ.get("SWEEP_SCALING_N", str(max(N // 5, 1000))))
 SINGLE = 2000
+BEST_CHUNK, BEST_REPEAT = 200, 7
 
 
 def _load() -> str:
     a, b, c = os.getloadavg()
     return f"{a:.2f}, {b:.2f}, {c:.2f}"
+
+
+def _timed(run_chunk: Any, plan: Any, k: int) -> float:
+    t0 = time.perf_counter()
+    run_chunk(plan, 0, k)
+    return time.perf_counter() - t0
+
+
+def _table(rows: list[dict[str, Any]]) -> None:
+    print(f"\nload average after: {_load()}")
+    print(f"{'run':50s} {'samples':>8s} {'wall s':>8s} {'samples/s':>10s} {'startup s':>9s} "
+          f"{'sched. overhead s':>17s}")
+    for r in rows:
+        print(f"{r['run']:50s} {r['samples']:8d} {r['wall_s']:8.2f} {r['samples_per_s']:10.0f} "
+              f"{r['startup_s']:9.2f} {r['overhead_s']:17.2f}")
 
 
 def main() -> list[dict[str, Any]]:
@@ -69,6 +87,17 @@ def main() -> list[dict[str, Any]]:
                      "samples": SINGLE, "wall_s": dt, "samples_per_s": SINGLE / dt,
                      "startup_s": 0.0, "overhead_s": 0.0})
         print(rows[-1], flush=True)
+        # the least-interrupted of several short chunks: what one core does when it is
+        # not shared (timeit's "min" convention)
+        best = min(_timed(run_chunk, plan, BEST_CHUNK) for _ in range(BEST_REPEAT))
+        rows.append({"run": f"best of {BEST_REPEAT} chunks of {BEST_CHUNK}, this thread"
+                     + ("" if linear else ", no linear cert."), "samples": BEST_CHUNK,
+                     "wall_s": best, "samples_per_s": BEST_CHUNK / best, "startup_s": 0.0,
+                     "overhead_s": 0.0})
+        print(rows[-1], flush=True)
+    if N == 0:
+        _table(rows)
+        return rows
 
     summaries = {}
     for label, sched, workers, n in [("threads (2)", "threads", 2, N),
@@ -88,12 +117,7 @@ def main() -> list[dict[str, Any]]:
         s.pop("timing")
         summaries.setdefault(n, []).append(json.dumps(s, sort_keys=True))
 
-    print(f"\nload average after: {_load()}")
-    print(f"{'run':42s} {'samples':>8s} {'wall s':>8s} {'samples/s':>10s} {'startup s':>9s} "
-          f"{'sched. overhead s':>17s}")
-    for r in rows:
-        print(f"{r['run']:42s} {r['samples']:8d} {r['wall_s']:8.2f} {r['samples_per_s']:10.0f} "
-              f"{r['startup_s']:9.2f} {r['overhead_s']:17.2f}")
+    _table(rows)
     by = {r["run"]: r for r in rows}
     thr, clu = by["threads (2)"], by["LocalCluster, 2 workers"]
     ratio = clu["samples_per_s"] / thr["samples_per_s"]

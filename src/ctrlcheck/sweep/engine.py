@@ -128,26 +128,33 @@ def _stable(plant: Plant, spec: Spec, plan: SweepPlan, params: Array) -> Array:
     q, _, u_spec = operating_point(spec, plant, plan.point)
     order = [str(s) for s in plant.symbolic.params]
     cols = [order.index(d.name) for d in plan.parameters]
-    n = plant.n
+    n, m = plant.n, plant.m
     out = np.full(len(params), math.nan)
-    for b, row in enumerate(params):
-        p = plant.parameter_vector.copy()
-        p[cols] = row
+    P = np.tile(plant.parameter_vector, (len(params), 1))
+    P[:, cols] = params
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    B = np.zeros((2 * n, m))
+    for b in range(len(params)):
         # Plant.with_params(**values) without re-printing the sympy symbols per sample
         # (the numeric methods read only the parameter vector)
-        pl = replace(plant, _p=p)
+        pl = replace(plant, _p=P[b])
         try:
-            g, Bq = pl.g(q), pl.input_matrix(q)
+            # the reduced M̄, ḡ, Rᵀ E, Rᵀ diag(b) R of `Plant.M`, `.g`, ... with ρ(q) and
+            # R(ρ) computed once instead of once per quantity
+            rho = pl.solve_configuration(q)
+            R = pl.velocity_map(rho)
+            g = R.T @ pl.g_full(rho)
+            Bq = R.T @ pl.input_map_full()
             u = u_spec if u_spec is not None else np.linalg.lstsq(Bq, g, rcond=None)[0]
             scale = max(1.0, float(np.abs(g).max(initial=0.0)), float(np.abs(Bq).max()))
             if float(np.abs(Bq @ u - g).max(initial=0.0)) / scale > EQUILIBRIUM_TOL:
                 continue
-            Minv = np.linalg.inv(pl.M(q, with_actuators=True))
-            A = np.zeros((2 * n, 2 * n))
-            A[:n, n:] = np.eye(n)
-            A[n:, :n] = Minv @ pl.generalized_force_jacobian(q, u)
-            A[n:, n:] = -Minv @ pl.viscous_matrix(q)
-            B = np.zeros((2 * n, plant.m))
+            Minv = np.linalg.inv(R.T @ pl.M_full(rho, with_actuators=True) @ R)
+            Kq = (pl.generalized_force_jacobian(q, u) if plant.constrained
+                  else R.T @ (-pl.g_full_jacobian(rho)) @ R)
+            A[n:, :n] = Minv @ Kq
+            A[n:, n:] = -Minv @ (R.T @ np.diag(pl.friction["viscous"]) @ R)
             B[n:, :] = Minv @ Bq
             Kx = K
             if in_outputs:

@@ -29,6 +29,9 @@ notes:
 plant:
   kind: serial_dh
   gravity: [0, 0, -9.81]
+  # Corke's parameters lump link inertias (link 1 is [0, 0.35, 0] about its COM; link 3's
+  # principal moments 0.0125 + 0.066 < 0.086 are not those of one rigid body): kept as published
+  lumped_inertia: true
   joints:
     - name: q1
       type: revolute

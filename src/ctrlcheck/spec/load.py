@@ -775,13 +775,14 @@ class _Checker:
                 if lams[0] < -tol:
                     self.fail(base + ("inertia",), f"the inertia tensor must be positive "
                               f"semidefinite (smallest eigenvalue {lams[0]:g})", hint)
-                elif lams[0] + lams[1] < lams[2] - tol:
+                elif lams[0] + lams[1] < lams[2] - tol and not plant.lumped_inertia:
                     # principal moments of a rigid body: I1 + I2 >= I3 (each is a sum of
                     # two non-negative second moments of the mass distribution)
                     self.fail(base + ("inertia",), f"the principal moments "
                               f"{', '.join(f'{v:.6g}' for v in lams)} violate the triangle "
                               f"inequality ({lams[0]:.6g} + {lams[1]:.6g} < {lams[2]:.6g}); no "
-                              "rigid body has this inertia", hint)
+                              "rigid body has this inertia", hint + "; for published data with "
+                              "lumped link inertias set `plant.lumped_inertia: true`")
             dh = j.dh
             if j.type == "revolute" and dh.theta is not None:
                 self.fail(base + ("dh", "theta"), "a revolute joint's theta is the joint "

@@ -148,6 +148,10 @@ class SerialDHPlant(Strict):
     base: Transform | None = None
     tool: Payload | None = None
     backend: Literal["auto", "sympy", "pinocchio"] = "auto"
+    #: ``true`` for published parameter sets whose link inertias are lumped values rather than
+    #: those of one rigid body (Corke's Puma 560: link 1 [0, 0.35, 0], link 3 violates
+    #: I1 + I2 >= I3): the triangle inequality is then not enforced (positive semidefinite is).
+    lumped_inertia: bool = False
 
 
 class UrdfPlant(Strict):

@@ -21,12 +21,12 @@ plant:
       dh: {a: 0, alpha: 0}
       mass: m1
       com: [lc1, 0, 0]
-      inertia: [0.001, 0.002, I1, 0, 0, 0]
+      inertia: [0.016, 0.017, I1, 0, 0, 0]   # planar: only Izz enters M; Ixx + Iyy >= Izz (a rigid body)
       motor: {inertia: 1.5e-4, ratio: -40}
     - name: q2
       type: revolute
       dh: {a: l1, alpha: 0}
       mass: m2
       com: [lc2, 0, 0]
-      inertia: [0.001, 0.002, I2, 0, 0, 0]
+      inertia: [0.006, 0.007, I2, 0, 0, 0]
       motor: {inertia: 1.0e-4, ratio: 25}

@@ -90,7 +90,9 @@ class StateSpace:
         return np.eye(self.n), np.zeros((self.n, self.m)), self.states
 
     def in_output_coordinates(self) -> StateSpace:
-        """The same model in z = T x (Alvarado, Campa & Ollervides, eq. (14)); raises if not available."""
+        """The same model in z = T x (Alvarado, Campa & Ollervides, eq. (14)); raises if not
+        available.
+        """
         if self.T is None:
             raise LinearizationError("the spec's outputs do not form a change of coordinates "
                                      "(need one output per coordinate with ∂h/∂q invertible)")
@@ -100,7 +102,8 @@ class StateSpace:
                        C=C, D=np.zeros((self.n, self.m)), outputs=self.output_states,
                        x0=self.T @ self.x0 if self.x0.size else self.x0,
                        method=self.method + "; in output coordinates z = T x, T = diag(H, H), "
-                       "H = ∂h/∂q (Alvarado, Campa & Ollervides, eq. (14))", T=None, output_states=())
+                       "H = ∂h/∂q (Alvarado, Campa & Ollervides, eq. (14))", T=None,
+                       output_states=())
 
     def gain_in_states(self, K: Array, names: tuple[str, ...] | list[str] | None) -> Array:
         """Express a gain given over ``names`` (a permutation of these states or of the

@@ -1,6 +1,7 @@
 """``ctrlcheck bounds`` and ``ctrlcheck tune --method pid``: JSON, exit codes, ``--write``.
 
-Oracles: the pendulum of Pérez Méndez 2022, §2.7.1 (M = m lc² + I_r = 0.06 kg m², k_g = k' = m g lc),
+Oracles: the pendulum of Pérez Méndez 2022, §2.7.1 (M = m lc² + I_r = 0.06 kg m², k_g = k' = m
+g lc),
 the 2×2 M(q2) of the planar arm in closed form, and the conditions re-derived by hand:
 a tuned pendulum PID must satisfy (Kv + b) > Ki/Kp · M (the corrected (4.3) with a constant
 M) and kp q̃(0) + m g lc <= 0.9 τ_max.

@@ -10,7 +10,8 @@ Oracles, computed here with numpy:
   quadratic Lyapunov function, so the robust SDP must find one;
 * if the midpoint of two matrices is unstable, no common P exists (it would make the
   midpoint Hurwitz), so the robust certificate must not pass;
-* Pérez Méndez 2022, eq. (3.27): Q ≻ 0 iff λmin{Ki} > 0, λmin{Kv} > 0 and α < λmin{M}λmin{Kv}/λMax{M}².
+* Pérez Méndez 2022, eq. (3.27): Q ≻ 0 iff λmin{Ki} > 0, λmin{Kv} > 0 and α <
+λmin{M}λmin{Kv}/λMax{M}².
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""Alvarado, Campa & Ollervides, sec. III-A and IV: the five-bar mechanism, eqs. (1), (4)-(7), (11), (14).
+"""Alvarado, Campa & Ollervides, sec. III-A and IV: the five-bar mechanism, eqs. (1), (4)-(7),
+(11), (14).
 
 Alvarado, Campa & Ollervides, "Modelado y Control de un Mecanismo Tipo Péndulo
 Invertido Esférico" (Instituto Tecnológico de La Laguna). Plant:

@@ -1,4 +1,5 @@
-"""The inverted-pendulum family of Alvarado, Campa & Ollervides, sec. I, linearized about the upright.
+"""The inverted-pendulum family of Alvarado, Campa & Ollervides, sec. I, linearized about the
+upright.
 
 Specs (each names its source in ``references:``): cart-pole (Barto, Sutton &
 Anderson 1983), Furuta pendulum, inertia-wheel pendulum, pendubot, acrobot

@@ -163,7 +163,8 @@ def test_christoffel_closed_form_reproduces_2_125_2_126():
 
 
 def test_printed_C_of_2_128_does_not_reproduce_2_125():
-    """Misprint, Pérez Méndez 2022, eq. (2.128): printed C q̇ has +2h q̇1 q̇2 in row 1; (2.125) has −2h.
+    """Misprint, Pérez Méndez 2022, eq. (2.128): printed C q̇ has +2h q̇1 q̇2 in row 1;
+    (2.125) has −2h.
 
     The difference is exactly [4 h q̇1 q̇2, 0]; row 2 (h q̇1²) is right.
     """

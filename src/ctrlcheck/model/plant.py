@@ -12,7 +12,8 @@ is differenced numerically. The dependent coordinates are solved from γ = 0 by
 Newton's method from ``home``; a configuration where ∂γ/∂ρ_dependent is
 singular raises `ModelError` (never a NaN).
 
-Alvarado, Campa & Ollervides prints R(ρ) in eq. (6) (see tests/regression/test_alvarado_campa_ollervides_fivebar.py
+Alvarado, Campa & Ollervides prints R(ρ) in eq. (6) (see
+tests/regression/test_alvarado_campa_ollervides_fivebar.py
 for which printed entries agree with the derived one).
 """
 
@@ -349,12 +350,16 @@ class Plant:
 
     # ----- reduced model in q -----------------------------------------------------------
     def M(self, q: Any, *, with_actuators: bool = False) -> Array:
-        """Inertia matrix M̄(q) = Rᵀ M R (Alvarado, Campa & Ollervides, eq. (7)); + r²Jm with actuators (eq. (10))."""
+        """Inertia matrix M̄(q) = Rᵀ M R (Alvarado, Campa & Ollervides, eq. (7)); + r²Jm with
+        actuators (eq. (10)).
+        """
         rho, R = self._state(q)
         return R.T @ self.M_full(rho, with_actuators=with_actuators) @ R
 
     def C(self, q: Any, qd: Any) -> Array:
-        """Coriolis matrix C̄ = Rᵀ M Ṙ + Rᵀ C(ρ, ρ̇) R (Alvarado, Campa & Ollervides, eq. (7)); Christoffel form."""
+        """Coriolis matrix C̄ = Rᵀ M Ṙ + Rᵀ C(ρ, ρ̇) R (Alvarado, Campa & Ollervides, eq.
+        (7)); Christoffel form.
+        """
         qd = np.asarray(qd, dtype=float).reshape(-1)
         rho, R = self._state(q)
         rhod = R @ qd

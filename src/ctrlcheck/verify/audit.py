@@ -16,7 +16,8 @@ def audit_linear(derived: StateSpace, printed: StateSpace, *, rtol: float = 0.01
     States and inputs are matched by name (the printed model's order may differ).
     ``measured`` is |printed − derived| / max(|printed|, |derived|), bound ``rtol``;
     the details carry both values so a reader sees what is printed and what is right,
-    and ``printed_text`` (the spec's entry as written, e.g. ``b`` of Alvarado, Campa & Ollervides, eq. (12))
+    and ``printed_text`` (the spec's entry as written, e.g. ``b`` of Alvarado, Campa &
+    Ollervides, eq. (12))
     names the printed symbol in the result's equation.
     """
     missing = sorted(set(printed.states) - set(derived.states)) + \

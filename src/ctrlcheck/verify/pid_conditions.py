@@ -14,7 +14,8 @@ which the k_g terms of the thesis's conditions mean anything: with g(q)
 compensated exactly they vanish (k_g := 0 below). Every result says which
 variant it used (``details["variant"]``).
 
-**The local PID analysis, re-derived** (ref. [2], ch. 13; it is what Pérez Méndez 2022, §3.4.1-3.4.4 transcribes). Let ξ* = Ki⁻¹ g(q_d) (0 with gravity compensation),
+**The local PID analysis, re-derived** (ref. [2], ch. 13; it is what Pérez Méndez 2022,
+§3.4.1-3.4.4 transcribes). Let ξ* = Ki⁻¹ g(q_d) (0 with gravity compensation),
 z = ξ − ξ*, and the state x = (w, q̃, q̇) with **w = α z + q̃** (Pérez Méndez 2022 uses w
 in (3.20) without defining it). With K'v = Kv + B::
 
@@ -137,7 +138,8 @@ def hyperbolic_s(x: Any) -> Any:
 
 
 def hyperbolic_potential(x: Any, alpha: float) -> Any:
-    """∫₀ˣ s(α y) dy = (2/α) ln cosh(α x / 2), the potential of Kp s(α q̃) (cf. Pérez Méndez 2022, eq. (3.61)).
+    """∫₀ˣ s(α y) dy = (2/α) ln cosh(α x / 2), the potential of Kp s(α q̃) (cf. Pérez Méndez
+    2022, eq. (3.61)).
 
     Pérez Méndez 2022, eq. (3.61) prints ln(cosh(α q̃) + 1 − ln 2) without the factor 1/α (and
     with the ``− ln 2`` inside the logarithm); ln(1 + cosh αx) − ln 2 =
@@ -299,7 +301,9 @@ def _xi_star(plant: Plant, gains: Gains, q_d: Array) -> Array:
 
 
 def pid_torque(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
-    """τ of the controller at state x = (ξ, q, q̇) (Pérez Méndez 2022, eq. (3.43), (3.57), sec. 4.1)."""
+    """τ of the controller at state x = (ξ, q, q̇) (Pérez Méndez 2022, eq. (3.43), (3.57),
+    sec. 4.1).
+    """
     n = plant.n
     xi, q, qd = x[:n], x[n:2 * n], x[2 * n:]
     e = q_d - q
@@ -613,9 +617,9 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     det = _base_details(gains, cp, B)
     lkp = _lmin(gains.Kp)
 
-    # --- Kp condition: λmin{Kp} > k_g (Pérez Méndez 2022, eq. (3.41)/(4.2) corrected) ------------------
-    eq_kp = ("λmin{Kp} > k_g, Pérez Méndez 2022, eq. (4.2) (and (3.41)) with the inequality reversed; "
-             "k_g = 0 with gravity compensation")
+    # --- Kp condition: λmin{Kp} > k_g (Pérez Méndez 2022, eq. (3.41)/(4.2) corrected)
+    eq_kp = ("λmin{Kp} > k_g, Pérez Méndez 2022, eq. (4.2) (and (3.41)) with the inequality "
+             "reversed; k_g = 0 with gravity compensation")
     out.append(_decide(pre + "kp_condition", _Side(lkp, cp["k_g"]), _Side(lkp, co["k_g"]),
                        sense=">=", equation=eq_kp, tolerance=1e-12 * max(1.0, lkp),
                        details={**det, "lambda_min_Kp": lkp}))
@@ -666,8 +670,8 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
             return math.inf
         return lki_max / den * c["lambda_max_M"] ** 2 / c["lambda_min_M"]
 
-    eq_kv = ("λmin{Kv + B} > λmax{Ki}/(λmin{Kp} − k_g) · λ²max{M}/λmin{M}, Pérez Méndez 2022, eq. (4.3) "
-             "(= (3.42)) with the inequality reversed, equivalent to (3.30)")
+    eq_kv = ("λmin{Kv + B} > λmax{Ki}/(λmin{Kp} − k_g) · λ²max{M}/λmin{M}, "
+             "Pérez Méndez 2022, eq. (4.3) (= (3.42)) with the inequality reversed, equivalent to (3.30)")
     out.append(_decide(pre + "kv_condition", _Side(lkv, kv_bound(cp)), _Side(lkv, kv_bound(co)),
                        sense=">=", equation=eq_kv, tolerance=1e-12 * max(1.0, lkv),
                        details={**det, "lambda_min_Kv_plus_B": lkv, "lambda_max_Ki": lki_max,
@@ -726,7 +730,8 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
     e_p, e_o = eta_332(cp), eta_332(co)
     out.append(_decide(pre + "region_radius", _Side(e_p, 0.0), _Side(e_o, 0.0), sense=">=",
                        equation="η = (λmin{Kv + B}(λmin{Kp} − k_g)/λmax{Ki} − λmax{M})/k_C1 > 0, "
-                                "Pérez Méndez 2022, eqs. (3.31)-(3.32) (strict): V̇ <= 0 for ‖q̃‖ < η_α, "
+                                "Pérez Méndez 2022, eqs. (3.31)-(3.32) (strict): V̇ <= 0 "
+                                "for ‖q̃‖ < η_α, "
                                 "η_α → η as α → λmax{Ki}/(λmin{Kp} − k_g)",
                        tolerance=0.0,
                        details={**det, "eta": e_p, "eta_optimistic": e_o,
@@ -888,7 +893,8 @@ def check_spec_controllers(spec: Spec, plant: Plant, constants: Constants | None
     bad = actuation_problem(plant)
     if bad:
         return [CheckResult.inconclusive(f"pid.{n}.actuation", reason=bad,
-                                         equation="Pérez Méndez 2022, eq. (2.16): τ ∈ Rⁿ acts on every joint")
+                                         equation="Pérez Méndez 2022, eq. (2.16): τ ∈ Rⁿ acts on "
+                                                  "every joint")
                 for n in names]
     if constants is None:
         constants = (model_constants(plant, gap=gap) if _needs_constants(spec, names) else
@@ -934,7 +940,9 @@ from ctrlcheck.verify.registry import CheckContext, register  # noqa: E402
 
 @register("pid", applies=_applies, order=40)
 def pid_family(ctx: CheckContext) -> list[CheckResult]:
-    """Lyapunov tuning conditions of PD / PID / hyperbolic PID controllers (Pérez Méndez 2022, §3.4)."""
+    """Lyapunov tuning conditions of PD / PID / hyperbolic PID controllers (Pérez Méndez 2022,
+    §3.4).
+    """
     plant = ctx.model
     if not isinstance(plant, Plant):
         return []

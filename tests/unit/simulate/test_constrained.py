@@ -1,7 +1,9 @@
-"""The five-bar spherical pendulum (Alvarado, Campa & Ollervides): constrained dynamics in independent coordinates.
+"""The five-bar spherical pendulum (Alvarado, Campa & Ollervides): constrained dynamics in
+independent coordinates.
 
 The compiled kernel solves the dependent coordinates by Newton at every evaluation;
-the oracle is `Plant.forward_dynamics` (the numpy reduction of Alvarado, Campa & Ollervides, eqs. (6)-(7))
+the oracle is `Plant.forward_dynamics` (the numpy reduction of Alvarado, Campa & Ollervides,
+eqs. (6)-(7))
 integrated by scipy's DOP853 at a tight tolerance.
 """
 
@@ -66,7 +68,8 @@ def test_constraint_residual_and_energy(pendulum, free_fall) -> None:
 
 def test_output_coordinate_feedback_uses_the_nonlinear_output_map(pendulum) -> None:
     """The paper's PD is written over (x, y, δ, ε): the first command is −K (h(q0) − h(q*))
-    with the platform position from the five-bar's kinematics (Alvarado, Campa & Ollervides, sec. V)."""
+    with the platform position from the five-bar's kinematics (Alvarado, Campa & Ollervides,
+    sec. V)."""
     spec, plant = pendulum
     tr = simulate(plant, spec, "paper_pd", initial={"q1": 0.05, "q2": math.pi / 2 - 0.03,
                                                     "delta": 0.02, "eps": -0.01},

@@ -201,7 +201,9 @@ def test_velocity_filter_is_a_butterworth_low_pass() -> None:
 
 @given(x=st.floats(-30, 30))
 def test_hyperbolic_saturation_is_tanh_of_half_the_argument(x: float) -> None:
-    """Pérez Méndez 2022, eq. (3.57) writes s(x) = sinh x / (1 + cosh x); the kernel uses tanh(x/2)."""
+    """Pérez Méndez 2022, eq. (3.57) writes s(x) = sinh x / (1 + cosh x); the kernel uses
+    tanh(x/2).
+    """
     np.testing.assert_allclose(math.sinh(x) / (1 + math.cosh(x)), math.tanh(x / 2),
                                rtol=1e-12, atol=1e-15)
 

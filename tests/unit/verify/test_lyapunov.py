@@ -186,7 +186,7 @@ def test_saturated_scalar_ellipsoid_is_inside_the_region_of_attraction():
     assert cert is not None and cert["beta"] == beta
 
 
-# ----- Pérez Méndez 2022, eq. (3.27) ------------------------------------------------------------------------
+# ----- Pérez Méndez 2022, eq. (3.27)
 def test_pid_bound_matrix_closed_form():
     Q = L.pid_bound_matrix(np.diag([2.0, 3.0]), np.diag([4.0, 1.0]), 0.5, 1.0, 2.0)
     np.testing.assert_allclose(Q, [[1.0 / 0.25, 0, 0], [0, 2.0, -2.0], [0, -2.0, 2.0]])

@@ -399,7 +399,8 @@ def test_table_4_2_elbow_torque_at_t0_exceeds_its_limit(ch4):
 
 def test_assumed_masses_reproduce_the_measured_steady_state_torques(ch4):
     _spec, plant, _ = ch4
-    # Pérez Méndez 2022, sec. 4.2: τ_ss = [0, 12.5301, 0.7267] N m with the PD at q_d = [45, 45, 90] deg
+    # Pérez Méndez 2022, sec. 4.2: τ_ss = [0, 12.5301, 0.7267] N m with the PD at q_d =
+    # [45, 45, 90] deg
     np.testing.assert_allclose(plant.g(np.deg2rad([45, 45, 90])), [0, 12.5301, 0.7267],
                                rtol=1e-3, atol=1e-12)
 

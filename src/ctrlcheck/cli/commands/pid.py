@@ -126,7 +126,8 @@ def _pick_controller(spec: Spec, controller: str | None, write: bool) -> tuple[s
             return controller, "pid", True
         if isinstance(c, PIDTanh):
             raise SynthesisError(
-                f"controller {controller!r} is a hyperbolic PID: Pérez Méndez 2022, §3.5.2 proves no tuning "
+                f"controller {controller!r} is a hyperbolic PID: Pérez Méndez 2022, §3.5.2 "
+                "proves no tuning "
                 "condition for it (`ctrlcheck verify` shows why); tune a pd or pid controller")
         if not isinstance(c, PD | PID):
             raise UsageError(f"controller {controller!r} is a {c.kind}, not a pd or pid; use "
@@ -335,7 +336,9 @@ def register(app: typer.Typer) -> None:
                                            "and the guaranteed bound.")] = 1e-3,
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
     ) -> None:
-        """Certified model constants of Pérez Méndez 2022, §2.6 (λmin/λmax of M, k_C1, k_g, k', ...)."""
+        """Certified model constants of Pérez Méndez 2022, §2.6 (λmin/λmax of M, k_C1, k_g,
+        k', ...).
+        """
         run_bounds(spec_path, gap=gap, as_json=as_json)
 
 

@@ -9,9 +9,11 @@ result with its expected and actual outcome.
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import pkgutil
 import time
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +35,7 @@ from ctrlcheck.verify.outcome import (
 )
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
 from ctrlcheck.verify.result import CheckResult
+from ctrlcheck.verify.semantics import unmatched_keys, validate
 
 __all__ = ["Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations", "discover",
            "exit_code_of", "run", "versions"]
@@ -92,24 +95,46 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     ctx = CheckContext(spec)
     rec = RunRecord(str(spec_path), spec.sha256, spec.name, versions(), opts.command,
                     spec=spec, context=ctx)
-    for i, f in enumerate(fams):
-        if opts.progress:
-            opts.progress(f"{spec.name}: {f.name}", i, len(fams))
-        ctx.entries = entries_by_family[f.name]
-        try:
-            results = f.fn(ctx)
-        except SpecError:
-            raise
-        except (LinearizationError, ModelError, SolverError, PkgError) as exc:
-            rec.family_errors[f.name] = str(exc)
-            results = [CheckResult.inconclusive(
-                f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
-                equation=f"family {f.name!r} could not run")]
-        for r in results:
-            if opts.only and not any(_matches(r.check_id, p) for p in opts.only):
-                continue
-            rec.outcomes.append(_apply_entries(spec, r))
+    produced: list[str] = []
+    with warnings.catch_warnings(record=True) as caught:
+        # numerical warnings become part of the results of the family they occur in
+        warnings.simplefilter("always")
+        validate(ctx, families())  # strict: every semantic problem before computing
+        seen = 0
+        for i, f in enumerate(fams):
+            if opts.progress:
+                opts.progress(f"{spec.name}: {f.name}", i, len(fams))
+            ctx.entries = entries_by_family[f.name]
+            try:
+                results = f.fn(ctx)
+            except SpecError:
+                raise
+            except (LinearizationError, ModelError, SolverError, PkgError) as exc:
+                rec.family_errors[f.name] = str(exc)
+                results = [CheckResult.inconclusive(
+                    f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
+                    equation=f"family {f.name!r} could not run")]
+            if len(caught) > seen:
+                results = _with_warnings(results, caught[seen:])
+                seen = len(caught)
+            for r in results:
+                produced.append(r.check_id)
+                if opts.only and not any(_matches(r.check_id, p) for p in opts.only):
+                    continue
+                rec.outcomes.append(_apply_entries(spec, r))
+    unmatched = unmatched_keys(spec, produced,
+                               [f for f in fams if f.name not in rec.family_errors])
+    if unmatched:
+        raise SpecError(unmatched)
     if opts.progress:
         opts.progress(f"{spec.name}: done", len(fams), len(fams))
     rec.duration_s = time.perf_counter() - t0
     return rec
+
+
+def _with_warnings(results: list[CheckResult],
+                   caught: list[warnings.WarningMessage]) -> list[CheckResult]:
+    """Record the warnings a family raised in the details of its results."""
+    text = "; ".join(sorted({f"{w.category.__name__}: {w.message} ({Path(w.filename).name}:"
+                             f"{w.lineno})" for w in caught}))
+    return [dataclasses.replace(r, details={**r.details, "warnings": text}) for r in results]

@@ -76,9 +76,14 @@ def results_table(results: list[CheckResult], title: str | None = None,
 
 def print_json(data: Any) -> None:
     """Write JSON data to stdout (plain print, not rich, so it stays parseable)."""
+    print(json_text(data))
+
+
+def json_text(data: Any) -> str:
+    """JSON text of ``data`` (NaN as null, numpy values as numbers), indented, stable."""
     from ctrlcheck.verify.result import _jsonable
 
-    print(json.dumps(_jsonable(data), indent=2, allow_nan=False, default=_default))
+    return json.dumps(_jsonable(data), indent=2, allow_nan=False, default=_default)
 
 
 def _default(o: Any) -> Any:

@@ -40,7 +40,34 @@ def derive_plant(spec: Spec, *, use_cache: bool = True) -> Plant | LinearModel:
     plant = Plant.from_symbolic(spec.name, sym, spec.nominal)
     if plant.constrained:
         _check_home(spec, plant)
+    _check_regular(spec, plant)
     return plant
+
+
+def _check_regular(spec: Spec, plant: Plant) -> None:
+    """M(q) at home must be finite and positive definite (else nothing downstream can run)."""
+    import numpy as np
+
+    from ctrlcheck.errors import ModelError
+
+    try:
+        home = plant.home()
+        q = home[list(plant._indep_idx)] if plant.constrained else home
+        with np.errstate(all="ignore"):
+            M = np.asarray(plant.M(q), dtype=float)
+            g = np.asarray(plant.g(q), dtype=float)
+    except (ModelError, ArithmeticError, ValueError, np.linalg.LinAlgError):
+        return  # reported by the checks (e.g. a constrained home, already checked)
+    if not (np.isfinite(M).all() and np.isfinite(g).all()):
+        raise spec.error(("parameters",), "M(q) or g(q) at home is not finite in double "
+                         f"precision (largest |M| entry {np.nanmax(np.abs(M)):.3g})",
+                         "use SI units with moderate magnitudes (a parameter overflows)")
+    with np.errstate(all="ignore"):
+        eig = np.linalg.eigvalsh((M + M.T) / 2)
+    if not eig.min() > 1e-12 * max(1.0, float(np.abs(eig).max())):
+        raise spec.error(("plant",), f"the inertia matrix M(q) is singular at home (smallest "
+                         f"eigenvalue {eig.min():.3g}): the accelerations cannot be solved "
+                         "for there", "check the kinetic energy, or choose another home")
 
 
 def _check_home(spec: Spec, plant: Plant) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from typing import Any
@@ -25,11 +26,13 @@ def json_document(records: Sequence[RunRecord], *, command: str,
 
 
 def overall_exit_code(records: Sequence[RunRecord], errors: Sequence[Any] = ()) -> int:
-    """2 if a spec could not be read, else 1 if a check failed, else 3 if inconclusive, else 0."""
-    if errors:
-        return 2
-    codes = {r.exit_code for r in records}
-    for c in (1, 3):
+    """4 internal error, else 2 bad spec, else 1 a check failed, else 3 inconclusive, else 0.
+
+    An error is a dict with ``exit_code`` (default 2, a spec that could not be read).
+    """
+    codes = {int(e.get("exit_code", 2)) if isinstance(e, dict) else 2 for e in errors}
+    codes |= {r.exit_code for r in records}
+    for c in (4, 2, 1, 3):
         if c in codes:
             return c
     return 0
@@ -51,8 +54,8 @@ def junit_xml(records: Sequence[RunRecord], errors: Sequence[dict[str, str]] = (
     total = {"tests": 0, "failures": 0, "errors": 0, "skipped": 0}
     for rec in records:
         counts = {"tests": len(rec.outcomes), "failures": 0, "errors": 0, "skipped": 0}
-        suite = ET.SubElement(root, "testsuite", name=rec.spec_name,
-                              time=f"{rec.duration_s:.3f}")
+        # no time attribute: the XML is byte-identical for the same spec and versions
+        suite = ET.SubElement(root, "testsuite", name=rec.spec_name)
         props = ET.SubElement(suite, "properties")
         ET.SubElement(props, "property", name="file", value=rec.spec_path)
         ET.SubElement(props, "property", name="sha256", value=rec.spec_sha256)
@@ -85,15 +88,34 @@ def junit_xml(records: Sequence[RunRecord], errors: Sequence[dict[str, str]] = (
             suite.set(k, str(counts[k]))
             total[k] += counts[k]
     for e in errors:
+        internal = e.get("kind") == "internal"
         suite = ET.SubElement(root, "testsuite", name=e["spec"], tests="1", failures="0",
                               errors="1", skipped="0", time="0")
         case = ET.SubElement(suite, "testcase", classname=e["spec"], name="load", time="0")
-        err = ET.SubElement(case, "error", message="bad spec", type="SpecError")
-        err.text = e["error"]
+        err = ET.SubElement(case, "error", message="internal error" if internal else "bad spec",
+                            type="InternalError" if internal else "SpecError")
+        err.text = e["error"] + (f"\n{e['traceback']}" if e.get("traceback") else "")
         total["tests"] += 1
         total["errors"] += 1
     for k, v in total.items():
         root.set(k, str(v))
+    _escape_control(root)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") \
         + "\n"
+
+
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]")
+
+
+def _escape_control(root: ET.Element) -> None:
+    r"""Show control characters (not allowed in XML 1.0) as ``\x1b`` escapes, in place."""
+
+    def esc(text: str) -> str:
+        return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
+
+    for el in root.iter():
+        if el.text:
+            el.text = esc(el.text)
+        for k, v in el.attrib.items():
+            el.set(k, esc(v))

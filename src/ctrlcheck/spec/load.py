@@ -20,7 +20,7 @@ import yaml
 from pydantic import ValidationError
 
 from ctrlcheck.errors import ExprError, SpecError, SpecIssue
-from ctrlcheck.spec.expr import parse_expr
+from ctrlcheck.spec.expr import FUNCTIONS, parse_expr
 from ctrlcheck.spec.schema import (
     DCMotor,
     LagrangianPlant,
@@ -275,6 +275,12 @@ def _resolve_parameters(model: SpecModel, text: str, path: Path, locations: Loca
         if name in reserved:
             line, col = loc(ppath)
             issues.append(SpecIssue(str(path), ppath, line, col, f"{name!r} is a reserved name"))
+            continue
+        if name in FUNCTIONS:  # would shadow the function in every expression (and crash)
+            line, col = loc(ppath)
+            issues.append(SpecIssue(str(path), ppath, line, col,
+                                    f"{name!r} is the name of a function of the expression "
+                                    "language", f"rename the parameter (e.g. {name}_)"))
             continue
         value_raw = raw.value if isinstance(raw, UncertainParameter) else raw
         vpath = ppath + (("value",) if isinstance(raw, UncertainParameter) else ())

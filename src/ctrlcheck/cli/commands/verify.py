@@ -1,22 +1,36 @@
-"""``ctrlcheck verify``: every check of every spec, for CI (exit code says pass/fail)."""
+"""``ctrlcheck verify``: every check of every spec, for CI (exit code says pass/fail).
+
+Output is made for CI logs (docs/ci.md): one line per spec the moment it is
+done, in input order (with ``--jobs N`` the specs run in N worker processes and
+a finished spec is printed as soon as every spec before it is printed), each
+failed, unexpectedly passing or inconclusive check with its measured value,
+bound, margin and equation, then the list of what failed and a summary.
+"""
 
 from __future__ import annotations
 
-import json
+import os
 import shlex
 import sys
+import time
+from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
-from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import atomic_write, handles_errors
-from ctrlcheck.errors import PkgError, SpecError
-from ctrlcheck.pipeline import RunOptions, RunRecord, Status, run
-from ctrlcheck.report.documents import json_document, junit_xml, overall_exit_code
-from ctrlcheck.spec import iter_spec_files
+from ctrlcheck.cli.verify_run import EXIT_INTERNAL, SpecRun, printable, run_one
+from ctrlcheck.errors import SpecError, UsageError
+from ctrlcheck.spec.load import iter_spec_files
+
+
+class Format(StrEnum):
+    """How problems are printed."""
+
+    TEXT = "text"
+    GITHUB = "github"
 
 
 def register(app: typer.Typer) -> None:
@@ -34,87 +48,272 @@ def register(app: typer.Typer) -> None:
             "--report", help="Also write an HTML and Markdown report per spec here.")] = None,
         only: Annotated[list[str] | None, typer.Option(
             "--only", help="Run only checks whose id matches this glob (repeatable), "
-            "e.g. 'model.*' or 'closed_loop.lqr.*'.")] = None,
+            "e.g. 'model.*' or 'closed_loop.lqr.*'; a pattern matching no check is an "
+            "error (exit 2).")] = None,
+        jobs: Annotated[int | None, typer.Option(
+            "--jobs", "-j", min=1, help="Specs run in this many processes (default: the "
+            "number of cores); output order stays the input order.")] = None,
+        verbose: Annotated[bool, typer.Option(
+            "--verbose", "-v", help="Print the full table of every spec.")] = False,
+        quiet: Annotated[bool, typer.Option(
+            "--quiet", "-q", help="Print only the final list of problems and the summary.")
+        ] = False,
+        exitfirst: Annotated[bool, typer.Option(
+            "--exitfirst", "-x", help="Stop after the first spec that fails the run.")] = False,
+        fmt: Annotated[Format, typer.Option(
+            "--format", help="'github': also emit GitHub Actions annotations at the spec line "
+            "of each problem.")] = Format.TEXT,
     ) -> None:
         """Run every check each spec declares (and the default checks of its kind)."""
-        files = list(iter_spec_files(paths))
+        t0 = time.perf_counter()
         missing = [p for p in paths if not p.exists()]
+        files = [] if missing else list(iter_spec_files(paths))
         if missing or not files:
             raise SpecError.single(", ".join(map(str, missing or paths)), (),
                                    "no such file or folder" if missing else "no spec files found")
+        patterns = tuple(only or ())
+        if patterns:
+            _check_patterns(patterns)
         command = " ".join(shlex.quote(a) for a in ["ctrlcheck", *sys.argv[1:]])
-        records: list[RunRecord] = []
-        errors: list[dict[str, str]] = []
-        with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
-                      console=console.err, transient=True,
-                      disable=not console.err.is_terminal) as progress:
-            task = progress.add_task("verifying", total=len(files))
+        from ctrlcheck.cli.app import DEBUG
 
-            def tick(text: str, i: int, n: int) -> None:
-                progress.update(task, description=text)
-
-            for f in files:
-                try:
-                    rec = run(f, RunOptions(only=tuple(only or ()), command=command,
-                                            progress=tick))
-                except PkgError as exc:
-                    console.err.print(f"error: {exc}".replace("\n", "\n       "))
-                    errors.append({"spec": str(f), "error": str(exc)})
-                    progress.advance(task)
-                    continue
-                records.append(rec)
-                progress.advance(task)
-        doc = json_document(records, command=command, errors=errors)
-        to_stdout_json = json_out is not None and str(json_out) == "-"
-        if not to_stdout_json:
-            for rec in records:
-                title = (f"{rec.spec_path} ({rec.spec_name}, sha256 {rec.spec_sha256[:12]}, "
-                         f"{rec.duration_s:.2f} s)")
-                console.out.print(console.results_table([o.result for o in rec.outcomes],
-                                                        title=title,
-                                                        statuses=[o for o in rec.outcomes]))
-                for o in rec.outcomes:
-                    if o.status is Status.XPASS:
-                        console.err.print(f"{rec.spec_path}: {o.result.check_id} was expected "
-                                          "to fail and now passes: remove `expect: fail` from "
-                                          "its verify: entry")
-                    elif o.status is Status.FAILED:
-                        console.err.print(f"{rec.spec_path}: FAILED {o.result.check_id}: "
-                                          f"measured {console.fmt(o.result.measured)} "
-                                          f"{o.result.sense} {console.fmt(o.result.bound)} "
-                                          f"[{o.result.equation}]")
-            c = {s: sum(r.counts()[s] for r in records) for s in records[0].counts()} \
-                if records else {}
-            console.err.print(
-                f"{len(records)} spec(s), {sum(c.values())} checks: {c.get('ok', 0)} ok, "
-                f"{c.get('failed', 0)} failed, {c.get('xfail', 0)} documented failures, "
-                f"{c.get('xpass', 0)} documented failures now passing, "
-                f"{c.get('inconclusive', 0)} inconclusive; {len(errors)} bad spec(s)")
-        if json_out is not None:
-            from ctrlcheck.verify.result import _jsonable
-
-            text = json.dumps(_jsonable(doc), indent=2, allow_nan=False, default=_default)
-            if to_stdout_json:
-                print(text)
-            else:
-                atomic_write(json_out, text + "\n")
-        if junit_out is not None:
-            atomic_write(junit_out, junit_xml(records, errors))
-        if report_dir is not None:
-            from ctrlcheck.cli.commands.report import write_reports
-
-            for rec in records:
-                write_reports(rec, report_dir, formats=("html", "md"))
-        code = overall_exit_code(records, errors)
+        log = _Log(verbose=verbose, quiet=quiet, github=fmt is Format.GITHUB, debug=DEBUG,
+                   tables=not (json_out is not None and str(json_out) == "-"))
+        n_jobs = min(jobs or os.cpu_count() or 1, len(files))
+        runs: list[SpecRun] = []
+        for r in _run_all(files, patterns, command, report_dir, n_jobs):
+            runs.append(r)
+            log.spec(r)
+            if exitfirst and _code([r]) != 0:
+                break
+        records = [r.record for r in runs if r.record is not None]
+        errors = [r.error_dict() for r in runs if r.error is not None]
+        unmatched = [p for p in patterns if records and not any(
+            _matches_any(o.result.check_id, p) for rec in records for o in rec.outcomes)]
+        if unmatched:
+            errors += [{"spec": "--only", "error": f"--only {p!r} matches no check of any spec",
+                        "kind": "usage", "exit_code": 2} for p in unmatched]
+        _write_outputs(records, errors, command=command, json_out=json_out,
+                       junit_out=junit_out, elapsed=time.perf_counter() - t0)
+        log.summary(runs, unmatched, not_run=len(files) - len(runs),
+                    elapsed=time.perf_counter() - t0)
+        code = _code(runs, usage=bool(unmatched))
         if code:
             raise typer.Exit(code=code)
 
 
-def _default(o: object) -> object:
-    import numpy as np
+def _matches_any(check_id: str, pattern: str) -> bool:
+    from ctrlcheck.verify.semantics import id_matches
 
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.generic):
-        return o.item()
-    raise TypeError(type(o).__name__)
+    return id_matches(check_id, pattern)
+
+
+def _check_patterns(patterns: tuple[str, ...]) -> None:
+    """An ``--only`` pattern no check family can produce is a usage error (before running)."""
+    from ctrlcheck.pipeline import discover
+    from ctrlcheck.verify.registry import families
+    from ctrlcheck.verify.semantics import key_families
+
+    discover()
+    fams = families()
+    bad = [p for p in patterns if not key_families(p, fams)]
+    if bad:
+        raise UsageError(f"--only {printable(bad[0])!r} matches no check: check ids start "
+                         f"with {', '.join(f.name + '.' for f in fams)}")
+
+
+def _run_all(files: list[Path], only: tuple[str, ...], command: str,
+             report_dir: Path | None, jobs: int) -> Any:
+    """Yield each spec's `SpecRun` in input order, as soon as it and all before it are done."""
+    rdir = None if report_dir is None else str(report_dir)
+    if jobs <= 1:
+        for i, f in enumerate(files):
+            yield run_one(i, str(f), only, command, rdir)
+        return
+    import multiprocessing
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    ctxt = multiprocessing.get_context("forkserver")
+    # the forkserver imports the pipeline once; each worker forks from it (copy-on-write)
+    ctxt.set_forkserver_preload(["ctrlcheck.pipeline", "ctrlcheck.cli.verify_run"])
+    done: dict[int, SpecRun] = {}
+    nxt = 0
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=ctxt) as pool:
+        futures = {pool.submit(run_one, i, str(f), only, command, rdir): i
+                   for i, f in enumerate(files)}
+        pending = set(futures)
+        try:
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    i = futures[fut]
+                    try:
+                        done[i] = fut.result()
+                    except BrokenProcessPool as exc:  # the worker died (killed, segfault)
+                        done[i] = SpecRun(i, str(files[i]), kind="internal",
+                                          exit_code=EXIT_INTERNAL,
+                                          error=f"internal error: the worker process running "
+                                          f"this spec died ({exc})")
+                while nxt in done:
+                    yield done.pop(nxt)
+                    nxt += 1
+        finally:  # -x stops early: do not wait for the rest
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _code(runs: list[SpecRun], *, usage: bool = False) -> int:
+    """4 internal error, else 2 bad spec/usage, else 1 a check failed, else 3, else 0."""
+    codes = {r.exit_code for r in runs if r.error is not None}
+    codes |= {r.record.exit_code for r in runs if r.record is not None}
+    if usage:
+        codes.add(2)
+    for c in (EXIT_INTERNAL, 2, 1, 3):
+        if c in codes:
+            return c
+    return max(codes, default=0)
+
+
+def _write_outputs(records: list[Any], errors: list[dict[str, Any]], *, command: str,
+                   json_out: Path | None, junit_out: Path | None, elapsed: float) -> None:
+    """The JSON document and JUnit XML, always written (atomically), whatever failed."""
+    from ctrlcheck.report.documents import json_document, junit_xml
+
+    if json_out is not None:
+        doc = json_document(records, command=command, errors=errors)
+        doc["timing"] = {"elapsed_s": round(elapsed, 3)}
+        text = console.json_text(doc)
+        if str(json_out) == "-":
+            print(text)
+        else:
+            atomic_write(json_out, text + "\n")
+    if junit_out is not None:
+        atomic_write(junit_out, junit_xml(records, errors))
+
+
+def _gh(text: str, *, prop: bool = False) -> str:
+    """Escape data (and property values) of a GitHub Actions workflow command."""
+    text = text.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    if prop:
+        text = text.replace(":", "%3A").replace(",", "%2C")
+    return text
+
+
+class _Log:
+    """What ``verify`` prints: per-spec lines, problems, the final list and the summary."""
+
+    def __init__(self, *, verbose: bool, quiet: bool, github: bool, debug: bool, tables: bool):
+        self.verbose, self.quiet, self.github, self.debug = verbose, quiet, github, debug
+        self.tables = tables
+        self.problems: list[str] = []
+
+    def _err(self, text: str) -> None:
+        console.err.print(printable(text), soft_wrap=True)
+        sys.stderr.flush()
+
+    def _annotate(self, level: str, file: str, line: int | None, title: str, msg: str) -> None:
+        if not self.github:
+            return
+        props = ([f"file={_gh(file, prop=True)}"] if file else []) + \
+            ([f"line={line}"] if file and line else []) + \
+            [f"title={_gh(printable(title), prop=True)}"]
+        # workflow commands are read from stdout (stderr when stdout carries the JSON)
+        print(f"::{level} {','.join(props)}::{_gh(printable(msg))}", flush=True,
+              file=sys.stdout if self.tables else sys.stderr)
+
+    def spec(self, r: SpecRun) -> None:
+        """Everything about one finished spec."""
+        if r.error is not None:
+            label = "INTERNAL ERROR" if r.kind == "internal" else "ERROR"
+            self.problems.append(f"{r.path}: {label}: {r.error.splitlines()[0]}")
+            if not self.quiet:
+                self._err(f"{label:<6} {r.path} ({r.duration_s:.1f} s)")
+                self._err("  " + r.error.replace("\n", "\n  "))
+                if r.traceback:
+                    self._err("  " + (r.traceback.rstrip().replace("\n", "\n  ") if self.debug
+                                      else "(run with --debug for the traceback)"))
+            for file, line, msg in r.issues or [(r.path, None, r.error)]:
+                self._annotate("error", file, line, f"ctrlcheck: {label.lower()}", msg)
+            return
+        rec = r.record
+        c = _counts(rec)
+        verdict = {0: "ok", 1: "FAILED", 3: "INCONCLUSIVE"}.get(rec.exit_code, "FAILED")
+        if not self.quiet:
+            self._err(f"{verdict:<6} {r.path}: {_count_text(c)} ({rec.duration_s:.1f} s)")
+        if self.verbose and self.tables:
+            title = (f"{rec.spec_path} ({rec.spec_name}, sha256 {rec.spec_sha256[:12]}, "
+                     f"{rec.duration_s:.2f} s)")
+            console.out.print(console.results_table([o.result for o in rec.outcomes],
+                                                    title=printable(title),
+                                                    statuses=list(rec.outcomes)))
+        for o in rec.outcomes:
+            st = o.status.value
+            if st not in ("failed", "xpass", "inconclusive"):
+                continue
+            res = o.result
+            what = {"failed": "FAILED", "xpass": "XPASS", "inconclusive": "INCONCLUSIVE"}[st]
+            msg = (f"measured {console.fmt(res.measured)} {res.sense} bound "
+                   f"{console.fmt(res.bound)}, margin {console.fmt(res.margin)} "
+                   f"[{res.equation}]")
+            if st == "xpass":
+                msg += ("; was expected to fail and now passes: remove `expect: fail` from its "
+                        "verify: entry")
+            elif st == "inconclusive" and "reason" in res.details:
+                msg += f"; {res.details['reason']}"
+            if "warnings" in res.details:
+                msg += f"; warnings: {res.details['warnings']}"
+            line = f"{what} {res.check_id}: {msg}"
+            if st != "inconclusive":
+                self.problems.append(f"{rec.spec_path}: {line}")
+            if not self.quiet:
+                self._err("  " + line)
+            self._annotate("warning" if st == "inconclusive" else "error", rec.spec_path,
+                           r.lines.get(res.check_id), f"{what} {res.check_id}", msg)
+
+    def summary(self, runs: list[SpecRun], unmatched: list[str], *, not_run: int,
+                elapsed: float) -> None:
+        """The final list of problems and one summary line."""
+        for p in unmatched:
+            self.problems.append(f"--only {p!r} matches no check of any spec")
+        if self.problems:
+            self._err(f"{len(self.problems)} problem(s):")
+            for p in self.problems:
+                self._err("  " + p)
+        total: dict[str, int] = {}
+        for r in runs:
+            if r.record is not None:
+                for k, v in _counts(r.record).items():
+                    total[k] = total.get(k, 0) + v
+        errors = sum(r.kind != "internal" and r.error is not None for r in runs)
+        internal = sum(r.kind == "internal" for r in runs)
+        text = (f"{len(runs)} spec(s), {sum(total.values())} checks: {_count_text(total)}; "
+                f"{errors} bad spec(s)")
+        if internal:
+            text += f", {internal} internal error(s)"
+        if not_run:
+            text += f"; {not_run} spec(s) not run (--exitfirst)"
+        self._err(f"{text}; {elapsed:.1f} s")
+        if self.github:
+            self._annotate("notice", "", None, "ctrlcheck", text)
+
+
+def _counts(rec: Any) -> dict[str, int]:
+    """Per status, with passes and expected-inconclusive results apart."""
+    c = {"passed": 0, "failed": 0, "xfail": 0, "xpass": 0, "inconclusive": 0,
+         "expected inconclusive": 0}
+    for o in rec.outcomes:
+        st = o.status.value
+        if st == "ok":
+            c["expected inconclusive" if o.result.verdict.value == "inconclusive"
+              else "passed"] += 1
+        else:
+            c[st] += 1
+    return c
+
+
+def _count_text(c: dict[str, int]) -> str:
+    return (f"{c.get('passed', 0)} passed, {c.get('failed', 0)} failed, "
+            f"{c.get('xfail', 0)} documented failures, "
+            f"{c.get('xpass', 0)} documented failures now passing, "
+            f"{c.get('inconclusive', 0)} inconclusive, "
+            f"{c.get('expected inconclusive', 0)} inconclusive as documented")

@@ -1,17 +1,33 @@
-# .github/workflows/ctrlcheck.yml: verify every plant spec on each push.
-# Exit codes: 0 pass, 1 a check failed, 2 bad spec, 3 inconclusive.
+# .github/workflows/ctrlcheck.yml: verify every plant spec on each push (docs/ci.md).
+# Exit codes: 0 pass, 1 a check failed, 2 bad spec or usage, 3 inconclusive, 4 internal error.
 name: ctrlcheck
 on: [push, pull_request]
 jobs:
   verify:
     runs-on: ubuntu-latest
+    env:
+      # where ctrlcheck comes from: "." when this workflow lives in the ctrlcheck repository,
+      # else a pinned commit of it, e.g. git+https://github.com/OWNER/ctrlcheck@<commit sha>
+      CTRLCHECK_SOURCE: "."
     steps:
       - uses: actions/checkout@v4
       - uses: actions/setup-python@v5
         with:
           python-version: "3.11"
-      - run: pip install ctrlcheck  # or: pip install -e . in this repository
-      - run: ctrlcheck verify specs/ --junit ctrlcheck-junit.xml --json ctrlcheck.json --report reports/
+          cache: pip
+      - name: Install ctrlcheck
+        run: python -m pip install "$CTRLCHECK_SOURCE"
+      - name: ctrlcheck version (model cache key)
+        id: ctrlcheck
+        run: echo "version=$(ctrlcheck --version | cut -d' ' -f2)" >> "$GITHUB_OUTPUT"
+      - name: Cache derived models and compiled simulators
+        uses: actions/cache@v4
+        with:
+          path: ~/.cache/ctrlcheck
+          key: ctrlcheck-${{ steps.ctrlcheck.outputs.version }}-${{ runner.os }}-${{ hashFiles('specs/**') }}
+          restore-keys: ctrlcheck-${{ steps.ctrlcheck.outputs.version }}-${{ runner.os }}-
+      - name: Verify the specs
+        run: ctrlcheck verify specs/ --format github --junit ctrlcheck-junit.xml --json ctrlcheck.json --report reports/
       - uses: actions/upload-artifact@v4
         if: always()
         with:

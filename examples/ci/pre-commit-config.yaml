@@ -1,9 +1,9 @@
-# .pre-commit-config.yaml: run `ctrlcheck verify` on the specs a commit changes.
+# .pre-commit-config.yaml of a repository that keeps plant specs in specs/.
+# Validates the specs a commit changes (schema, semantics, model checks: a few seconds per
+# spec); the full `ctrlcheck verify` belongs in CI (github-actions.yml).
 repos:
-  - repo: local
+  - repo: https://github.com/OWNER/ctrlcheck   # the ctrlcheck repository
+    rev: 0123456789abcdef0123456789abcdef01234567  # pin a commit (or a tag)
     hooks:
-      - id: ctrlcheck-verify
-        name: ctrlcheck verify
-        entry: ctrlcheck verify
-        language: system
+      - id: ctrlcheck-check-spec
         files: ^specs/.*\.ya?ml$

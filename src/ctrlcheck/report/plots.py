@@ -12,12 +12,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-plt.rcParams.update({"svg.fonttype": "none", "font.size": 9, "figure.dpi": 96})
+# fixed hash salt (element ids) and no date: the same data gives byte-identical SVG
+plt.rcParams.update({"svg.fonttype": "none", "font.size": 9, "figure.dpi": 96,
+                     "svg.hashsalt": "ctrlcheck"})
 
 
 def _svg(fig: Any) -> str:
     buf = io.StringIO()
-    fig.savefig(buf, format="svg", bbox_inches="tight")
+    fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
     plt.close(fig)
     text = buf.getvalue()
     start = text.find("<svg")

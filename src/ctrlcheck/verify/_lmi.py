@@ -515,6 +515,12 @@ def saturated_ellipsoid(A: Array, B: Array, K: Array, u0: Array, directions: Arr
     Pv = Sinv @ ((Pz + Pz.T) / 2) @ Sinv
     G = np.asarray(Y.value) @ Pz @ Sinv  # G_z z = G_z S⁻¹ x
     sv = np.asarray(s.value, dtype=float).reshape(-1)
-    T = 1.0 / np.maximum(sv, 1e-300)
+    if not (np.all(np.isfinite(sv)) and sv.min() > 1e-9 * max(1.0, float(np.abs(sv).max()))):
+        # T = S⁻¹ does not exist (a solver answer with s ≈ 0, e.g. SCS after Clarabel
+        # failed): there is no sector multiplier to re-check, so no candidate
+        return LMISolution(None, np.nan, status, label, t_build, dt, 1,
+                           {"reason": f"the sector multiplier S = diag(s) is singular "
+                            f"(min s = {sv.min():.3g}; solver status {status.value})"})
+    T = 1.0 / sv
     return LMISolution(Pv, float(gamma.value), status, label, t_build, dt, 1,
                        {"G": G, "T": T, "W": Wv, "state_scaling": scale})

@@ -788,7 +788,7 @@ def certified_bounds(
     names: Sequence[str] | None = None,
     progress: ProgressFn | None = None,
     max_nodes: int = 400_000,
-    time_limit: float | None = 120.0,
+    time_limit: float | None = None,
 ) -> ModelBounds:
     """Certified model constants of Pérez Méndez 2022, §2.6 (see the module docstring).
 
@@ -807,7 +807,9 @@ def certified_bounds(
         is refined.
     max_nodes, time_limit
         Budget per constant; when it runs out the achieved gap is reported with
-        ``converged = False`` (the bounds are still valid).
+        ``converged = False`` (the bounds are still valid). The default budget is work
+        (boxes) only, so the result does not depend on the machine's load; a time limit
+        in seconds makes it load-dependent.
 
     Returns
     -------
@@ -853,7 +855,7 @@ def certified_bounds(
 
 
 def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
-                time_limit: float | None = 30.0) -> list[ConstantBound]:
+                time_limit: float | None = None) -> list[ConstantBound]:
     """sup_q |g_i(q)| for each coordinate i (the largest gravity torque on joint i).
 
     Same certified branch and bound as `certified_bounds` (a bound on each entry

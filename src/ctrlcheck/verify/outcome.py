@@ -18,6 +18,10 @@ from ctrlcheck.spec import Spec
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import CheckResult, Verdict
 
+#: detail keys holding wall times [s]: reported in a ``timing`` block, apart from the results
+TIMING_DETAILS = frozenset({"construction_time", "elapsed", "linearization_time", "simulate_s",
+                            "solve_time", "total_time"})
+
 
 class Status(StrEnum):
     """Outcome of a result once the spec's expectation is applied."""
@@ -39,11 +43,19 @@ class Outcome:
     note: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON form: the result's fields plus ``expect``, ``status`` and ``note``."""
+        """JSON form: the result's fields plus ``expect``, ``status`` and ``note``.
+
+        Wall times found in the details (`TIMING_DETAILS`) move to a ``timing`` block, so
+        that everything outside ``timing`` is byte-identical for the same spec and versions.
+        """
         d = self.result.to_dict()
+        details = d.get("details") or {}
+        timing = {k: details.pop(k) for k in list(details) if k in TIMING_DETAILS}
         d.update({"expect": self.expect, "status": self.status.value})
         if self.note:
             d["note"] = self.note
+        if timing:
+            d["timing"] = timing
         return d
 
 
@@ -77,9 +89,9 @@ class RunRecord:
     def to_dict(self) -> dict[str, Any]:
         """JSON form of the run."""
         return {"spec": self.spec_path, "name": self.spec_name, "sha256": self.spec_sha256,
-                "duration_s": round(self.duration_s, 4), "counts": self.counts(),
-                "exit_code": self.exit_code,
-                "results": [o.to_dict() for o in self.outcomes]}
+                "counts": self.counts(), "exit_code": self.exit_code,
+                "results": [o.to_dict() for o in self.outcomes],
+                "timing": {"duration_s": round(self.duration_s, 4)}}
 
 
 def versions() -> dict[str, str]:

@@ -14,7 +14,7 @@ from ctrlcheck.cli import console
 from ctrlcheck.cli.common import handles_errors, matrix_list, parse_assignments
 from ctrlcheck.errors import PkgError, SpecError
 from ctrlcheck.model import LinearModel, Plant, derive_plant
-from ctrlcheck.spec import iter_spec_files, load_spec
+from ctrlcheck.spec import Spec, iter_spec_files, load_spec
 from ctrlcheck.verify.model_checks import check_model
 from ctrlcheck.verify.outcome import Outcome, apply_expectations, exit_code_of
 
@@ -160,6 +160,7 @@ def register(app: typer.Typer) -> None:
             try:
                 spec = load_spec(f)
                 plant = derive_plant(spec)
+                _validate(spec, plant)  # everything `verify` would reject before computing
                 results = [] if isinstance(plant, LinearModel) else check_model(
                     plant, samples=samples)
             except PkgError as exc:
@@ -185,3 +186,15 @@ def register(app: typer.Typer) -> None:
         code = exit_code_of(all_outcomes)
         if code:
             raise typer.Exit(code=code)
+
+
+def _validate(spec: Spec, plant: Plant | LinearModel) -> None:
+    """The semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
+    from ctrlcheck.pipeline import discover
+    from ctrlcheck.verify.registry import CheckContext, families
+    from ctrlcheck.verify.semantics import validate
+
+    discover()  # the check families say which verify: keys can match
+    ctx = CheckContext(spec)
+    ctx.__dict__["model"] = plant  # the cached_property, already derived
+    validate(ctx, families())

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -19,6 +20,18 @@ P = ParamSpec("P")
 T = TypeVar("T")
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+
+
+def printable(text: str) -> str:
+    r"""``text`` with control characters (ESC, NUL, ...) shown as ``\x1b`` escapes.
+
+    Spec text (keys, names) reaches the terminal through this, so a key holding an escape
+    sequence cannot restyle the terminal, whether or not colour is on.
+    """
+    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
+
+
 def handles_errors(fn: Callable[P, T]) -> Callable[P, T]:
     """Report `PkgError` on stderr (one paragraph per problem) and exit with its code."""
 
@@ -30,8 +43,9 @@ def handles_errors(fn: Callable[P, T]) -> Callable[P, T]:
         try:
             return fn(*args, **kwargs)
         except PkgError as exc:
-            console.err.print(f"error: {exc}" if "\n" not in str(exc) else
-                              "error: " + str(exc).replace("\n", "\n       "))
+            text = printable(str(exc))
+            console.err.print(f"error: {text}" if "\n" not in text else
+                              "error: " + text.replace("\n", "\n       "))
             raise typer.Exit(code=exc.exit_code) from None
 
     return wrapper

@@ -10,7 +10,6 @@ annotations) and, for an error, its located issues.
 
 from __future__ import annotations
 
-import re
 import time
 import traceback
 from dataclasses import dataclass, field
@@ -19,14 +18,6 @@ from typing import Any
 
 #: exit code of an internal error (an unexpected exception: a bug), see docs/ci.md
 EXIT_INTERNAL = 4
-
-_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
-
-
-def printable(text: str) -> str:
-    r"""``text`` with control characters (ESC, NUL, ...) shown as ``\x1b`` escapes."""
-    return _CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", text)
-
 
 @dataclass
 class SpecRun:

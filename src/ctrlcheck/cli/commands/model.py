@@ -11,7 +11,7 @@ import typer
 from rich.table import Table
 
 from ctrlcheck.cli import console
-from ctrlcheck.cli.common import handles_errors, matrix_list, parse_assignments
+from ctrlcheck.cli.common import handles_errors, matrix_list, parse_assignments, printable
 from ctrlcheck.errors import PkgError, SpecError
 from ctrlcheck.model import LinearModel, Plant, derive_plant
 from ctrlcheck.spec import Spec, iter_spec_files, load_spec
@@ -165,7 +165,7 @@ def register(app: typer.Typer) -> None:
                     plant, samples=samples)
             except PkgError as exc:
                 errors.append(exc)
-                console.err.print(f"error: {exc}".replace("\n", "\n       "))
+                console.err.print(printable(f"error: {exc}").replace("\n", "\n       "))
                 report.append({"spec": str(f), "error": str(exc)})
                 continue
             outcomes = apply_expectations(spec, results)  # the spec's documented failures

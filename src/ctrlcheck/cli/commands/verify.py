@@ -20,8 +20,8 @@ from typing import Annotated, Any
 import typer
 
 from ctrlcheck.cli import console
-from ctrlcheck.cli.common import atomic_write, handles_errors
-from ctrlcheck.cli.verify_run import EXIT_INTERNAL, SpecRun, printable, run_one
+from ctrlcheck.cli.common import atomic_write, handles_errors, printable
+from ctrlcheck.cli.verify_run import EXIT_INTERNAL, SpecRun, run_one
 from ctrlcheck.errors import SpecError, UsageError
 from ctrlcheck.spec.load import iter_spec_files
 
@@ -136,7 +136,7 @@ def _run_all(files: list[Path], only: tuple[str, ...], command: str,
 
     ctxt = multiprocessing.get_context("forkserver")
     # the forkserver imports the pipeline once; each worker forks from it (copy-on-write)
-    ctxt.set_forkserver_preload(["ctrlcheck.pipeline", "ctrlcheck.cli.verify_run"])
+    ctxt.set_forkserver_preload(["ctrlcheck.cli._preload"])
     done: dict[int, SpecRun] = {}
     nxt = 0
     with ProcessPoolExecutor(max_workers=jobs, mp_context=ctxt) as pool:

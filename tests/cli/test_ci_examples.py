@@ -66,11 +66,14 @@ def test_workflow_shell_steps_run_in_a_temporary_clone(tmp_path):
     for spec in (repo / "specs").glob("*.yaml"):
         if spec.name not in KEEP:
             spec.unlink()
-    # a fresh virtualenv that sees the dependencies already installed for this test run
-    # (PyPI is not needed: `pip install .` then builds and installs only ctrlcheck)
+    # a fresh virtualenv that sees the dependencies already installed for this test run, so
+    # `pip install .` builds and installs only ctrlcheck (PyPI is needed only for hatchling)
     env_dir = tmp_path / "venv"
     venv.create(env_dir, with_pip=True)
     py = env_dir / "bin" / "python"
+    # the build backend, so that `pip install .` needs no build isolation (below)
+    subprocess.run([str(py), "-m", "pip", "install", "-q", "hatchling"], check=True,
+                   capture_output=True, timeout=600)
     site = subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()"
                            "['purelib'])"], capture_output=True, text=True, check=True)
     deps = [p for p in sys.path if p.endswith("site-packages")]
@@ -86,7 +89,10 @@ def test_workflow_shell_steps_run_in_a_temporary_clone(tmp_path):
     env.update({str(k): str(v) for k, v in job.get("env", {}).items()})
     env.update({"PATH": f"{env_dir / 'bin'}{os.pathsep}{env['PATH']}",
                 "GITHUB_OUTPUT": str(gh_out), "HOME": str(tmp_path / "home"),
-                "PIP_NO_DEPS": "1", "PIP_DISABLE_PIP_VERSION_CHECK": "1"})
+                # only ctrlcheck is installed: its dependencies come from this test's environment
+                # ("0" disables build isolation, pip's inverted spelling)
+                "PIP_NO_DEPS": "1", "PIP_NO_BUILD_ISOLATION": "0",
+                "PIP_DISABLE_PIP_VERSION_CHECK": "1"})
     env.pop("CTRLCHECK_CACHE_DIR", None)  # the workflow caches ~/.cache/ctrlcheck
     for step in job["steps"]:
         if "run" not in step:

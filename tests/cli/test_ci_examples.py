@@ -139,4 +139,5 @@ def test_pre_commit_try_repo_runs_the_hook(tmp_path):
     assert res.returncode == 1, out[-3000:]
     assert "ctrlcheck check-spec" in out and "Failed" in out
     assert "specs/bad.yaml:8:3: plant.colour" in out
-    assert "pendubot" not in out.split("Failed", 1)[1]  # the good spec raised nothing
+    assert "specs/pendubot.yaml: " in out and "valid" in out  # the good spec's table
+    assert "error: specs/pendubot.yaml" not in out

@@ -61,7 +61,20 @@ SOLVERS = ("CLARABEL", "SCS")
 KAPPA_MAX = 1e9
 #: Per-solver options: SCS (first-order) gets an iteration cap so that a fallback on a badly
 #: conditioned problem costs about a second, not minutes; its answer is re-checked anyway.
-SOLVER_OPTIONS: dict[str, dict[str, Any]] = {"SCS": {"max_iters": 10000}}
+#: Clarabel gets tolerances of 1e-10 (its defaults are 1e-8): near-degenerate problems (the
+#: acrobot's rate SDP) stopped early at 1e-8 at points that depend on the BLAS kernel (40 %
+#: apart in σ between OpenBLAS SkylakeX and Sandybridge); at 1e-10 they agree to 1e-6.
+SOLVER_OPTIONS: dict[str, dict[str, Any]] = {
+    "SCS": {"max_iters": 10000},
+    "CLARABEL": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10,
+                 "max_iter": 400},
+}
+#: Relative precision stated for a value from an SDP the solver stopped at
+#: ``optimal_inaccurate``: the numpy re-check certifies it, but the optimum it approaches
+#: is only known to about this (measured: up to 6 % between BLAS kernels, docs/ci.md).
+INACCURATE_PRECISION = 0.1
+#: Relative precision stated for a value from an accurate SDP solve (not a bisection).
+SOLVE_PRECISION = 1e-6
 #: The SDP searches keep I ⪯ P ⪯ κI with κ ≤ this (normalization; near the best rate
 #: P grows without bound and interior-point solvers lose accuracy).
 KAPPA_SDP = 1e6

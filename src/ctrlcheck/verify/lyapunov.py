@@ -331,9 +331,18 @@ def _direct(check_id: str, abscissa: float, details: dict[str, Any], *,
 
 def _solution_details(sol: _lmi.LMISolution) -> dict[str, Any]:
     extra = {k: v for k, v in sol.extra.items() if k not in ("history", "W")}
-    return {"solver": sol.solver, "status": sol.status.value,
-            "construction_time": sol.construction_time, "solve_time": sol.solve_time,
-            "solves": sol.solves, **({"search": extra} if extra else {})}
+    out = {"solver": sol.solver, "status": sol.status.value,
+           "construction_time": sol.construction_time, "solve_time": sol.solve_time,
+           "solves": sol.solves, **({"search": extra} if extra else {})}
+    if sol.status is not _lmi.SolveStatus.EXACT and sol.P is not None:
+        # the relative precision of the reported value: the bisection's final bracket, or
+        # the solver's accuracy (values agree to this across BLAS kernels, docs/ci.md)
+        lo, hi = sol.extra.get("bracket", (1.0, 1.0))
+        prec = max(_lmi.SOLVE_PRECISION, (hi - lo) / abs(hi) if hi else 0.0)
+        if sol.status is _lmi.SolveStatus.OPTIMAL_INACCURATE:
+            prec = max(prec, _lmi.INACCURATE_PRECISION)
+        out["precision_rel"] = prec
+    return out
 
 
 def _decide(check_id: str, *, ok: bool, value: float, equation: str,

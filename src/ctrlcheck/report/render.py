@@ -221,7 +221,7 @@ def _constants(ctx: Any, model: Any) -> list[dict[str, str]]:
         from ctrlcheck.verify.bounds import certified_bounds
 
         b = ctx.memo(("report.bounds", 1e-3),
-                     lambda: certified_bounds(model, gap=1e-3, time_limit=20.0))
+                     lambda: certified_bounds(model, gap=1e-3, max_nodes=100_000))  # work, not s
     except (PkgError, ValueError, ImportError):
         return []
     return [{"name": k, "lower": _num(c.lower), "upper": _num(c.upper), "equation": c.equation,

@@ -78,7 +78,8 @@ def register(app: typer.Typer) -> None:
         velocity: Annotated[str | None, typer.Option(
             "--velocity", help="Velocities for C, e.g. q1=0.1,q2=0 (default 0).")] = None,
         with_actuators: Annotated[bool, typer.Option(
-            "--with-actuators", help="Add the reflected motor inertia r²Jm (Alvarado, Campa & Ollervides, eq. (10)).")
+            "--with-actuators", help="Add the reflected motor inertia r²Jm (Alvarado, Campa & "
+            "Ollervides, eq. (10)).")
         ] = False,
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
     ) -> None:
@@ -130,11 +131,12 @@ def register(app: typer.Typer) -> None:
             o.print(_symbolic_table(f"C(q, q̇){label}", allc, allc, sym.C))
             o.print(_symbolic_table(f"g(q){label}", allc, ["g"], sym.g))
             if plant.constrained:
-                o.print(_symbolic_table("constraints γ(ρ) = 0 (Alvarado, Campa & Ollervides, eq. (4))",
+                o.print(_symbolic_table("constraints γ(ρ) = 0 (Alvarado, Campa & Ollervides, "
+                                        "eq. (4))",
                                         [f"γ{i + 1}" for i in range(len(sym.constraints))],
                                         ["γ"], sp.Matrix(sym.constraints)))
-                o.print("reduced to the independent coordinates by Alvarado, Campa & Ollervides, eqs. (6)-(7); "
-                        "numerically at home:")
+                o.print("reduced to the independent coordinates by Alvarado, Campa & "
+                        "Ollervides, eqs. (6)-(7); numerically at home:")
         where = ", ".join(f"{c}={v:.6g}" for c, v in zip(names, q, strict=True))
         if not show_symbolic or plant.constrained:
             act = " + actuator inertia" if with_actuators else ""

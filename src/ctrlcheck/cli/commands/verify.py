@@ -239,7 +239,8 @@ class _Log:
         c = _counts(rec)
         verdict = {0: "ok", 1: "FAILED", 3: "INCONCLUSIVE"}.get(rec.exit_code, "FAILED")
         if not self.quiet:
-            self._err(f"{verdict:<6} {r.path}: {_count_text(c)} ({rec.duration_s:.1f} s)")
+            self._err(f"{verdict:<6} {r.path}: {_count_text(c, all_counts=False)} "
+                      f"({rec.duration_s:.1f} s)")
         if self.verbose and self.tables:
             title = (f"{rec.spec_path} ({rec.spec_name}, sha256 {rec.spec_sha256[:12]}, "
                      f"{rec.duration_s:.2f} s)")
@@ -311,9 +312,13 @@ def _counts(rec: Any) -> dict[str, int]:
     return c
 
 
-def _count_text(c: dict[str, int]) -> str:
-    return (f"{c.get('passed', 0)} passed, {c.get('failed', 0)} failed, "
-            f"{c.get('xfail', 0)} documented failures, "
-            f"{c.get('xpass', 0)} documented failures now passing, "
-            f"{c.get('inconclusive', 0)} inconclusive, "
-            f"{c.get('expected inconclusive', 0)} inconclusive as documented")
+_LABELS = (("passed", "passed"), ("failed", "failed"), ("xfail", "documented failures"),
+           ("xpass", "documented failures now passing"), ("inconclusive", "inconclusive"),
+           ("expected inconclusive", "inconclusive as documented"))
+
+
+def _count_text(c: dict[str, int], *, all_counts: bool = True) -> str:
+    """``12 passed, 0 failed, ...`` (with ``all_counts=False`` only the non-zero ones)."""
+    parts = [f"{c.get(k, 0)} {label}" for k, label in _LABELS
+             if all_counts or c.get(k, 0) or k == "passed"]
+    return ", ".join(parts)

@@ -22,7 +22,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import control
 import numpy as np
 import scipy.linalg
 from numpy.typing import NDArray
@@ -100,6 +99,8 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
     Checks what `control.lqr` returns: the Riccati residual
     AᵀS + SA − SBR⁻¹BᵀS + Q (relative), S ⪰ 0, and A − BK Hurwitz.
     """
+    import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
+
     Qf = _weights(Q, ss.n, "Q")
     Rf = _weights(R, ss.m, "R")
     _check_pd(Qf, "Q", strict=False)
@@ -133,11 +134,13 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
 
 def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = None,
                 per_block: bool = True) -> StateFeedbackDesign:
-    """Discrete LQR on the zero-order-hold model at ``sample_time`` (Alvarado, Campa & Ollervides: 1 ms).
+    """Discrete LQR on the zero-order-hold model at ``sample_time`` (1 ms in Alvarado et al.).
 
     Checks the discrete Riccati residual AdᵀSAd − S − AdᵀSBd(R + BdᵀSBd)⁻¹BdᵀSAd + Q
     and that the spectral radius of Ad − Bd K is below 1.
     """
+    import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
+
     if not sample_time > 0:
         raise SynthesisError(f"the sample time must be > 0 (got {sample_time})")
     Qf = _weights(Q, ss.n, "Q")
@@ -175,6 +178,8 @@ def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = N
 
 def place_poles(ss: StateSpace, poles: Sequence[complex]) -> StateFeedbackDesign:
     """Pole placement by `control.place` (Tits-Yang [2]_); poles recomputed and compared."""
+    import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
+
     p = np.asarray(poles, dtype=complex)
     if p.size != ss.n:
         raise SynthesisError(f"{p.size} poles given for {ss.n} states {list(ss.states)}")

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-import control
 import numpy as np
 from numpy.typing import NDArray
 
@@ -46,6 +45,8 @@ def loop_margins(ss: StateSpace, K: Array) -> list[dict[str, float | str]]:
     For input j, the other loops stay closed: L_j(s) = K_j (sI − A + B₋ⱼK₋ⱼ)⁻¹ B_j,
     and `control.stability_margins` gives the margins of 1 + L_j.
     """
+    import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
+
     out: list[dict[str, float | str]] = []
     for j in range(ss.m):
         others = [k for k in range(ss.m) if k != j]

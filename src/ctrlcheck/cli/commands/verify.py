@@ -13,6 +13,7 @@ import os
 import shlex
 import sys
 import time
+from collections.abc import Generator
 from enum import StrEnum
 from pathlib import Path
 from typing import Annotated, Any
@@ -81,11 +82,15 @@ def register(app: typer.Typer) -> None:
                    tables=not (json_out is not None and str(json_out) == "-"))
         n_jobs = min(jobs or os.cpu_count() or 1, len(files))
         runs: list[SpecRun] = []
-        for r in _run_all(files, patterns, command, report_dir, n_jobs):
-            runs.append(r)
-            log.spec(r)
-            if exitfirst and _code([r]) != 0:
-                break
+        results = _run_all(files, patterns, command, report_dir, n_jobs)
+        try:
+            for r in results:
+                runs.append(r)
+                log.spec(r)
+                if exitfirst and _code([r]) != 0:
+                    break
+        finally:  # -x: cancel the specs not started yet (the pool shuts down now)
+            results.close()
         records = [r.record for r in runs if r.record is not None]
         errors = [r.error_dict() for r in runs if r.error is not None]
         unmatched = [p for p in patterns if records and not any(
@@ -123,7 +128,7 @@ def _check_patterns(patterns: tuple[str, ...]) -> None:
 
 
 def _run_all(files: list[Path], only: tuple[str, ...], command: str,
-             report_dir: Path | None, jobs: int) -> Any:
+             report_dir: Path | None, jobs: int) -> Generator[SpecRun, None, None]:
     """Yield each spec's `SpecRun` in input order, as soon as it and all before it are done."""
     rdir = None if report_dir is None else str(report_dir)
     if jobs <= 1:

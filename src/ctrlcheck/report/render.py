@@ -15,7 +15,7 @@ import sympy as sp
 from ctrlcheck.errors import PkgError
 from ctrlcheck.report import plots
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
-from ctrlcheck.verify.outcome import RunRecord, Status
+from ctrlcheck.verify.outcome import TIMING_DETAILS, RunRecord, Status
 
 _TEMPLATES = Path(__file__).parent / "templates"
 _MAX_EXPR = 600
@@ -242,8 +242,9 @@ def _result_row(o: Any, *, with_details: bool = False) -> dict[str, Any]:
         "margin": _num(r.margin), "equation": r.equation, "note": o.note or "",
         "reason": str(r.details.get("reason", ""))}
     if with_details:
-        row["details"] = {k: v for k, v in r.details.items()
-                          if k not in ("reason",) and not isinstance(v, list | dict)}
+        row["details"] = {k: v for k, v in r.details.items()  # wall times are not shown:
+                          if k not in ("reason",) and k not in TIMING_DETAILS  # reproducible
+                          and not isinstance(v, list | dict)}
         P = r.details.get("P")
         if P is not None:
             row["P"] = _matrix(P, range(len(P)), range(len(P)))

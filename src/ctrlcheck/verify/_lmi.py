@@ -61,17 +61,24 @@ SOLVERS = ("CLARABEL", "SCS")
 KAPPA_MAX = 1e9
 #: Per-solver options: SCS (first-order) gets an iteration cap so that a fallback on a badly
 #: conditioned problem costs about a second, not minutes; its answer is re-checked anyway.
-#: Clarabel gets tolerances of 1e-10 (its defaults are 1e-8): near-degenerate problems (the
-#: acrobot's rate SDP) stopped early at 1e-8 at points that depend on the BLAS kernel (40 %
-#: apart in σ between OpenBLAS SkylakeX and Sandybridge); at 1e-10 they agree to 1e-6.
-SOLVER_OPTIONS: dict[str, dict[str, Any]] = {
-    "SCS": {"max_iters": 10000},
-    "CLARABEL": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10,
-                 "max_iter": 400},
-}
+#: Per-solver options: SCS (first-order) gets an iteration cap so that a fallback on a badly
+#: conditioned problem costs about a second, not minutes; its answer is re-checked anyway.
+SOLVER_OPTIONS: dict[str, dict[str, Any]] = {"SCS": {"max_iters": 10000}}
+#: Clarabel runs at its default tolerances (1e-8) first. When that fails or ends
+#: ``optimal_inaccurate`` it is refined at 1e-10 before SCS is tried: on near-degenerate
+#: problems (the acrobot's rate SDP) Clarabel failed at 1e-8 and the SCS fallback answered
+#: with σ 40 % apart between OpenBLAS kernels (SkylakeX, Sandybridge); at 1e-10 Clarabel's
+#: answers agree to 1e-6. The first ``optimal`` answer is taken, else the first inaccurate one.
+CLARABEL_TIGHT: dict[str, Any] = {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10,
+                                  "tol_feas": 1e-10, "max_iter": 400}
+#: Clarabel's own defaults, given explicitly: cvxpy re-uses the settings of the last solve
+#: of a problem (its solver cache) when none are given.
+CLARABEL_DEFAULT: dict[str, Any] = {"tol_gap_abs": 1e-8, "tol_gap_rel": 1e-8,
+                                    "tol_feas": 1e-8, "max_iter": 200}
 #: Relative precision stated for a value from an SDP the solver stopped at
-#: ``optimal_inaccurate``: the numpy re-check certifies it, but the optimum it approaches
-#: is only known to about this (measured: up to 6 % between BLAS kernels, docs/ci.md).
+#: ``optimal_inaccurate``, or solved only at Clarabel's default tolerances or by SCS: the
+#: numpy re-check certifies it, but the optimum it approaches is only known to about this
+#: (measured: up to 9 % between BLAS kernels on the invariant ellipsoids, docs/ci.md).
 INACCURATE_PRECISION = 0.1
 #: Relative precision stated for a value from an accurate SDP solve (not a bisection).
 SOLVE_PRECISION = 1e-6
@@ -246,36 +253,60 @@ def discrete_exact(Ad: Array, *, fractions: Sequence[float] = RATE_FRACTIONS) ->
 
 # ----- cvxpy plumbing ------------------------------------------------------------------------
 def _solve(prob: Any, solvers: Sequence[str] = SOLVERS) -> tuple[SolveStatus, str, float]:
-    """Solve with the first solver that returns a usable status; name any fallback."""
+    """Solve with the first solver that returns a usable status; name any fallback.
+
+    Clarabel runs at `CLARABEL_DEFAULT` first, then (after ``optimal_inaccurate`` or an
+    error) at `CLARABEL_TIGHT`; an ``optimal`` answer is taken as soon as one comes, else the
+    first inaccurate one (its variable values are restored); SCS only when Clarabel gave
+    no candidate at all. A solver status never
+    decides a verdict: the callers re-check the candidate in numpy.
+    """
     import cvxpy as cp
 
     notes: list[str] = []
     elapsed = 0.0
     status = SolveStatus.SOLVER_ERROR
+    kept: tuple[SolveStatus, str, list[Any]] | None = None
     for name in solvers:
-        t0 = time.perf_counter()
-        try:
-            with warnings.catch_warnings():
-                # the status says it too ("optimal_inaccurate"); numpy decides anyway
-                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
-                prob.solve(solver=name, **SOLVER_OPTIONS.get(name, {}))
-        except (cp.error.SolverError, ValueError, ArithmeticError) as exc:
+        tries = [(CLARABEL_DEFAULT, "tol 1e-8"), (CLARABEL_TIGHT, "tol 1e-10")] \
+            if name == "CLARABEL" else \
+            [(SOLVER_OPTIONS.get(name, {}), "")]
+        for opts, tag in tries:
+            t0 = time.perf_counter()
+            try:
+                with warnings.catch_warnings():
+                    # the status says it too ("optimal_inaccurate"); numpy decides anyway
+                    warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+                    # no warm start after the first try: a fresh solver, not the updated one
+                    prob.solve(solver=name, warm_start=opts is not CLARABEL_TIGHT, **opts)
+            except (cp.error.SolverError, ValueError, ArithmeticError) as exc:
+                elapsed += time.perf_counter() - t0
+                notes.append(f"{name} {tag}: {type(exc).__name__}: "
+                             f"{str(exc).splitlines()[0][:120]}")
+                continue
             elapsed += time.perf_counter() - t0
-            notes.append(f"{name}: {type(exc).__name__}: {str(exc).splitlines()[0][:120]}")
-            continue
-        elapsed += time.perf_counter() - t0
-        raw = prob.status
-        try:
-            status = SolveStatus(raw)
-        except ValueError:
-            status = SolveStatus.SOLVER_ERROR
-        # infeasible_inaccurate is kept (not retried): it only makes a bisection conservative
-        if status in (SolveStatus.OPTIMAL, SolveStatus.OPTIMAL_INACCURATE,
-                      SolveStatus.INFEASIBLE, SolveStatus.INFEASIBLE_INACCURATE,
-                      SolveStatus.UNBOUNDED):
+            raw = prob.status
+            try:
+                status = SolveStatus(raw)
+            except ValueError:
+                status = SolveStatus.SOLVER_ERROR
             label = name if not notes else f"{name} (fallback: {'; '.join(notes)})"
-            return status, label, elapsed
-        notes.append(f"{name}: status {raw}")
+            label += f" [{tag}]" if tag else ""
+            # infeasible_inaccurate is kept (not retried): it only makes a bisection
+            # conservative
+            if status in (SolveStatus.OPTIMAL, SolveStatus.INFEASIBLE,
+                          SolveStatus.INFEASIBLE_INACCURATE, SolveStatus.UNBOUNDED):
+                return status, label, elapsed
+            if status is SolveStatus.OPTIMAL_INACCURATE:
+                if kept is None:
+                    kept = (status, label, [v.value for v in prob.variables()])
+                continue
+            notes.append(f"{name} {tag}: status {raw}")
+        if kept is not None:  # an inaccurate candidate: refine with another solver? no:
+            # SCS answers are less accurate still; the numpy re-check judges this one
+            for v, val in zip(prob.variables(), kept[2], strict=True):
+                v.value = val
+            return kept[0], kept[1], elapsed
     return status, "none (" + "; ".join(notes) + ")", elapsed
 
 

@@ -337,9 +337,11 @@ def _solution_details(sol: _lmi.LMISolution) -> dict[str, Any]:
     if sol.status is not _lmi.SolveStatus.EXACT and sol.P is not None:
         # the relative precision of the reported value: the bisection's final bracket, or
         # the solver's accuracy (values agree to this across BLAS kernels, docs/ci.md)
+        bisection = "bracket" in sol.extra
         lo, hi = sol.extra.get("bracket", (1.0, 1.0))
         prec = max(_lmi.SOLVE_PRECISION, (hi - lo) / abs(hi) if hi else 0.0)
-        if sol.status is _lmi.SolveStatus.OPTIMAL_INACCURATE:
+        if sol.status is _lmi.SolveStatus.OPTIMAL_INACCURATE or "SCS" in sol.solver or \
+                (not bisection and "tol 1e-8" in sol.solver):  # see `_lmi._solve`
             prec = max(prec, _lmi.INACCURATE_PRECISION)
         out["precision_rel"] = prec
     return out

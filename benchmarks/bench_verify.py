@@ -9,6 +9,9 @@ Rows (each a fresh ``ctrlcheck`` process on the bundled specs, output discarded)
 * warm cache, ``--jobs 1``: the baseline the parallel run is compared with, measured in
   the same run (ratio column).
 
+The CPU column counts the ``ctrlcheck`` process (and, with ``--jobs 1``, everything); with
+``--jobs 2`` the work happens in forkserver workers, which are not its children.
+
 Times depend on the machine and its load (nothing here asserts a time). Set
 ``BENCH_VERIFY_SPECS`` to a folder or file to time something smaller.
 """

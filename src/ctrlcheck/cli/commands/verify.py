@@ -139,6 +139,12 @@ def _run_all(files: list[Path], only: tuple[str, ...], command: str,
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
+    # one thread per worker: N workers already fill N cores, and BLAS / numba thread pools
+    # on top only contend (measured: 63 s -> 49 s for specs/ with --jobs 2 on 2 cores);
+    # the user's own settings win
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
+                "NUMBA_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     ctxt = multiprocessing.get_context("forkserver")
     # the forkserver imports the pipeline once; each worker forks from it (copy-on-write)
     ctxt.set_forkserver_preload(["ctrlcheck.cli._preload"])

@@ -69,16 +69,23 @@ def _check_inertia(spec: Spec, plant: Plant) -> None:
             for c, v in coords.items():
                 if c in plant.coordinates:
                     q[plant.coordinates.index(c)] = spec.value(path + ("coordinates", c), v)
-            M = np.asarray(plant.M(q), dtype=float)
-        except (ModelError, SpecError, ValueError, ZeroDivisionError, FloatingPointError):
+            with np.errstate(all="ignore"):
+                M = np.asarray(plant.M(q), dtype=float)
+                g = np.asarray(plant.g(q), dtype=float)
+        except (ModelError, SpecError, ValueError, ArithmeticError, np.linalg.LinAlgError):
             continue  # reported where that point is used, with its own message
-        if not np.all(np.isfinite(M)):
-            issues.append(spec.issue(path, f"the inertia matrix M is not finite at {label}"))
+        if not (np.all(np.isfinite(M)) and np.all(np.isfinite(g))):
+            issues.append(spec.issue(path, f"the inertia matrix M or the gravity vector g is "
+                                     f"not finite at {label} in double precision",
+                                     "use SI units with moderate magnitudes (a parameter "
+                                     "overflows)"))
             continue
         lam = np.linalg.eigvalsh((M + M.T) / 2)
         if not lam[0] > 1e-10 * max(abs(lam[-1]), 1e-300):
+            kind = "singular" if abs(lam[0]) <= 1e-10 * max(abs(lam[-1]), 1e-300) else "indefinite"
             issues.append(spec.issue(path, f"the inertia matrix M is not positive definite at "
-                                     f"{label} (eigenvalues {', '.join(f'{v:.3g}' for v in lam)})",
+                                     f"{label} ({kind}: the accelerations cannot be solved for "
+                                     f"there; eigenvalues {', '.join(f'{v:.3g}' for v in lam)})",
                                      "check for zero or negative masses and inertias, and for a "
                                      "coordinate that moves nothing"))
     if issues:

@@ -26,7 +26,7 @@ from ctrlcheck.model import Plant
 from ctrlcheck.report import plots
 from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
-from ctrlcheck.verify.outcome import RunRecord, Status
+from ctrlcheck.verify.outcome import TIMING_DETAILS, RunRecord, Status
 from ctrlcheck.verify.result import Verdict
 
 _TEMPLATES = Path(__file__).parent / "templates"
@@ -132,7 +132,7 @@ def _details(details: Mapping[str, Any], states: Sequence[str],
     out: list[dict[str, Any]] = []
     n = len(states)
     for k, v in details.items():
-        if k in ("reason", "P", "states") or _TIMING.search(k):
+        if k in ("reason", "P", "states") or k in TIMING_DETAILS or _TIMING.search(k):
             continue
         if _is_numeric_list(v, 2):
             arr = np.asarray(v, dtype=float)
@@ -559,7 +559,7 @@ def _constants(ctx: Any, model: Any) -> list[dict[str, str]]:
         from ctrlcheck.verify.bounds import certified_bounds
 
         b = ctx.memo(("report.bounds", 1e-3),
-                     lambda: certified_bounds(model, gap=1e-3, time_limit=20.0))
+                     lambda: certified_bounds(model, gap=1e-3, max_nodes=100_000))  # work, not s
     except (PkgError, ValueError, ImportError):
         return []
     return [{"name": k, "lower": _num(c.lower), "upper": _num(c.upper), "equation": c.equation,

@@ -11,10 +11,10 @@ import typer
 from rich.table import Table
 
 from ctrlcheck.cli import console
-from ctrlcheck.cli.common import handles_errors, matrix_list, parse_assignments
+from ctrlcheck.cli.common import handles_errors, matrix_list, parse_assignments, printable
 from ctrlcheck.errors import PkgError, SpecError
 from ctrlcheck.model import LinearModel, Plant, derive_plant
-from ctrlcheck.spec import iter_spec_files, load_spec
+from ctrlcheck.spec import Spec, iter_spec_files, load_spec
 from ctrlcheck.verify.model_checks import check_model
 from ctrlcheck.verify.outcome import Outcome, apply_expectations, exit_code_of
 
@@ -78,7 +78,8 @@ def register(app: typer.Typer) -> None:
         velocity: Annotated[str | None, typer.Option(
             "--velocity", help="Velocities for C, e.g. q1=0.1,q2=0 (default 0).")] = None,
         with_actuators: Annotated[bool, typer.Option(
-            "--with-actuators", help="Add the reflected motor inertia r²Jm (Alvarado, Campa & Ollervides, eq. (10)).")
+            "--with-actuators", help="Add the reflected motor inertia r²Jm (Alvarado, Campa & "
+            "Ollervides, eq. (10)).")
         ] = False,
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
     ) -> None:
@@ -133,11 +134,12 @@ def register(app: typer.Typer) -> None:
             o.print(_symbolic_table(f"C(q, q̇){label}", allc, allc, sym.C))
             o.print(_symbolic_table(f"g(q){label}", allc, ["g"], sym.g))
             if plant.constrained:
-                o.print(_symbolic_table("constraints γ(ρ) = 0 (Alvarado, Campa & Ollervides, eq. (4))",
+                o.print(_symbolic_table("constraints γ(ρ) = 0 (Alvarado, Campa & Ollervides, "
+                                        "eq. (4))",
                                         [f"γ{i + 1}" for i in range(len(sym.constraints))],
                                         ["γ"], sp.Matrix(sym.constraints)))
-                o.print("reduced to the independent coordinates by Alvarado, Campa & Ollervides, eqs. (6)-(7); "
-                        "numerically at home:")
+                o.print("reduced to the independent coordinates by Alvarado, Campa & "
+                        "Ollervides, eqs. (6)-(7); numerically at home:")
         where = ", ".join(f"{c}={v:.6g}" for c, v in zip(names, q, strict=True))
         if not show_symbolic or plant.constrained:
             act = " + actuator inertia" if with_actuators else ""
@@ -163,11 +165,12 @@ def register(app: typer.Typer) -> None:
             try:
                 spec = load_spec(f)
                 plant = derive_plant(spec)
+                _validate(spec, plant)  # everything `verify` would reject before computing
                 results = [] if isinstance(plant, LinearModel) else check_model(
                     plant, samples=samples)
             except PkgError as exc:
                 errors.append(exc)
-                console.err.print(f"error: {exc}".replace("\n", "\n       "))
+                console.err.print(printable(f"error: {exc}").replace("\n", "\n       "))
                 report.append({"spec": str(f), "error": str(exc)})
                 continue
             outcomes = apply_expectations(spec, results)  # the spec's documented failures
@@ -188,3 +191,15 @@ def register(app: typer.Typer) -> None:
         code = exit_code_of(all_outcomes)
         if code:
             raise typer.Exit(code=code)
+
+
+def _validate(spec: Spec, plant: Plant | LinearModel) -> None:
+    """The semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
+    from ctrlcheck.pipeline import discover
+    from ctrlcheck.verify.registry import CheckContext, families
+    from ctrlcheck.verify.semantics import validate
+
+    discover()  # the check families say which verify: keys can match
+    ctx = CheckContext(spec)
+    ctx.__dict__["model"] = plant  # the cached_property, already derived
+    validate(ctx, families())

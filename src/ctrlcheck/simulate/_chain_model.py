@@ -39,6 +39,7 @@ from ctrlcheck.simulate._stub import (
     rb_mass,
     rb_transforms,
     rb_views,
+    rk4_direct,
 )
 # --- end prelude ---
 import math
@@ -119,6 +120,12 @@ def stage_accel(S, s, u, p, fr, W, WP, F):
     if not masked_solve(M, S[R_F], S[R_HELD], S[R_L:R_L + N_Q], S[s]):
         return math.nan
     return 0.0
+
+
+@njit_inline
+def rk4(S, dt, u, p, fr, W, WP, F):
+    """The kernel's RK4 step with the stage function above inlined."""
+    return rk4_direct(S, dt, u, p, fr, W, WP, F)
 
 
 @njit_inline

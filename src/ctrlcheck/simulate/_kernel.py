@@ -86,6 +86,7 @@ from ctrlcheck.simulate._stub import (
     R_VISC,
     R_VN,
     S_ROWS,
+    W_EXTRA,
     bias_full,
     gamma,
     gravity_full,
@@ -97,6 +98,7 @@ from ctrlcheck.simulate._stub import (
     outputs_full,
     outputs_jac_full,
     quad,
+    rk4,
     stage_accel,
 )
 # --- end prelude ---
@@ -266,7 +268,9 @@ O_CK = O_GK + _NK
 O_MR = O_CK + _NK
 O_COL = O_MR + N_ALL * N_Q
 O_SOL = O_COL + _NK
-W_SIZE = O_SOL + _NK
+#: the plant functions' own scratch (the chain route's rigid-body work arrays)
+O_RB = O_SOL + _NK
+W_SIZE = O_RB + W_EXTRA
 
 
 @njit
@@ -286,7 +290,7 @@ def _R(W):
 
 
 @njit
-def configure(q, p, W, perm):
+def configure(q, p, W, perm, F):
     """Solve the dependent coordinates from γ(ρ) = 0 (Newton from the last solution) and
     fill R(ρ) (Alvarado, Campa & Ollervides, eq. (6)); returns max |γ|, or NaN at a singular configuration."""
     rho = _rho(W)
@@ -302,14 +306,14 @@ def configure(q, p, W, perm):
     sol = W[O_SOL:O_SOL + _NK]
     res = math.inf
     for _it in range(40):
-        gamma(rho, p, gk)
+        gamma(rho, p, gk, F)
         res = 0.0
         for j in range(N_DEP):
             if abs(gk[j]) > res:
                 res = abs(gk[j])
         if not res < math.inf:
             return math.nan
-        jac(rho, p, D)
+        jac(rho, p, D, F)
         for r in range(N_DEP):
             for c in range(N_DEP):
                 lu[r, c] = D[r, DEP[c]]
@@ -339,11 +343,11 @@ def configure(q, p, W, perm):
 
 
 @njit
-def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm):
+def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm, F):
     """Reduced model of a constrained plant: M̄ = Rᵀ M R (with motor inertia) and
     f = Rᵀ(E u − C ρ̇ − g − f_dep − M c) (Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)); returns the
     constraint residual (NaN at a singular configuration)."""
-    res = configure(q, p, W, perm)
+    res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
     rhod = W[O_RHOD:O_RHOD + N_ALL]
@@ -361,11 +365,11 @@ def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm):
         for i in range(N_Q):
             s += R[a, i] * qd[i]
         rhod[a] = s
-    quad(rho, rhod, p, gk)  # ρ̇ᵀ ∂²γ_j ρ̇ = Ḋ ρ̇ (Alvarado, Campa & Ollervides, eq. (13))
+    quad(rho, rhod, p, gk, F)  # ρ̇ᵀ ∂²γ_j ρ̇ = Ḋ ρ̇ (Alvarado, Campa & Ollervides, eq. (13))
     lu_apply(lu, perm, N_DEP, gk, ck)  # ρ̈_dep = R_dep q̈ − D_d⁻¹ Ḋ ρ̇
-    mass_full(rho, p, Mf)
-    bias_full(rho, rhod, p, hf)
-    inputmap_full(p, E)
+    mass_full(rho, p, Mf, F)
+    bias_full(rho, rhod, p, hf, F)
+    inputmap_full(p, E, F)
     for a in range(N_ALL):
         s = 0.0
         for j in range(N_U):
@@ -399,16 +403,16 @@ def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm):
 
 
 @njit_inline
-def reduced_gravity(q, p, g, W, perm):
+def reduced_gravity(q, p, g, W, perm, F):
     """ḡ(q) = Rᵀ g(ρ(q)) (gravity compensation of the control laws)."""
     if N_DEP == 0:
-        gravity_full(q, p, g)
+        gravity_full(q, p, g, F)
         return 0.0
-    res = configure(q, p, W, perm)
+    res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
     hf = W[O_HF:O_HF + N_ALL]
-    gravity_full(rho, p, hf)
+    gravity_full(rho, p, hf, F)
     for i in range(N_Q):
         s = 0.0
         for a in range(N_ALL):
@@ -418,13 +422,13 @@ def reduced_gravity(q, p, g, W, perm):
 
 
 @njit_inline
-def output_state(q, qd, p, z, zd, H, W, perm):
+def output_state(q, qd, p, z, zd, H, W, perm, F):
     """z = h(ρ(q)) and ż = ∂h/∂ρ R q̇ (state feedback in the spec's output coordinates)."""
-    res = configure(q, p, W, perm)
+    res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
-    outputs_full(rho, p, z)
-    outputs_jac_full(rho, p, H)
+    outputs_full(rho, p, z, F)
+    outputs_jac_full(rho, p, H, F)
     for r in range(N_Z):
         s = 0.0
         for i in range(N_Q):
@@ -440,14 +444,14 @@ def output_state(q, qd, p, z, zd, H, W, perm):
 
 
 @njit
-def accel(S, s, u, p, fr, W, WP):
+def accel(S, s, u, p, fr, W, WP, F):
     """q̈ of a constrained plant at the stage in rows R_SQ, R_SV into row s, the held
     joints fixed (q̈_i = 0); row R_F gets the force minus the sliding friction."""
     q = S[R_SQ]
     qd = S[R_SV]
     M = S[R_M:R_M + N_Q]
     f = S[R_F]
-    res = constrained_dynamics(q, qd, u, p, fr, M, f, W, WP)
+    res = constrained_dynamics(q, qd, u, p, fr, M, f, W, WP, F)
     if not res >= 0.0:
         return math.nan
     for i in range(N_Q):
@@ -458,7 +462,7 @@ def accel(S, s, u, p, fr, W, WP):
 
 
 @njit_inline
-def stick_update(S, u, p, fr, W, WP):
+def stick_update(S, u, p, fr, W, WP, F):
     """Decide which joints at rest stay stuck (|net force| <= fe) and which break away.
 
     A joint at rest (|q̇_i| below Karnopp's velocity band `V_STICK`; its velocity is set
@@ -485,7 +489,7 @@ def stick_update(S, u, p, fr, W, WP):
         for i in range(N_Q):
             S[R_SQ, i] = S[R_Q, i]
             S[R_SV, i] = S[R_QD, i]
-        stage_accel(S, R_QDD, u, p, fr, W, WP)
+        stage_accel(S, R_QDD, u, p, fr, W, WP, F)
         worst = -1
         ratio = 1.0
         dw = 0.0
@@ -507,6 +511,7 @@ def stick_update(S, u, p, fr, W, WP):
     return released
 
 
+# --- step ---
 @njit_inline
 def _stage(S, s, c):
     """Velocity of stage s into row R_VEL + s; position and velocity of stage s + 1."""
@@ -518,16 +523,20 @@ def _stage(S, s, c):
 
 
 @njit_inline
-def rk4(S, dt, u, p, fr, W, WP):
+def rk4_direct(S, dt, u, p, fr, W, WP, F):
     """One classical Runge-Kutta step of size dt from rows R_Q, R_QD into R_QN, R_VN
-    (held joints and slip directions fixed); returns the constraint residual."""
+    (held joints and slip directions fixed); returns the constraint residual.
+
+    The prelude's ``rk4`` calls this, or, for a symbolic plant without constraints, the
+    copy of this block compiled into the plant's model module (one call per step through
+    a function pointer instead of one per stage)."""
     res = 0.0
     for i in range(N_Q):
         S[R_SQ, i] = S[R_Q, i]
         S[R_SV, i] = S[R_QD, i]
     ok = True
     for s in range(4):
-        r = stage_accel(S, R_ACC + s, u, p, fr, W, WP)
+        r = stage_accel(S, R_ACC + s, u, p, fr, W, WP, F)
         ok = ok and r >= 0.0
         res = max(res, r)
         _stage(S, s, 0.5 * dt if s < 2 else dt)
@@ -538,6 +547,7 @@ def rk4(S, dt, u, p, fr, W, WP):
         S[R_VN, i] = g * (S[R_QD, i] + dt / 6.0 * (S[R_ACC, i] + 2.0 * S[R_ACC + 1, i]
                                                    + 2.0 * S[R_ACC + 2, i] + S[R_ACC + 3, i]))
     return res if ok else math.nan
+# --- end step ---
 
 
 @njit_inline
@@ -548,7 +558,7 @@ def _crossed(S, i):
 
 
 @njit
-def advance(S, u, dt, p, fr, W, WP, has_cap, stats):
+def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
     """Integrate one substep dt, locating the instants where sliding joints come to rest.
 
     A trial RK4 step over what is left of the substep; if a sliding joint's velocity
@@ -556,7 +566,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats):
     the joint is put at rest, and the rest of the substep follows.
     """
     if not has_cap:  # no Coulomb friction or stiction: a plain RK4 step
-        r = rk4(S, dt, u, p, fr, W, WP)
+        r = rk4(S, dt, u, p, fr, W, WP, F)
         for i in range(N_Q):
             S[R_Q, i] = S[R_QN, i]
             S[R_QD, i] = S[R_VN, i]
@@ -570,9 +580,9 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats):
     keep = -1
     while True:
         if trial:
-            stats[4] += stick_update(S, u, p, fr, W, WP)
+            stats[4] += stick_update(S, u, p, fr, W, WP, F)
             step = rem
-        r = rk4(S, step, u, p, fr, W, WP)
+        r = rk4(S, step, u, p, fr, W, WP, F)
         if not r >= 0.0:
             return math.nan
         if r > res:
@@ -618,7 +628,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats):
 @njit
 def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar, alpha, gcomp,
         aw, Tt, sfout, Binv, Ec, enc, vmode, filt, delay, visc, coul, stat, lim, rho0,
-        out_q, out_qd, out_u, out_ucmd, stats):
+        out_q, out_qd, out_u, out_ucmd, stats, F):
     """Simulate the sampled closed loop from (q0, q̇0) for nsamp samples of length h.
 
     Records q, q̇, the applied input and the commanded (unsaturated) input at every
@@ -639,7 +649,7 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
         Wc[O_RHO + a] = rho0[a]
     fr = np.zeros((2, N_ALL))  # viscous, Coulomb of every coordinate
     Eq = np.zeros((N_ALL, max(N_U, 1)))
-    inputmap_full(p, Eq)
+    inputmap_full(p, Eq, F)
     for a in range(N_ALL):
         fr[0, a] = visc[a]
         fr[1, a] = coul[a]
@@ -715,7 +725,7 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
                 ucmd[j] = ustar[j]
         elif law == LAW_STATE_FEEDBACK:
             if sfout:
-                r = output_state(qm, vm, pc, zz, zzd, Hz, Wc, WPc)
+                r = output_state(qm, vm, pc, zz, zzd, Hz, Wc, WPc, F)
                 if not r >= 0.0:
                     status = STATUS_SINGULAR
                     break
@@ -742,7 +752,7 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
                     se[i] = e[i]
                     sv[i] = vm[i]
             if gcomp:
-                r = reduced_gravity(qm, pc, gq, Wc, WPc)
+                r = reduced_gravity(qm, pc, gq, Wc, WPc, F)
                 if not r >= 0.0:
                     status = STATUS_SINGULAR
                     break
@@ -808,7 +818,7 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
                     s += Eq[i, j] * uapp[j]
                 S[R_FU, i] = s
         for _s in range(nsub):
-            r = advance(S, uapp, dt, p, fr, W, WP, has_cap, stats)
+            r = advance(S, uapp, dt, p, fr, W, WP, has_cap, stats, F)
             if not r >= 0.0:
                 status = STATUS_SINGULAR
                 break

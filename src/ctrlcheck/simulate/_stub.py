@@ -25,6 +25,11 @@ DEP = np.zeros(0, dtype=np.int64)  # positions of the dependent coordinates in r
 R_ACC, R_VEL, R_SQ, R_SV, R_DIR, R_HELD, R_VISC, R_COUL = 0, 4, 8, 9, 10, 11, 12, 13
 R_FS, R_FU, R_F, R_QN, R_VN, R_QDD, R_CAP, R_Q, R_QD = 14, 15, 16, 17, 18, 19, 20, 21, 22
 R_M = R_L = S_ROWS = 23
+W_EXTRA = 0  # the plant functions' scratch in the kernel's work array W (chain route)
+O_RB = 0  # its offset in W
+# layout of the chain route's packed array (see _rigid)
+P_E = P_VISC = P_COUL = P_STAT = P_LIM = 0
+RB_WORK = 0
 
 
 def njit(fn: Callable[..., Any]) -> Callable[..., Any]:
@@ -41,4 +46,5 @@ def _generated(*_args: Any) -> Any:
 
 mass_full = bias_full = gamma = jac = quad = inputmap_full = friction_all = _generated
 outputs_full = outputs_jac_full = gravity_full = limits_all = _generated
-errors = indices = stage_accel = _generated
+errors = indices = stage_accel = rk4 = rk4_direct = _generated
+masked_solve = rb_inverse = rb_mass = rb_transforms = rb_views = _generated

@@ -614,6 +614,19 @@ def chain_module(n: int, m: int) -> ModuleType:
                  lambda cache: chain_source(n, m, cache=cache))
 
 
+def rigid_module(n: int) -> ModuleType:
+    """The rigid-body algorithms alone (`_rigid`) for n-joint trees: what
+    `rigidbody.mass_matrix` and friends evaluate (much less to compile than the whole
+    simulation module)."""
+    rigid, _ = _chain_templates()
+    h = hashlib.sha256("\0".join((CODEGEN_VERSION, "rigid", str(n), rigid)).encode()
+                       ).hexdigest()[:16]
+    suffix = "" if model_cache.enabled() else "_nc"
+    return _load(f"ctrlcheck_simr_{n}_{h}{suffix}", lambda cache: "\n".join(
+        _header(f"rigid-body algorithms for trees of {n} joints", n, n, n, 0, tuple(range(n)),
+                (), cache)) + rigid)
+
+
 def module_for(plant: Plant) -> SimModule:
     """The compiled simulation of ``plant`` (generated and cached on first use).
 

@@ -128,7 +128,7 @@ def plant_chain(plant: Any) -> ChainData | None:
 def _module(chain: ChainData) -> Any:
     from ctrlcheck.simulate import codegen
 
-    return codegen.chain_module(chain.n, chain.n)
+    return codegen.rigid_module(chain.n)
 
 
 def _work(mod: Any) -> tuple[Any, ...]:

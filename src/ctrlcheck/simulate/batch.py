@@ -160,10 +160,18 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
     if substeps is None:
         _, substeps, _, _ = _integrate(setup, substeps=None, max_step=DEFAULT_MAX_STEP, tol=tol,
                                        estimate_error=False)
-    order = [str(s) for s in plant.symbolic.params]
-    P = np.tile(setup.p, (len(values), 1))
-    for j, k in enumerate(names):
-        P[:, order.index(k)] = values[:, j]
+    if setup.mod.route == "chain":
+        # a rigid-body tree: each sample is its plant packed (`rigidbody.pack_plant`)
+        from ctrlcheck.simulate.rigidbody import pack_plant
+
+        P = np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in
+                                                      zip(names, row, strict=True)}))
+                      for row in values]).reshape(len(values), -1)
+    else:
+        order = [str(s) for s in plant.symbolic.params]
+        P = np.tile(setup.p, (len(values), 1))
+        for j, k in enumerate(names):
+            P[:, order.index(k)] = values[:, j]
     B, n, m = len(values), plant.n, plant.m
     mu = max(m, 1)
     out = {"l2": np.zeros((B, 1)), "ts": np.zeros((B, n)), "os": np.zeros((B, n)),

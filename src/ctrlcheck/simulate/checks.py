@@ -191,6 +191,15 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
             bound=RESIDUAL_MAX, sense="<=",
             equation="max |γ(ρ)| left by Newton on the loop-closure constraints (Alvarado, Campa & Ollervides "
                      "eq. (4)) over the run", details={}))
+    if traj.status.value == "inaccurate":
+        # nothing measured on a trajectory outside its own error tolerance may pass (or
+        # fail) on it; only the integration-error check itself keeps its verdict (FAIL)
+        reason = (f"the simulated trajectory is not accurate to its tolerance (error estimate "
+                  f"{traj.error_estimate:.3g} > {traj.tolerance:g}); a value measured on it "
+                  "decides nothing")
+        out = [r if r.check_id == f"{base}.integration_error" else CheckResult.inconclusive(
+            r.check_id, reason=reason, equation=r.equation, measured=r.measured,
+            bound=r.bound, sense=r.sense, details=dict(r.details)) for r in out]
     return out
 
 

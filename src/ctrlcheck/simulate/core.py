@@ -29,6 +29,7 @@ from ctrlcheck.model import LinearModel, Plant
 from ctrlcheck.simulate import codegen
 from ctrlcheck.simulate.laws import AnyController, Law, resolve_controller
 from ctrlcheck.simulate.metrics import Metrics, from_arrays
+from ctrlcheck.simulate.rigidbody import pack_plant, plant_chain
 from ctrlcheck.spec import Spec, dot
 from ctrlcheck.spec.expr import parse_expr
 
@@ -55,6 +56,9 @@ class Status(StrEnum):
     #: (the (δ, ε) angles of a pendulum fallen to 90°)
     SINGULAR = "singular"
     DIVERGED = "diverged"  # a state left ±1e6
+    #: ran to the end, but the step-halving error estimate exceeds the tolerance (e.g. an
+    #: unstable or very stiff loop at the sample rate): the trajectory is not trustworthy
+    INACCURATE = "inaccurate"
 
 
 _STATUS = {0: Status.OK, 1: Status.SINGULAR, 2: Status.DIVERGED}
@@ -275,11 +279,13 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
         raise UsageError(f"{plant.name} has no inputs to control")
     meas = measurement or Measurement()
     mod = codegen.module_for(plant)
-    nominal = plant.parameter_vector
     true_plant = plant.with_params(**params) if params else plant
-    p = true_plant.parameter_vector
-    pc = plant.with_params(**controller_params).parameter_vector if controller_params \
-        else nominal
+    ctrl_plant = plant.with_params(**controller_params) if controller_params else plant
+    if mod.route == "chain":
+        # the robot travels in the parameter array (`rigidbody.pack`)
+        p, pc = pack_plant(true_plant), pack_plant(ctrl_plant)
+    else:
+        p, pc = true_plant.parameter_vector, ctrl_plant.parameter_vector
     name = controller if isinstance(controller, str) else None
     obj = controller if controller is not None and not isinstance(controller, str) else None
     law = resolve_controller(plant, spec, name, obj, pc=pc,
@@ -303,7 +309,8 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     if abs(nsamp * h - T) > 1e-9 * max(1.0, T):
         notes.append(f"duration rounded to {nsamp * h:g} s (a whole number of samples)")
     n = plant.n
-    if plant.constrained:
+    constrained = bool(getattr(plant, "constrained", False))
+    if constrained:
         home = plant.home()[list(plant._indep_idx)]
     else:
         home = np.zeros(n)
@@ -325,8 +332,8 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     enc = np.zeros(n)
     if meas.encoder_counts is not None:
         counts = np.broadcast_to(np.asarray(meas.encoder_counts, float), (n,))
-        for i, (c, typ) in enumerate(zip(counts, plant.symbolic.joint_types
-                                          or ("revolute",) * n, strict=False)):
+        for i, (c, typ) in enumerate(zip(counts, _joint_types(plant) or ("revolute",) * n,
+                                         strict=False)):
             if c and c > 0:
                 enc[i] = (2 * math.pi / c) if typ == "revolute" else 1.0 / c
     vmode = _VELOCITY_IDS[meas.velocity]
@@ -338,22 +345,34 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     mod.limits_all(p, lim)
     if plant.m == 0:
         lim[:] = np.nan
-    if plant.constrained:
+    if constrained:
         try:
             rho0 = true_plant.solve_configuration(q0)
         except ModelError as exc:
             raise ModelError(f"initial configuration: {exc}") from None
     else:
         rho0 = q0.copy()
-    actuated = {a.coordinate for a in plant.symbolic.actuators}
     ind_names = plant.coordinates
+    if mod.route == "chain":
+        E = np.asarray(plant.input_map_full(), float).reshape(n, -1)
+        actuated = {c for c, row in zip(ind_names, E, strict=True) if np.any(row != 0)}
+    else:
+        actuated = {a.coordinate for a in plant.symbolic.actuators}
     unact = np.array([c not in actuated for c in ind_names], dtype=bool)
-    types = plant.symbolic.joint_types or ("revolute",) * n_all
+    types = _joint_types(plant) or ("revolute",) * n_all
     type_of = dict(zip(plant.all_coordinates, types, strict=False))
     revolute = np.array([type_of.get(c, "revolute") == "revolute" for c in ind_names])
     return _Setup(mod, law, q0, qd0, p, pc, float(h), nsamp, np.ascontiguousarray(qref), enc,
                   vmode, filt, bool(meas.delay), fmode, np.asarray(rho0, float), visc, coul, stat,
                   lim, unact, revolute, tuple(notes))
+
+
+def _joint_types(plant: Plant) -> tuple[str, ...]:
+    """revolute / prismatic per coordinate (the chain's kinds on the chain route)."""
+    chain = plant_chain(plant)
+    if chain is not None:
+        return tuple(chain.kinds)
+    return tuple(plant.symbolic.joint_types)
 
 
 def _difference(a: dict[str, Array], b: dict[str, Array]) -> float:
@@ -424,11 +443,18 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
     notes = list(setup.notes)
     if status is not Status.OK:
         notes.append(f"stopped at t = {(k - 1) * h:g} s: {status.value}")
+    elif not math.isnan(err) and not err <= tol:
+        # a run whose own error estimate exceeds its tolerance is not "ok"
+        status = Status.INACCURATE
+        notes.append(f"error estimate {err:.3g} exceeds the tolerance {tol:g} even with "
+                     f"{nsub} substep(s): the trajectory is not accurate to the tolerance")
     method = (f"RK4, {nsub} substep(s) of {h / nsub:.4g} s per {h:g} s controller period "
               "(zero-order hold); switching stick-slip friction (Pérez Méndez 2022, eq. (2.127)) with "
               "located rest events")
-    if plant.constrained:
+    if getattr(plant, "constrained", False):
         method += "; dependent coordinates by Newton on γ(ρ) = 0 at every evaluation"
+    if setup.mod.route == "chain":
+        method += "; rigid-body tree: M by the CRBA, C q̇ + g by the RNEA (Featherstone 2008)"
     return Trajectory(
         spec_name=spec.name, controller=setup.law.name, coordinates=plant.coordinates,
         inputs=plant.inputs, t=np.arange(k) * h, q=q.copy(), qd=qd.copy(), u=u.copy(),

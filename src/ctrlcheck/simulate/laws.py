@@ -106,7 +106,10 @@ def _input_inverse(plant: Plant, spec: Spec, name: str, pc: Array) -> tuple[Arra
                          f"{list(plant.inputs)} for coordinates {list(plant.coordinates)}",
                          "use a state_feedback controller for underactuated or constrained "
                          "plants")
-    E = plant.with_params(**_named(plant, pc)).input_map_full()
+    if getattr(plant, "chain", None) is not None:
+        E = plant.input_map_full()  # a rigid-body tree: pc is the packed chain, E is constant
+    else:
+        E = plant.with_params(**_named(plant, pc)).input_map_full()
     if abs(np.linalg.det(E)) < 1e-12 * max(1.0, float(np.abs(E).max())) ** plant.n:
         raise spec.error(base, "the input map E is singular: some coordinate has no actuator")
     return np.linalg.inv(E), E

@@ -40,12 +40,17 @@ def _rotation(rng: np.random.Generator) -> np.ndarray:
 
 
 def random_chain(seed: int, n: int, *, tree: bool = True) -> ChainData:
-    """A random tree of n joints (physically valid inertias, some zero masses)."""
+    """A random tree of n joints in depth-first order (physically valid inertias, some zero
+    masses)."""
     rng = np.random.default_rng(seed)
     kinds, parents, axes, placements, masses, coms, inertias = [], [], [], [], [], [], []
     for i in range(n):
         kinds.append(PRISMATIC if rng.random() < 0.3 else REVOLUTE)
-        parents.append(int(rng.integers(-1, i)) if tree and i > 0 else i - 1)
+        # depth-first order (Pinocchio's): the parent is joint i − 1 or one of its ancestors
+        path = [i - 1]
+        while path[-1] >= 0:
+            path.append(parents[path[-1]])
+        parents.append(int(rng.choice(path)) if tree else i - 1)
         a = rng.normal(size=3)
         axes.append(a / np.linalg.norm(a))
         T = np.eye(4)

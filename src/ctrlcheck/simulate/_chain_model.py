@@ -54,7 +54,7 @@ W_EXTRA = RB_WORK
 def mass_full(r, p, out, F):
     """M(q) with the rotor inertias (CRBA)."""
     w = np.zeros(RB_WORK)
-    X, Ic, v, a, f, tmp, zq, tau = rb_views(w)
+    X, Ic, _v, _a, _f, tmp, _zq, _tau = rb_views(w)
     rb_transforms(r, p, X)
     rb_mass(p, X, Ic, tmp, out)
 
@@ -63,7 +63,7 @@ def mass_full(r, p, out, F):
 def bias_full(r, rd, p, out, F):
     """C(q, q̇) q̇ + g(q) (RNEA with q̈ = 0)."""
     w = np.zeros(RB_WORK)
-    X, Ic, v, a, f, tmp, zq, tau = rb_views(w)
+    X, _Ic, v, a, f, tmp, zq, _tau = rb_views(w)
     rb_transforms(r, p, X)
     rb_inverse(r, rd, zq, p, True, X, v, a, f, tmp, out)
 
@@ -72,7 +72,7 @@ def bias_full(r, rd, p, out, F):
 def gravity_full(r, p, out, F):
     """g(q) (RNEA with q̇ = q̈ = 0)."""
     w = np.zeros(RB_WORK)
-    X, Ic, v, a, f, tmp, zq, tau = rb_views(w)
+    X, _Ic, v, a, f, tmp, zq, _tau = rb_views(w)
     rb_transforms(r, p, X)
     rb_inverse(r, zq, zq, p, True, X, v, a, f, tmp, out)
 

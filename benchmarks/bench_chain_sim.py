@@ -1,0 +1,155 @@
+"""The simulator's chain route (compiled CRBA/RNEA kernel over a packed `ChainData`) for n = 2…7.
+
+For each number of joints n (a serial chain with random unaligned axes, placements and
+inertias, seed 0, half of the joints with rotor inertia):
+
+* compile: the first call of the chain-route module for (n, n) in a fresh numba cache
+  (cold, once per machine and size: every robot with n joints and n inputs reuses it);
+* eval: one M(q), C(q, q̇) q̇ and g(q) evaluation (CRBA + 2 RNEA, compiled, called from
+  Python) against Pinocchio's ``crba`` + ``rnea`` + ``computeGeneralizedGravity``, best of
+  many, ratio in the same run;
+* sim: a 10 s, 1 kHz PD + gravity compensation run (RK4, 1 substep, viscous friction) by
+  the kernel against a scipy ``solve_ivp`` (RK45, rtol 1e-8) loop over ``pin.aba`` once per
+  period with the held torque (measured over 1 s and scaled by 10; roboticstoolbox's
+  ``fdyn`` would integrate the same loop through Python too);
+* the exponent of the sim and eval times fitted by least squares on log t = a + k log n
+  over n = 3…7.
+
+Nothing here asserts a time.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "src"))
+sys.path.insert(0, str(ROOT / "tests" / "unit" / "simulate"))
+
+H, T = 1e-3, 10.0
+
+
+def _chain(n: int) -> Any:
+    from test_rigidbody import random_chain
+
+    return random_chain(0, n, tree=False)
+
+
+def _run_args(mod: Any, p: np.ndarray, n: int, nsamp: int) -> tuple[Any, ...]:
+    """Arguments of `_kernel.run` for a PD + gravity compensation step to q_d = 0.5 rad."""
+    Kp, Kv = np.eye(n) * 50.0, np.eye(n) * 10.0
+    z = np.zeros((n, n))
+    qref = np.full((nsamp + 1, n), 0.5)
+    one = np.zeros((1, 1))
+    law = (2, Kp, Kv, z, one, qref, np.zeros(n), np.zeros(1), 1.0, True, 0, np.ones(n), False,
+           np.eye(n), np.eye(n))
+    visc = np.full(n, 0.5)
+    return (np.zeros(n), np.zeros(n), p, p, H, nsamp, 1, *law, np.zeros(n), 0, np.zeros(5),
+            False, visc, np.zeros(n), np.full(n, np.nan), np.full(n, np.nan), np.zeros(n),
+            np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)),
+            np.zeros((nsamp + 1, n)), np.zeros(5), np.zeros(1, dtype=np.int64))
+
+
+def _best(fn: Any, repeat: int) -> float:
+    best = math.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def _scipy_pin(chain: Any, duration: float) -> float:
+    import pinocchio as pin
+    from scipy.integrate import solve_ivp
+
+    model = chain.to_pinocchio()
+    data = model.createData()
+    n = chain.n
+    x = np.zeros(2 * n)
+    t0 = time.perf_counter()
+    for _ in range(round(duration / H)):
+        q, v = x[:n], x[n:]
+        tau = 50.0 * (0.5 - q) - 10.0 * v + pin.computeGeneralizedGravity(model, data, q)
+        r = solve_ivp(lambda _t, y, tau=tau: np.concatenate(
+            [y[n:], pin.aba(model, data, y[:n], y[n:], tau - 0.5 * y[n:])]), (0.0, H), x,
+            rtol=1e-8, atol=1e-10)
+        x = r.y[:, -1]
+    return time.perf_counter() - t0
+
+
+def main() -> list[dict[str, Any]]:
+    """Measure every n, print the table and the fitted exponents, return the rows."""
+    import pinocchio as pin
+
+    os.environ["CTRLCHECK_SIM_CACHE_DIR"] = tempfile.mkdtemp(prefix="ctrlcheck-bench-chain-")
+    from ctrlcheck.simulate import codegen, rigidbody
+
+    rows: list[dict[str, Any]] = []
+    only = [int(a) for a in os.environ.get("BENCH_CHAIN_N", "2,3,4,5,6,7").split(",")]
+    nsamp = round(T / H)
+    for n in only:
+        chain = _chain(n)
+        p = rigidbody.pack(chain, friction={"viscous": np.full(n, 0.5)})
+        t0 = time.perf_counter()
+        mod = codegen.chain_module(n, n)
+        args = _run_args(mod, p, n, nsamp)
+        mod.run(*args)
+        compile_s = time.perf_counter() - t0
+        t_sim = _best(lambda mod=mod, args=args: mod.run(*args), 5)
+        status = int(args[-2][2])
+        # one M, C q̇, g evaluation
+        rmod = codegen.rigid_module(n)
+        X, Ic, v, a, f, tmp, zq, tau = rmod.rb_views(np.zeros(rmod.RB_WORK))
+        M = np.zeros((n, n))
+        rng = np.random.default_rng(1)
+        q, qd = rng.uniform(-1, 1, n), rng.normal(size=n)
+
+        def ours(q=q, qd=qd, X=X, Ic=Ic, v=v, a=a, f=f, tmp=tmp, zq=zq, tau=tau, M=M,
+                 rmod=rmod, p=p) -> None:
+            rmod.rb_transforms(q, p, X)
+            rmod.rb_mass(p, X, Ic, tmp, M)
+            rmod.rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, tau)
+            rmod.rb_inverse(q, zq, zq, p, True, X, v, a, f, tmp, tau)
+
+        model = chain.to_pinocchio()
+        data = model.createData()
+
+        def theirs(q=q, qd=qd, model=model, data=data) -> None:
+            pin.crba(model, data, q)
+            pin.rnea(model, data, q, qd, np.zeros(model.nv))
+            pin.computeGeneralizedGravity(model, data, q)
+
+        ours()
+        reps = 2000
+        t_ours = _best(lambda: [ours() for _ in range(reps)], 5) / reps
+        t_pin = _best(lambda: [theirs() for _ in range(reps)], 5) / reps
+        t_ref = _scipy_pin(chain, 1.0) * (T / 1.0)
+        rows.append({"n": n, "compile_s": compile_s, "eval_us": t_ours * 1e6,
+                     "pin_eval_us": t_pin * 1e6, "eval_ratio": t_ours / t_pin,
+                     "sim_ms": t_sim * 1e3, "status": status, "scipy_pin_s": t_ref,
+                     "sim_speedup": t_ref / t_sim})
+        r = rows[-1]
+        print(f"n={n}: compile {compile_s:6.1f} s | eval {r['eval_us']:6.2f} µs vs Pinocchio "
+              f"{r['pin_eval_us']:6.2f} µs ({r['eval_ratio']:.2f}×) | 10 s @ 1 kHz "
+              f"{r['sim_ms']:7.2f} ms (status {status}) vs scipy+pin.aba {t_ref:6.1f} s "
+              f"({r['sim_speedup']:.0f}× faster)", flush=True)
+    fit = [r for r in rows if 3 <= r["n"] <= 7]
+    if len(fit) >= 2:
+        ln = np.log([r["n"] for r in fit])
+        for key in ("sim_ms", "eval_us", "compile_s"):
+            k = np.polyfit(ln, np.log([r[key] for r in fit]), 1)[0]
+            print(f"fitted exponent of {key} over n = 3…7: {k:.2f}")
+    return rows
+
+
+if __name__ == "__main__":
+    main()

@@ -628,13 +628,21 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
 @njit
 def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar, alpha, gcomp,
         aw, Tt, sfout, Binv, Ec, enc, vmode, filt, delay, visc, coul, stat, lim, rho0,
-        out_q, out_qd, out_u, out_ucmd, stats, F):
+        stops, out_q, out_qd, out_u, out_ucmd, stats, F):
     """Simulate the sampled closed loop from (q0, q̇0) for nsamp samples of length h.
 
     Records q, q̇, the applied input and the commanded (unsaturated) input at every
     sample instant (rows 0..nsamp; the last row repeats the last input). ``stats``:
     [0] max constraint residual, [1] samples done, [2] status, [3] rest events,
-    [4] breakaways. Returns the status (0 ok, 1 singular configuration, 2 diverged).
+    [4] breakaways, [5] joint-stop contacts. Returns the status (0 ok, 1 singular
+    configuration, 2 diverged).
+
+    Joint stops (``stops[0]``, ``stops[1]``: lower and upper position limit per coordinate,
+    NaN for none) are rigid and perfectly inelastic: after every substep a coordinate past
+    its stop is put back on it and its velocity into the stop is removed (q̇_i = 0), so a
+    joint driven into its stop stays there, like a joint held by the stop's reaction. The
+    contact instant is not located inside the substep (the error is at most one substep's
+    travel, and the step-halving estimate sees it).
     """
     S = np.zeros((S_ROWS, N_Q))
     q = S[R_Q]
@@ -696,6 +704,11 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
         fy1[i] = qd[i]
         fy2[i] = qd[i]
     has_cap = ncap > 0
+    has_stops = False
+    for i in range(N_Q):
+        if stops[0, i] == stops[0, i] or stops[1, i] == stops[1, i]:
+            has_stops = True
+    nstop = 0
     dt = h / nsub
     status = STATUS_OK
     res_max = 0.0
@@ -824,6 +837,18 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
                 break
             if r > res_max:
                 res_max = r
+            if has_stops:
+                for i in range(N_Q):
+                    if q[i] < stops[0, i]:  # False for NaN: no stop
+                        q[i] = stops[0, i]
+                        if qd[i] < 0.0:
+                            qd[i] = 0.0
+                            nstop += 1
+                    elif q[i] > stops[1, i]:
+                        q[i] = stops[1, i]
+                        if qd[i] > 0.0:
+                            qd[i] = 0.0
+                            nstop += 1
         if status != STATUS_OK:
             break
         for i in range(N_Q):
@@ -834,5 +859,6 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
     stats[0] = res_max
     stats[1] = done
     stats[2] = status
+    stats[5] = nstop
     return status
 

@@ -47,9 +47,9 @@ P_STAT = P_COUL + N_ALL
 P_LIM = P_STAT + N_ALL
 P_SIZE = P_LIM + max(N_U, 1)
 #: scratch per joint: X (36), composite/articulated inertia (36), v, a, f (6 each), a zero q̈
-#: and τ (1 each); then 12 shared
+#: and τ (1 each); then 48 shared
 RB_PER_JOINT = 92
-RB_WORK = N_ALL * RB_PER_JOINT + 12
+RB_WORK = N_ALL * RB_PER_JOINT + 48
 
 
 @njit_inline
@@ -62,9 +62,9 @@ def rb_views(w):
     v = w[72 * n:78 * n].reshape((n, 6))
     a = w[78 * n:84 * n].reshape((n, 6))
     f = w[84 * n:90 * n].reshape((n, 6))
-    tmp = w[90 * n:90 * n + 12]
-    zq = w[90 * n + 12:91 * n + 12]
-    tau = w[91 * n + 12:92 * n + 12]
+    tmp = w[90 * n:90 * n + 48]
+    zq = w[90 * n + 48:91 * n + 48]
+    tau = w[91 * n + 48:92 * n + 48]
     return X, Ic, v, a, f, tmp, zq, tau
 
 
@@ -255,12 +255,30 @@ def rb_inverse(q, qd, qdd, p, with_gravity, X, v, a, f, tmp, tau):
             _xtmul_add(X[i], f[i], f[par])
 
 
+@njit_inline
+def _congruence_add(Xi, C, T, out):
+    """out += Xᵀ C X (a spatial inertia moved to the parent frame), T scratch."""
+    for k in range(6):
+        for c in range(6):
+            t = 0.0
+            for l_ in range(6):
+                t += C[k, l_] * Xi[l_, c]
+            T[k, c] = t
+    for r in range(6):
+        for c in range(6):
+            s = 0.0
+            for k in range(6):
+                s += Xi[k, r] * T[k, c]
+            out[r, c] += s
+
+
 @njit
 def rb_mass(p, X, Ic, tmp, M):
     """M(q) by the CRBA, Featherstone 2008, Table 6.2, plus the rotor inertia G²Jm on the
     diagonal; X from `rb_transforms` at q."""
     S = tmp[0:6]
     F = tmp[6:12]
+    T = tmp[12:48].reshape((6, 6))
     # M[i, j] = 0 unless one of i, j is an ancestor of the other (branches of a tree)
     for i in range(N_ALL):
         for j in range(N_ALL):
@@ -274,18 +292,8 @@ def rb_mass(p, X, Ic, tmp, M):
     for i in range(N_ALL - 1, -1, -1):
         par = int(p[i * J_SIZE + J_PARENT])
         if par >= 0:
-            # Ic_par += Xᵀ Ic_i X
-            Xi = X[i]
-            Ci = Ic[i]
-            for r in range(6):
-                for c in range(6):
-                    s = 0.0
-                    for k in range(6):
-                        t = 0.0
-                        for l_ in range(6):
-                            t += Ci[k, l_] * Xi[l_, c]
-                        s += Xi[k, r] * t
-                    Ic[par, r, c] += s
+            # Ic_par += Xᵀ Ic_i X (as Xᵀ (Ic_i X))
+            _congruence_add(X[i], Ic[i], T, Ic[par])
     for i in range(N_ALL):
         b = i * J_SIZE
         _motion_subspace(p, i, S)
@@ -323,6 +331,17 @@ def rb_mass(p, X, Ic, tmp, M):
 
 
 @njit
+def rb_mcg(q, qd, p, w, M, h, g):
+    """M(q), C(q, q̇) q̇ + g(q) and g(q) in one call (CRBA and two RNEA passes), w a scratch
+    of RB_WORK floats (benchmarks and direct evaluations)."""
+    X, Ic, v, a, f, tmp, zq, tau = rb_views(w)
+    rb_transforms(q, p, X)
+    rb_mass(p, X, Ic, tmp, M)
+    rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, h)
+    rb_inverse(q, zq, zq, p, True, X, v, a, f, tmp, g)
+
+
+@njit
 def rb_forward(q, qd, tau, p, X, IA, v, c, pA, tmp, qdd):
     """q̈ = M⁻¹(τ − C q̇ − g) by the ABA, Featherstone 2008, Table 7.1 (with the rotor
     inertia G²Jm in each joint's D_i, as Pinocchio's ``aba`` with ``armature``)."""
@@ -334,6 +353,7 @@ def rb_forward(q, qd, tau, p, X, IA, v, c, pA, tmp, qdd):
     uu = np.zeros(n)
     a = np.zeros(6)
     Ia = np.zeros((6, 6))
+    T = np.zeros((6, 6))
     pa = np.zeros(6)
     rb_transforms(q, p, X)
     for i in range(n):
@@ -403,15 +423,7 @@ def rb_forward(q, qd, tau, p, X, IA, v, c, pA, tmp, qdd):
                     s += Ia[r, cc] * c[i, cc]
                 pa[r] = s
             Xi = X[i]
-            for r in range(6):
-                for cc in range(6):
-                    s = 0.0
-                    for k in range(6):
-                        t = 0.0
-                        for l_ in range(6):
-                            t += Ia[k, l_] * Xi[l_, cc]
-                        s += Xi[k, r] * t
-                    IA[par, r, cc] += s
+            _congruence_add(Xi, Ia, T, IA[par])
             _xtmul_add(Xi, pa, pA[par])
     for i in range(n):
         b = i * J_SIZE

@@ -178,7 +178,7 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
            "sse": np.zeros((B, n)), "peak": np.zeros((B, mu)), "rms": np.zeros((B, mu)),
            "sat": np.zeros((B, mu)), "tilt": np.zeros((B, 2)),
            "status": np.zeros(B, dtype=np.int64), "final": np.zeros((B, 2 * n)),
-           "stats": np.zeros((B, 5))}
+           "stats": np.zeros((B, 6))}
     args = setup.args(substeps)
     mod = setup.mod
     n_all = len(plant.all_coordinates)
@@ -191,8 +191,9 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         rows = setup.nsamp + 1
         tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
         tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
-        stats = np.zeros(5)
-        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, tq, tqd, tu,
+        stats = np.zeros(6)
+        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, setup.stops,
+                     tq, tqd, tu,
                      tuc, stats)
         k = int(stats[1]) + 1
         e = np.zeros((k, n))

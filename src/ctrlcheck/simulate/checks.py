@@ -11,6 +11,7 @@ Check ids (``<c>`` the controller, ``<q>`` a coordinate, ``<u>`` an input)::
     simulate.<c>.peak_effort.<u>           max |u| applied                      <= limit
     simulate.<c>.peak_command.<u>          max |u_cmd| before saturation        <= limit
     simulate.<c>.time_in_saturation.<u>    seconds with |u_cmd| > limit         <= T
+    simulate.<c>.peak_velocity.<q>         max |q̇| (where a velocity limit is declared) <= limit
     simulate.<c>.peak_tilt                 (underactuated) max tilt, degrees    <= 90
     simulate.<c>.constraint_residual       (constrained) max |γ(ρ)|            <= 1e-9
 
@@ -179,6 +180,14 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
                 bound=m.duration, sense="<=",
                 equation="Σ h over the samples with |u_cmd| > u_max (informative unless the "
                          "spec sets a max)", details={"limit": lim}))
+    vlim = getattr(traj, "velocity_limits", ())
+    for i, c in enumerate(traj.coordinates):
+        if i < len(vlim) and math.isfinite(float(vlim[i])):
+            out.append(CheckResult.from_bound(
+                f"{base}.peak_velocity.{c}", measured=float(abs(traj.qd[:, i]).max()),
+                bound=float(vlim[i]), sense="<=",
+                equation="max |q̇| over the samples within the joint's declared velocity "
+                         "limit", details={}))
     if m.peak_tilt_deg is not None:
         out.append(CheckResult.from_bound(
             f"{base}.peak_tilt", measured=m.peak_tilt_deg, bound=TILT_MAX_DEG, sense="<=",

@@ -124,6 +124,10 @@ class Trajectory:
     law: str
     notes: tuple[str, ...] = ()
     limits: Array = field(default_factory=lambda: np.zeros(0))
+    #: velocity limit per coordinate (NaN: none), checked by ``simulate.<c>.peak_velocity``
+    velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
+    #: times a joint hit one of its stops (velocity into the stop removed)
+    stop_contacts: int = 0
 
     @property
     def final_state(self) -> Array:
@@ -236,6 +240,10 @@ class _Setup:
     unactuated: Array
     revolute: Array
     notes: tuple[str, ...]
+    #: (2, n) lower and upper joint stops (NaN: none), see `_kernel.run`
+    stops: Array = field(default_factory=lambda: np.zeros((2, 0)))
+    #: velocity limit per coordinate (NaN: none), checked on the trajectory
+    velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
 
     def args(self, nsub: int) -> tuple[Any, ...]:
         L = self.law
@@ -248,9 +256,10 @@ class _Setup:
         n, mu = len(self.q0), max(len(self.law.ustar), 1)
         out = {"q": np.zeros((self.nsamp + 1, n)), "qd": np.zeros((self.nsamp + 1, n)),
                "u": np.zeros((self.nsamp + 1, mu)), "u_cmd": np.zeros((self.nsamp + 1, mu)),
-               "stats": np.zeros(5)}
+               "stats": np.zeros(6)}
         t0 = time.perf_counter()
         self.mod.run(*self.args(nsub), self.visc, self.coul, self.stat, self.lim, self.rho0,
+                     self.stops,
                      out["q"], out["qd"], out["u"], out["u_cmd"], out["stats"])
         return out, time.perf_counter() - t0
 
@@ -362,9 +371,51 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     types = _joint_types(plant) or ("revolute",) * n_all
     type_of = dict(zip(plant.all_coordinates, types, strict=False))
     revolute = np.array([type_of.get(c, "revolute") == "revolute" for c in ind_names])
+    stops, vmax = joint_limits(true_plant, spec)
     return _Setup(mod, law, q0, qd0, p, pc, float(h), nsamp, np.ascontiguousarray(qref), enc,
                   vmode, filt, bool(meas.delay), fmode, np.asarray(rho0, float), visc, coul, stat,
-                  lim, unact, revolute, tuple(notes))
+                  lim, unact, revolute, tuple(notes), stops, vmax)
+
+
+def joint_limits(plant: Plant, spec: Spec) -> tuple[Array, Array]:
+    """Joint stops and velocity limits per independent coordinate (NaN where none).
+
+    A plant with numeric ``joint_position_limits`` ((n, 2) array) and
+    ``joint_velocity_limits`` ((n,) array) attributes (the rigid-body plants of the model
+    stage) gives them directly; a symbolic plant gives the ``limits.position`` of its
+    joints (`SymbolicModel.position_limits`), and a ``serial_dh`` spec the
+    ``limits.velocity`` of its joints.
+
+    Returns
+    -------
+    tuple
+        ``stops`` (2, n): lower and upper stop, and ``vmax`` (n,).
+    """
+    n = plant.n
+    stops = np.full((2, n), np.nan)
+    vmax = np.full(n, np.nan)
+    pos = getattr(plant, "joint_position_limits", None)
+    vel = getattr(plant, "joint_velocity_limits", None)
+    if pos is not None:
+        stops[:] = np.asarray(pos, float).reshape(n, 2).T
+    elif plant_chain(plant) is None and getattr(plant, "symbolic", None) is not None:
+        sym = plant.symbolic
+        values = {s: plant.params[str(s)] for s in sym.params}
+        for c, lims in zip(sym.coordinates, sym.position_limits, strict=False):
+            if lims is not None and c in plant.coordinates:
+                i = plant.coordinates.index(c)
+                stops[0, i], stops[1, i] = (float(sp.sympify(e).subs(values)) for e in lims)
+    if vel is not None:
+        vmax[:] = np.asarray(vel, float).reshape(n)
+    else:
+        joints = getattr(spec.model.plant, "joints", None) or []
+        for k, j in enumerate(joints):
+            name = getattr(j, "name", None)
+            lim = getattr(j, "limits", None)
+            if name in plant.coordinates and lim is not None and lim.velocity is not None:
+                vmax[plant.coordinates.index(name)] = spec.value(
+                    ("plant", "joints", k, "limits", "velocity"), lim.velocity)
+    return np.ascontiguousarray(stops), vmax
 
 
 def _joint_types(plant: Plant) -> tuple[str, ...]:
@@ -453,6 +504,9 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
               "located rest events")
     if getattr(plant, "constrained", False):
         method += "; dependent coordinates by Newton on γ(ρ) = 0 at every evaluation"
+    if int(stats[5]) > 0:
+        notes.append(f"{int(stats[5])} joint-stop contact(s): rigid, inelastic stops at the "
+                     "declared position limits")
     if setup.mod.route == "chain":
         method += "; rigid-body tree: M by the CRBA, C q̇ + g by the RNEA (Featherstone 2008)"
     return Trajectory(
@@ -461,7 +515,8 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
         u_cmd=ucmd.copy(), q_ref=qref.copy(), metrics=metrics, status=status, sample_time=h,
         substeps=nsub, error_estimate=err, tolerance=tol, constraint_residual=float(stats[0]),
         rest_events=int(stats[3]), breakaways=int(stats[4]), simulate_s=wall, method=method,
-        law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy())
+        law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy(),
+        velocity_limits=setup.velocity_limits.copy(), stop_contacts=int(stats[5]))
 
 
 def simulate(plant: Plant | LinearModel, spec: Spec,

@@ -275,10 +275,15 @@ def _congruence_add(Xi, C, T, out):
 @njit
 def rb_mass(p, X, Ic, tmp, M):
     """M(q) by the CRBA, Featherstone 2008, Table 6.2, plus the rotor inertia G²Jm on the
-    diagonal; X from `rb_transforms` at q."""
+    diagonal; X from `rb_transforms` at q.
+
+    The composite inertias are kept as rigid-body inertias (m, h = m c, Ī about the frame
+    origin; 13 numbers in Ic[i]) and moved to the parent frame with Featherstone 2008,
+    eq. (2.66): h' = R h + m t, Ī' = R Ī Rᵀ − [t]×[R h]× − [h']×[t]× for the child frame's
+    pose (R, t) in the parent, which costs a fifth of the 6×6 congruence Xᵀ I X."""
     S = tmp[0:6]
     F = tmp[6:12]
-    T = tmp[12:48].reshape((6, 6))
+    A = tmp[12:21].reshape((3, 3))
     # M[i, j] = 0 unless one of i, j is an ancestor of the other (branches of a tree)
     for i in range(N_ALL):
         for j in range(N_ALL):
@@ -286,23 +291,74 @@ def rb_mass(p, X, Ic, tmp, M):
     for i in range(N_ALL):
         b = i * J_SIZE
         In = p[b + J_INERTIA:b + J_INERTIA + 36].reshape((6, 6))
-        for r in range(6):
-            for c in range(6):
-                Ic[i, r, c] = In[r, c]
+        c = Ic[i].reshape(36)
+        c[0] = In[5, 5]
+        c[1] = In[2, 4]  # [h]× is the upper-right block
+        c[2] = In[0, 5]
+        c[3] = In[1, 3]
+        for r in range(3):
+            for k in range(3):
+                c[4 + 3 * r + k] = In[r, k]
     for i in range(N_ALL - 1, -1, -1):
         par = int(p[i * J_SIZE + J_PARENT])
-        if par >= 0:
-            # Ic_par += Xᵀ Ic_i X (as Xᵀ (Ic_i X))
-            _congruence_add(X[i], Ic[i], T, Ic[par])
+        if par < 0:
+            continue
+        Xi = X[i]
+        c = Ic[i].reshape(36)
+        d = Ic[par].reshape(36)
+        # child pose in the parent: R = (upper-left block of X)ᵀ, [t]× = −R (lower-left)
+        tx = 0.0
+        ty = 0.0
+        tz = 0.0
+        for k in range(3):
+            tx -= Xi[k, 2] * Xi[3 + k, 1]
+            ty -= Xi[k, 0] * Xi[3 + k, 2]
+            tz -= Xi[k, 1] * Xi[3 + k, 0]
+        m = c[0]
+        # R h (R[a, k] = Xi[k, a])
+        rh0 = Xi[0, 0] * c[1] + Xi[1, 0] * c[2] + Xi[2, 0] * c[3]
+        rh1 = Xi[0, 1] * c[1] + Xi[1, 1] * c[2] + Xi[2, 1] * c[3]
+        rh2 = Xi[0, 2] * c[1] + Xi[1, 2] * c[2] + Xi[2, 2] * c[3]
+        hp0 = rh0 + m * tx
+        hp1 = rh1 + m * ty
+        hp2 = rh2 + m * tz
+        d[0] += m
+        d[1] += hp0
+        d[2] += hp1
+        d[3] += hp2
+        # A = Ī Rᵀ, then R A
+        for r in range(3):
+            for k in range(3):
+                A[r, k] = (c[4 + 3 * r] * Xi[0, k] + c[5 + 3 * r] * Xi[1, k]
+                           + c[6 + 3 * r] * Xi[2, k])
+        for r in range(3):
+            for k in range(3):
+                d[4 + 3 * r + k] += Xi[0, r] * A[0, k] + Xi[1, r] * A[1, k] + Xi[2, r] * A[2, k]
+        # − [t]×[R h]× − [h']×[t]×; [a]×[b]× = b aᵀ − (a·b) I
+        tr = tx * rh0 + ty * rh1 + tz * rh2
+        th = tx * hp0 + ty * hp1 + tz * hp2
+        t3 = (tx, ty, tz)
+        r3 = (rh0, rh1, rh2)
+        h3 = (hp0, hp1, hp2)
+        for r in range(3):
+            for k in range(3):
+                v_ = -(r3[r] * t3[k] + t3[r] * h3[k])
+                if r == k:
+                    v_ += tr + th
+                d[4 + 3 * r + k] += v_
     for i in range(N_ALL):
         b = i * J_SIZE
         _motion_subspace(p, i, S)
-        Ci = Ic[i]
-        for r in range(6):
-            s = 0.0
-            for c in range(6):
-                s += Ci[r, c] * S[c]
-            F[r] = s
+        c = Ic[i].reshape(36)
+        # F = Ic S = (Ī s_ω + h × s_v, m s_v − h × s_ω)
+        for r in range(3):
+            F[r] = c[4 + 3 * r] * S[0] + c[5 + 3 * r] * S[1] + c[6 + 3 * r] * S[2]
+        F[0] += c[2] * S[5] - c[3] * S[4]
+        F[1] += c[3] * S[3] - c[1] * S[5]
+        F[2] += c[1] * S[4] - c[2] * S[3]
+        F[3] = c[0] * S[3] - (c[2] * S[2] - c[3] * S[1])
+        F[4] = c[0] * S[4] - (c[3] * S[0] - c[1] * S[2])
+        F[5] = c[0] * S[5] - (c[1] * S[1] - c[2] * S[0])
         d = p[b + J_ARMATURE]
         for k in range(6):
             d += S[k] * F[k]
@@ -314,11 +370,11 @@ def rb_mass(p, X, Ic, tmp, M):
                 break
             # F = X_jᵀ F
             Xj = X[j]
-            for c in range(6):
+            for c_ in range(6):
                 s = 0.0
                 for r in range(6):
-                    s += Xj[r, c] * F[r]
-                S[c] = s
+                    s += Xj[r, c_] * F[r]
+                S[c_] = s
             for k in range(6):
                 F[k] = S[k]
             j = par

@@ -12,6 +12,8 @@ inertias, seed 0, half of the joints with rotor inertia):
   the kernel against a scipy ``solve_ivp`` (RK45, rtol 1e-8) loop over ``pin.aba`` once per
   period with the held torque (measured over 1 s and scaled by 10; roboticstoolbox's
   ``fdyn`` would integrate the same loop through Python too);
+* forward dynamics as the kernel computes it (CRBA + RNEA + Cholesky) against the ABA
+  (``rb_forward``), one call each from Python;
 * the exponent of the sim and eval times fitted by least squares on log t = a + k log n
   over n = 3…7.
 
@@ -38,9 +40,17 @@ H, T = 1e-3, 10.0
 
 
 def _chain(n: int) -> Any:
+    """A serial chain of n joints (random axes, placements, inertias; every body massive)."""
     from test_rigidbody import random_chain
 
-    return random_chain(0, n, tree=False)
+    from ctrlcheck.model.chain import ChainData
+
+    c = random_chain(0, n, tree=False)
+    light = c.masses <= 0
+    inertias = c.inertias.copy()
+    inertias[light] = np.eye(3) * 0.01
+    return ChainData(**{**c.__dict__, "masses": np.where(light, 1.0, c.masses),
+                        "inertias": inertias})
 
 
 def _run_args(mod: Any, p: np.ndarray, n: int, nsamp: int) -> tuple[Any, ...]:
@@ -54,8 +64,9 @@ def _run_args(mod: Any, p: np.ndarray, n: int, nsamp: int) -> tuple[Any, ...]:
     visc = np.full(n, 0.5)
     return (np.zeros(n), np.zeros(n), p, p, H, nsamp, 1, *law, np.zeros(n), 0, np.zeros(5),
             False, visc, np.zeros(n), np.full(n, np.nan), np.full(n, np.nan), np.zeros(n),
-            np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)),
-            np.zeros((nsamp + 1, n)), np.zeros(5), np.zeros(1, dtype=np.int64))
+            np.full((2, n), np.nan), np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)),
+            np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)), np.zeros(6),
+            np.zeros(1, dtype=np.int64))
 
 
 def _best(fn: Any, repeat: int) -> float:
@@ -128,20 +139,38 @@ def main() -> list[dict[str, Any]]:
             pin.rnea(model, data, q, qd, np.zeros(model.nv))
             pin.computeGeneralizedGravity(model, data, q)
 
+        # forward dynamics inside the RK4 loop: CRBA + RNEA + Cholesky (the kernel's way, which
+        # also gives the M the stick-slip friction needs) against the ABA
+        L, qdd, tq = np.zeros((n, n)), np.zeros(n), rng.normal(size=n)
+        w = np.zeros(rmod.RB_WORK)
+
+        def crba_path(q=q, qd=qd, tq=tq, p=p, w=w, M=M, L=L, qdd=qdd, rmod=rmod) -> None:
+            rmod.rb_accel_crba(q, qd, tq, p, w, M, L, qdd)
+
+        def aba_path(q=q, qd=qd, tq=tq, p=p, X=X, Ic=Ic, v=v, a=a, f=f, tmp=tmp, qdd=qdd,
+                     rmod=rmod) -> None:
+            rmod.rb_forward(q, qd, tq, p, X, Ic, v, a, f, tmp, qdd)
+
+        crba_path()
+        aba_path()
         ours()
         reps = 2000
+        t_crba = _best(lambda: [crba_path() for _ in range(reps)], 5) / reps
+        t_aba = _best(lambda: [aba_path() for _ in range(reps)], 5) / reps
         t_ours = _best(lambda: [ours() for _ in range(reps)], 5) / reps
         t_pin = _best(lambda: [theirs() for _ in range(reps)], 5) / reps
         t_ref = _scipy_pin(chain, 1.0) * (T / 1.0)
         rows.append({"n": n, "compile_s": compile_s, "eval_us": t_ours * 1e6,
                      "pin_eval_us": t_pin * 1e6, "eval_ratio": t_ours / t_pin,
                      "sim_ms": t_sim * 1e3, "status": status, "scipy_pin_s": t_ref,
-                     "sim_speedup": t_ref / t_sim})
+                     "sim_speedup": t_ref / t_sim, "crba_fd_us": t_crba * 1e6,
+                     "aba_fd_us": t_aba * 1e6})
         r = rows[-1]
         print(f"n={n}: compile {compile_s:6.1f} s | eval {r['eval_us']:6.2f} µs vs Pinocchio "
               f"{r['pin_eval_us']:6.2f} µs ({r['eval_ratio']:.2f}×) | 10 s @ 1 kHz "
               f"{r['sim_ms']:7.2f} ms (status {status}) vs scipy+pin.aba {t_ref:6.1f} s "
-              f"({r['sim_speedup']:.0f}× faster)", flush=True)
+              f"({r['sim_speedup']:.0f}× faster) | q̈: CRBA+Cholesky {t_crba * 1e6:.2f} µs, "
+              f"ABA {t_aba * 1e6:.2f} µs", flush=True)
     fit = [r for r in rows if 3 <= r["n"] <= 7]
     if len(fit) >= 2:
         ln = np.log([r["n"] for r in fit])

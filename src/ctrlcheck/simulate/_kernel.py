@@ -1,10 +1,12 @@
-"""Closed-loop simulation kernel (a template compiled by numba with each plant's code).
+"""Closed-loop simulation kernel (a template compiled by numba, see `codegen`).
 
 `ctrlcheck.simulate.codegen` pastes this text after a generated prelude that
-defines the plant's functions (`mass_full`, `bias_full`, ... in all coordinates
-ρ, parameters as an array argument) and the sizes `N_Q`, `N_U`, ..., and
-compiles the result as one module with ``numba.njit(cache=True)``. Everything
-below runs without Python objects: one call of `run` is one whole simulation.
+defines the sizes `N_Q`, `N_U`, ... and the plant's functions (`mass_full`,
+`bias_full`, ..., `rk4`, in all coordinates ρ, parameters as an array argument,
+each taking the address array ``F`` of a symbolic model's compiled callbacks as
+its last argument), and compiles the result as one module with
+``numba.njit(cache=True)``. Everything below runs without Python objects: one
+call of `run` is one whole simulation.
 
 What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1 describe the hardware
 loop this reproduces):

@@ -398,6 +398,38 @@ def rb_mcg(q, qd, p, w, M, h, g):
 
 
 @njit
+def rb_accel_crba(q, qd, tau, p, w, M, L, qdd):
+    """q̈ = M⁻¹(τ − C q̇ − g) the way the simulation kernel computes it: CRBA, RNEA, then a
+    Cholesky solve (what `rb_forward`'s ABA is measured against in the benchmark)."""
+    X, Ic, v, a, f, tmp, zq, h = rb_views(w)
+    rb_transforms(q, p, X)
+    rb_mass(p, X, Ic, tmp, M)
+    rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, h)
+    n = N_ALL
+    for j in range(n):
+        s = M[j, j]
+        for k in range(j):
+            s -= L[j, k] * L[j, k]
+        d = math.sqrt(s)
+        L[j, j] = d
+        for i in range(j + 1, n):
+            t = M[i, j]
+            for k in range(j):
+                t -= L[i, k] * L[j, k]
+            L[i, j] = t / d
+    for i in range(n):
+        s = tau[i] - h[i]
+        for k in range(i):
+            s -= L[i, k] * qdd[k]
+        qdd[i] = s / L[i, i]
+    for i in range(n - 1, -1, -1):
+        s = qdd[i]
+        for k in range(i + 1, n):
+            s -= L[k, i] * qdd[k]
+        qdd[i] = s / L[i, i]
+
+
+@njit
 def rb_forward(q, qd, tau, p, X, IA, v, c, pA, tmp, qdd):
     """q̈ = M⁻¹(τ − C q̇ − g) by the ABA, Featherstone 2008, Table 7.1 (with the rotor
     inertia G²Jm in each joint's D_i, as Pinocchio's ``aba`` with ``armature``)."""

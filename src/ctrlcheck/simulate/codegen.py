@@ -1,20 +1,31 @@
-"""Code generation: a plant's symbolic model -> one numba-compiled simulation module.
+"""Code generation: a plant -> its compiled simulation (kernel module + model functions).
 
-The derived M(ρ) (plus the reflected motor inertia r²Jm), C(ρ, ρ̇) ρ̇ + g(ρ), the
-input map E, friction and limits, and for constrained plants γ(ρ), ∂γ/∂ρ and
-ρ̇ᵀ ∂²γ ρ̇ are printed as straight-line Python (sympy common-subexpression
-elimination, then `sympy.printing.pycode`), with the base parameters as an array
-argument so that one compiled module serves every parameter value (robustness
-sweeps, `Plant.with_params`). The kernel (`_kernel.py`) and the indices
-(`_metrics.py`) are appended, and the module is compiled with
-``numba.njit(cache=True)``.
+Two routes, one kernel (`_kernel.py`, with the indices of `_metrics.py`):
 
-The module file lives in ``<ctrlcheck cache>/sim/`` under a name that hashes
-the symbolic model, this generator's version and the template texts, so the
-sympy step and numba's compilation happen once per model and machine; later
-processes import the file and numba loads the machine code from its cache.
-With ``CTRLCHECK_NO_CACHE`` set, the module goes to a temporary directory and
-numba's cache is off; ``CTRLCHECK_SIM_CACHE_DIR`` moves the folder.
+* **Symbolic plants** (sympy models). The derived M(ρ) (plus the reflected motor inertia
+  r²Jm), C(ρ, ρ̇) ρ̇ + g(ρ), the input map E, friction and limits, and for constrained
+  plants γ(ρ), ∂γ/∂ρ and ρ̇ᵀ ∂²γ ρ̇ are printed as straight-line Python (sympy
+  common-subexpression elimination, then `sympy.printing.pycode`), with the base parameters
+  as an array argument so that one compiled module serves every parameter value
+  (robustness sweeps, `Plant.with_params`). These functions, and the kernel's RK4 step with
+  the plant's stage function inlined, form the plant's small *model module*, compiled as
+  numba C callbacks (``cfunc``). The kernel itself is compiled once per *shape* (numbers of
+  coordinates, inputs, constraints and outputs) in a *kernel module* that calls the model's
+  callbacks through their addresses (an int64 array ``F``; `_CCALL`). A new model therefore
+  compiles only its model module (about a second for a 2–3-joint arm) when a plant of its
+  shape has been simulated before on the machine; the RK4 step costs one indirect call.
+* **Rigid-body trees** (a plant whose ``chain`` is a `ChainData`): one module per number of
+  joints and inputs holds the rigid-body algorithms (`_rigid.py`: CRBA, RNEA, ABA), the
+  plant functions over the packed chain (`_chain_model.py`) and the kernel, with direct
+  calls; the robot's numbers travel in the parameter array (`rigidbody.pack`), so every
+  robot with n joints and m inputs shares the module.
+
+Module files live in ``<ctrlcheck cache>/sim/`` under names that hash what they depend on
+(the symbolic model, the shape, this generator's version and the template texts), so the
+sympy step and numba's compilation happen once per machine; later processes import the
+files and numba loads the machine code from its cache. With ``CTRLCHECK_NO_CACHE`` set,
+modules go to a temporary directory and numba's cache is off; ``CTRLCHECK_SIM_CACHE_DIR``
+moves the folder.
 """
 
 from __future__ import annotations
@@ -39,7 +50,7 @@ from ctrlcheck.model import Plant
 from ctrlcheck.model import cache as model_cache
 
 #: Bump when the generated code changes meaning.
-CODEGEN_VERSION = "2"
+CODEGEN_VERSION = "3"
 _PRELUDE_END = "# --- end prelude ---"
 _LOCK = threading.Lock()
 _MODULES: dict[str, ModuleType] = {}
@@ -336,8 +347,11 @@ def generate_source(plant: Plant, *, cache: bool = True) -> str:
                 + _wrapper(name, dims))
 
     src = "\n".join(head)
-    src += fn("mass_full", mass, names, post=mirror)
-    src += fn("bias_full", bias, names)
+    if dep:
+        # only the kernel's constrained reduction needs M and C q̇ + g as separate functions;
+        # an unconstrained plant has them inside its stage function below
+        src += fn("mass_full", mass, names, post=mirror)
+        src += fn("bias_full", bias, names)
     # (a constrained plant is integrated by the kernel's own `accel` and `rk4_direct`)
     if not dep:
         # the stage position and velocity are rows R_SQ and R_SV of S; q̈ goes to row s

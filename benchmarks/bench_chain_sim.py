@@ -37,6 +37,7 @@ sys.path.insert(0, str(ROOT / "src"))
 sys.path.insert(0, str(ROOT / "tests" / "unit" / "simulate"))
 
 H, T = 1e-3, 10.0
+REPS = 2000  # evaluations per timing
 
 
 def _chain(n: int) -> Any:
@@ -154,11 +155,10 @@ def main() -> list[dict[str, Any]]:
         crba_path()
         aba_path()
         ours()
-        reps = 2000
-        t_crba = _best(lambda: [crba_path() for _ in range(reps)], 5) / reps
-        t_aba = _best(lambda: [aba_path() for _ in range(reps)], 5) / reps
-        t_ours = _best(lambda: [ours() for _ in range(reps)], 5) / reps
-        t_pin = _best(lambda: [theirs() for _ in range(reps)], 5) / reps
+        t_crba = _best(lambda: [crba_path() for _ in range(REPS)], 5) / REPS
+        t_aba = _best(lambda: [aba_path() for _ in range(REPS)], 5) / REPS
+        t_ours = _best(lambda: [ours() for _ in range(REPS)], 5) / REPS
+        t_pin = _best(lambda: [theirs() for _ in range(REPS)], 5) / REPS
         t_ref = _scipy_pin(chain, 1.0) * (T / 1.0)
         rows.append({"n": n, "compile_s": compile_s, "eval_us": t_ours * 1e6,
                      "pin_eval_us": t_pin * 1e6, "eval_ratio": t_ours / t_pin,

@@ -390,7 +390,7 @@ def rb_mass(p, X, Ic, tmp, M):
 def rb_mcg(q, qd, p, w, M, h, g):
     """M(q), C(q, q̇) q̇ + g(q) and g(q) in one call (CRBA and two RNEA passes), w a scratch
     of RB_WORK floats (benchmarks and direct evaluations)."""
-    X, Ic, v, a, f, tmp, zq, tau = rb_views(w)
+    X, Ic, v, a, f, tmp, zq, _tau = rb_views(w)
     rb_transforms(q, p, X)
     rb_mass(p, X, Ic, tmp, M)
     rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, h)

@@ -103,11 +103,20 @@ class BatchResult:
         return out
 
 
+def _base_parameters(plant: Plant) -> set[str]:
+    """Names a sample may set: the symbolic model's base parameters, or a rigid-body plant's
+    ``params`` (the model stage rebuilds its chain in ``with_params``)."""
+    sym = getattr(plant, "symbolic", None)
+    if sym is not None:
+        return {str(s) for s in sym.params}
+    return set(getattr(plant, "params", {}) or {})
+
+
 def sample_parameters(plant: Plant, spec: Spec, *, count: int, seed: int = 0,
                       ranges: Mapping[str, tuple[float, float]] | None = None
                       ) -> tuple[tuple[str, ...], Array]:
     """Uniform samples of the base parameters over their ranges (the spec's by default)."""
-    base = {str(s) for s in plant.symbolic.params}
+    base = _base_parameters(plant)
     rng_map = dict(ranges) if ranges is not None else {k: v for k, v in spec.ranges.items()
                                                         if k in base}
     if not rng_map:
@@ -146,7 +155,7 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
     """
     if samples is not None:
         names = tuple(samples)
-        unknown = set(names) - {str(s) for s in plant.symbolic.params}
+        unknown = set(names) - _base_parameters(plant)
         if unknown:
             raise UsageError(f"samples: not base parameters of {plant.name}: {sorted(unknown)}")
         cols = [np.asarray(samples[k], float) for k in names]

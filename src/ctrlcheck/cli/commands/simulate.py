@@ -154,7 +154,8 @@ def register(app: typer.Typer) -> None:
             _print(traj)
         if traj.status.value == "diverged":
             raise typer.Exit(code=1)
-        if traj.status.value == "singular":
+        if traj.status.value in ("singular", "inaccurate"):
+            # an inaccurate run (error estimate above its tolerance) decides nothing
             raise typer.Exit(code=3)
 
 

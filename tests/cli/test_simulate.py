@@ -77,3 +77,13 @@ def test_bad_option_values() -> None:
                                  "q9=1"])
     assert r.exit_code == 2
     assert "--initial: 'q9' is not one of ['q1', 'q2', 'q3']" in r.stderr
+
+
+def test_a_run_outside_its_tolerance_exits_3() -> None:
+    # no run can be accurate to 1e-16 rad (double rounding): "inaccurate", never ok, exit 3
+    r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--duration",
+                                 "0.2", "--tol", "1e-16", "--json"])
+    assert r.exit_code == 3, r.output
+    data = json.loads(r.stdout)
+    assert data["status"] == "inaccurate"
+    assert data["integration"]["error_estimate"] > data["integration"]["tolerance"]

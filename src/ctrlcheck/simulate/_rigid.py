@@ -108,45 +108,64 @@ def rb_transforms(q, p, X):
             tjx = ax * q[i]
             tjy = ay * q[i]
             tjz = az * q[i]
-        P = p[b + J_ROT:b + J_ROT + 9]
+        o = b + J_ROT
+        P0 = p[o]
+        P1 = p[o + 1]
+        P2 = p[o + 2]
+        P3 = p[o + 3]
+        P4 = p[o + 4]
+        P5 = p[o + 5]
+        P6 = p[o + 6]
+        P7 = p[o + 7]
+        P8 = p[o + 8]
         # pose of the child in the parent: R = P Rj, t = t_p + P tj
-        R00 = P[0] * r00 + P[1] * r10 + P[2] * r20
-        R01 = P[0] * r01 + P[1] * r11 + P[2] * r21
-        R02 = P[0] * r02 + P[1] * r12 + P[2] * r22
-        R10 = P[3] * r00 + P[4] * r10 + P[5] * r20
-        R11 = P[3] * r01 + P[4] * r11 + P[5] * r21
-        R12 = P[3] * r02 + P[4] * r12 + P[5] * r22
-        R20 = P[6] * r00 + P[7] * r10 + P[8] * r20
-        R21 = P[6] * r01 + P[7] * r11 + P[8] * r21
-        R22 = P[6] * r02 + P[7] * r12 + P[8] * r22
-        tx = p[b + J_TRANS] + P[0] * tjx + P[1] * tjy + P[2] * tjz
-        ty = p[b + J_TRANS + 1] + P[3] * tjx + P[4] * tjy + P[5] * tjz
-        tz = p[b + J_TRANS + 2] + P[6] * tjx + P[7] * tjy + P[8] * tjz
-        Xi = X[i]
-        for r in range(6):
-            for c in range(6):
-                Xi[r, c] = 0.0
-        # Rᵀ blocks
-        Xi[0, 0] = R00
-        Xi[0, 1] = R10
-        Xi[0, 2] = R20
-        Xi[1, 0] = R01
-        Xi[1, 1] = R11
-        Xi[1, 2] = R21
-        Xi[2, 0] = R02
-        Xi[2, 1] = R12
-        Xi[2, 2] = R22
+        R00 = P0 * r00 + P1 * r10 + P2 * r20
+        R01 = P0 * r01 + P1 * r11 + P2 * r21
+        R02 = P0 * r02 + P1 * r12 + P2 * r22
+        R10 = P3 * r00 + P4 * r10 + P5 * r20
+        R11 = P3 * r01 + P4 * r11 + P5 * r21
+        R12 = P3 * r02 + P4 * r12 + P5 * r22
+        R20 = P6 * r00 + P7 * r10 + P8 * r20
+        R21 = P6 * r01 + P7 * r11 + P8 * r21
+        R22 = P6 * r02 + P7 * r12 + P8 * r22
+        tx = p[b + J_TRANS] + P0 * tjx + P1 * tjy + P2 * tjz
+        ty = p[b + J_TRANS + 1] + P3 * tjx + P4 * tjy + P5 * tjz
+        tz = p[b + J_TRANS + 2] + P6 * tjx + P7 * tjy + P8 * tjz
+        # upper-left and lower-right blocks Rᵀ, upper-right 0, lower-left −Rᵀ [t]×
+        # ([t]x = [[0, −tz, ty], [tz, 0, −tx], [−ty, tx, 0]])
+        E00, E01, E02 = R00, R10, R20
+        E10, E11, E12 = R01, R11, R21
+        E20, E21, E22 = R02, R12, R22
+        X[i, 0, 0] = E00
+        X[i, 0, 1] = E01
+        X[i, 0, 2] = E02
+        X[i, 1, 0] = E10
+        X[i, 1, 1] = E11
+        X[i, 1, 2] = E12
+        X[i, 2, 0] = E20
+        X[i, 2, 1] = E21
+        X[i, 2, 2] = E22
+        X[i, 3, 3] = E00
+        X[i, 3, 4] = E01
+        X[i, 3, 5] = E02
+        X[i, 4, 3] = E10
+        X[i, 4, 4] = E11
+        X[i, 4, 5] = E12
+        X[i, 5, 3] = E20
+        X[i, 5, 4] = E21
+        X[i, 5, 5] = E22
         for r in range(3):
             for c in range(3):
-                Xi[3 + r, 3 + c] = Xi[r, c]
-        # lower-left: −Rᵀ [t]x, [t]x = [[0, −tz, ty], [tz, 0, −tx], [−ty, tx, 0]]
-        for r in range(3):
-            e0 = Xi[r, 0]
-            e1 = Xi[r, 1]
-            e2 = Xi[r, 2]
-            Xi[3 + r, 0] = -(e1 * tz - e2 * ty)
-            Xi[3 + r, 1] = -(-e0 * tz + e2 * tx)
-            Xi[3 + r, 2] = -(e0 * ty - e1 * tx)
+                X[i, r, 3 + c] = 0.0
+        X[i, 3, 0] = -(E01 * tz - E02 * ty)
+        X[i, 3, 1] = -(-E00 * tz + E02 * tx)
+        X[i, 3, 2] = -(E00 * ty - E01 * tx)
+        X[i, 4, 0] = -(E11 * tz - E12 * ty)
+        X[i, 4, 1] = -(-E10 * tz + E12 * tx)
+        X[i, 4, 2] = -(E10 * ty - E11 * tx)
+        X[i, 5, 0] = -(E21 * tz - E22 * ty)
+        X[i, 5, 1] = -(-E20 * tz + E22 * tx)
+        X[i, 5, 2] = -(E20 * ty - E21 * tx)
 
 
 @njit_inline
@@ -181,78 +200,116 @@ def _xtmul_add(Xi, x, out):
         out[c] += s
 
 
+@njit_inline
+def _xrow(X, i, src, si, dst, di):
+    """dst[di] = X_i src[si] (rows of 2-D arrays; no views: views cost reference counts)."""
+    for r in range(6):
+        s = 0.0
+        for c in range(6):
+            s += X[i, r, c] * src[si, c]
+        dst[di, r] = s
+
+
 @njit
 def rb_inverse(q, qd, qdd, p, with_gravity, X, v, a, f, tmp, tau):
     """τ = M(q) q̈ + C(q, q̇) q̇ [+ g(q)] by the RNEA, Featherstone 2008, Table 5.1 (base
     acceleration −gravity), with the rotor inertia's G²Jm q̈ on each joint; X from
     `rb_transforms` at q. Without gravity and with q̈ = 0 this is C(q, q̇) q̇."""
-    S = tmp[0:6]
-    w = tmp[6:12]
+    gx = -p[P_GRAVITY] if with_gravity else 0.0
+    gy = -p[P_GRAVITY + 1] if with_gravity else 0.0
+    gz = -p[P_GRAVITY + 2] if with_gravity else 0.0
     for i in range(N_ALL):
         b = i * J_SIZE
         par = int(p[b + J_PARENT])
-        _motion_subspace(p, i, S)
-        vi = v[i]
-        ai = a[i]
+        prism = p[b + J_KIND] != 0.0
+        s0 = p[b + J_AXIS]
+        s1 = p[b + J_AXIS + 1]
+        s2 = p[b + J_AXIS + 2]
+        qdi = qd[i]
+        qddi = qdd[i]
         if par < 0:
-            for k in range(6):
-                w[k] = 0.0
-            if with_gravity:
-                w[3] = -p[P_GRAVITY]
-                w[4] = -p[P_GRAVITY + 1]
-                w[5] = -p[P_GRAVITY + 2]
-            _xmul(X[i], w, ai)
-            for k in range(6):
-                vi[k] = S[k] * qd[i]
+            # v = S q̇; a = X (0; −g)
+            for r in range(6):
+                v[i, r] = 0.0
+                a[i, r] = X[i, r, 3] * gx + X[i, r, 4] * gy + X[i, r, 5] * gz
         else:
-            _xmul(X[i], v[par], vi)
-            _xmul(X[i], a[par], ai)
-            for k in range(6):
-                vi[k] += S[k] * qd[i]
-        # a_i += S q̈ + v_i ×m (S q̇)
-        ws0 = S[0] * qd[i]
-        ws1 = S[1] * qd[i]
-        ws2 = S[2] * qd[i]
-        vs0 = S[3] * qd[i]
-        vs1 = S[4] * qd[i]
-        vs2 = S[5] * qd[i]
-        ai[0] += S[0] * qdd[i] + vi[1] * ws2 - vi[2] * ws1
-        ai[1] += S[1] * qdd[i] + vi[2] * ws0 - vi[0] * ws2
-        ai[2] += S[2] * qdd[i] + vi[0] * ws1 - vi[1] * ws0
-        ai[3] += (S[3] * qdd[i] + vi[1] * vs2 - vi[2] * vs1
-                  + vi[4] * ws2 - vi[5] * ws1)
-        ai[4] += (S[4] * qdd[i] + vi[2] * vs0 - vi[0] * vs2
-                  + vi[5] * ws0 - vi[3] * ws2)
-        ai[5] += (S[5] * qdd[i] + vi[0] * vs1 - vi[1] * vs0
-                  + vi[3] * ws1 - vi[4] * ws0)
-        # f_i = I a_i + v_i ×f (I v_i)
-        In = p[b + J_INERTIA:b + J_INERTIA + 36].reshape((6, 6))
-        fi = f[i]
+            _xrow(X, i, v, par, v, i)
+            _xrow(X, i, a, par, a, i)
+        # motion subspace S = (axis; 0) or (0; axis)
+        o = 3 if prism else 0
+        v[i, o] += s0 * qdi
+        v[i, o + 1] += s1 * qdi
+        v[i, o + 2] += s2 * qdi
+        w0 = 0.0 if prism else s0 * qdi
+        w1 = 0.0 if prism else s1 * qdi
+        w2 = 0.0 if prism else s2 * qdi
+        u0 = s0 * qdi if prism else 0.0
+        u1 = s1 * qdi if prism else 0.0
+        u2 = s2 * qdi if prism else 0.0
+        v0 = v[i, 0]
+        v1 = v[i, 1]
+        v2 = v[i, 2]
+        v3 = v[i, 3]
+        v4 = v[i, 4]
+        v5 = v[i, 5]
+        # a += S q̈ + v ×m (S q̇)
+        a[i, o] += s0 * qddi
+        a[i, o + 1] += s1 * qddi
+        a[i, o + 2] += s2 * qddi
+        a[i, 0] += v1 * w2 - v2 * w1
+        a[i, 1] += v2 * w0 - v0 * w2
+        a[i, 2] += v0 * w1 - v1 * w0
+        a[i, 3] += v1 * u2 - v2 * u1 + v4 * w2 - v5 * w1
+        a[i, 4] += v2 * u0 - v0 * u2 + v5 * w0 - v3 * w2
+        a[i, 5] += v0 * u1 - v1 * u0 + v3 * w1 - v4 * w0
+        # f = I a + v ×f (I v)
+        o = b + J_INERTIA
+        h0 = 0.0
+        h1 = 0.0
+        h2 = 0.0
+        h3 = 0.0
+        h4 = 0.0
+        h5 = 0.0
         for r in range(6):
             s = 0.0
             h = 0.0
             for c in range(6):
-                s += In[r, c] * ai[c]
-                h += In[r, c] * vi[c]
-            fi[r] = s
-            w[r] = h
+                e = p[o + 6 * r + c]
+                s += e * a[i, c]
+                h += e * v[i, c]
+            f[i, r] = s
+            if r == 0:
+                h0 = h
+            elif r == 1:
+                h1 = h
+            elif r == 2:
+                h2 = h
+            elif r == 3:
+                h3 = h
+            elif r == 4:
+                h4 = h
+            else:
+                h5 = h
         # (ω, u) ×f (n, l) = (ω × n + u × l, ω × l)
-        fi[0] += vi[1] * w[2] - vi[2] * w[1] + vi[4] * w[5] - vi[5] * w[4]
-        fi[1] += vi[2] * w[0] - vi[0] * w[2] + vi[5] * w[3] - vi[3] * w[5]
-        fi[2] += vi[0] * w[1] - vi[1] * w[0] + vi[3] * w[4] - vi[4] * w[3]
-        fi[3] += vi[1] * w[5] - vi[2] * w[4]
-        fi[4] += vi[2] * w[3] - vi[0] * w[5]
-        fi[5] += vi[0] * w[4] - vi[1] * w[3]
+        f[i, 0] += v1 * h2 - v2 * h1 + v4 * h5 - v5 * h4
+        f[i, 1] += v2 * h0 - v0 * h2 + v5 * h3 - v3 * h5
+        f[i, 2] += v0 * h1 - v1 * h0 + v3 * h4 - v4 * h3
+        f[i, 3] += v1 * h5 - v2 * h4
+        f[i, 4] += v2 * h3 - v0 * h5
+        f[i, 5] += v0 * h4 - v1 * h3
     for i in range(N_ALL - 1, -1, -1):
         b = i * J_SIZE
-        _motion_subspace(p, i, S)
-        s = p[b + J_ARMATURE] * qdd[i]
-        for k in range(6):
-            s += S[k] * f[i, k]
-        tau[i] = s
+        o = 3 if p[b + J_KIND] != 0.0 else 0
+        tau[i] = (p[b + J_ARMATURE] * qdd[i] + p[b + J_AXIS] * f[i, o]
+                  + p[b + J_AXIS + 1] * f[i, o + 1] + p[b + J_AXIS + 2] * f[i, o + 2])
         par = int(p[b + J_PARENT])
         if par >= 0:
-            _xtmul_add(X[i], f[i], f[par])
+            # f_par += X_iᵀ f_i
+            for c in range(6):
+                s = 0.0
+                for r in range(6):
+                    s += X[i, r, c] * f[i, r]
+                f[par, c] += s
 
 
 @njit_inline
@@ -284,81 +341,78 @@ def rb_mass(p, X, Ic, tmp, M):
     S = tmp[0:6]
     F = tmp[6:12]
     A = tmp[12:21].reshape((3, 3))
+    C = Ic.reshape((N_ALL, 36))  # composite inertias, 13 numbers each (views cost)
     # M[i, j] = 0 unless one of i, j is an ancestor of the other (branches of a tree)
     for i in range(N_ALL):
         for j in range(N_ALL):
             M[i, j] = 0.0
     for i in range(N_ALL):
-        b = i * J_SIZE
-        In = p[b + J_INERTIA:b + J_INERTIA + 36].reshape((6, 6))
-        c = Ic[i].reshape(36)
-        c[0] = In[5, 5]
-        c[1] = In[2, 4]  # [h]× is the upper-right block
-        c[2] = In[0, 5]
-        c[3] = In[1, 3]
+        o = i * J_SIZE + J_INERTIA
+        C[i, 0] = p[o + 35]
+        C[i, 1] = p[o + 16]  # [h]× is the upper-right block: hx = In[2, 4], ...
+        C[i, 2] = p[o + 5]
+        C[i, 3] = p[o + 9]
         for r in range(3):
             for k in range(3):
-                c[4 + 3 * r + k] = In[r, k]
+                C[i, 4 + 3 * r + k] = p[o + 6 * r + k]
     for i in range(N_ALL - 1, -1, -1):
         par = int(p[i * J_SIZE + J_PARENT])
         if par < 0:
             continue
-        Xi = X[i]
-        c = Ic[i].reshape(36)
-        d = Ic[par].reshape(36)
         # child pose in the parent: R = (upper-left block of X)ᵀ, [t]× = −R (lower-left)
         tx = 0.0
         ty = 0.0
         tz = 0.0
         for k in range(3):
-            tx -= Xi[k, 2] * Xi[3 + k, 1]
-            ty -= Xi[k, 0] * Xi[3 + k, 2]
-            tz -= Xi[k, 1] * Xi[3 + k, 0]
-        m = c[0]
-        # R h (R[a, k] = Xi[k, a])
-        rh0 = Xi[0, 0] * c[1] + Xi[1, 0] * c[2] + Xi[2, 0] * c[3]
-        rh1 = Xi[0, 1] * c[1] + Xi[1, 1] * c[2] + Xi[2, 1] * c[3]
-        rh2 = Xi[0, 2] * c[1] + Xi[1, 2] * c[2] + Xi[2, 2] * c[3]
+            tx -= X[i, k, 2] * X[i, 3 + k, 1]
+            ty -= X[i, k, 0] * X[i, 3 + k, 2]
+            tz -= X[i, k, 1] * X[i, 3 + k, 0]
+        m = C[i, 0]
+        # R h (R[a, k] = X[i, k, a])
+        rh0 = X[i, 0, 0] * C[i, 1] + X[i, 1, 0] * C[i, 2] + X[i, 2, 0] * C[i, 3]
+        rh1 = X[i, 0, 1] * C[i, 1] + X[i, 1, 1] * C[i, 2] + X[i, 2, 1] * C[i, 3]
+        rh2 = X[i, 0, 2] * C[i, 1] + X[i, 1, 2] * C[i, 2] + X[i, 2, 2] * C[i, 3]
         hp0 = rh0 + m * tx
         hp1 = rh1 + m * ty
         hp2 = rh2 + m * tz
-        d[0] += m
-        d[1] += hp0
-        d[2] += hp1
-        d[3] += hp2
+        C[par, 0] += m
+        C[par, 1] += hp0
+        C[par, 2] += hp1
+        C[par, 3] += hp2
         # A = Ī Rᵀ, then R A
         for r in range(3):
             for k in range(3):
-                A[r, k] = (c[4 + 3 * r] * Xi[0, k] + c[5 + 3 * r] * Xi[1, k]
-                           + c[6 + 3 * r] * Xi[2, k])
+                A[r, k] = (C[i, 4 + 3 * r] * X[i, 0, k] + C[i, 5 + 3 * r] * X[i, 1, k]
+                           + C[i, 6 + 3 * r] * X[i, 2, k])
         for r in range(3):
             for k in range(3):
-                d[4 + 3 * r + k] += Xi[0, r] * A[0, k] + Xi[1, r] * A[1, k] + Xi[2, r] * A[2, k]
+                C[par, 4 + 3 * r + k] += (X[i, 0, r] * A[0, k] + X[i, 1, r] * A[1, k]
+                                          + X[i, 2, r] * A[2, k])
         # − [t]×[R h]× − [h']×[t]×; [a]×[b]× = b aᵀ − (a·b) I
         tr = tx * rh0 + ty * rh1 + tz * rh2
         th = tx * hp0 + ty * hp1 + tz * hp2
-        t3 = (tx, ty, tz)
-        r3 = (rh0, rh1, rh2)
-        h3 = (hp0, hp1, hp2)
-        for r in range(3):
-            for k in range(3):
-                v_ = -(r3[r] * t3[k] + t3[r] * h3[k])
-                if r == k:
-                    v_ += tr + th
-                d[4 + 3 * r + k] += v_
+        dg = tr + th
+        C[par, 4] += dg - (rh0 * tx + tx * hp0)
+        C[par, 5] -= rh0 * ty + tx * hp1
+        C[par, 6] -= rh0 * tz + tx * hp2
+        C[par, 7] -= rh1 * tx + ty * hp0
+        C[par, 8] += dg - (rh1 * ty + ty * hp1)
+        C[par, 9] -= rh1 * tz + ty * hp2
+        C[par, 10] -= rh2 * tx + tz * hp0
+        C[par, 11] -= rh2 * ty + tz * hp1
+        C[par, 12] += dg - (rh2 * tz + tz * hp2)
     for i in range(N_ALL):
         b = i * J_SIZE
         _motion_subspace(p, i, S)
-        c = Ic[i].reshape(36)
         # F = Ic S = (Ī s_ω + h × s_v, m s_v − h × s_ω)
         for r in range(3):
-            F[r] = c[4 + 3 * r] * S[0] + c[5 + 3 * r] * S[1] + c[6 + 3 * r] * S[2]
-        F[0] += c[2] * S[5] - c[3] * S[4]
-        F[1] += c[3] * S[3] - c[1] * S[5]
-        F[2] += c[1] * S[4] - c[2] * S[3]
-        F[3] = c[0] * S[3] - (c[2] * S[2] - c[3] * S[1])
-        F[4] = c[0] * S[4] - (c[3] * S[0] - c[1] * S[2])
-        F[5] = c[0] * S[5] - (c[1] * S[1] - c[2] * S[0])
+            F[r] = C[i, 4 + 3 * r] * S[0] + C[i, 5 + 3 * r] * S[1] + C[i, 6 + 3 * r] * S[2]
+        F[0] += C[i, 2] * S[5] - C[i, 3] * S[4]
+        F[1] += C[i, 3] * S[3] - C[i, 1] * S[5]
+        F[2] += C[i, 1] * S[4] - C[i, 2] * S[3]
+        F[3] = C[i, 0] * S[3] - (C[i, 2] * S[2] - C[i, 3] * S[1])
+        F[4] = C[i, 0] * S[4] - (C[i, 3] * S[0] - C[i, 1] * S[2])
+        F[5] = C[i, 0] * S[5] - (C[i, 1] * S[1] - C[i, 2] * S[0])
         d = p[b + J_ARMATURE]
         for k in range(6):
             d += S[k] * F[k]
@@ -369,11 +423,10 @@ def rb_mass(p, X, Ic, tmp, M):
             if par < 0:
                 break
             # F = X_jᵀ F
-            Xj = X[j]
             for c_ in range(6):
                 s = 0.0
                 for r in range(6):
-                    s += Xj[r, c_] * F[r]
+                    s += X[j, r, c_] * F[r]
                 S[c_] = s
             for k in range(6):
                 F[k] = S[k]

@@ -5,7 +5,7 @@ inertias, seed 0, half of the joints with rotor inertia):
 
 * compile: the first call of the chain-route module for (n, n) in a fresh numba cache
   (cold, once per machine and size: every robot with n joints and n inputs reuses it);
-* eval: one M(q), C(q, q̇) q̇ and g(q) evaluation (CRBA + 2 RNEA, compiled, called from
+* eval: one M(q), C(q, q̇) q̇ and g(q) evaluation (CRBA + 2 RNEA, compiled, one call from
   Python) against Pinocchio's ``crba`` + ``rnea`` + ``computeGeneralizedGravity``, best of
   many, ratio in the same run;
 * sim: a 10 s, 1 kHz PD + gravity compensation run (RK4, 1 substep, viscous friction) by
@@ -120,17 +120,15 @@ def main() -> list[dict[str, Any]]:
         status = int(args[-2][2])
         # one M, C q̇, g evaluation
         rmod = codegen.rigid_module(n)
-        X, Ic, v, a, f, tmp, zq, tau = rmod.rb_views(np.zeros(rmod.RB_WORK))
+        X, Ic, v, a, f, tmp, _zq, _tau = rmod.rb_views(np.zeros(rmod.RB_WORK))
         M = np.zeros((n, n))
         rng = np.random.default_rng(1)
         q, qd = rng.uniform(-1, 1, n), rng.normal(size=n)
 
-        def ours(q=q, qd=qd, X=X, Ic=Ic, v=v, a=a, f=f, tmp=tmp, zq=zq, tau=tau, M=M,
-                 rmod=rmod, p=p) -> None:
-            rmod.rb_transforms(q, p, X)
-            rmod.rb_mass(p, X, Ic, tmp, M)
-            rmod.rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, tau)
-            rmod.rb_inverse(q, zq, zq, p, True, X, v, a, f, tmp, tau)
+        wm, hv, gv = np.zeros(rmod.RB_WORK), np.zeros(n), np.zeros(n)
+
+        def ours(q=q, qd=qd, wm=wm, M=M, hv=hv, gv=gv, rmod=rmod, p=p) -> None:
+            rmod.rb_mcg(q, qd, p, wm, M, hv, gv)  # one call: M, C q̇ + g, g
 
         model = chain.to_pinocchio()
         data = model.createData()

@@ -32,6 +32,9 @@ from ctrlcheck.simulate._stub import (
     R_SV,
     R_VISC,
     RB_WORK,
+    _rb_inverse,
+    _rb_mass,
+    _rb_transforms,
     masked_solve,
     njit,
     njit_inline,
@@ -102,7 +105,7 @@ def limits_all(p, out, F):
         out[j] = p[P_LIM + j]
 
 
-@njit_inline
+@njit
 def stage_accel(S, s, u, p, fr, W, WP, F):
     """q̈ at the stage in rows R_SQ, R_SV into row s, the held joints fixed: M by the CRBA
     and C q̇ + g by the RNEA at the stage, then the held-masked Cholesky solve of the
@@ -112,9 +115,11 @@ def stage_accel(S, s, u, p, fr, W, WP, F):
     q = S[R_SQ]
     qd = S[R_SV]
     M = S[R_M:R_M + N_Q]
-    rb_transforms(q, p, X)
-    rb_mass(p, X, Ic, tmp, M)
-    rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, tau)
+    # the rigid-body functions inlined here (once: this function is called, not inlined, by
+    # the RK4 step and the stick-slip update), so the array views they share cost nothing
+    _rb_transforms(q, p, X)
+    _rb_mass(p, X, Ic, tmp, M)
+    _rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, tau)
     for i in range(N_Q):
         S[R_F, i] = S[R_FU, i] - tau[i] - S[R_VISC, i] * qd[i] - S[R_COUL, i] * S[R_DIR, i]
     if not masked_solve(M, S[R_F], S[R_HELD], S[R_L:R_L + N_Q], S[s]):

@@ -68,8 +68,8 @@ def rb_views(w):
     return X, Ic, v, a, f, tmp, zq, tau
 
 
-@njit
-def rb_transforms(q, p, X):
+@njit_inline
+def _rb_transforms(q, p, X):
     """Motion transforms X_i (parent frame -> joint i's frame at q_i), Featherstone 2008,
     eq. (2.24), with the joint's motion exp([axis] q_i) (revolute, Rodrigues) or axis q_i
     (prismatic) applied after the fixed placement."""
@@ -210,8 +210,8 @@ def _xrow(X, i, src, si, dst, di):
         dst[di, r] = s
 
 
-@njit
-def rb_inverse(q, qd, qdd, p, with_gravity, X, v, a, f, tmp, tau):
+@njit_inline
+def _rb_inverse(q, qd, qdd, p, with_gravity, X, v, a, f, tmp, tau):
     """τ = M(q) q̈ + C(q, q̇) q̇ [+ g(q)] by the RNEA, Featherstone 2008, Table 5.1 (base
     acceleration −gravity), with the rotor inertia's G²Jm q̈ on each joint; X from
     `rb_transforms` at q. Without gravity and with q̈ = 0 this is C(q, q̇) q̇."""
@@ -329,8 +329,8 @@ def _congruence_add(Xi, C, T, out):
             out[r, c] += s
 
 
-@njit
-def rb_mass(p, X, Ic, tmp, M):
+@njit_inline
+def _rb_mass(p, X, Ic, tmp, M):
     """M(q) by the CRBA, Featherstone 2008, Table 6.2, plus the rotor inertia G²Jm on the
     diagonal; X from `rb_transforms` at q.
 
@@ -437,6 +437,25 @@ def rb_mass(p, X, Ic, tmp, M):
                 s += S[k] * F[k]
             M[i, j] = s
             M[j, i] = s
+
+
+@njit
+def rb_transforms(q, p, X):
+    """`_rb_transforms` as a function of its own (Python callers, the controller's g(q)); the
+    simulation's stage function inlines `_rb_transforms` instead."""
+    _rb_transforms(q, p, X)
+
+@njit
+def rb_inverse(q, qd, qdd, p, with_gravity, X, v, a, f, tmp, tau):
+    """`_rb_inverse` as a function of its own (Python callers, the controller's g(q)); the
+    simulation's stage function inlines `_rb_inverse` instead."""
+    _rb_inverse(q, qd, qdd, p, with_gravity, X, v, a, f, tmp, tau)
+
+@njit
+def rb_mass(p, X, Ic, tmp, M):
+    """`_rb_mass` as a function of its own (Python callers, the controller's g(q)); the
+    simulation's stage function inlines `_rb_mass` instead."""
+    _rb_mass(p, X, Ic, tmp, M)
 
 
 @njit

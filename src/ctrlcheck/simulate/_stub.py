@@ -48,3 +48,4 @@ mass_full = bias_full = gamma = jac = quad = inputmap_full = friction_all = _gen
 outputs_full = outputs_jac_full = gravity_full = limits_all = _generated
 errors = indices = stage_accel = rk4 = rk4_direct = _generated
 masked_solve = rb_inverse = rb_mass = rb_transforms = rb_views = _generated
+_rb_inverse = _rb_mass = _rb_transforms = _generated

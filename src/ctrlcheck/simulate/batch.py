@@ -103,11 +103,20 @@ class BatchResult:
         return out
 
 
+def _base_parameters(plant: Plant) -> set[str]:
+    """Names a sample may set: the symbolic model's base parameters, or a rigid-body plant's
+    ``params`` (the model stage rebuilds its chain in ``with_params``)."""
+    sym = getattr(plant, "symbolic", None)
+    if sym is not None:
+        return {str(s) for s in sym.params}
+    return set(getattr(plant, "params", {}) or {})
+
+
 def sample_parameters(plant: Plant, spec: Spec, *, count: int, seed: int = 0,
                       ranges: Mapping[str, tuple[float, float]] | None = None
                       ) -> tuple[tuple[str, ...], Array]:
     """Uniform samples of the base parameters over their ranges (the spec's by default)."""
-    base = {str(s) for s in plant.symbolic.params}
+    base = _base_parameters(plant)
     rng_map = dict(ranges) if ranges is not None else {k: v for k, v in spec.ranges.items()
                                                         if k in base}
     if not rng_map:
@@ -150,7 +159,7 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
     """
     if samples is not None:
         names = tuple(samples)
-        unknown = set(names) - {str(s) for s in plant.symbolic.params}
+        unknown = set(names) - _base_parameters(plant)
         if unknown:
             raise UsageError(f"samples: not base parameters of {plant.name}: {sorted(unknown)}")
         cols = [np.asarray(samples[k], float) for k in names]
@@ -164,10 +173,18 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
     if substeps is None:
         _, substeps, _, _ = _integrate(setup, substeps=None, max_step=DEFAULT_MAX_STEP, tol=tol,
                                        estimate_error=False)
-    order = [str(s) for s in plant.symbolic.params]
-    P = np.tile(setup.p, (len(values), 1))
-    for j, k in enumerate(names):
-        P[:, order.index(k)] = values[:, j]
+    if setup.mod.route == "chain":
+        # a rigid-body tree: each sample is its plant packed (`rigidbody.pack_plant`)
+        from ctrlcheck.simulate.rigidbody import pack_plant
+
+        P = np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in
+                                                      zip(names, row, strict=True)}))
+                      for row in values]).reshape(len(values), -1)
+    else:
+        order = [str(s) for s in plant.symbolic.params]
+        P = np.tile(setup.p, (len(values), 1))
+        for j, k in enumerate(names):
+            P[:, order.index(k)] = values[:, j]
     B, n, m = len(values), plant.n, plant.m
     if initial_states is not None:
         initial_states = np.asarray(initial_states, float)
@@ -182,7 +199,7 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
            "sse": np.zeros((B, n)), "peak": np.zeros((B, mu)), "rms": np.zeros((B, mu)),
            "sat": np.zeros((B, mu)), "tilt": np.zeros((B, 2)),
            "status": np.zeros(B, dtype=np.int64), "final": np.zeros((B, 2 * n)),
-           "stats": np.zeros((B, 5))}
+           "stats": np.zeros((B, 6))}
     args = setup.args(substeps)
     mod = setup.mod
     n_all = len(plant.all_coordinates)
@@ -195,13 +212,14 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         rows = setup.nsamp + 1
         tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
         tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
-        stats = np.zeros(5)
+        stats = np.zeros(6)
         if initial_states is None:
             x0, rho0 = args[:2], setup.rho0
         else:
             q0 = np.ascontiguousarray(initial_states[b, :n])
             x0, rho0 = (q0, np.ascontiguousarray(initial_states[b, n:])), q0
-        st = mod.run(*x0, p, *args[3:], visc, coul, stat, lim, rho0, tq, tqd, tu,
+        st = mod.run(*x0, p, *args[3:], visc, coul, stat, lim, rho0, setup.stops,
+                     tq, tqd, tu,
                      tuc, stats)
         k = int(stats[1]) + 1
         e = np.zeros((k, n))
@@ -327,17 +345,24 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
                        alpha=float(g.get("alpha", law0.alpha)))
 
     laws = [law_of(g) for g in gains]
-    order = [str(s) for s in plant.symbolic.params]
     psets0 = list(params) if params else [{}]
     scales = [float(f) for f in friction_scale] if friction_scale else [1.0]
     psets = [ps for ps in psets0 for _ in scales]
     fscale = [f for _ in psets0 for f in scales]
-    P = np.tile(setup.p, (len(psets), 1))
-    for r, ps in enumerate(psets):
-        for k, v in ps.items():
-            if k not in order:
-                raise UsageError(f"params: {k!r} is not a base parameter of {plant.name}")
-            P[r, order.index(k)] = float(v)
+    if setup.mod.route == "chain":
+        # a rigid-body tree: each parameter set is its plant packed (`rigidbody.pack_plant`)
+        from ctrlcheck.simulate.rigidbody import pack_plant
+
+        P = np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in ps.items()}))
+                      for ps in psets]).reshape(len(psets), -1)
+    else:
+        order = [str(s) for s in plant.symbolic.params]
+        P = np.tile(setup.p, (len(psets), 1))
+        for r, ps in enumerate(psets):
+            for k, v in ps.items():
+                if k not in order:
+                    raise UsageError(f"params: {k!r} is not a base parameter of {plant.name}")
+                P[r, order.index(k)] = float(v)
     if substeps is None:
         _, substeps, _, _ = _integrate(replace(setup, law=laws[0]) if laws else setup,
                                        substeps=None, max_step=max_step, tol=tol,
@@ -370,9 +395,9 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
         rows = setup.nsamp + 1
         tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
         tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
-        stats = np.zeros(5)
-        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, tq, tqd, tu,
-                     tuc, stats)
+        stats = np.zeros(6)
+        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, setup.stops,
+                     tq, tqd, tu, tuc, stats)
         k = int(stats[1]) + 1
         e = np.zeros((k, n))
         mod.errors(tq, setup.qref, k, e)

@@ -29,6 +29,7 @@ from ctrlcheck.model import LinearModel, Plant
 from ctrlcheck.simulate import codegen
 from ctrlcheck.simulate.laws import AnyController, Law, resolve_controller
 from ctrlcheck.simulate.metrics import Metrics, from_arrays
+from ctrlcheck.simulate.rigidbody import pack_plant, plant_chain
 from ctrlcheck.spec import Spec, dot
 from ctrlcheck.spec.expr import parse_expr
 
@@ -55,6 +56,9 @@ class Status(StrEnum):
     #: (the (δ, ε) angles of a pendulum fallen to 90°)
     SINGULAR = "singular"
     DIVERGED = "diverged"  # a state left ±1e6
+    #: ran to the end, but the step-halving error estimate exceeds the tolerance (e.g. an
+    #: unstable or very stiff loop at the sample rate): the trajectory is not trustworthy
+    INACCURATE = "inaccurate"
 
 
 _STATUS = {0: Status.OK, 1: Status.SINGULAR, 2: Status.DIVERGED}
@@ -120,6 +124,10 @@ class Trajectory:
     law: str
     notes: tuple[str, ...] = ()
     limits: Array = field(default_factory=lambda: np.zeros(0))
+    #: velocity limit per coordinate (NaN: none), checked by ``simulate.<c>.peak_velocity``
+    velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
+    #: times a joint hit one of its stops (velocity into the stop removed)
+    stop_contacts: int = 0
 
     @property
     def final_state(self) -> Array:
@@ -254,6 +262,10 @@ class _Setup:
     unactuated: Array
     revolute: Array
     notes: tuple[str, ...]
+    #: (2, n) lower and upper joint stops (NaN: none), see `_kernel.run`
+    stops: Array = field(default_factory=lambda: np.zeros((2, 0)))
+    #: velocity limit per coordinate (NaN: none), checked on the trajectory
+    velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
 
     def args(self, nsub: int) -> tuple[Any, ...]:
         L = self.law
@@ -266,9 +278,10 @@ class _Setup:
         n, mu = len(self.q0), max(len(self.law.ustar), 1)
         out = {"q": np.zeros((self.nsamp + 1, n)), "qd": np.zeros((self.nsamp + 1, n)),
                "u": np.zeros((self.nsamp + 1, mu)), "u_cmd": np.zeros((self.nsamp + 1, mu)),
-               "stats": np.zeros(5)}
+               "stats": np.zeros(6)}
         t0 = time.perf_counter()
         self.mod.run(*self.args(nsub), self.visc, self.coul, self.stat, self.lim, self.rho0,
+                     self.stops,
                      out["q"], out["qd"], out["u"], out["u_cmd"], out["stats"])
         return out, time.perf_counter() - t0
 
@@ -297,11 +310,13 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
         raise UsageError(f"{plant.name} has no inputs to control")
     meas = measurement or Measurement()
     mod = codegen.module_for(plant)
-    nominal = plant.parameter_vector
     true_plant = plant.with_params(**params) if params else plant
-    p = true_plant.parameter_vector
-    pc = plant.with_params(**controller_params).parameter_vector if controller_params \
-        else nominal
+    ctrl_plant = plant.with_params(**controller_params) if controller_params else plant
+    if mod.route == "chain":
+        # the robot travels in the parameter array (`rigidbody.pack`)
+        p, pc = pack_plant(true_plant), pack_plant(ctrl_plant)
+    else:
+        p, pc = true_plant.parameter_vector, ctrl_plant.parameter_vector
     name = controller if isinstance(controller, str) else None
     obj = controller if controller is not None and not isinstance(controller, str) else None
     law = resolve_controller(plant, spec, name, obj, pc=pc,
@@ -326,7 +341,8 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     if abs(nsamp * h - T) > 1e-9 * max(1.0, T):
         notes.append(f"duration rounded to {nsamp * h:g} s (a whole number of samples)")
     n = plant.n
-    if plant.constrained:
+    constrained = bool(getattr(plant, "constrained", False))
+    if constrained:
         home = plant.home()[list(plant._indep_idx)]
     else:
         home = np.zeros(n)
@@ -348,8 +364,8 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     enc = np.zeros(n)
     if meas.encoder_counts is not None:
         counts = np.broadcast_to(np.asarray(meas.encoder_counts, float), (n,))
-        for i, (c, typ) in enumerate(zip(counts, plant.symbolic.joint_types
-                                          or ("revolute",) * n, strict=False)):
+        for i, (c, typ) in enumerate(zip(counts, _joint_types(plant) or ("revolute",) * n,
+                                         strict=False)):
             if c and c > 0:
                 enc[i] = (2 * math.pi / c) if typ == "revolute" else 1.0 / c
     vmode = _VELOCITY_IDS[meas.velocity]
@@ -361,22 +377,76 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     mod.limits_all(p, lim)
     if plant.m == 0:
         lim[:] = np.nan
-    if plant.constrained:
+    if constrained:
         try:
             rho0 = true_plant.solve_configuration(q0)
         except ModelError as exc:
             raise ModelError(f"initial configuration: {exc}") from None
     else:
         rho0 = q0.copy()
-    actuated = {a.coordinate for a in plant.symbolic.actuators}
     ind_names = plant.coordinates
+    if mod.route == "chain":
+        E = np.asarray(plant.input_map_full(), float).reshape(n, -1)
+        actuated = {c for c, row in zip(ind_names, E, strict=True) if np.any(row != 0)}
+    else:
+        actuated = {a.coordinate for a in plant.symbolic.actuators}
     unact = np.array([c not in actuated for c in ind_names], dtype=bool)
-    types = plant.symbolic.joint_types or ("revolute",) * n_all
+    types = _joint_types(plant) or ("revolute",) * n_all
     type_of = dict(zip(plant.all_coordinates, types, strict=False))
     revolute = np.array([type_of.get(c, "revolute") == "revolute" for c in ind_names])
+    stops, vmax = joint_limits(true_plant, spec)
     return _Setup(mod, law, q0, qd0, p, pc, float(h), nsamp, np.ascontiguousarray(qref), enc,
                   vmode, filt, bool(meas.delay), fmode, np.asarray(rho0, float), visc, coul, stat,
-                  lim, unact, revolute, tuple(notes))
+                  lim, unact, revolute, tuple(notes), stops, vmax)
+
+
+def joint_limits(plant: Plant, spec: Spec) -> tuple[Array, Array]:
+    """Joint stops and velocity limits per independent coordinate (NaN where none).
+
+    A plant with numeric ``joint_position_limits`` ((n, 2) array) and
+    ``joint_velocity_limits`` ((n,) array) attributes (the rigid-body plants of the model
+    stage) gives them directly; a symbolic plant gives the ``limits.position`` of its
+    joints (`SymbolicModel.position_limits`), and a ``serial_dh`` spec the
+    ``limits.velocity`` of its joints.
+
+    Returns
+    -------
+    tuple
+        ``stops`` (2, n): lower and upper stop, and ``vmax`` (n,).
+    """
+    n = plant.n
+    stops = np.full((2, n), np.nan)
+    vmax = np.full(n, np.nan)
+    pos = getattr(plant, "joint_position_limits", None)
+    vel = getattr(plant, "joint_velocity_limits", None)
+    if pos is not None:
+        stops[:] = np.asarray(pos, float).reshape(n, 2).T
+    elif plant_chain(plant) is None and getattr(plant, "symbolic", None) is not None:
+        sym = plant.symbolic
+        values = {s: plant.params[str(s)] for s in sym.params}
+        for c, lims in zip(sym.coordinates, sym.position_limits, strict=False):
+            if lims is not None and c in plant.coordinates:
+                i = plant.coordinates.index(c)
+                stops[0, i], stops[1, i] = (float(sp.sympify(e).subs(values)) for e in lims)
+    if vel is not None:
+        vmax[:] = np.asarray(vel, float).reshape(n)
+    else:
+        joints = getattr(spec.model.plant, "joints", None) or []
+        for k, j in enumerate(joints):
+            name = getattr(j, "name", None)
+            lim = getattr(j, "limits", None)
+            if name in plant.coordinates and lim is not None and lim.velocity is not None:
+                vmax[plant.coordinates.index(name)] = spec.value(
+                    ("plant", "joints", k, "limits", "velocity"), lim.velocity)
+    return np.ascontiguousarray(stops), vmax
+
+
+def _joint_types(plant: Plant) -> tuple[str, ...]:
+    """revolute / prismatic per coordinate (the chain's kinds on the chain route)."""
+    chain = plant_chain(plant)
+    if chain is not None:
+        return tuple(chain.kinds)
+    return tuple(plant.symbolic.joint_types)
 
 
 def _difference(a: dict[str, Array], b: dict[str, Array]) -> float:
@@ -462,18 +532,29 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
     notes = list(setup.notes)
     if status is not Status.OK:
         notes.append(f"stopped at t = {(k - 1) * h:g} s: {status.value}")
+    elif not math.isnan(err) and not err <= tol:
+        # a run whose own error estimate exceeds its tolerance is not "ok"
+        status = Status.INACCURATE
+        notes.append(f"error estimate {err:.3g} exceeds the tolerance {tol:g} even with "
+                     f"{nsub} substep(s): the trajectory is not accurate to the tolerance")
     method = (f"RK4, {nsub} substep(s) of {h / nsub:.4g} s per {h:g} s controller period "
               "(zero-order hold); switching stick-slip friction (Pérez Méndez 2022, eq. (2.127)) with "
               "located rest events")
-    if plant.constrained:
+    if getattr(plant, "constrained", False):
         method += "; dependent coordinates by Newton on γ(ρ) = 0 at every evaluation"
+    if int(stats[5]) > 0:
+        notes.append(f"{int(stats[5])} joint-stop contact(s): rigid, inelastic stops at the "
+                     "declared position limits")
+    if setup.mod.route == "chain":
+        method += "; rigid-body tree: M by the CRBA, C q̇ + g by the RNEA (Featherstone 2008)"
     return Trajectory(
         spec_name=spec.name, controller=setup.law.name, coordinates=plant.coordinates,
         inputs=plant.inputs, t=np.arange(k) * h, q=q.copy(), qd=qd.copy(), u=u.copy(),
         u_cmd=ucmd.copy(), q_ref=qref.copy(), metrics=metrics, status=status, sample_time=h,
         substeps=nsub, error_estimate=err, tolerance=tol, constraint_residual=float(stats[0]),
         rest_events=int(stats[3]), breakaways=int(stats[4]), simulate_s=wall, method=method,
-        law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy())
+        law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy(),
+        velocity_limits=setup.velocity_limits.copy(), stop_contacts=int(stats[5]))
 
 
 def simulate(plant: Plant | LinearModel, spec: Spec,

@@ -27,10 +27,13 @@ operating_points:
                   panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785}
     description: Franka's "ready" pose; gravity held by the inputs
 controllers:
-  # PD + gravity compensation (Pérez Méndez 2022, sec. 4.1) and PID (eq. (3.43)); gains tuned with
-  # `ctrlcheck tune SPEC --method pid --controller pd|pid --write` (searched model constants)
+  # PD + gravity compensation (Pérez Méndez 2022, sec. 4.1) tuned with `ctrlcheck tune SPEC
+  # --method pid --controller pd --objective margins --write` (searched model constants); the PID
+  # (eq. (3.43)) is that PD with Ki = 0.1 Kp. The conditions tuner gave equal gains on every
+  # joint (Kp 34.6, Kv 17.6) that ignore the 1 ms sample time: on joint 7 (M77 = 0.0067 kg m²)
+  # Kv h / M77 = 2.6 > 2 made the sampled loop unstable (ρ(A_d) = 1.74), so they were replaced.
   pd: {kind: pd, Kp: [261.0, 76.2118, 242.176, 155.579, 39.171, 34.6381, 2.11164], Kv: [30.7166, 8.96921, 28.5013, 18.3097, 4.60996, 4.07649, 0.248515], sample_time: 0.001}
-  pid: {kind: pid, Kp: [34.6381, 34.6382, 34.6381, 34.6384, 34.6381, 34.6381, 34.6384], Kv: [17.582, 17.582, 17.582, 17.5822, 17.582, 17.582, 17.5822], Ki: [0.351641, 0.351641, 0.351641, 0.351644, 0.351641, 0.351641, 0.351644], sample_time: 0.001}
+  pid: {kind: pid, Kp: [261.0, 76.2118, 242.176, 155.579, 39.171, 34.6381, 2.11164], Kv: [30.7166, 8.96921, 28.5013, 18.3097, 4.60996, 4.07649, 0.248515], Ki: [26.1, 7.62118, 24.2176, 15.5579, 3.9171, 3.46381, 0.211164], sample_time: 0.001}
 task:
   initial: {panda_joint1: 0, panda_joint2: -0.785, panda_joint3: 0, panda_joint4: -2.356,
             panda_joint5: 0, panda_joint6: 1.571, panda_joint7: 0.785}
@@ -48,10 +51,9 @@ verify:
   "pid.pid.bound_matrix": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
   "pid.pid.region_radius": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
   "pid.pid.task_in_region": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
-  "lyapunov.pid.discrete":
-    expect: fail
+  "lyapunov.pid.saturated":
+    expect: inconclusive
     note: >-
-      `tune --method pid` (Pérez Méndez 2022, §3.4 conditions, continuous time) gives equal gains on
-      every joint and ignores the 1 ms sample time; on joint 7 (M77 = 0.0067 kg m² at the target)
-      Kv h / M77 = 17.58 · 0.001 / 0.0067 = 2.6 > 2, so the sampled loop is unstable
-      (ρ(A_d) = 1.74). A faster sampling or a smaller wrist Kv fixes it; kept as tuned to show it.
+      the invariant-ellipsoid SDP of the 21-state PID loop returns a candidate that fails
+      the numpy re-check (ill-conditioned); nothing is claimed, the exact and discrete
+      certificates decide stability

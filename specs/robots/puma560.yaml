@@ -110,3 +110,14 @@ verify:
   "pid.*.friction_model":
     expect: inconclusive
     note: "the reflected motor Coulomb friction |G| Tc (up to 26 N m on joint 1) is outside Pérez Méndez 2022, §3.4, which analyses viscous friction only"
+  "simulate.*.settling_time.*":
+    expect: fail
+    note: >-
+      the reflected motor Coulomb friction |G| Tc (up to 26 N m on joint 1) stalls every joint of
+      the PD outside the 2 % band (|q̃| ≈ |G| Tc / Kp); the PID's Ki (0.15, from the conditions
+      tuner, which maximizes the margins of Pérez Méndez 2022, §3.4 and knows nothing of
+      Coulomb friction) is too small to remove that error within 5 s
+  "simulate.*.steady_state_error.*":
+    expect: fail
+    note: >-
+      as above: stick-slip friction holds the joints outside the 2 % band at the end of the run

@@ -46,3 +46,9 @@ verify:
   "pid.pid.bound_matrix": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
   "pid.pid.region_radius": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
   "pid.pid.task_in_region": {expect: inconclusive, note: "needs certified λmin/λmax of M, k_C1, k_g; only searched values exist for a Pinocchio plant"}
+  "lyapunov.pid.saturated":
+    expect: inconclusive
+    note: >-
+      the invariant-ellipsoid SDP of the 18-state PID loop returns a candidate that fails the
+      numpy re-check (ill-conditioned); nothing is claimed, the exact and discrete certificates
+      decide stability

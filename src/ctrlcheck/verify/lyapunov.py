@@ -138,6 +138,8 @@ EQ_PID_BOUND = ("Pérez Méndez 2022, eq. (3.27): λmin of the 3×3 lower-bound 
                 "(Kelly et al. 2005, ch. 9)")
 EQ_DIRECT = "max Re λ(A_cl) < 0 is necessary for every Lyapunov certificate (direct test)"
 EQ_DIRECT_DISCRETE = "spectral radius ρ(A_d) < 1 is necessary (direct test)"
+#: largest closed loop (states) for which the PD/PID saturated-ellipsoid SDP is attempted
+SATURATED_MAX_STATES = 18
 
 
 # ===== re-checks (numpy only) =================================================================
@@ -1174,6 +1176,15 @@ def _saturated_pid(ctx: Any, cl: ClosedLoop, opts: Mapping[str, Any], pre: str
             "at the target against gravity (" + "; ".join(bad) + "): no margin is left for "
             "the feedback", equation=EQ_SATURATED, details={**extra, "states":
                                                              list(cl.states)})]
+    max_states = int(opts.get("saturated_max_states", SATURATED_MAX_STATES))
+    if len(cl.states) > max_states:
+        # the SDP's cost grows like n^6 (a 21-state Panda PID loop took 50-100 s per solve,
+        # re-solved at a tighter tolerance when inaccurate): a budget by size, not by seconds
+        return [CheckResult.inconclusive(
+            check_id, reason=f"not attempted: the loop has {len(cl.states)} states, more than "
+            f"the {max_states} the saturated-ellipsoid SDP is run for (raise it with the "
+            "verify option saturated_max_states)", equation=EQ_SATURATED,
+            details={**extra, "states": list(cl.states)})]
     res, cert = certify_saturated(cl.A, cl.B, cl.K, vbar, np.array(D), check_id=check_id,
                                   states=cl.states, direction_names=names, bounds=bounds,
                                   rate_fraction=float(opts.get("rate_fraction", 1e-2)))

@@ -54,6 +54,7 @@ verify:
   "lyapunov.pid.saturated":
     expect: inconclusive
     note: >-
-      the 21-state PID loop is larger than the 18 states the saturated-ellipsoid SDP is run for
-      (it took 50-100 s per solve here and its candidate failed the numpy re-check); nothing is
-      claimed, the exact and discrete certificates decide stability
+      the 21-state PID loop is larger than the 14 states the saturated-ellipsoid SDP is run for
+      (its cost grows like n^6; at 18-21 states it took 50-100 s per solve here and its candidate
+      failed the numpy re-check); nothing is claimed, the exact and discrete certificates decide
+      stability

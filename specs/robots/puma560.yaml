@@ -121,3 +121,9 @@ verify:
     expect: fail
     note: >-
       as above: stick-slip friction holds the joints outside the 2 % band at the end of the run
+  "lyapunov.pid.saturated*":
+    expect: inconclusive
+    note: >-
+      the 18-state PID loop is larger than the 14 states the saturated-ellipsoid SDP is run for
+      (its cost grows like n^6); nothing is claimed, the exact and discrete certificates decide
+      stability

@@ -49,6 +49,7 @@ verify:
   "lyapunov.pid.saturated":
     expect: inconclusive
     note: >-
-      the invariant-ellipsoid SDP of the 18-state PID loop returns a candidate that fails the
-      numpy re-check (ill-conditioned); nothing is claimed, the exact and discrete certificates
-      decide stability
+      the 18-state PID loop is larger than the 14 states the saturated-ellipsoid SDP is run for
+      (its cost grows like n^6; at 18-21 states it took 50-100 s per solve here and its candidate
+      failed the numpy re-check); nothing is claimed, the exact and discrete certificates decide
+      stability

@@ -139,7 +139,7 @@ EQ_PID_BOUND = ("Pérez Méndez 2022, eq. (3.27): λmin of the 3×3 lower-bound 
 EQ_DIRECT = "max Re λ(A_cl) < 0 is necessary for every Lyapunov certificate (direct test)"
 EQ_DIRECT_DISCRETE = "spectral radius ρ(A_d) < 1 is necessary (direct test)"
 #: largest closed loop (states) for which the PD/PID saturated-ellipsoid SDP is attempted
-SATURATED_MAX_STATES = 18
+SATURATED_MAX_STATES = 14
 
 
 # ===== re-checks (numpy only) =================================================================
@@ -1178,7 +1178,7 @@ def _saturated_pid(ctx: Any, cl: ClosedLoop, opts: Mapping[str, Any], pre: str
                                                              list(cl.states)})]
     max_states = int(opts.get("saturated_max_states", SATURATED_MAX_STATES))
     if len(cl.states) > max_states:
-        # the SDP's cost grows like n^6 (a 21-state Panda PID loop took 50-100 s per solve,
+        # the SDP's cost grows like n^6 (18-21-state arm PID loops took 50-100 s per solve,
         # re-solved at a tighter tolerance when inaccurate): a budget by size, not by seconds
         return [CheckResult.inconclusive(
             check_id, reason=f"not attempted: the loop has {len(cl.states)} states, more than "

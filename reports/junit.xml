@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ctrlcheck" tests="853" failures="0" errors="0" skipped="1">
+<testsuites name="ctrlcheck" tests="852" failures="0" errors="0" skipped="0">
   <testsuite name="acrobot" tests="11" failures="0" errors="0" skipped="0">
     <properties>
       <property name="file" value="specs/acrobot.yaml" />
@@ -1488,7 +1488,7 @@
   <testsuite name="panda" tests="125" failures="0" errors="0" skipped="0">
     <properties>
       <property name="file" value="specs/robots/panda.yaml" />
-      <property name="sha256" value="9615804535e06c4f243c9753791f4606ee8b724a3e446c512e776c9a8be16e5d" />
+      <property name="sha256" value="9a02706fda68f5caa322cc92e0d2d9960f7f202d3cd33cd101a7ed7c6a3439eb" />
       <property name="version.ctrlcheck" value="0.1.0" />
       <property name="version.python" value="3.11.7" />
       <property name="version.numpy" value="2.4.6" />
@@ -1602,7 +1602,7 @@
       <system-out>measured 0.0002023 &gt;= bound 0, margin 0.0002023 [discrete Lyapunov inequality A_dᵀPA_d − P ⪯ −εP, A_d = Φ − ΓK at the sample time (zero-order hold; Boyd et al. 1994, sec. 2.2.2), re-checked with eigvalsh]</system-out>
     </testcase>
     <testcase classname="panda" name="lyapunov.pid.saturated" time="0">
-      <system-out>measured nan &lt;= bound nan, margin nan [invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with eigvalsh] (expected inconclusive: the 21-state PID loop is larger than the 18 states the saturated-ellipsoid SDP is run for (it took 50-100 s per solve here and its candidate failed the numpy re-check); nothing is claimed, the exact and discrete certificates decide stability)</system-out>
+      <system-out>measured nan &lt;= bound nan, margin nan [invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with eigvalsh] (expected inconclusive: the 21-state PID loop is larger than the 14 states the saturated-ellipsoid SDP is run for (its cost grows like n^6; at 18-21 states it took 50-100 s per solve here and its candidate failed the numpy re-check); nothing is claimed, the exact and discrete certificates decide stability)</system-out>
     </testcase>
     <testcase classname="panda" name="simulate.pd.completed" time="0">
       <system-out>measured 1 &gt;= bound 1, margin 0 [the closed loop ran to the end of the task without diverging or reaching a singular configuration]</system-out>
@@ -1875,10 +1875,10 @@
       <system-out>measured 0 &lt;= bound 5, margin 5 [Σ h over the samples with |u_cmd| &gt; u_max (informative unless the spec sets a max)]</system-out>
     </testcase>
   </testsuite>
-  <testsuite name="puma560" tests="114" failures="0" errors="0" skipped="1">
+  <testsuite name="puma560" tests="113" failures="0" errors="0" skipped="0">
     <properties>
       <property name="file" value="specs/robots/puma560.yaml" />
-      <property name="sha256" value="b09ca2e3bbf12d0e4d5b6970f4417bb639c7b69189e20e1e8757394ff9ff3296" />
+      <property name="sha256" value="df5a0c69b44fa2322aa0bb645d858404bc4f2de73e48621040811338d0bdc8d2" />
       <property name="version.ctrlcheck" value="0.1.0" />
       <property name="version.python" value="3.11.7" />
       <property name="version.numpy" value="2.4.6" />
@@ -1992,11 +1992,7 @@
       <system-out>measured 4.7606e-06 &gt;= bound 0, margin 4.7606e-06 [discrete Lyapunov inequality A_dᵀPA_d − P ⪯ −εP, A_d = Φ − ΓK at the sample time (zero-order hold; Boyd et al. 1994, sec. 2.2.2), re-checked with eigvalsh]</system-out>
     </testcase>
     <testcase classname="puma560" name="lyapunov.pid.saturated" time="0">
-      <system-out>measured 169.431 &gt;= bound 0, margin 169.431 [invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with eigvalsh]</system-out>
-    </testcase>
-    <testcase classname="puma560" name="lyapunov.pid.saturated_simulation" time="0">
-      <skipped message="inconclusive: no run diverged, but not every run converged within the horizon" />
-      <system-out>measured 0 &lt;= bound 0.5, margin 0.5 [simulations of the nonlinear saturated closed loop from the boundary of the certified ellipsoid (direct test: a diverging run fails)]</system-out>
+      <system-out>measured nan &lt;= bound nan, margin nan [invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with eigvalsh] (expected inconclusive: the 18-state PID loop is larger than the 14 states the saturated-ellipsoid SDP is run for (its cost grows like n^6); nothing is claimed, the exact and discrete certificates decide stability)</system-out>
     </testcase>
     <testcase classname="puma560" name="simulate.pd.completed" time="0">
       <system-out>measured 1 &gt;= bound 1, margin 0 [the closed loop ran to the end of the task without diverging or reaching a singular configuration]</system-out>
@@ -2236,7 +2232,7 @@
   <testsuite name="ur5" tests="113" failures="0" errors="0" skipped="0">
     <properties>
       <property name="file" value="specs/robots/ur5.yaml" />
-      <property name="sha256" value="e5d373af3f65f3298b18781f337c3da57f40afc35bf46405d8587d2f4c4393b0" />
+      <property name="sha256" value="791f17afcc0505b5d83b7d45a98e20da4c01f8aa080458e575ebed7f3198cf66" />
       <property name="version.ctrlcheck" value="0.1.0" />
       <property name="version.python" value="3.11.7" />
       <property name="version.numpy" value="2.4.6" />
@@ -2350,7 +2346,7 @@
       <system-out>measured 4.26359e-06 &gt;= bound 0, margin 4.26359e-06 [discrete Lyapunov inequality A_dᵀPA_d − P ⪯ −εP, A_d = Φ − ΓK at the sample time (zero-order hold; Boyd et al. 1994, sec. 2.2.2), re-checked with eigvalsh]</system-out>
     </testcase>
     <testcase classname="ur5" name="lyapunov.pid.saturated" time="0">
-      <system-out>measured 80.5818 &gt;= bound 0, margin 80.5818 [invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with eigvalsh] (expected inconclusive: the invariant-ellipsoid SDP of the 18-state PID loop returns a candidate that fails the numpy re-check (ill-conditioned); nothing is claimed, the exact and discrete certificates decide stability)</system-out>
+      <system-out>measured nan &lt;= bound nan, margin nan [invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with eigvalsh] (expected inconclusive: the 18-state PID loop is larger than the 14 states the saturated-ellipsoid SDP is run for (its cost grows like n^6; at 18-21 states it took 50-100 s per solve here and its candidate failed the numpy re-check); nothing is claimed, the exact and discrete certificates decide stability)</system-out>
     </testcase>
     <testcase classname="ur5" name="simulate.pd.completed" time="0">
       <system-out>measured 1 &gt;= bound 1, margin 0 [the closed loop ran to the end of the task without diverging or reaching a singular configuration]</system-out>

@@ -16,10 +16,11 @@ $(STAMP): pyproject.toml
 
 venv: $(STAMP)
 
-# verify every bundled spec and regenerate reports/; a bad spec (exit 2) or a crash stops the
+# verify every bundled spec and regenerate reports/ (byte-identical for the same code and specs:
+# --no-timing keeps wall times out of verify.json); a bad spec (exit 2) or a crash stops the
 # demo, failed (1) or inconclusive (3) checks are part of what the reports show
 demo: $(STAMP)
-	$(BIN)/ctrlcheck verify specs/ --report reports/ --json reports/verify.json \
+	$(BIN)/ctrlcheck verify specs/ --report reports/ --json reports/verify.json --no-timing \
 	  --junit reports/junit.xml; rc=$$?; test $$rc -eq 0 -o $$rc -eq 1 -o $$rc -eq 3
 
 test: $(STAMP)

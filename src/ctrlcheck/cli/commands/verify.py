@@ -64,6 +64,9 @@ def register(app: typer.Typer) -> None:
         fmt: Annotated[Format, typer.Option(
             "--format", help="'github': also emit GitHub Actions annotations at the spec line "
             "of each problem.")] = Format.TEXT,
+        no_timing: Annotated[bool, typer.Option(
+            "--no-timing", help="Leave the wall-time `timing` blocks out of the JSON document, "
+            "so that the same specs give a byte-identical file (make demo uses it).")] = False,
     ) -> None:
         """Run every check each spec declares (and the default checks of its kind)."""
         t0 = time.perf_counter()
@@ -103,7 +106,8 @@ def register(app: typer.Typer) -> None:
             errors += [{"spec": "--only", "error": f"--only {p!r} matches no check of any spec",
                         "kind": "usage", "exit_code": 2} for p in unmatched]
         _write_outputs(records, errors, command=command, json_out=json_out,
-                       junit_out=junit_out, elapsed=time.perf_counter() - t0)
+                       junit_out=junit_out, elapsed=time.perf_counter() - t0,
+                       no_timing=no_timing)
         if report_dir is not None:
             from ctrlcheck.cli.commands.report import write_index
 
@@ -194,13 +198,16 @@ def _code(runs: list[SpecRun], *, usage: bool = False) -> int:
 
 
 def _write_outputs(records: list[Any], errors: list[dict[str, Any]], *, command: str,
-                   json_out: Path | None, junit_out: Path | None, elapsed: float) -> None:
+                   json_out: Path | None, junit_out: Path | None, elapsed: float,
+                   no_timing: bool = False) -> None:
     """The JSON document and JUnit XML, always written (atomically), whatever failed."""
     from ctrlcheck.report.documents import json_document, junit_xml
 
     if json_out is not None:
         doc = json_document(records, command=command, errors=errors)
         doc["timing"] = {"elapsed_s": round(elapsed, 3)}
+        if no_timing:
+            doc = _without_timing(doc)
         text = console.json_text(doc)
         if str(json_out) == "-":
             print(text)
@@ -208,6 +215,15 @@ def _write_outputs(records: list[Any], errors: list[dict[str, Any]], *, command:
             atomic_write(json_out, text + "\n")
     if junit_out is not None:
         atomic_write(junit_out, junit_xml(records, errors))
+
+
+def _without_timing(doc: Any) -> Any:
+    """``doc`` without its ``timing`` blocks (at every level)."""
+    if isinstance(doc, dict):
+        return {k: _without_timing(v) for k, v in doc.items() if k != "timing"}
+    if isinstance(doc, list):
+        return [_without_timing(v) for v in doc]
+    return doc
 
 
 def _gh(text: str, *, prop: bool = False) -> str:

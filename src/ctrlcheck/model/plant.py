@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
 from ctrlcheck.model.derive import SymbolicLinear, SymbolicModel, christoffel
+from ctrlcheck.spec.expr import as_expr
 
 Array = NDArray[np.float64]
 _NEWTON_TOL = 1e-12
@@ -445,7 +446,7 @@ class Plant:
         for i, (typ, lim) in enumerate(zip(self.symbolic.joint_types,
                                            self.symbolic.position_limits, strict=True)):
             if lim is not None:
-                lo, hi = (float(sp.sympify(b).subs(subs)) for b in lim)
+                lo, hi = (float(as_expr(b).subs(subs)) for b in lim)
                 out[:, i] = rng.uniform(lo, hi, size=count)
             elif typ == "prismatic":
                 out[:, i] = rng.uniform(-1.0, 1.0, size=count)

@@ -48,6 +48,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from ctrlcheck.model import Plant, cachedir
 from ctrlcheck.model import cache as model_cache
+from ctrlcheck.spec.expr import as_expr
 
 #: Bump when the generated code changes meaning.
 CODEGEN_VERSION = "3"
@@ -91,7 +92,7 @@ def _function(name: str, args: str, outputs: list[tuple[str, sp.Expr]],
     into locals, or to a constant such as ``math.nan``.
     """
     lines = [decorator or ("@njit_inline" if inline else "@njit"), f"def {name}({args}):", *pre]
-    exprs = [sp.sympify(e) for _, e in outputs]
+    exprs = [as_expr(e) for _, e in outputs]
     used: set[sp.Symbol] = set()
     for e in exprs:
         used |= e.free_symbols  # type: ignore[arg-type]

@@ -31,7 +31,7 @@ from ctrlcheck.simulate.laws import AnyController, Law, resolve_controller
 from ctrlcheck.simulate.metrics import Metrics, from_arrays
 from ctrlcheck.simulate.rigidbody import pack_plant, plant_chain
 from ctrlcheck.spec import Spec, dot
-from ctrlcheck.spec.expr import parse_expr
+from ctrlcheck.spec.expr import as_expr, parse_expr
 
 Array = NDArray[np.float64]
 #: controller period when the controller gives no sample_time (s)
@@ -427,7 +427,7 @@ def joint_limits(plant: Plant, spec: Spec) -> tuple[Array, Array]:
         for c, lims in zip(sym.coordinates, sym.position_limits, strict=False):
             if lims is not None and c in plant.coordinates:
                 i = plant.coordinates.index(c)
-                stops[0, i], stops[1, i] = (float(sp.sympify(e).subs(values)) for e in lims)
+                stops[0, i], stops[1, i] = (float(as_expr(e).subs(values)) for e in lims)
     if vel is not None:
         vmax[:] = np.asarray(vel, float).reshape(n)
     else:

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import ast
 import math
+import numbers
 import re
 from collections.abc import Callable, Mapping
 
@@ -306,3 +307,16 @@ def _build(node: ast.AST, names: Mapping[str, sp.Expr], text: str) -> sp.Expr:
         args = [_build(a, names, text) for a in node.args]
         return FUNCTIONS[fname](*args)
     raise ExprError(f"{_describe(node)} not allowed in expressions (in {text!r})")
+
+
+def as_expr(x: object) -> sp.Expr:
+    """``x`` as a sympy expression *without parsing anything*.
+
+    Accepts a sympy object (returned as is) or a real number; a string or anything else is a
+    programmer error (`TypeError`). Used instead of ``sympify``, which would parse text.
+    """
+    if isinstance(x, sp.Basic):
+        return x  # type: ignore[return-value]
+    if isinstance(x, bool) or not isinstance(x, numbers.Real):
+        raise TypeError(f"expected a sympy expression or a real number, found {type(x).__name__}")
+    return sp.Integer(int(x)) if isinstance(x, numbers.Integral) else sp.Float(float(x))

@@ -30,6 +30,7 @@ from flint import arb
 from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
+from ctrlcheck.spec.expr import as_expr
 
 Array = NDArray[np.float64]
 _INF = math.inf
@@ -175,7 +176,7 @@ class Program:
     """
 
     def __init__(self, exprs: Sequence[sp.Expr]):
-        self.replacements, self.reduced = sp.cse([sp.sympify(e) for e in exprs])
+        self.replacements, self.reduced = sp.cse([as_expr(e) for e in exprs])
         self._compile()
 
     def floats(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:

@@ -78,6 +78,7 @@ from numpy.typing import NDArray
 from ctrlcheck.errors import ModelError
 from ctrlcheck.model import Plant
 from ctrlcheck.model.derive import SymbolicModel
+from ctrlcheck.spec.expr import as_expr
 
 Array = NDArray[np.float64]
 
@@ -764,14 +765,14 @@ def _domains(plant: Plant, prep: _Prepared) -> list[tuple[float, float, bool] | 
         lim = sym.position_limits[i] if i < len(sym.position_limits) else None
         periodic = typ == "revolute" and all(_periodic_in(e, s) for e in every)
         if periodic and lim is not None:  # a revolute joint's declared range is searched
-            lo, hi = (float(sp.sympify(b).subs(subs)) for b in lim)
+            lo, hi = (float(as_expr(b).subs(subs)) for b in lim)
             if hi - lo < 2 * math.pi:
                 out.append((lo, hi, False))
                 continue
         if periodic:
             out.append((-math.pi, math.pi, True))
         elif lim is not None:
-            lo, hi = (float(sp.sympify(b).subs(subs)) for b in lim)
+            lo, hi = (float(as_expr(b).subs(subs)) for b in lim)
             out.append((lo, hi, False))
         else:
             out.append(None)

@@ -48,6 +48,7 @@ import sympy as sp
 from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
+from ctrlcheck.spec.expr import as_expr
 from ctrlcheck.verify import _roa_search as S
 from ctrlcheck.verify._intervals import arb_description
 from ctrlcheck.verify.registry import CheckContext, register
@@ -133,7 +134,7 @@ def _joint_type(plant: Any, i: int) -> str:
     s = sym.q[i]
     exprs = list(sym.M) + list(sym.g) + ([sym.potential] if sym.potential is not None else [])
     for e in exprs:
-        for f in sp.sympify(e).atoms(sp.sin, sp.cos):
+        for f in as_expr(e).atoms(sp.sin, sp.cos):
             if s in f.free_symbols:
                 return "revolute"
     return "prismatic"
@@ -236,8 +237,8 @@ def loop_of(ctx: CheckContext, name: str, *, coulomb: str = "refuse") -> RoaLoop
         kinds = ("integral",) * ni + tuple(("prismatic" if t == "prismatic" else "revolute")
                                            for t in lin_types) + ("velocity",) * n
     loop = S.LoopExpressions(e=e, u=u, params=tuple(sym.params), param_values=pvals,
-                             F=tuple(sp.sympify(f) for f in F),
-                             w=tuple(sp.sympify(x) for x in w), limits=limits)
+                             F=tuple(as_expr(f) for f in F),
+                             w=tuple(as_expr(x) for x in w), limits=limits)
     return RoaLoop(name, c.kind, states, x_star, np.asarray(cl.A_cl, float), loop, units, kinds,
                    cl)
 

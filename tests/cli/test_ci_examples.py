@@ -63,7 +63,7 @@ def test_hook_manifest():
 def test_workflow_shell_steps_run_in_a_temporary_clone(tmp_path):
     repo = tmp_path / "repo"
     _copy_repo(repo)
-    for spec in (repo / "specs").glob("*.yaml"):
+    for spec in (repo / "specs").rglob("*.yaml"):
         if spec.name not in KEEP:
             spec.unlink()
     # a fresh virtualenv that sees the dependencies already installed for this test run, so

@@ -58,8 +58,9 @@ def test_linearize_panda_ready_is_controllable():
 @pytest.mark.slow
 def test_tune_pid_on_a_numeric_plant_never_claims_certified_conditions():
     """Searched constants design the gains; conditions needing certified ones stay inconclusive."""
+    # --objective margins: the conditions tuner (the default tuner optimizes performance)
     r = CliRunner().invoke(app, ["tune", str(ROBOTS / "ur5.yaml"), "--method", "pid",
-                                 "--controller", "pid", "--json"])
+                                 "--controller", "pid", "--objective", "margins", "--json"])
     assert r.exit_code == 0, r.stderr
     assert "searched, not certified" in r.stderr
     res = {x["check_id"]: x["verdict"] for x in json.loads(r.stdout)["results"]}

@@ -9,6 +9,7 @@ Output is deterministic: a fixed SVG hash salt and no date in the metadata.
 from __future__ import annotations
 
 import io
+import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -45,6 +46,25 @@ def _svg(fig: Any) -> str:
     text = buf.getvalue()
     start = text.find("<svg")
     return text[start:] if start >= 0 else text
+
+
+def scoped(svg: str, prefix: str) -> str:
+    """``svg`` with every element id (and every reference to one) prefixed by ``prefix``.
+
+    matplotlib numbers its groups per figure (``PathCollection_1``, ...), so two figures
+    inlined in one HTML page would repeat ids; prefixing keeps each page's ids unique.
+    """
+    ids = set(re.findall(r'\bid="([^"]+)"', svg))
+    if not ids:
+        return svg
+
+    def ref(m: re.Match[str]) -> str:
+        name = m.group(2)
+        return f"{m.group(1)}{prefix}-{name}{m.group(3)}" if name in ids else m.group(0)
+
+    svg = re.sub(r'(\bid=")([^"]+)(")', ref, svg)
+    svg = re.sub(r"(url\(#)([^)]+)(\))", ref, svg)
+    return re.sub(r'((?:xlink:)?href="#)([^"]+)(")', ref, svg)
 
 
 def pole_map(series: dict[str, Sequence[Sequence[float]]], *, title: str = "Closed-loop poles"

@@ -439,6 +439,8 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     view["bibliography"] = [{"short": s, "entry": e}
                             for s, e in cited(texts, listed=m.references)]
     view["toc"] = _toc(view)
+    # ids unique across the page: every figure numbers its groups from 1
+    view["plots"] = {k: plots.scoped(svg, f"fig-{k}") for k, svg in view["plots"].items()}
     return view
 
 

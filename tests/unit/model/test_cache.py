@@ -328,7 +328,7 @@ def test_legacy_pickles_are_removed_not_read(tmp_path, monkeypatch):
     assert not (models / "0123.pkl").exists()
 
 
-_VOLATILE = {"command", "duration_s", "elapsed", "simulate_s", "solve_time", "total_time",
+_VOLATILE = {"command", "timing", "duration_s", "elapsed", "simulate_s", "solve_time", "total_time",
              "construction_time", "linearization_time"}
 
 

@@ -41,16 +41,17 @@ def test_planted_module_in_an_untrusted_folder_never_runs(problem, tmp_path, mon
         os.chown(sim, 65534, 65534)
     monkeypatch.setenv("CTRLCHECK_SIM_CACHE_DIR", str(sim))
     monkeypatch.setattr(codegen, "_MODULES", {})
+    monkeypatch.setattr(codegen, "_SIMS", {})
     cachedir._WARNED.clear()
-    mod = codegen.module_for(plant)
+    mod = codegen.module_for(plant).model  # the plant's generated module
     assert not marker.exists()
     assert mod.__file__ is not None and not mod.__file__.startswith(str(sim))
-    # the module is the real one: M = m l^2 for the pendulum
+    # the module is the real one: g(th) = m g0 l sin(th) for the pendulum
     import numpy as np
 
-    out = np.zeros((1, 1))
-    mod.mass_full(np.array([0.3]), plant.parameter_vector, out)
-    assert out[0, 0] == pytest.approx(0.25)
+    out = np.zeros(1)
+    mod._gravity_full(np.array([0.3]), plant.parameter_vector, out)
+    assert out[0] == pytest.approx(1.0 * 9.81 * 0.5 * np.sin(0.3))
 
 
 @pytest.mark.slow
@@ -60,14 +61,15 @@ def test_generated_code_and_numba_cache_live_in_a_private_folder(tmp_path, monke
     monkeypatch.setenv("CTRLCHECK_SIM_CACHE_DIR", str(sim))
     monkeypatch.delenv("NUMBA_CACHE_DIR", raising=False)
     monkeypatch.setattr(codegen, "_MODULES", {})
-    mod = codegen.module_for(plant)
+    monkeypatch.setattr(codegen, "_SIMS", {})
+    mod = codegen.module_for(plant).model  # the plant's generated module
     assert mod.__file__.startswith(str(sim))
     assert stat.S_IMODE(sim.stat().st_mode) == 0o700
     assert stat.S_IMODE(os.stat(mod.__file__).st_mode) == 0o600
     import numpy as np
 
-    out = np.zeros((1, 1))
-    mod.mass_full(np.array([0.0]), plant.parameter_vector, out)  # compiles, fills the cache
-    assert out[0, 0] == pytest.approx(0.16)
+    out = np.zeros(1)
+    mod._gravity_full(np.array([0.2]), plant.parameter_vector, out)  # compiles, fills the cache
+    assert out[0] == pytest.approx(1.0 * 9.81 * 0.4 * np.sin(0.2))  # m g0 l sin(th), l = 0.4
     index = list(sim.rglob("*.nbi"))
     assert index and all(str(p).startswith(str(sim)) for p in index)

@@ -176,20 +176,22 @@ def test_killed_worker_chunks_are_recomputed(cartpole):
     cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                            dashboard_address=None, silence_logs=logging.CRITICAL)
     try:
+        # this client only asks for the workers' pids and is closed before the sweep opens its
+        # own: two live clients in one process can bind one asyncio object to two event loops
         with Client(cluster) as client:
             pids = sorted(client.run(os.getpid).values())
-            killed: list[int] = []
+        killed: list[int] = []
 
-            def kill_one(done: int, total: int, passed: int) -> None:
-                if not killed:  # after the first chunk, while the others run
-                    os.kill(pids[0], signal.SIGKILL)
-                    killed.append(pids[0])
+        def kill_one(done: int, total: int, passed: int) -> None:
+            if not killed:  # after the first chunk, while the others run
+                os.kill(pids[0], signal.SIGKILL)
+                killed.append(pids[0])
 
-            got = run_sweep(spec, plant, "lqr", samples=300, seed=9,
-                            scheduler=cluster.scheduler_address, chunk=20, progress=kill_one)
-            assert killed
-            with pytest.raises(ProcessLookupError):
-                os.kill(killed[0], 0)
+        got = run_sweep(spec, plant, "lqr", samples=300, seed=9,
+                        scheduler=cluster.scheduler_address, chunk=20, progress=kill_one)
+        assert killed
+        with pytest.raises(ProcessLookupError):
+            os.kill(killed[0], 0)
     finally:
         cluster.close()
     _same(ref, got)

@@ -99,3 +99,7 @@ class SolverError(PkgError):
 
 class UsageError(PkgError):
     """A command-line argument is malformed (e.g. ``--at q1=abc``)."""
+
+
+class SimulationError(PkgError):
+    """A simulation cannot be set up or run as asked (e.g. an unknown controller or a bad horizon)."""

@@ -45,7 +45,7 @@ def chain_spec(n: int, *, backend: str = "pinocchio", seed: int = 0) -> str:
         a, d = rng.uniform(0.05, 0.4, 2)
         alpha = float(rng.choice([0.0, 1.5707963267948966, -1.5707963267948966]))
         c = rng.uniform(-0.1, 0.1, 3)
-        Id = rng.uniform(0.01, 0.05, 3)
+        Id = rng.uniform(0.02, 0.04, 3)  # principal moments that satisfy the triangle inequality
         rows.append(
             f"    - {{name: q{i + 1}, type: revolute, dh: {{a: {a:.4f}, d: {d:.4f}, "
             f"alpha: {alpha:.6f}}}, mass: {rng.uniform(0.5, 5):.3f}, "

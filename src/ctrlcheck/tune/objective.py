@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SynthesisError
 
 Array = NDArray[np.float64]
 
@@ -74,7 +74,7 @@ def parse_objective(text: str) -> Objective:
     while pos < len(src):
         m = _TOKEN.match(src, pos)
         if m is None or m.end() == pos:
-            raise UsageError(f"--objective: cannot read {src[pos:]!r} in {text!r}; write a "
+            raise SynthesisError(f"--objective: cannot read {src[pos:]!r} in {text!r}; write a "
                              "weighted sum of " + ", ".join(INDICES) + ", e.g. "
                              "'settling+0.1*effort'")
         kind = m.lastgroup
@@ -84,7 +84,7 @@ def parse_objective(text: str) -> Objective:
         while pos < len(src) and src[pos].isspace():
             pos += 1
     if not tokens:
-        raise UsageError("--objective is empty; e.g. 'settling+0.1*effort'")
+        raise SynthesisError("--objective is empty; e.g. 'settling+0.1*effort'")
     terms: list[tuple[float, str]] = []
     constant = 0.0
     i = 0
@@ -92,16 +92,16 @@ def parse_objective(text: str) -> Objective:
     def factor() -> tuple[float, str | None]:
         nonlocal i
         if i >= len(tokens) or tokens[i][0] == "op":
-            raise UsageError(f"--objective: expected a number or an index name in {text!r}")
+            raise SynthesisError(f"--objective: expected a number or an index name in {text!r}")
         kind, tok = tokens[i]
         i += 1
         if kind == "num":
             v = float(tok)
             if not math.isfinite(v):
-                raise UsageError(f"--objective: weight {tok!r} is not finite")
+                raise SynthesisError(f"--objective: weight {tok!r} is not finite")
             return v, None
         if tok not in INDICES:
-            raise UsageError(f"--objective: unknown index {tok!r}; the indices are "
+            raise SynthesisError(f"--objective: unknown index {tok!r}; the indices are "
                              + ", ".join(INDICES))
         return 1.0, tok
 
@@ -111,7 +111,7 @@ def parse_objective(text: str) -> Objective:
             i += 1
             w2, n2 = factor()
             if name is not None and n2 is not None:
-                raise UsageError(f"--objective: {name}*{n2}: products of indices are not "
+                raise SynthesisError(f"--objective: {name}*{n2}: products of indices are not "
                                  "weighted sums")
             w, name = w * w2, name or n2
         if name is None:
@@ -121,13 +121,13 @@ def parse_objective(text: str) -> Objective:
         if i >= len(tokens):
             break
         if tokens[i] != ("op", "+"):
-            raise UsageError(f"--objective: expected '+' or '*' before {tokens[i][1]!r} in "
+            raise SynthesisError(f"--objective: expected '+' or '*' before {tokens[i][1]!r} in "
                              f"{text!r}")
         i += 1
         if i >= len(tokens):
-            raise UsageError(f"--objective: {text!r} ends with '+'")
+            raise SynthesisError(f"--objective: {text!r} ends with '+'")
     if not terms:
-        raise UsageError(f"--objective: {text!r} names no index (" + ", ".join(INDICES) + ")")
+        raise SynthesisError(f"--objective: {text!r} names no index (" + ", ".join(INDICES) + ")")
     return Objective(text=text, terms=tuple(terms), constant=constant)
 
 

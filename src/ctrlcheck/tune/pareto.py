@@ -4,12 +4,11 @@ Each point of the front minimizes the settling time subject to the tuning constr
 and a peak command of at most ε times the effort limit, for ε evenly spaced in
 [ε_min, 1] (the ε-constraint method, Haimes, Lasdon & Wismer 1971). The points every
 run evaluated are filtered for the non-dominated ones too, so the front is sampled
-between the ε levels as well.
+between the ε levels as well. The plot and report page: `ctrlcheck.report.pareto`.
 """
 
 from __future__ import annotations
 
-import io
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -85,44 +84,4 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
     return ParetoFront(X_INDEX, Y_INDEX, front, levels, cloud)
 
 
-def pareto_svg(front: ParetoFront, *, tuned: Evaluation | None = None,
-               baseline: Evaluation | None = None, title: str = "") -> str:
-    """The front as SVG text (matplotlib Agg; fixed hash salt and no date: byte-identical)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    with plt.rc_context({"svg.hashsalt": "ctrlcheck-pareto", "svg.fonttype": "none",
-                         "font.size": 9, "figure.dpi": 96}):
-        fig, ax = plt.subplots(figsize=(5.2, 3.6))
-        if front.cloud:
-            c = np.array(front.cloud)
-            ax.plot(c[:, 0], c[:, 1], ".", color="0.7", ms=4,
-                    label="non-dominated points evaluated")
-        if front.points:
-            p = np.array([[q[front.x], q[front.y]] for q in front.points])
-            ax.plot(p[:, 0], p[:, 1], "o-", color="C0", ms=5,
-                    label="ε-constraint optima (front)")
-        if tuned is not None and tuned.feasible:
-            ax.plot([tuned.indices[front.x]], [tuned.indices[front.y]], "*", color="C3",
-                    ms=11, label="tuned")
-        if baseline is not None:
-            ax.plot([baseline.indices[front.x]], [baseline.indices[front.y]], "s", color="C2",
-                    ms=6, label="spec's gains")
-        ax.set_xlabel("largest 2 % settling time (s)")
-        ax.set_ylabel("peak command / effort limit")
-        ax.set_xscale("log")
-        ax.grid(True, which="both", lw=0.4, color="0.9")
-        if title:
-            ax.set_title(title)
-        ax.legend(fontsize=7, loc="best")
-        buf = io.StringIO()
-        fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
-        plt.close(fig)
-    text = buf.getvalue()
-    start = text.find("<svg")
-    return text[start:] if start >= 0 else text
-
-
-__all__ = ["ParetoFront", "non_dominated", "pareto_front", "pareto_svg"]
+__all__ = ["ParetoFront", "non_dominated", "pareto_front"]

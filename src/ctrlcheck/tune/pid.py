@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 from scipy.optimize import differential_evolution, minimize
 from scipy.stats import qmc
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SpecError, SynthesisError
 from ctrlcheck.model import Plant
 from ctrlcheck.simulate import GainBatchResult, Status, prepare, simulate_gains
 from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL
@@ -153,11 +153,12 @@ def vertices(spec: Spec, plant: Plant) -> tuple[dict[str, float], ...]:
     base = {str(s) for s in plant.symbolic.params}
     rng = {k: v for k, v in sorted(spec.ranges.items()) if k in base}
     if not rng:
-        raise UsageError(f"{spec.path}: --robust needs parameter ranges; declare some as "
-                         "`name: {value: ..., range: [lo, hi]}`")
+        raise SpecError.single(str(spec.path), ("parameters",),
+                               "robust tuning needs parameter ranges; declare some as "
+                               "`name: {value: ..., range: [lo, hi]}`")
     if 2 ** len(rng) > MAX_VERTICES:
-        raise UsageError(f"--robust: {len(rng)} uncertain parameters give {2 ** len(rng)} "
-                         f"vertices (at most {MAX_VERTICES})")
+        raise SynthesisError(f"robust tuning: {len(rng)} uncertain parameters give "
+                             f"{2 ** len(rng)} vertices (at most {MAX_VERTICES})")
     names = list(rng)
     return tuple({k: float(v) for k, v in zip(names, combo, strict=True)}
                  for combo in itertools.product(*(rng[k] for k in names)))
@@ -188,8 +189,9 @@ class _Problem:
         self.threads = threads
         task = step_task(spec, plant.coordinates)
         if task is None:
-            raise UsageError(f"{spec.path}: performance tuning needs a set-point `task:` "
-                             "(initial, constant target, duration)")
+            raise SpecError.single(str(spec.path), ("task",),
+                                   "performance tuning needs a set-point `task:` (initial, "
+                                   "constant target, duration)")
         self.task: StepTask = task
         self.step = task.q_d - task.q0
         n = plant.n
@@ -461,9 +463,9 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
     if isinstance(c, PD | PID | PIDTanh) and c.kind == kind:
         g0 = controller_gains(spec, name, plant.n)
         baseline = prob.evaluate([g0], full=True, track=False)[0]
-    # substeps from the spec's gains (or the middle of the box) on the nominal plant
-    prob.simulate([prob.gains_of(0.5 * (prob.lo + prob.up))]) if baseline is None else None
-    bounds = list(zip(prob.lo, prob.up, strict=True))
+    else:
+        # substeps from the middle of the box (else from the spec's gains), nominal plant
+        prob.simulate([prob.gains_of(0.5 * (prob.lo + prob.up))])
     total = maxiter + (1 if polish else 0)
     gen = [0]
 
@@ -472,8 +474,41 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         if progress is not None:
             progress(gen[0], total)
 
-    # a Latin-hypercube population (seeded) with the spec's gains as one member: when
-    # the certified region is thin, the search starts from a point inside it
+    x_de = _search(prob, baseline, seed=seed, maxiter=maxiter, popsize=popsize, callback=cb)
+    if polish:
+        _polish(prob, x_de)
+        if progress is not None:
+            progress(total, total)
+    g = prob.best.gains if prob.best is not None else prob.gains_of(x_de)
+    baseline, best = _final(prob, baseline, g)
+    return _design(prob, best, baseline, seed=seed, generations=gen[0],
+                   wall_s=time.perf_counter() - t0)
+
+
+def _design(prob: _Problem, best: Evaluation, baseline: Evaluation | None, *, seed: int,
+            generations: int, wall_s: float) -> PerformanceDesign:
+    """The `PerformanceDesign` of a finished run."""
+    return PerformanceDesign(
+        kind=prob.kind, controller=prob.name, objective=prob.objective,
+        constraints=prob.constraints, robust=bool(prob.vertices), seed=seed, best=best,
+        baseline=baseline, vertices=prob.vertices, friction_scale=prob.friction_scale,
+        evaluations=prob.evaluations, generations=generations, wall_s=wall_s,
+        simulate_s=prob.simulate_s, substeps=int(prob.substeps or 0),
+        sample_time=prob.meta.sample_time if prob.meta else math.nan,
+        duration=prob.meta.duration if prob.meta else math.nan,
+        bounds={lab: ([float(10 ** lo)], [float(10 ** up)])
+                for lab, lo, up in zip(prob.labels, prob.lo, prob.up, strict=True)},
+        archive=tuple(prob.archive))
+
+
+def _search(prob: _Problem, baseline: Evaluation | None, *, seed: int, maxiter: int,
+            popsize: int, callback: Callable[..., None]) -> Array:
+    """Differential evolution from a seeded Latin hypercube; returns its best x.
+
+    The spec's gains are one member of the initial population: when the certified
+    region is thin, the search starts from a point inside it.
+    """
+    bounds = list(zip(prob.lo, prob.up, strict=True))
     D = len(bounds)
     size = max(5, popsize * D)
     init = qmc.LatinHypercube(d=D, seed=seed).random(size)
@@ -483,40 +518,39 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
     res = differential_evolution(prob.values, bounds, seed=seed, maxiter=maxiter,
                                  popsize=popsize, tol=1e-3, mutation=(0.5, 1.0),
                                  recombination=0.7, init=init, polish=False,
-                                 updating="deferred", vectorized=True, callback=cb)
-    if polish:
-        x0 = prob.x_of(prob.best.gains) if prob.best is not None else np.asarray(res.x)
+                                 updating="deferred", vectorized=True, callback=callback)
+    return np.asarray(res.x, dtype=float)
 
-        def f1(x: Array) -> float:
-            x = np.clip(x, prob.lo, prob.up)
-            return float(prob.values(x.reshape(-1, 1))[0])
 
-        prob.lazy = False
-        minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
-                 options={"maxfev": 30 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
-        prob.settle()
-        if progress is not None:
-            progress(total, total)
-    g = prob.best.gains if prob.best is not None else prob.gains_of(np.asarray(res.x))
-    # the result (and the baseline, for the comparison) re-simulated at the default
-    # tolerance, with the substeps chosen for these gains, and every condition re-checked
+def _polish(prob: _Problem, x_de: Array) -> None:
+    """Nelder-Mead from the best feasible point (else DE's); improvements checked at the end."""
+    x0 = prob.x_of(prob.best.gains) if prob.best is not None else x_de
+    bounds = list(zip(prob.lo, prob.up, strict=True))
+
+    def f1(x: Array) -> float:
+        x = np.clip(x, prob.lo, prob.up)
+        return float(prob.values(x.reshape(-1, 1))[0])
+
+    prob.lazy = False
+    minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
+             options={"maxfev": 30 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
+    prob.settle()
+
+
+def _final(prob: _Problem, baseline: Evaluation | None, g: Gains
+           ) -> tuple[Evaluation | None, Evaluation]:
+    """Baseline and result re-simulated at the default tolerance, every condition re-checked.
+
+    Each with the substeps chosen for its own gains; the result as rounded to the
+    digits ``--write`` stores.
+    """
     prob.tol, prob.max_step = DEFAULT_TOL, DEFAULT_MAX_STEP
     if baseline is not None:
         prob.substeps = None
         baseline = prob.evaluate([baseline.gains], full=True, track=False)[0]
     prob.substeps = None
     best = prob.evaluate([rounded(g)], full=True, track=False)[0]
-    return PerformanceDesign(
-        kind=kind, controller=name, objective=objective, constraints=constraints,
-        robust=robust, seed=seed, best=best, baseline=baseline, vertices=prob.vertices,
-        friction_scale=prob.friction_scale,
-        evaluations=prob.evaluations, generations=gen[0], wall_s=time.perf_counter() - t0,
-        simulate_s=prob.simulate_s, substeps=int(prob.substeps or 0),
-        sample_time=prob.meta.sample_time if prob.meta else math.nan,
-        duration=prob.meta.duration if prob.meta else math.nan,
-        bounds={lab: ([float(10 ** lo)], [float(10 ** up)])
-                for lab, lo, up in zip(prob.labels, prob.lo, prob.up, strict=True)},
-        archive=tuple(prob.archive))
+    return baseline, best
 
 
 def gains_fields(g: Gains) -> dict[str, Any]:

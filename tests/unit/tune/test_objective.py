@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SynthesisError
 from ctrlcheck.tune.objective import INDICES, parse_objective
 
 
@@ -25,7 +25,7 @@ def test_weighted_sum() -> None:
                                   "__import__('os')", "settling-effort", "settling**2",
                                   "settling + + effort", "1e999*settling"])
 def test_rejected(text: str) -> None:
-    with pytest.raises(UsageError):
+    with pytest.raises(SynthesisError):
         parse_objective(text)
 
 

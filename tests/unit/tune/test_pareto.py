@@ -5,7 +5,8 @@ from __future__ import annotations
 from hypothesis import given
 from hypothesis import strategies as st
 
-from ctrlcheck.tune.pareto import ParetoFront, non_dominated, pareto_svg
+from ctrlcheck.report.pareto import pareto_svg
+from ctrlcheck.tune.pareto import ParetoFront, non_dominated
 
 pts = st.lists(st.tuples(st.floats(0, 100, allow_nan=False), st.floats(0, 100, allow_nan=False)),
                min_size=1, max_size=40, unique=True)

@@ -7,6 +7,8 @@ holds the body of its performance-tuning branch and has no command of its own.
 from __future__ import annotations
 
 import math
+import shlex
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -17,13 +19,15 @@ from rich.table import Table
 import ctrlcheck
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import atomic_write
-from ctrlcheck.cli.spec_edit import controller_diff, write_controller
+from ctrlcheck.cli.spec_edit import spec_diff, update_controller, write_spec_text
+from ctrlcheck.cli.verify_edit import StaleEntry, narrow_expectations, stale_expectations
 from ctrlcheck.errors import UsageError
 from ctrlcheck.model import Plant, derive_plant
-from ctrlcheck.spec import load_spec
+from ctrlcheck.report.pareto import pareto_page
+from ctrlcheck.spec import Spec, load_spec
 from ctrlcheck.tune import parse_objective, tune_performance
 from ctrlcheck.tune.objective import INDICES
-from ctrlcheck.tune.pareto import pareto_front, pareto_svg
+from ctrlcheck.tune.pareto import ParetoFront, pareto_front
 from ctrlcheck.tune.pid import Evaluation, PerformanceDesign, applicable, gains_fields, summary
 from ctrlcheck.verify.pid_conditions import actuation_problem
 from ctrlcheck.verify.result import Verdict
@@ -58,22 +62,22 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
     """Body of ``ctrlcheck tune --method pd|pid|pid_tanh`` (performance tuning).
 
     Exit code 1 when no gain set satisfies every constraint, 0 otherwise.
+
+    Parameters
+    ----------
+    spec_path
+        The spec file.
+    kind, controller, objective, constraints, robust, seed, maxiter, popsize
+        As `ctrlcheck.tune.tune_performance` (``objective`` as text).
+    pareto, plot
+        Number of ε-constraint runs of the front (None: none) and where its SVG goes.
+    write, dry_run, as_json
+        Write the spec; print the diff instead; print JSON.
     """
-    if kind not in {"pd", "pid", "pid_tanh"}:
-        raise UsageError(f"--method must be pd, pid or pid_tanh here; found {kind!r}")
-    if constraints not in {"certified", "local"}:
-        raise UsageError(f"--constraints must be certified or local; found {constraints!r}")
-    if maxiter < 1 or popsize < 2:
-        raise UsageError("--maxiter must be >= 1 and --popsize >= 2")
+    _check_options(kind, constraints, maxiter, popsize, pareto)
     obj = parse_objective(objective or DEFAULT_OBJECTIVE)
     spec = load_spec(spec_path)
-    plant = derive_plant(spec)
-    if not isinstance(plant, Plant):
-        raise UsageError(f"{spec.path}: {spec.name} is a linear model; PD/PID tuning needs a "
-                         "mechanical plant")
-    bad = actuation_problem(plant)
-    if bad:
-        raise UsageError(f"{spec.path}: {bad}")
+    plant = _plant(spec)
     name = controller or kind
     existing = spec.model.controllers.get(name)
     if controller is not None and existing is None and not (write or dry_run):
@@ -91,49 +95,112 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
                              progress=lambda done, total: prog.update(task, completed=done,
                                                                       total=total))
     data = summary(d)
-    front = None
-    if pareto is not None:
-        if pareto < 2:
-            raise UsageError(f"--pareto needs at least 2 points; found {pareto}")
-        with _progress_bar() as prog:
-            task = prog.add_task("Pareto front", total=pareto)
-            front = pareto_front(spec, plant, kind=kind, controller=name,  # type: ignore[arg-type]
-                                 constraints=constraints, robust=robust,  # type: ignore[arg-type]
-                                 seed=seed, points=pareto, maxiter=max(5, maxiter // 3),
-                                 popsize=popsize, archive=d.archive,
-                                 progress=lambda k: prog.update(task, completed=k))
-        svg = pareto_svg(front, tuned=d.best, baseline=d.baseline, title=f"{spec.name}: {name}")
-        out_path = plot or Path(f"{spec.name}-{name}-pareto.svg")
-        atomic_write(out_path, svg)
-        data["pareto"] = {"plot": str(out_path), "points": front.points,
-                          "x": front.x, "y": front.y}
+    front = (_pareto(spec, plant, d, pareto, plot, data, maxiter=maxiter, popsize=popsize)
+             if pareto is not None else None)
     fields = {**({"kind": kind} if existing is None else {}), **gains_fields(d.best.gains),
               "design": provenance(d)}
-    diff = None
-    if dry_run:
-        diff = controller_diff(spec, name, fields)
-    elif write and d.best.feasible:
-        write_controller(spec, name, fields)
-        data["written"] = {"spec": str(spec.path), "controller": name}
+    diff, stale = None, []
+    if dry_run or (write and d.best.feasible):
+        text, stale = _new_text(spec, name, fields)
+        data["expectations"] = [{"key": s.key, "now_passing": list(s.passing),
+                                 "replaced_by": list(s.replacement)} for s in stale]
+        if dry_run:
+            diff = spec_diff(spec, text)
+        else:
+            write_spec_text(spec, text)
+            data["written"] = {"spec": str(spec.path), "controller": name}
     if as_json:
         if diff is not None:
             data["diff"] = diff
         console.print_json(data)
     else:
         _print(d, plant, data)
-        if diff is not None:
-            console.out.print(diff or "(no change)", end="" if diff else "\n")
-        if front is not None:
-            console.out.print(f"Pareto front ({len(front.points)} points, {front.x} vs "
-                              f"{front.y}) written to {data['pareto']['plot']}")
-        if "written" in data:
-            console.out.print(f"wrote controllers.{name} (gains and design:) to {spec.path}")
+        _print_outcome(data, diff, stale, front is not None, name)
     if not d.best.feasible:
         if not as_json:
             console.err.print("no gain set satisfies every constraint (the least infeasible "
                               "one is shown" + ("; nothing written" if write else "")
                               + "); try a larger --maxiter or --constraints local")
         raise typer.Exit(code=1)
+
+
+def _check_options(kind: str, constraints: str, maxiter: int, popsize: int,
+                   pareto: int | None) -> None:
+    if kind not in {"pd", "pid", "pid_tanh"}:
+        raise UsageError(f"--method must be pd, pid or pid_tanh here; found {kind!r}")
+    if constraints not in {"certified", "local"}:
+        raise UsageError(f"--constraints must be certified or local; found {constraints!r}")
+    if maxiter < 1 or popsize < 2:
+        raise UsageError("--maxiter must be >= 1 and --popsize >= 2")
+    if pareto is not None and pareto < 2:
+        raise UsageError(f"--pareto needs at least 2 points; found {pareto}")
+
+
+def _plant(spec: Spec) -> Plant:
+    plant = derive_plant(spec)
+    if not isinstance(plant, Plant):
+        raise UsageError(f"{spec.path}: {spec.name} is a linear model; PD/PID tuning needs a "
+                         "mechanical plant")
+    bad = actuation_problem(plant)
+    if bad:
+        raise UsageError(f"{spec.path}: {bad}")
+    return plant
+
+
+def _new_text(spec: Spec, name: str, fields: dict[str, Any]) -> tuple[str, list[StaleEntry]]:
+    """The spec text with the gains written and the stale ``expect: fail`` entries narrowed.
+
+    The documented failures of the old gains (``verify:`` entries with ``expect: fail``)
+    that the new gains no longer fail would be XPASS in ``verify`` (exit 1): the check
+    families they name are run on the edited text and each such entry is replaced by
+    entries for the controllers (or checks) that still fail, or removed.
+    """
+    text = update_controller(spec, name, fields)
+    stale = stale_expectations(spec, text)
+    return (narrow_expectations(text, stale) if stale else text), stale
+
+
+def _pareto(spec: Spec, plant: Plant, d: PerformanceDesign, points: int, plot: Path | None,
+            data: dict[str, Any], *, maxiter: int, popsize: int) -> ParetoFront:
+    """Sample the front, write its SVG and the report page next to it (Markdown, HTML)."""
+    with _progress_bar() as prog:
+        task = prog.add_task("Pareto front", total=points)
+        front = pareto_front(spec, plant, kind=d.kind, controller=d.controller,
+                             constraints=d.constraints, robust=d.robust, seed=d.seed,
+                             points=points, maxiter=max(5, maxiter // 3), popsize=popsize,
+                             archive=d.archive,
+                             progress=lambda k: prog.update(task, completed=k))
+    stem = Path(str(spec.path)).stem
+    out_path = plot or Path("reports") / f"{stem}-{d.controller}-pareto.svg"
+    command = " ".join(shlex.quote(a) for a in ["ctrlcheck", *sys.argv[1:]])
+    page = pareto_page(front, title=f"{spec.name}: {d.controller}", command=command,
+                       svg_name=out_path.name, tuned=d.best, baseline=d.baseline)
+    base = out_path.with_suffix("")
+    pages = {out_path: page.svg, base.with_name(base.name + ".md"): page.markdown,
+             base.with_name(base.name + ".html"): page.html}
+    for path, text in pages.items():
+        out_path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write(path, text)
+    data["pareto"] = {"plot": str(out_path), "pages": [str(p) for p in list(pages)[1:]],
+                      "points": front.points, "x": front.x, "y": front.y}
+    return front
+
+
+def _print_outcome(data: dict[str, Any], diff: str | None, stale: list[StaleEntry],
+                   pareto: bool, name: str) -> None:
+    o = console.out
+    for s in stale:
+        repl = ", ".join(s.replacement) or "removed"
+        o.print(f"verify: {s.key!r} (expect: fail) no longer holds for "
+                f"{', '.join(s.passing)}: {repl}")
+    if diff is not None:
+        o.print(diff or "(no change)", end="" if diff else "\n")
+    if pareto:
+        p = data["pareto"]
+        o.print(f"Pareto front ({len(p['points'])} points, {p['x']} vs {p['y']}) written to "
+                f"{p['plot']} (report: {', '.join(p['pages'])})")
+    if "written" in data:
+        o.print(f"wrote controllers.{name} (gains and design:) to {data['written']['spec']}")
 
 
 def _print(d: PerformanceDesign, plant: Plant, data: dict[str, Any]) -> None:

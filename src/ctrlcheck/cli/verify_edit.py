@@ -104,7 +104,7 @@ def _replacement(key: str, failing: Sequence[str], covered: Sequence[str]) -> tu
 
 
 def stale_expectations(spec: Spec, text: str) -> list[StaleEntry]:
-    """The ``expect: fail`` entries of ``text`` that cover checks which pass.
+    """Find the ``expect: fail`` entries of ``text`` that cover checks which pass.
 
     Parameters
     ----------

@@ -19,7 +19,7 @@ import numpy as np
 
 from ctrlcheck.report import plots
 from ctrlcheck.tune.pareto import ParetoFront
-from ctrlcheck.tune.pid import Evaluation, gains_fields
+from ctrlcheck.tune.results import Evaluation, gains_fields
 
 X_LABEL = "largest 2 % settling time (s)"
 Y_LABEL = "peak command / effort limit"
@@ -27,7 +27,7 @@ Y_LABEL = "peak command / effort limit"
 
 def pareto_svg(front: ParetoFront, *, tuned: Evaluation | None = None,
                baseline: Evaluation | None = None, title: str = "") -> str:
-    """The front as SVG text.
+    """Draw the front as SVG text.
 
     Parameters
     ----------
@@ -79,7 +79,15 @@ def pareto_svg(front: ParetoFront, *, tuned: Evaluation | None = None,
 
 @dataclass(frozen=True)
 class ParetoPage:
-    """The report page of one Pareto run: Markdown (links the SVG) and HTML (inlines it)."""
+    """The report page of one Pareto run: Markdown (links the SVG) and HTML (inlines it).
+
+    Attributes
+    ----------
+    markdown, html
+        The two documents.
+    svg
+        The figure, to be written as the file the Markdown links.
+    """
 
     markdown: str
     html: str
@@ -161,7 +169,7 @@ def _caption(front: ParetoFront) -> str:
 
 
 def points_table(front: ParetoFront) -> Sequence[Sequence[str]]:
-    """The front's rows as printed in the page (for the command's text output).
+    """Return the front's rows as printed in the page (for the command's text output).
 
     Parameters
     ----------

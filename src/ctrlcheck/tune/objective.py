@@ -47,7 +47,17 @@ _TOKEN = re.compile(r"\s*(?:(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<na
 
 @dataclass(frozen=True)
 class Objective:
-    """A weighted sum Σ w_k index_k (+ a constant)."""
+    """A weighted sum Σ w_k index_k (+ a constant).
+
+    Attributes
+    ----------
+    text
+        The objective as the user wrote it.
+    terms
+        (weight, index name) pairs.
+    constant
+        Sum of the terms without an index.
+    """
 
     text: str
     terms: tuple[tuple[float, str], ...]
@@ -67,7 +77,23 @@ class Objective:
 
 
 def parse_objective(text: str) -> Objective:
-    """Parse ``'settling + 0.1*effort'`` into an `Objective` (see the module docstring)."""
+    """Parse ``'settling + 0.1*effort'`` into an `Objective` (see the module docstring).
+
+    Parameters
+    ----------
+    text
+        Names of `INDICES`, numbers, ``+`` and ``*`` (one index per term).
+
+    Returns
+    -------
+    Objective
+        The parsed weighted sum.
+
+    Raises
+    ------
+    SynthesisError
+        The text is not in the grammar (nothing is ever evaluated as code).
+    """
     tokens: list[tuple[str, str]] = []
     pos = 0
     src = text.strip()

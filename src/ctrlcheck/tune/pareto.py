@@ -18,14 +18,27 @@ import numpy as np
 from ctrlcheck.model import Plant
 from ctrlcheck.spec import Spec
 from ctrlcheck.tune.objective import parse_objective
-from ctrlcheck.tune.pid import ConstraintMode, Evaluation, Kind, gains_fields, tune_performance
+from ctrlcheck.tune.pid import tune_performance
+from ctrlcheck.tune.results import ConstraintMode, Evaluation, Kind, gains_fields
 
 X_INDEX, Y_INDEX = "settling", "effort"
 
 
 @dataclass(frozen=True)
 class ParetoFront:
-    """Non-dominated (settling, effort) points, the ε levels and every feasible point seen."""
+    """Non-dominated (settling, effort) points, the ε levels and every feasible point seen.
+
+    Attributes
+    ----------
+    x, y
+        Index names of the two axes (``settling``, ``effort``).
+    points
+        The ε-constraint optima that are non-dominated: ε, both indices, gains.
+    levels
+        The ε levels run.
+    cloud
+        Non-dominated (x, y) of every feasible evaluation.
+    """
 
     x: str
     y: str
@@ -35,7 +48,18 @@ class ParetoFront:
 
 
 def non_dominated(pts: Sequence[tuple[float, float]]) -> list[int]:
-    """Indices of the points no other point beats in both coordinates (minimization)."""
+    """Return the indices of the points no other point beats in both coordinates.
+
+    Parameters
+    ----------
+    pts
+        (x, y) pairs, both minimized.
+
+    Returns
+    -------
+    list of int
+        Indices of the non-dominated points, by increasing x.
+    """
     order = sorted(range(len(pts)), key=lambda i: (pts[i][0], pts[i][1]))
     keep: list[int] = []
     best_y = np.inf
@@ -58,6 +82,19 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
     archive
         (indices, feasible) of points evaluated before (e.g. by the main tuning run),
         added to the cloud the non-dominated filter sees.
+    spec, plant, kind, controller, constraints, robust, seed
+        As `ctrlcheck.tune.tune_performance`.
+    points, eps_min
+        Number of ε levels, evenly spaced in [eps_min, 1].
+    maxiter, popsize
+        Budget of each ε-constraint run (no polish).
+    progress
+        Called with the number of runs done.
+
+    Returns
+    -------
+    ParetoFront
+        The front and the cloud of evaluated points.
     """
     obj = parse_objective(X_INDEX)
     levels = [float(v) for v in np.linspace(eps_min, 1.0, points)]

@@ -26,8 +26,7 @@ import itertools
 import math
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -41,6 +40,15 @@ from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import PD, PID, PIDTanh
 from ctrlcheck.tune.objective import INDICES, Objective
+from ctrlcheck.tune.results import (
+    ConstraintMode,
+    Evaluation,
+    Kind,
+    PerformanceDesign,
+    gains_fields,
+    is_constraint,
+    rounded,
+)
 from ctrlcheck.verify.pid_conditions import (
     Constants,
     Gains,
@@ -53,16 +61,7 @@ from ctrlcheck.verify.pid_conditions import (
 from ctrlcheck.verify.result import CheckResult, Verdict
 
 Array = NDArray[np.float64]
-Kind = Literal["pd", "pid", "pid_tanh"]
-ConstraintMode = Literal["certified", "local"]
 
-#: checks that do not depend on the gains (reported, never constraints)
-_GAIN_FREE = {"friction_model"}
-#: conditions Pérez Méndez 2022, §3.5.2 does not prove for the hyperbolic PID (always
-#: inconclusive): not applicable, so not constraints
-_TANH_UNPROVED = {"kp_condition", "kv_condition", "lyapunov_decrease", "task_in_region"}
-#: the only conditions of ``constraints="local"``
-_LOCAL = {"gains_positive_definite", "local_linearization"}
 #: checks that need the step (expensive or covered by the simulation during the search)
 _TASK_CHECKS = {"task_in_region", "initial_torque"}
 _INFEASIBLE = 1e6
@@ -75,51 +74,8 @@ SEARCH_TOL = 1e-4
 MARGIN_REL = 1e-3
 
 
-@dataclass(frozen=True)
-class Evaluation:
-    """One gain set: its indices (worst over the vertices), conditions and objective."""
-
-    gains: Gains
-    indices: dict[str, float]
-    per_coordinate: dict[str, list[float]]
-    objective: float
-    conditions: tuple[CheckResult, ...]
-    violation: float
-    ok: bool
-
-    @property
-    def feasible(self) -> bool:
-        """Every constraint holds and every run finished."""
-        return self.ok and self.violation == 0.0
-
-
-@dataclass(frozen=True)
-class PerformanceDesign:
-    """The outcome of `tune_performance`."""
-
-    kind: Kind
-    controller: str
-    objective: Objective
-    constraints: ConstraintMode
-    robust: bool
-    seed: int
-    best: Evaluation
-    baseline: Evaluation | None
-    vertices: tuple[dict[str, float], ...]
-    friction_scale: tuple[float, ...]
-    evaluations: int
-    generations: int
-    wall_s: float
-    simulate_s: float
-    substeps: int
-    sample_time: float
-    duration: float
-    bounds: dict[str, tuple[list[float], list[float]]]
-    archive: tuple[tuple[dict[str, float], bool], ...] = field(default=(), repr=False)
-
-
 def _template(spec: Spec, plant: Plant, kind: Kind, name: str) -> PD | PID | PIDTanh:
-    """The spec's controller ``name`` if it has this kind, else a default one of that kind."""
+    """Return the spec's controller ``name`` if it has this kind, else a default one."""
     c = spec.model.controllers.get(name)
     if c is not None and c.kind == kind:
         assert isinstance(c, PD | PID | PIDTanh)
@@ -149,7 +105,25 @@ def _constants(plant: Plant) -> Constants:
 
 
 def vertices(spec: Spec, plant: Plant) -> tuple[dict[str, float], ...]:
-    """Every corner of the box of the base parameters' ``range:`` (sorted by name)."""
+    """Every corner of the box of the base parameters' ``range:`` (sorted by name).
+
+    Parameters
+    ----------
+    spec, plant
+        The spec and its derived model.
+
+    Returns
+    -------
+    tuple of dict
+        One {parameter: value} per vertex.
+
+    Raises
+    ------
+    SpecError
+        The spec declares no range for a base parameter.
+    SynthesisError
+        More than `MAX_VERTICES` vertices.
+    """
     base = {str(s) for s in plant.symbolic.params}
     rng = {k: v for k, v in sorted(spec.ranges.items()) if k in base}
     if not rng:
@@ -253,14 +227,7 @@ class _Problem:
 
     # --- conditions --------------------------------------------------------------------
     def _applies(self, check_id: str) -> bool:
-        short = check_id.rsplit(".", 1)[-1]
-        if short in _GAIN_FREE:
-            return False
-        if self.kind == "pid_tanh" and short in _TANH_UNPROVED:
-            return False
-        if self.constraints == "local":
-            return short in _LOCAL
-        return True
+        return is_constraint(self.kind, self.constraints, check_id)
 
     def conditions(self, g: Gains, *, full: bool) -> tuple[list[CheckResult], float]:
         res = check_pid(self.plant, g, self.constants, task=self.task if full else None)
@@ -487,7 +454,7 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
 
 def _design(prob: _Problem, best: Evaluation, baseline: Evaluation | None, *, seed: int,
             generations: int, wall_s: float) -> PerformanceDesign:
-    """The `PerformanceDesign` of a finished run."""
+    """Assemble the `PerformanceDesign` of a finished run."""
     return PerformanceDesign(
         kind=prob.kind, controller=prob.name, objective=prob.objective,
         constraints=prob.constraints, robust=bool(prob.vertices), seed=seed, best=best,
@@ -553,62 +520,6 @@ def _final(prob: _Problem, baseline: Evaluation | None, g: Gains
     return baseline, best
 
 
-def gains_fields(g: Gains) -> dict[str, Any]:
-    """The spec fields of a gain set (diagonals, 6 significant digits)."""
-    def diag(K: Array) -> list[float]:
-        return [float(f"{v:.6g}") for v in np.diag(K)]
-
-    out: dict[str, Any] = {"Kp": diag(g.Kp), "Kv": diag(g.Kv)}
-    if g.Ki is not None:
-        out["Ki"] = diag(g.Ki)
-    if g.alpha is not None:
-        out["alpha"] = float(f"{g.alpha:.6g}")
-    return out
-
-
-def rounded(g: Gains) -> Gains:
-    """The gains as `gains_fields` writes them (what a spec written with --write holds)."""
-    f = gains_fields(g)
-    return Gains(g.name, g.kind, np.diag(f["Kp"]), np.diag(f["Kv"]),
-                 np.diag(f["Ki"]) if "Ki" in f else None, f.get("alpha"), g.lyapunov_alpha,
-                 g.gravity_compensation)
-
-
-def summary(d: PerformanceDesign) -> dict[str, Any]:
-    """JSON-ready summary of a design."""
-    def ev(e: Evaluation | None) -> Any:
-        if e is None:
-            return None
-        return {"gains": gains_fields(e.gains), "objective": e.objective,
-                "indices": e.indices, "per_coordinate": e.per_coordinate,
-                "feasible": e.feasible, "violation": e.violation,
-                "conditions": [r.to_dict() for r in e.conditions]}
-
-    return {"kind": d.kind, "controller": d.controller, "objective": d.objective.text,
-            "constraints": d.constraints, "robust": d.robust, "seed": d.seed,
-            "vertices": list(d.vertices), "friction_scale": list(d.friction_scale),
-            "evaluations": d.evaluations,
-            "generations": d.generations, "sample_time": d.sample_time,
-            "duration": d.duration, "substeps": d.substeps,
-            "tuned": ev(d.best), "baseline": ev(d.baseline),
-            "timing": {"wall_s": d.wall_s, "simulate_s": d.simulate_s}}
-
-
-def applicable(d: PerformanceDesign, r: CheckResult) -> bool:
-    """Whether a condition of the result was a constraint of the design."""
-    short = r.check_id.rsplit(".", 1)[-1]
-    if short in _GAIN_FREE:
-        return False
-    if d.kind == "pid_tanh" and short in _TANH_UNPROVED:
-        return False
-    return d.constraints != "local" or short in _LOCAL
-
-
-def values_of(evs: Sequence[Evaluation], name: str) -> Array:
-    """One index over several evaluations."""
-    return np.array([e.indices[name] for e in evs])
-
-
-__all__ = ["Evaluation", "PerformanceDesign", "applicable", "gains_fields", "rounded",
-           "summary", "tune_performance", "values_of", "vertices"]
+__all__ = ["ConstraintMode", "Evaluation", "Kind", "PerformanceDesign", "gains_fields",
+           "rounded", "tune_performance", "vertices"]
 

@@ -31,7 +31,19 @@ def _applies(spec: object) -> bool:
 
 @register("design", applies=_applies, order=35)
 def design_family(ctx: CheckContext) -> list[CheckResult]:
-    """Each state-feedback K that has a ``design:`` equals what that design produces."""
+    """Each state-feedback K that has a ``design:`` equals what that design produces.
+
+    Parameters
+    ----------
+    ctx
+        The run's context (its spec).
+
+    Returns
+    -------
+    list of CheckResult
+        ``design.<controller>.gain_current`` per state-feedback controller with a
+        ``design:``: max |K − K_design| / max |K_design| <= 1e-4.
+    """
     from ctrlcheck.linearize import controller_gain
     from ctrlcheck.synthesize.spec_design import design_from_spec
 

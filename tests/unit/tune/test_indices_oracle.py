@@ -27,6 +27,8 @@ from ctrlcheck.spec import load_spec
 from ctrlcheck.tune.objective import parse_objective
 from ctrlcheck.tune.pid import _Problem
 
+pytestmark = pytest.mark.slow  # a numba compile of the test plant on a cold cache
+
 J, B, H, T, STEP, LIMIT = 0.05, 0.02, 0.001, 4.0, 1.0, 1000.0
 
 SPEC = f"""

@@ -28,7 +28,13 @@ from ctrlcheck.spec import Spec, load_spec
 from ctrlcheck.tune import parse_objective, tune_performance
 from ctrlcheck.tune.objective import INDICES
 from ctrlcheck.tune.pareto import ParetoFront, pareto_front
-from ctrlcheck.tune.pid import Evaluation, PerformanceDesign, applicable, gains_fields, summary
+from ctrlcheck.tune.results import (
+    Evaluation,
+    PerformanceDesign,
+    applicable,
+    gains_fields,
+    summary,
+)
 from ctrlcheck.verify.pid_conditions import actuation_problem
 from ctrlcheck.verify.result import Verdict
 
@@ -49,7 +55,18 @@ def _row_values(e: Evaluation | None, key: str, i: int, scale: float = 1.0) -> s
 
 
 def provenance(d: PerformanceDesign) -> dict[str, Any]:
-    """The ``design:`` entry recording how the gains were made."""
+    """Return the ``design:`` entry recording how the gains were made.
+
+    Parameters
+    ----------
+    d
+        The finished design.
+
+    Returns
+    -------
+    dict
+        method, objective, constraints, robust, seed and the ctrlcheck version.
+    """
     return {"method": "performance", "objective": d.objective.text,
             "constraints": d.constraints, "robust": d.robust, "seed": d.seed,
             "ctrlcheck": ctrlcheck.__version__}
@@ -99,7 +116,8 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
              if pareto is not None else None)
     fields = {**({"kind": kind} if existing is None else {}), **gains_fields(d.best.gains),
               "design": provenance(d)}
-    diff, stale = None, []
+    diff: str | None = None
+    stale: list[StaleEntry] = []
     if dry_run or (write and d.best.feasible):
         text, stale = _new_text(spec, name, fields)
         data["expectations"] = [{"key": s.key, "now_passing": list(s.passing),
@@ -148,7 +166,7 @@ def _plant(spec: Spec) -> Plant:
 
 
 def _new_text(spec: Spec, name: str, fields: dict[str, Any]) -> tuple[str, list[StaleEntry]]:
-    """The spec text with the gains written and the stale ``expect: fail`` entries narrowed.
+    """Write the gains into the spec text and narrow the stale ``expect: fail`` entries.
 
     The documented failures of the old gains (``verify:`` entries with ``expect: fail``)
     that the new gains no longer fail would be XPASS in ``verify`` (exit 1): the check

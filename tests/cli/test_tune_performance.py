@@ -156,3 +156,41 @@ def test_robust_certified_write_then_verify_passes(tmp_path: Path) -> None:
     assert c.design is not None and c.design.robust and c.design.constraints == "certified"
     v = CliRunner().invoke(app, ["verify", str(spec)])
     assert v.exit_code == 0, (v.stdout, v.stderr)
+
+
+@pytest.mark.slow
+def test_certified_write_narrows_the_documented_failures_and_verify_passes(
+        tmp_path: Path) -> None:
+    """The issue's workflow: ``tune --method pid --write`` then ``verify`` exits 0.
+
+    The spec documents its old PID's failures with ``simulate.*.settling_time.*`` and
+    ``simulate.*.steady_state_error.*`` (``expect: fail``, all controllers); the tuned
+    PID settles, so the write replaces them by entries for the PD and hyperbolic PID,
+    which still fail them.
+    """
+    spec = tmp_path / ARM.name
+    shutil.copy(ARM, spec)
+    dry = CliRunner().invoke(app, ["tune", str(spec), "--method", "pid", "--dry-run", "--json"])
+    assert dry.exit_code == 0, (dry.stdout, dry.stderr, dry.exception)
+    assert spec.read_text() == ARM.read_text()  # --dry-run writes nothing
+    r = CliRunner().invoke(app, ["tune", str(spec), "--method", "pid", "--write", "--json"])
+    assert r.exit_code == 0, (r.stdout, r.stderr, r.exception)
+    data, plan = json.loads(r.stdout), json.loads(dry.stdout)
+    assert data["tuned"]["feasible"]
+    assert plan["expectations"] == data["expectations"]
+    assert '+  "simulate.pd.settling_time.*":' in plan["diff"]
+    keys = list(load_spec(spec).model.verify)
+    assert "simulate.*.settling_time.*" not in keys
+    assert {"simulate.pd.settling_time.*", "simulate.pid_tanh.settling_time.*",
+            "simulate.pd.steady_state_error.*", "simulate.pid_tanh.steady_state_error.*"} <= \
+        set(keys)
+    # the transient the tuner reports, in the independent simulation
+    c = load_spec(spec).model.controllers["pid"]
+    kp, kv, ki = (np.array(getattr(c, k), float) for k in ("Kp", "Kv", "Ki"))
+    sim = simulate_pid(kp, kv, ki)
+    assert np.all(np.abs(sim["cmd"]).max(axis=0) <= LIMIT * (1 + 1e-3))
+    for i in range(2):
+        ts = settling_time(sim["t"], sim["q"], i)
+        assert ts <= 1.05 * data["tuned"]["per_coordinate"]["settling"][i] + 0.05, (i, ts)
+    v = CliRunner().invoke(app, ["verify", str(spec)])
+    assert v.exit_code == 0, (v.stdout, v.stderr)

@@ -335,8 +335,8 @@ def register(app: typer.Typer) -> None:
             "--pareto", help="Also sample N points of the settling-time / peak-effort front "
             "and write an SVG plot.")] = None,
         plot: Annotated[Path | None, typer.Option(
-            "--plot", help="Where --pareto writes its SVG (default "
-            "<spec>-<controller>-pareto.svg).")] = None,
+            "--plot", help="Where --pareto writes its SVG, with its .md/.html report page "
+            "(default reports/<spec>-<controller>-pareto.svg).")] = None,
         zeta: Annotated[float | None, typer.Option(
             "--damping", help="For place: damping ratio of the closed-loop poles.")] = None,
         bandwidth: Annotated[float | None, typer.Option(

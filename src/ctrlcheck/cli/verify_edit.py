@@ -75,7 +75,10 @@ def _families_of(keys: Sequence[str]) -> tuple[str, ...]:
 
 def _verdicts(text: str, path: Path, only: tuple[str, ...]) -> dict[str, Verdict]:
     """Verdicts (before expectations) of the checks matching ``only`` on spec ``text``."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".yaml", dir=path.parent)
+    try:  # next to the spec, so that files it names by relative path resolve
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".yaml", dir=path.parent)
+    except OSError:  # a read-only folder (--dry-run): the system's temporary folder
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".yaml")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)

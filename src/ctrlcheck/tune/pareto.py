@@ -74,6 +74,7 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
                  constraints: ConstraintMode, robust: bool, seed: int, points: int,
                  maxiter: int = 12, popsize: int = 8, eps_min: float = 0.3,
                  archive: Sequence[tuple[dict[str, float], bool]] = (),
+                 start: Sequence[Evaluation] = (),
                  progress: Callable[[int], None] | None = None) -> ParetoFront:
     """Sample the settling-time / peak-effort front with ``points`` ε-constraint runs.
 
@@ -88,6 +89,10 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
         Number of ε levels, evenly spaced in [eps_min, 1].
     maxiter, popsize
         Budget of each ε-constraint run (no polish).
+    start
+        Evaluations (e.g. the main run's result) whose gains seed every run's
+        population; the runs go from ε = 1 down, each seeded with the previous optimum
+        too, so a short run starts next to the front.
     progress
         Called with the number of runs done.
 
@@ -100,16 +105,20 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
     levels = [float(v) for v in np.linspace(eps_min, 1.0, points)]
     cloud: list[tuple[float, float]] = [(a[X_INDEX], a[Y_INDEX]) for a, ok in archive if ok]
     runs: list[tuple[float, Evaluation]] = []
-    for k, eps in enumerate(levels):
+    seeds = [e.gains for e in start]
+    for k, eps in enumerate(reversed(levels)):
         d = tune_performance(spec, plant, kind=kind, objective=obj, controller=controller,
                              constraints=constraints, robust=robust, seed=seed,
-                             maxiter=maxiter, popsize=popsize, polish=False, effort_cap=eps)
+                             maxiter=maxiter, popsize=popsize, polish=False, effort_cap=eps,
+                             start=seeds)
         cloud += [(a[X_INDEX], a[Y_INDEX]) for a, ok in d.archive
                   if ok and a[Y_INDEX] <= 1.0]
         if d.best.feasible:
             runs.append((eps, d.best))
+            seeds = [*seeds[:len(start)], d.best.gains]
         if progress is not None:
             progress(k + 1)
+    runs.reverse()
     cand = [(e.indices[X_INDEX], e.indices[Y_INDEX]) for _, e in runs]
     front = []
     for i in non_dominated(cand):

@@ -379,6 +379,7 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
                      robust: bool = False, seed: int = 0, maxiter: int = 60,
                      popsize: int = 10, polish: bool = True, threads: int | None = None,
                      effort_cap: float = 1.0, friction_scale: Sequence[float] = (1.0, 0.75),
+                     start: Sequence[Gains] = (),
                      progress: Callable[[int, int], None] | None = None) -> PerformanceDesign:
     """Minimize ``objective`` over diagonal positive gains subject to the certified conditions.
 
@@ -412,6 +413,9 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
     effort_cap
         Largest admissible peak command over its limit (1: the limits themselves;
         the ε of the ε-constraint runs of `ctrlcheck.tune.pareto`).
+    start
+        Gain sets put into the initial population (after the spec's gains), e.g. the
+        optimum of a neighbouring ε-constraint run.
     progress
         Called as ``progress(done, total)`` after each generation.
 
@@ -441,7 +445,8 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         if progress is not None:
             progress(gen[0], total)
 
-    x_de = _search(prob, baseline, seed=seed, maxiter=maxiter, popsize=popsize, callback=cb)
+    x_de = _search(prob, baseline, seed=seed, maxiter=maxiter, popsize=popsize, callback=cb,
+                   start=start)
     if polish:
         _polish(prob, x_de)
         if progress is not None:
@@ -469,7 +474,7 @@ def _design(prob: _Problem, best: Evaluation, baseline: Evaluation | None, *, se
 
 
 def _search(prob: _Problem, baseline: Evaluation | None, *, seed: int, maxiter: int,
-            popsize: int, callback: Callable[..., None]) -> Array:
+            popsize: int, callback: Callable[..., None], start: Sequence[Gains] = ()) -> Array:
     """Differential evolution from a seeded Latin hypercube; returns its best x.
 
     The spec's gains are one member of the initial population: when the certified
@@ -482,6 +487,8 @@ def _search(prob: _Problem, baseline: Evaluation | None, *, seed: int, maxiter: 
     init = prob.lo + init * (prob.up - prob.lo)
     if baseline is not None:
         init[0] = np.clip(prob.x_of(baseline.gains), prob.lo, prob.up)
+    for i, g in enumerate(start[:size - 1]):
+        init[i + 1] = np.clip(prob.x_of(g), prob.lo, prob.up)
     res = differential_evolution(prob.values, bounds, seed=seed, maxiter=maxiter,
                                  popsize=popsize, tol=1e-3, mutation=(0.5, 1.0),
                                  recombination=0.7, init=init, polish=False,

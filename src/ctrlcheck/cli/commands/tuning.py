@@ -186,7 +186,7 @@ def _pareto(spec: Spec, plant: Plant, d: PerformanceDesign, points: int, plot: P
         front = pareto_front(spec, plant, kind=d.kind, controller=d.controller,
                              constraints=d.constraints, robust=d.robust, seed=d.seed,
                              points=points, maxiter=max(5, maxiter // 3), popsize=popsize,
-                             archive=d.archive,
+                             archive=d.archive, start=[d.best] if d.best.feasible else [],
                              progress=lambda k: prog.update(task, completed=k))
     stem = Path(str(spec.path)).stem
     out_path = plot or Path("reports") / f"{stem}-{d.controller}-pareto.svg"

@@ -4,7 +4,8 @@
 Okabe–Ito palette, fixed SVG hash salt, no date: the same front gives the same bytes);
 `pareto_page` writes it with the table of the front's points as Markdown (SVG linked)
 and standalone HTML (SVG inlined, its element ids scoped with `plots.scoped` so that
-the page never repeats an id).
+the page never repeats an id). `saved_figures` finds the fronts written into a report
+folder, so that the spec's own report shows them under "Figures".
 """
 
 from __future__ import annotations
@@ -13,11 +14,13 @@ import html
 import io
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ctrlcheck.report import plots
+from ctrlcheck.spec import Spec
 from ctrlcheck.tune.pareto import ParetoFront
 from ctrlcheck.tune.results import Evaluation, gains_fields
 
@@ -184,4 +187,38 @@ def points_table(front: ParetoFront) -> Sequence[Sequence[str]]:
     return _rows(front)
 
 
-__all__ = ["HEAD", "ParetoPage", "pareto_page", "pareto_svg", "points_table"]
+def saved_figures(spec: Spec, folder: Path) -> list[dict[str, str]]:
+    """Find the fronts ``tune --pareto`` wrote for this spec's controllers into a report folder.
+
+    Parameters
+    ----------
+    spec
+        The spec being reported.
+    folder
+        The report folder (``verify --report DIR`` / ``report --out DIR``).
+
+    Returns
+    -------
+    list of dict
+        One figure per ``<stem>-<controller>-pareto.svg`` found for a controller of the
+        spec, in the form check families use for ``artifacts["figures"]`` (key, title,
+        caption, svg), by controller name.
+    """
+    stem = Path(str(spec.path)).stem
+    out = []
+    for name in sorted(spec.model.controllers):
+        path = folder / f"{stem}-{name}-pareto.svg"
+        if not path.is_file():
+            continue
+        svg = path.read_text(encoding="utf-8")
+        start = svg.find("<svg")
+        if start < 0:
+            continue
+        out.append({"key": f"pareto-{name}", "svg": svg[start:],
+                    "title": f"{name}: settling time vs peak effort (ctrlcheck tune --pareto)",
+                    "caption": f"The front {path.name} holds, written by ctrlcheck tune "
+                               f"--pareto; its table is in {path.with_suffix('.md').name}."})
+    return out
+
+
+__all__ = ["HEAD", "ParetoPage", "pareto_page", "pareto_svg", "points_table", "saved_figures"]

@@ -30,3 +30,19 @@ def test_page() -> None:
     assert "| 1 | 0.4 | 0.99 | 40, 9 | 3, 1 | 1, 2 |" in page.markdown
     assert page == pareto_page(FRONT, title="arm: pid", command="ctrlcheck tune a.yaml --pareto 2",
                                svg_name="arm-pid-pareto.svg")
+
+
+def test_saved_fronts_are_figures_of_the_spec_report(tmp_path) -> None:
+    from ctrlcheck.report.pareto import saved_figures
+    from ctrlcheck.spec import load_spec
+    from tests.conftest import ROOT
+
+    spec = load_spec(ROOT / "specs" / "pendulum-1dof.yaml")
+    page = pareto_page(FRONT, title="t", command="c", svg_name="x.svg")
+    (tmp_path / "pendulum-1dof-pid-pareto.svg").write_text(page.svg)
+    # not a controller of this spec (another spec's file with a longer name)
+    (tmp_path / "pendulum-1dof-printed-pid-pareto.svg").write_text(page.svg)
+    figs = saved_figures(spec, tmp_path)
+    assert [f["key"] for f in figs] == ["pareto-pid"]
+    assert figs[0]["svg"] == page.svg and "pendulum-1dof-pid-pareto.md" in figs[0]["caption"]
+    assert saved_figures(spec, tmp_path / "missing") == []

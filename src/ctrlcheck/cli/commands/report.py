@@ -14,6 +14,7 @@ from ctrlcheck.cli import console
 from ctrlcheck.cli.common import atomic_write, handles_errors
 from ctrlcheck.errors import UsageError
 from ctrlcheck.pipeline import RunOptions, RunRecord, run
+from ctrlcheck.report.pareto import saved_figures
 from ctrlcheck.report.render import (
     build_view,
     render_html,
@@ -47,6 +48,9 @@ def check_report_names(files: Sequence[Path], out: Path) -> None:
 
 def write_reports(rec: RunRecord, out: Path, *, formats: tuple[str, ...]) -> list[Path]:
     """Render and write a run's reports atomically; returns the paths written."""
+    if rec.spec is not None and rec.context is not None:  # fronts of `tune --pareto` in out/
+        figs = rec.context.artifacts.setdefault("figures", [])
+        figs += [f for f in saved_figures(rec.spec, out) if f not in figs]
     view = build_view(rec)
     stem = report_stem(rec.spec_path)
     written = []

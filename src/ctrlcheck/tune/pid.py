@@ -414,8 +414,7 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         Largest admissible peak command over its limit (1: the limits themselves;
         the ε of the ε-constraint runs of `ctrlcheck.tune.pareto`).
     start
-        Gain sets put into the initial population (after the spec's gains), e.g. the
-        optimum of a neighbouring ε-constraint run.
+        Gain sets added to the initial population (e.g. a neighbouring ε-run's optimum).
     progress
         Called as ``progress(done, total)`` after each generation.
 

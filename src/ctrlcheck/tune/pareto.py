@@ -4,12 +4,11 @@ Each point of the front minimizes the settling time subject to the tuning constr
 and a peak command of at most ε times the effort limit, for ε evenly spaced in
 [ε_min, 1] (the ε-constraint method, Haimes, Lasdon & Wismer 1971). The points every
 run evaluated are filtered for the non-dominated ones too, so the front is sampled
-between the ε levels as well.
+between the ε levels as well. The plot and report page: `ctrlcheck.report.pareto`.
 """
 
 from __future__ import annotations
 
-import io
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -19,14 +18,27 @@ import numpy as np
 from ctrlcheck.model import Plant
 from ctrlcheck.spec import Spec
 from ctrlcheck.tune.objective import parse_objective
-from ctrlcheck.tune.pid import ConstraintMode, Evaluation, Kind, gains_fields, tune_performance
+from ctrlcheck.tune.pid import tune_performance
+from ctrlcheck.tune.results import ConstraintMode, Evaluation, Kind, gains_fields
 
 X_INDEX, Y_INDEX = "settling", "effort"
 
 
 @dataclass(frozen=True)
 class ParetoFront:
-    """Non-dominated (settling, effort) points, the ε levels and every feasible point seen."""
+    """Non-dominated (settling, effort) points, the ε levels and every feasible point seen.
+
+    Attributes
+    ----------
+    x, y
+        Index names of the two axes (``settling``, ``effort``).
+    points
+        The ε-constraint optima that are non-dominated: ε, both indices, gains.
+    levels
+        The ε levels run.
+    cloud
+        Non-dominated (x, y) of every feasible evaluation.
+    """
 
     x: str
     y: str
@@ -36,7 +48,18 @@ class ParetoFront:
 
 
 def non_dominated(pts: Sequence[tuple[float, float]]) -> list[int]:
-    """Indices of the points no other point beats in both coordinates (minimization)."""
+    """Return the indices of the points no other point beats in both coordinates.
+
+    Parameters
+    ----------
+    pts
+        (x, y) pairs, both minimized.
+
+    Returns
+    -------
+    list of int
+        Indices of the non-dominated points, by increasing x.
+    """
     order = sorted(range(len(pts)), key=lambda i: (pts[i][0], pts[i][1]))
     keep: list[int] = []
     best_y = np.inf
@@ -51,6 +74,7 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
                  constraints: ConstraintMode, robust: bool, seed: int, points: int,
                  maxiter: int = 12, popsize: int = 8, eps_min: float = 0.3,
                  archive: Sequence[tuple[dict[str, float], bool]] = (),
+                 start: Sequence[Evaluation] = (),
                  progress: Callable[[int], None] | None = None) -> ParetoFront:
     """Sample the settling-time / peak-effort front with ``points`` ε-constraint runs.
 
@@ -59,21 +83,42 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
     archive
         (indices, feasible) of points evaluated before (e.g. by the main tuning run),
         added to the cloud the non-dominated filter sees.
+    spec, plant, kind, controller, constraints, robust, seed
+        As `ctrlcheck.tune.tune_performance`.
+    points, eps_min
+        Number of ε levels, evenly spaced in [eps_min, 1].
+    maxiter, popsize
+        Budget of each ε-constraint run (no polish).
+    start
+        Evaluations (e.g. the main run's result) whose gains seed every run's
+        population; the runs go from ε = 1 down, each seeded with the previous optimum
+        too, so a short run starts next to the front.
+    progress
+        Called with the number of runs done.
+
+    Returns
+    -------
+    ParetoFront
+        The front and the cloud of evaluated points.
     """
     obj = parse_objective(X_INDEX)
     levels = [float(v) for v in np.linspace(eps_min, 1.0, points)]
     cloud: list[tuple[float, float]] = [(a[X_INDEX], a[Y_INDEX]) for a, ok in archive if ok]
     runs: list[tuple[float, Evaluation]] = []
-    for k, eps in enumerate(levels):
+    seeds = [e.gains for e in start]
+    for k, eps in enumerate(reversed(levels)):
         d = tune_performance(spec, plant, kind=kind, objective=obj, controller=controller,
                              constraints=constraints, robust=robust, seed=seed,
-                             maxiter=maxiter, popsize=popsize, polish=False, effort_cap=eps)
+                             maxiter=maxiter, popsize=popsize, polish=False, effort_cap=eps,
+                             start=seeds)
         cloud += [(a[X_INDEX], a[Y_INDEX]) for a, ok in d.archive
                   if ok and a[Y_INDEX] <= 1.0]
         if d.best.feasible:
             runs.append((eps, d.best))
+            seeds = [*seeds[:len(start)], d.best.gains]
         if progress is not None:
             progress(k + 1)
+    runs.reverse()
     cand = [(e.indices[X_INDEX], e.indices[Y_INDEX]) for _, e in runs]
     front = []
     for i in non_dominated(cand):
@@ -85,44 +130,4 @@ def pareto_front(spec: Spec, plant: Plant, *, kind: Kind, controller: str,
     return ParetoFront(X_INDEX, Y_INDEX, front, levels, cloud)
 
 
-def pareto_svg(front: ParetoFront, *, tuned: Evaluation | None = None,
-               baseline: Evaluation | None = None, title: str = "") -> str:
-    """The front as SVG text (matplotlib Agg; fixed hash salt and no date: byte-identical)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    with plt.rc_context({"svg.hashsalt": "ctrlcheck-pareto", "svg.fonttype": "none",
-                         "font.size": 9, "figure.dpi": 96}):
-        fig, ax = plt.subplots(figsize=(5.2, 3.6))
-        if front.cloud:
-            c = np.array(front.cloud)
-            ax.plot(c[:, 0], c[:, 1], ".", color="0.7", ms=4,
-                    label="non-dominated points evaluated")
-        if front.points:
-            p = np.array([[q[front.x], q[front.y]] for q in front.points])
-            ax.plot(p[:, 0], p[:, 1], "o-", color="C0", ms=5,
-                    label="ε-constraint optima (front)")
-        if tuned is not None and tuned.feasible:
-            ax.plot([tuned.indices[front.x]], [tuned.indices[front.y]], "*", color="C3",
-                    ms=11, label="tuned")
-        if baseline is not None:
-            ax.plot([baseline.indices[front.x]], [baseline.indices[front.y]], "s", color="C2",
-                    ms=6, label="spec's gains")
-        ax.set_xlabel("largest 2 % settling time (s)")
-        ax.set_ylabel("peak command / effort limit")
-        ax.set_xscale("log")
-        ax.grid(True, which="both", lw=0.4, color="0.9")
-        if title:
-            ax.set_title(title)
-        ax.legend(fontsize=7, loc="best")
-        buf = io.StringIO()
-        fig.savefig(buf, format="svg", bbox_inches="tight", metadata={"Date": None})
-        plt.close(fig)
-    text = buf.getvalue()
-    start = text.find("<svg")
-    return text[start:] if start >= 0 else text
-
-
-__all__ = ["ParetoFront", "non_dominated", "pareto_front", "pareto_svg"]
+__all__ = ["ParetoFront", "non_dominated", "pareto_front"]

@@ -26,21 +26,29 @@ import itertools
 import math
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import differential_evolution, minimize
 from scipy.stats import qmc
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SpecError, SynthesisError
 from ctrlcheck.model import Plant
 from ctrlcheck.simulate import GainBatchResult, Status, prepare, simulate_gains
 from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import PD, PID, PIDTanh
 from ctrlcheck.tune.objective import INDICES, Objective
+from ctrlcheck.tune.results import (
+    ConstraintMode,
+    Evaluation,
+    Kind,
+    PerformanceDesign,
+    gains_fields,
+    is_constraint,
+    rounded,
+)
 from ctrlcheck.verify.pid_conditions import (
     Constants,
     Gains,
@@ -53,16 +61,7 @@ from ctrlcheck.verify.pid_conditions import (
 from ctrlcheck.verify.result import CheckResult, Verdict
 
 Array = NDArray[np.float64]
-Kind = Literal["pd", "pid", "pid_tanh"]
-ConstraintMode = Literal["certified", "local"]
 
-#: checks that do not depend on the gains (reported, never constraints)
-_GAIN_FREE = {"friction_model"}
-#: conditions Pérez Méndez 2022, §3.5.2 does not prove for the hyperbolic PID (always
-#: inconclusive): not applicable, so not constraints
-_TANH_UNPROVED = {"kp_condition", "kv_condition", "lyapunov_decrease", "task_in_region"}
-#: the only conditions of ``constraints="local"``
-_LOCAL = {"gains_positive_definite", "local_linearization"}
 #: checks that need the step (expensive or covered by the simulation during the search)
 _TASK_CHECKS = {"task_in_region", "initial_torque"}
 _INFEASIBLE = 1e6
@@ -75,51 +74,8 @@ SEARCH_TOL = 1e-4
 MARGIN_REL = 1e-3
 
 
-@dataclass(frozen=True)
-class Evaluation:
-    """One gain set: its indices (worst over the vertices), conditions and objective."""
-
-    gains: Gains
-    indices: dict[str, float]
-    per_coordinate: dict[str, list[float]]
-    objective: float
-    conditions: tuple[CheckResult, ...]
-    violation: float
-    ok: bool
-
-    @property
-    def feasible(self) -> bool:
-        """Every constraint holds and every run finished."""
-        return self.ok and self.violation == 0.0
-
-
-@dataclass(frozen=True)
-class PerformanceDesign:
-    """The outcome of `tune_performance`."""
-
-    kind: Kind
-    controller: str
-    objective: Objective
-    constraints: ConstraintMode
-    robust: bool
-    seed: int
-    best: Evaluation
-    baseline: Evaluation | None
-    vertices: tuple[dict[str, float], ...]
-    friction_scale: tuple[float, ...]
-    evaluations: int
-    generations: int
-    wall_s: float
-    simulate_s: float
-    substeps: int
-    sample_time: float
-    duration: float
-    bounds: dict[str, tuple[list[float], list[float]]]
-    archive: tuple[tuple[dict[str, float], bool], ...] = field(default=(), repr=False)
-
-
 def _template(spec: Spec, plant: Plant, kind: Kind, name: str) -> PD | PID | PIDTanh:
-    """The spec's controller ``name`` if it has this kind, else a default one of that kind."""
+    """Return the spec's controller ``name`` if it has this kind, else a default one."""
     c = spec.model.controllers.get(name)
     if c is not None and c.kind == kind:
         assert isinstance(c, PD | PID | PIDTanh)
@@ -149,15 +105,34 @@ def _constants(plant: Plant) -> Constants:
 
 
 def vertices(spec: Spec, plant: Plant) -> tuple[dict[str, float], ...]:
-    """Every corner of the box of the base parameters' ``range:`` (sorted by name)."""
+    """Every corner of the box of the base parameters' ``range:`` (sorted by name).
+
+    Parameters
+    ----------
+    spec, plant
+        The spec and its derived model.
+
+    Returns
+    -------
+    tuple of dict
+        One {parameter: value} per vertex.
+
+    Raises
+    ------
+    SpecError
+        The spec declares no range for a base parameter.
+    SynthesisError
+        More than `MAX_VERTICES` vertices.
+    """
     base = {str(s) for s in plant.symbolic.params}
     rng = {k: v for k, v in sorted(spec.ranges.items()) if k in base}
     if not rng:
-        raise UsageError(f"{spec.path}: --robust needs parameter ranges; declare some as "
-                         "`name: {value: ..., range: [lo, hi]}`")
+        raise SpecError.single(str(spec.path), ("parameters",),
+                               "robust tuning needs parameter ranges; declare some as "
+                               "`name: {value: ..., range: [lo, hi]}`")
     if 2 ** len(rng) > MAX_VERTICES:
-        raise UsageError(f"--robust: {len(rng)} uncertain parameters give {2 ** len(rng)} "
-                         f"vertices (at most {MAX_VERTICES})")
+        raise SynthesisError(f"robust tuning: {len(rng)} uncertain parameters give "
+                             f"{2 ** len(rng)} vertices (at most {MAX_VERTICES})")
     names = list(rng)
     return tuple({k: float(v) for k, v in zip(names, combo, strict=True)}
                  for combo in itertools.product(*(rng[k] for k in names)))
@@ -188,8 +163,9 @@ class _Problem:
         self.threads = threads
         task = step_task(spec, plant.coordinates)
         if task is None:
-            raise UsageError(f"{spec.path}: performance tuning needs a set-point `task:` "
-                             "(initial, constant target, duration)")
+            raise SpecError.single(str(spec.path), ("task",),
+                                   "performance tuning needs a set-point `task:` (initial, "
+                                   "constant target, duration)")
         self.task: StepTask = task
         self.step = task.q_d - task.q0
         n = plant.n
@@ -251,14 +227,7 @@ class _Problem:
 
     # --- conditions --------------------------------------------------------------------
     def _applies(self, check_id: str) -> bool:
-        short = check_id.rsplit(".", 1)[-1]
-        if short in _GAIN_FREE:
-            return False
-        if self.kind == "pid_tanh" and short in _TANH_UNPROVED:
-            return False
-        if self.constraints == "local":
-            return short in _LOCAL
-        return True
+        return is_constraint(self.kind, self.constraints, check_id)
 
     def conditions(self, g: Gains, *, full: bool) -> tuple[list[CheckResult], float]:
         res = check_pid(self.plant, g, self.constants, task=self.task if full else None)
@@ -410,6 +379,7 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
                      robust: bool = False, seed: int = 0, maxiter: int = 60,
                      popsize: int = 10, polish: bool = True, threads: int | None = None,
                      effort_cap: float = 1.0, friction_scale: Sequence[float] = (1.0, 0.75),
+                     start: Sequence[Gains] = (),
                      progress: Callable[[int, int], None] | None = None) -> PerformanceDesign:
     """Minimize ``objective`` over diagonal positive gains subject to the certified conditions.
 
@@ -443,6 +413,8 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
     effort_cap
         Largest admissible peak command over its limit (1: the limits themselves;
         the ε of the ε-constraint runs of `ctrlcheck.tune.pareto`).
+    start
+        Gain sets added to the initial population (e.g. a neighbouring ε-run's optimum).
     progress
         Called as ``progress(done, total)`` after each generation.
 
@@ -461,9 +433,9 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
     if isinstance(c, PD | PID | PIDTanh) and c.kind == kind:
         g0 = controller_gains(spec, name, plant.n)
         baseline = prob.evaluate([g0], full=True, track=False)[0]
-    # substeps from the spec's gains (or the middle of the box) on the nominal plant
-    prob.simulate([prob.gains_of(0.5 * (prob.lo + prob.up))]) if baseline is None else None
-    bounds = list(zip(prob.lo, prob.up, strict=True))
+    else:
+        # substeps from the middle of the box (else from the spec's gains), nominal plant
+        prob.simulate([prob.gains_of(0.5 * (prob.lo + prob.up))])
     total = maxiter + (1 if polish else 0)
     gen = [0]
 
@@ -472,45 +444,26 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         if progress is not None:
             progress(gen[0], total)
 
-    # a Latin-hypercube population (seeded) with the spec's gains as one member: when
-    # the certified region is thin, the search starts from a point inside it
-    D = len(bounds)
-    size = max(5, popsize * D)
-    init = qmc.LatinHypercube(d=D, seed=seed).random(size)
-    init = prob.lo + init * (prob.up - prob.lo)
-    if baseline is not None:
-        init[0] = np.clip(prob.x_of(baseline.gains), prob.lo, prob.up)
-    res = differential_evolution(prob.values, bounds, seed=seed, maxiter=maxiter,
-                                 popsize=popsize, tol=1e-3, mutation=(0.5, 1.0),
-                                 recombination=0.7, init=init, polish=False,
-                                 updating="deferred", vectorized=True, callback=cb)
+    x_de = _search(prob, baseline, seed=seed, maxiter=maxiter, popsize=popsize, callback=cb,
+                   start=start)
     if polish:
-        x0 = prob.x_of(prob.best.gains) if prob.best is not None else np.asarray(res.x)
-
-        def f1(x: Array) -> float:
-            x = np.clip(x, prob.lo, prob.up)
-            return float(prob.values(x.reshape(-1, 1))[0])
-
-        prob.lazy = False
-        minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
-                 options={"maxfev": 30 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
-        prob.settle()
+        _polish(prob, x_de)
         if progress is not None:
             progress(total, total)
-    g = prob.best.gains if prob.best is not None else prob.gains_of(np.asarray(res.x))
-    # the result (and the baseline, for the comparison) re-simulated at the default
-    # tolerance, with the substeps chosen for these gains, and every condition re-checked
-    prob.tol, prob.max_step = DEFAULT_TOL, DEFAULT_MAX_STEP
-    if baseline is not None:
-        prob.substeps = None
-        baseline = prob.evaluate([baseline.gains], full=True, track=False)[0]
-    prob.substeps = None
-    best = prob.evaluate([rounded(g)], full=True, track=False)[0]
+    g = prob.best.gains if prob.best is not None else prob.gains_of(x_de)
+    baseline, best = _final(prob, baseline, g)
+    return _design(prob, best, baseline, seed=seed, generations=gen[0],
+                   wall_s=time.perf_counter() - t0)
+
+
+def _design(prob: _Problem, best: Evaluation, baseline: Evaluation | None, *, seed: int,
+            generations: int, wall_s: float) -> PerformanceDesign:
+    """Assemble the `PerformanceDesign` of a finished run."""
     return PerformanceDesign(
-        kind=kind, controller=name, objective=objective, constraints=constraints,
-        robust=robust, seed=seed, best=best, baseline=baseline, vertices=prob.vertices,
-        friction_scale=prob.friction_scale,
-        evaluations=prob.evaluations, generations=gen[0], wall_s=time.perf_counter() - t0,
+        kind=prob.kind, controller=prob.name, objective=prob.objective,
+        constraints=prob.constraints, robust=bool(prob.vertices), seed=seed, best=best,
+        baseline=baseline, vertices=prob.vertices, friction_scale=prob.friction_scale,
+        evaluations=prob.evaluations, generations=generations, wall_s=wall_s,
         simulate_s=prob.simulate_s, substeps=int(prob.substeps or 0),
         sample_time=prob.meta.sample_time if prob.meta else math.nan,
         duration=prob.meta.duration if prob.meta else math.nan,
@@ -519,62 +472,60 @@ def tune_performance(spec: Spec, plant: Plant, *, kind: Kind, objective: Objecti
         archive=tuple(prob.archive))
 
 
-def gains_fields(g: Gains) -> dict[str, Any]:
-    """The spec fields of a gain set (diagonals, 6 significant digits)."""
-    def diag(K: Array) -> list[float]:
-        return [float(f"{v:.6g}") for v in np.diag(K)]
+def _search(prob: _Problem, baseline: Evaluation | None, *, seed: int, maxiter: int,
+            popsize: int, callback: Callable[..., None], start: Sequence[Gains] = ()) -> Array:
+    """Differential evolution from a seeded Latin hypercube; returns its best x.
 
-    out: dict[str, Any] = {"Kp": diag(g.Kp), "Kv": diag(g.Kv)}
-    if g.Ki is not None:
-        out["Ki"] = diag(g.Ki)
-    if g.alpha is not None:
-        out["alpha"] = float(f"{g.alpha:.6g}")
-    return out
-
-
-def rounded(g: Gains) -> Gains:
-    """The gains as `gains_fields` writes them (what a spec written with --write holds)."""
-    f = gains_fields(g)
-    return Gains(g.name, g.kind, np.diag(f["Kp"]), np.diag(f["Kv"]),
-                 np.diag(f["Ki"]) if "Ki" in f else None, f.get("alpha"), g.lyapunov_alpha,
-                 g.gravity_compensation)
-
-
-def summary(d: PerformanceDesign) -> dict[str, Any]:
-    """JSON-ready summary of a design."""
-    def ev(e: Evaluation | None) -> Any:
-        if e is None:
-            return None
-        return {"gains": gains_fields(e.gains), "objective": e.objective,
-                "indices": e.indices, "per_coordinate": e.per_coordinate,
-                "feasible": e.feasible, "violation": e.violation,
-                "conditions": [r.to_dict() for r in e.conditions]}
-
-    return {"kind": d.kind, "controller": d.controller, "objective": d.objective.text,
-            "constraints": d.constraints, "robust": d.robust, "seed": d.seed,
-            "vertices": list(d.vertices), "friction_scale": list(d.friction_scale),
-            "evaluations": d.evaluations,
-            "generations": d.generations, "sample_time": d.sample_time,
-            "duration": d.duration, "substeps": d.substeps,
-            "tuned": ev(d.best), "baseline": ev(d.baseline),
-            "timing": {"wall_s": d.wall_s, "simulate_s": d.simulate_s}}
+    The spec's gains are one member of the initial population: when the certified
+    region is thin, the search starts from a point inside it.
+    """
+    bounds = list(zip(prob.lo, prob.up, strict=True))
+    D = len(bounds)
+    size = max(5, popsize * D)
+    init = qmc.LatinHypercube(d=D, seed=seed).random(size)
+    init = prob.lo + init * (prob.up - prob.lo)
+    if baseline is not None:
+        init[0] = np.clip(prob.x_of(baseline.gains), prob.lo, prob.up)
+    for i, g in enumerate(start[:size - 1]):
+        init[i + 1] = np.clip(prob.x_of(g), prob.lo, prob.up)
+    res = differential_evolution(prob.values, bounds, seed=seed, maxiter=maxiter,
+                                 popsize=popsize, tol=1e-3, mutation=(0.5, 1.0),
+                                 recombination=0.7, init=init, polish=False,
+                                 updating="deferred", vectorized=True, callback=callback)
+    return np.asarray(res.x, dtype=float)
 
 
-def applicable(d: PerformanceDesign, r: CheckResult) -> bool:
-    """Whether a condition of the result was a constraint of the design."""
-    short = r.check_id.rsplit(".", 1)[-1]
-    if short in _GAIN_FREE:
-        return False
-    if d.kind == "pid_tanh" and short in _TANH_UNPROVED:
-        return False
-    return d.constraints != "local" or short in _LOCAL
+def _polish(prob: _Problem, x_de: Array) -> None:
+    """Nelder-Mead from the best feasible point (else DE's); improvements checked at the end."""
+    x0 = prob.x_of(prob.best.gains) if prob.best is not None else x_de
+    bounds = list(zip(prob.lo, prob.up, strict=True))
+
+    def f1(x: Array) -> float:
+        x = np.clip(x, prob.lo, prob.up)
+        return float(prob.values(x.reshape(-1, 1))[0])
+
+    prob.lazy = False
+    minimize(f1, x0, method="Nelder-Mead", bounds=bounds,
+             options={"maxfev": 30 * len(x0), "xatol": 1e-3, "fatol": 1e-4})
+    prob.settle()
 
 
-def values_of(evs: Sequence[Evaluation], name: str) -> Array:
-    """One index over several evaluations."""
-    return np.array([e.indices[name] for e in evs])
+def _final(prob: _Problem, baseline: Evaluation | None, g: Gains
+           ) -> tuple[Evaluation | None, Evaluation]:
+    """Baseline and result re-simulated at the default tolerance, every condition re-checked.
+
+    Each with the substeps chosen for its own gains; the result as rounded to the
+    digits ``--write`` stores.
+    """
+    prob.tol, prob.max_step = DEFAULT_TOL, DEFAULT_MAX_STEP
+    if baseline is not None:
+        prob.substeps = None
+        baseline = prob.evaluate([baseline.gains], full=True, track=False)[0]
+    prob.substeps = None
+    best = prob.evaluate([rounded(g)], full=True, track=False)[0]
+    return baseline, best
 
 
-__all__ = ["Evaluation", "PerformanceDesign", "applicable", "gains_fields", "rounded",
-           "summary", "tune_performance", "values_of", "vertices"]
+__all__ = ["ConstraintMode", "Evaluation", "Kind", "PerformanceDesign", "gains_fields",
+           "rounded", "tune_performance", "vertices"]
 

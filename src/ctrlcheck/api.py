@@ -104,12 +104,17 @@ def linearize(spec: Spec | str | Path, point: str = "home", *,
     StateSpace
         ``A``, ``B``, ``C``, ``D`` with state and input names;
         ``.to_control()`` gives a python-control ``StateSpace``.
+
+    Raises
+    ------
+    ctrlcheck.errors.LinearizationError
+        ``coordinates`` is not one of the three, or ``point`` is not an equilibrium.
     """
-    from ctrlcheck.errors import UsageError
+    from ctrlcheck.errors import LinearizationError
     from ctrlcheck.linearize import linearize as _linearize
 
     if coordinates not in ("auto", "q", "outputs"):
-        raise UsageError(f"coordinates must be 'auto', 'q' or 'outputs'; found {coordinates!r}")
+        raise LinearizationError(f"coordinates must be 'auto', 'q' or 'outputs'; found {coordinates!r}")
     s = _spec(spec)
     ss = _linearize(derive(s), s, point=point)
     if coordinates == "outputs" or (coordinates == "auto" and ss.T is not None):

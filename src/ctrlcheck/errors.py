@@ -103,3 +103,8 @@ class UsageError(PkgError):
 
 class SimulationError(PkgError):
     """A simulation cannot be set up or run as asked (e.g. an unknown controller or a bad horizon)."""
+
+
+class SweepError(PkgError):
+    """A Monte Carlo sweep cannot be set up as asked (nothing to sample, a bad sample count,
+    chunk size or scheduler, a plant the batch simulator cannot run)."""

@@ -132,7 +132,7 @@ class StateSpace:
 def operating_point(spec: Spec, plant: Plant, point: str) -> tuple[Array, Array, Array | None]:
     """(q*, q̇*, u* or None) of the named operating point; ``home`` defaults to the spec's home."""
     ops = spec.model.operating_points
-    q = plant.home()[list(plant._indep_idx)] if plant.constrained else np.zeros(plant.n)
+    q = plant.home()[list(plant.independent_indices)] if plant.constrained else np.zeros(plant.n)
     qd = np.zeros(plant.n)
     u = None
     if point not in ops:

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
-import pkgutil
 import time
 import warnings
 from collections.abc import Callable
@@ -19,18 +18,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import ctrlcheck
 from ctrlcheck.errors import LinearizationError, ModelError, PkgError, SolverError, SpecError
 from ctrlcheck.spec import Spec, load_spec
 from ctrlcheck.verify.outcome import (
     Outcome,
     RunRecord,
     Status,
-    _apply_entries,
-    _matches,
-    _prefix_may_match,
+    apply_entries,
     apply_expectations,
     exit_code_of,
+    id_matches,
+    prefix_may_match,
     versions,
 )
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
@@ -40,19 +38,36 @@ from ctrlcheck.verify.semantics import unmatched_keys, validate
 __all__ = ["Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations", "discover",
            "exit_code_of", "run", "versions"]
 
-_DISCOVERED = False
+#: Every module that registers check families (`ctrlcheck.verify.registry.register`),
+#: imported in this order by `discover`. The run order of the families is their
+#: ``order`` (then name), not this order. A module with ``@register`` must be listed here
+#: (tests/test_structure.py checks it); nothing else is imported to find families.
+FAMILY_MODULES: tuple[str, ...] = (
+    "ctrlcheck.verify.model_checks",     # model      (order 10)
+    "ctrlcheck.verify.controllability",  # linear     (20)
+    "ctrlcheck.verify.closed_loop",      # closed_loop (30)
+    "ctrlcheck.verify.design_checks",    # design     (35)
+    "ctrlcheck.verify.pid_conditions",   # pid        (40)
+    "ctrlcheck.verify.lyapunov",         # lyapunov   (60)
+    "ctrlcheck.verify.roa",              # roa        (70)
+    "ctrlcheck.simulate.checks",         # simulate   (80)
+    "ctrlcheck.simulate.roa_checks",     # roa_simulated (85)
+    "ctrlcheck.sweep.family",            # montecarlo (90)
+    "ctrlcheck.verify.audit",            # audit      (90)
+)
 
 
-def discover() -> None:
-    """Import every module of the package once, so all check families register."""
-    global _DISCOVERED
-    if _DISCOVERED:
-        return
-    for mod in pkgutil.walk_packages(ctrlcheck.__path__, prefix="ctrlcheck."):
-        if mod.name.startswith("ctrlcheck.cli") or mod.name.endswith("__main__"):
-            continue
-        importlib.import_module(mod.name)
-    _DISCOVERED = True
+def discover() -> list[FamilyInfo]:
+    """Import the modules of `FAMILY_MODULES` (once), so their check families register.
+
+    Returns
+    -------
+    list[FamilyInfo]
+        Every registered family, in run order (`ctrlcheck.verify.registry.families`).
+    """
+    for name in FAMILY_MODULES:
+        importlib.import_module(name)
+    return families()
 
 
 @dataclass(frozen=True)
@@ -68,8 +83,8 @@ class RunOptions:
 def _family_wanted(fam: FamilyInfo, spec: Spec, only: tuple[str, ...]) -> bool:
     if not fam.applies(spec):
         return False
-    named = any(any(_prefix_may_match(p, k) for p in fam.prefixes) for k in spec.model.verify)
-    if only and not any(any(_prefix_may_match(p, pat) for p in fam.prefixes) for pat in only):
+    named = any(any(prefix_may_match(p, k) for p in fam.prefixes) for k in spec.model.verify)
+    if only and not any(any(prefix_may_match(p, pat) for p in fam.prefixes) for pat in only):
         return False
     return fam.default or named
 
@@ -91,7 +106,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     for f in fams:
         entries_by_family[f.name] = [
             {"key": k, **e.model_dump()} for k, e in spec.model.verify.items()
-            if any(_prefix_may_match(p, k) for p in f.prefixes)]
+            if any(prefix_may_match(p, k) for p in f.prefixes)]
     ctx = CheckContext(spec)
     rec = RunRecord(str(spec_path), spec.sha256, spec.name, versions(), opts.command,
                     spec=spec, context=ctx)
@@ -119,9 +134,9 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
                 seen = len(caught)
             for r in results:
                 produced.append(r.check_id)
-                if opts.only and not any(_matches(r.check_id, p) for p in opts.only):
+                if opts.only and not any(id_matches(r.check_id, p) for p in opts.only):
                     continue
-                rec.outcomes.append(_apply_entries(spec, r))
+                rec.outcomes.append(apply_entries(spec, r))
     unmatched = unmatched_keys(spec, produced,
                                [f for f in fams if f.name not in rec.family_errors])
     if unmatched:

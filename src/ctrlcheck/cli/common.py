@@ -95,3 +95,30 @@ def matrix_list(a: Any) -> Any:
     scale = max(1.0, float(np.abs(arr).max())) if arr.size else 1.0
     arr = np.where(np.abs(arr) < 1e-14 * scale, 0.0, arr)
     return arr.tolist()
+
+
+def default_controller(spec: Any) -> str:
+    """The spec's one simulable controller, for commands run without ``--controller``.
+
+    Parameters
+    ----------
+    spec
+        The loaded spec (`ctrlcheck.spec.Spec`).
+
+    Returns
+    -------
+    str
+        The controller's name.
+
+    Raises
+    ------
+    UsageError
+        The spec has none, or several, that can be simulated.
+    """
+    from ctrlcheck.simulate.checks import runnable_controllers
+
+    names = runnable_controllers(spec)
+    if len(names) == 1:
+        return names[0]
+    raise UsageError(f"{spec.path}: choose a controller with --controller; the spec has "
+                     f"{names or 'none that can be simulated'}")

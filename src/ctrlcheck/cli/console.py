@@ -81,9 +81,9 @@ def print_json(data: Any) -> None:
 
 def json_text(data: Any) -> str:
     """JSON text of ``data`` (NaN as null, numpy values as numbers), indented, stable."""
-    from ctrlcheck.verify.result import _jsonable
+    from ctrlcheck.verify.result import jsonable
 
-    return json.dumps(_jsonable(data), indent=2, allow_nan=False, default=_default)
+    return json.dumps(jsonable(data), indent=2, allow_nan=False, default=_default)
 
 
 def _default(o: Any) -> Any:

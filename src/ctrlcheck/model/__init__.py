@@ -64,7 +64,7 @@ def _check_inertia(spec: Spec, plant: Plant) -> None:
                        dict(op.coordinates)))
     issues = []
     for path, label, coords in points:
-        q = plant.home()[list(plant._indep_idx)] if plant.constrained else np.zeros(plant.n)
+        q = plant.home()[list(plant.independent_indices)] if plant.constrained else np.zeros(plant.n)
         try:
             for c, v in coords.items():
                 if c in plant.coordinates:
@@ -99,14 +99,14 @@ def _check_home(spec: Spec, plant: Plant) -> None:
     from ctrlcheck.errors import ModelError
 
     home = plant.home()
-    residual = plant._fn.gamma(home, plant.parameter_vector) if plant._fn.gamma else []
+    residual = plant.compiled.gamma(home, plant.parameter_vector) if plant.compiled.gamma else []
     res = float(np.abs(np.asarray(residual, dtype=float)).max(initial=0.0))
     scale = max(1.0, float(np.abs(home).max(initial=0.0)))
     if res > 1e-6 * scale:
         raise spec.error(("plant", "home"), f"home does not satisfy the constraints (largest "
                          f"residual {res:.3g}); give a configuration of the assembled mechanism")
     try:
-        plant.solve_configuration(home[list(plant._indep_idx)])
+        plant.solve_configuration(home[list(plant.independent_indices)])
     except ModelError as exc:
         raise spec.error(("plant", "home"), f"{exc}",
                          "choose a home away from the singularity (the dependent coordinates "

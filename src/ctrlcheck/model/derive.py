@@ -169,9 +169,26 @@ def _friction(spec: Spec, fr: Friction | None, path: tuple) -> tuple[sp.Expr, sp
             spec.expr(path + ("coulomb",), fr.coulomb), static)
 
 
-def _actuators(spec: Spec, coords: list[str], default_inputs: dict[str, str],
-               all_actuated_by_default: bool) -> tuple[ActuatorInfo, ...]:
-    """Inputs in a stable order: spec input map first, then actuator-only coordinates."""
+def actuator_infos(spec: Spec, coords: list[str], default_inputs: dict[str, str],
+                   all_actuated_by_default: bool) -> tuple[ActuatorInfo, ...]:
+    """Inputs in a stable order: spec input map first, then actuator-only coordinates.
+
+    Parameters
+    ----------
+    spec
+        The spec (its ``actuators:`` section).
+    coords
+        The plant's coordinates.
+    default_inputs
+        Input names the plant section gives, ``{coordinate: input}``.
+    all_actuated_by_default
+        Without ``actuators:``, every coordinate gets an input ``tau_<coordinate>``.
+
+    Returns
+    -------
+    tuple[ActuatorInfo, ...]
+        One entry per input.
+    """
     acts = spec.model.actuators
     names: dict[str, str] = dict(default_inputs)
     if all_actuated_by_default and not acts:
@@ -226,7 +243,21 @@ def derive_symbolic(spec: Spec) -> SymbolicModel | SymbolicLinear:
     return _derive_matrices(spec, plant, params)
 
 
-def _outputs(spec: Spec, q: tuple[sp.Symbol, ...]) -> dict[str, sp.Expr]:
+def output_expressions(spec: Spec, q: tuple[sp.Symbol, ...]) -> dict[str, sp.Expr]:
+    """The spec's ``outputs:`` as sympy expressions of the coordinates.
+
+    Parameters
+    ----------
+    spec
+        The spec.
+    q
+        The coordinate symbols.
+
+    Returns
+    -------
+    dict[str, sympy.Expr]
+        ``{output name: expression}`` in spec order.
+    """
     names = {str(s): s for s in q}
     return {k: spec.expr(("outputs", k), v, names) for k, v in spec.model.outputs.items()}
 
@@ -288,7 +319,7 @@ def _derive_serial(spec: Spec, plant: SerialDHPlant, params: tuple[sp.Symbol, ..
     U = _tidy(U)
     g = sp.Matrix([_tidy(sp.diff(U, qi)) for qi in q])
     C = _tidy_matrix(christoffel(M, q, qd))
-    acts = _actuators(spec, coords, {}, all_actuated_by_default=True)
+    acts = actuator_infos(spec, coords, {}, all_actuated_by_default=True)
     # joint limits double as effort limits for torque inputs
     acts = tuple(
         ActuatorInfo(a.name, a.coordinate, a.kind, a.gain, a.inertia,
@@ -300,7 +331,7 @@ def _derive_serial(spec: Spec, plant: SerialDHPlant, params: tuple[sp.Symbol, ..
         params=params, M=M, C=C, g=g, potential=U, actuators=acts,
         viscous=tuple(f[0] for f in friction), coulomb=tuple(f[1] for f in friction),
         static=tuple(f[2] for f in friction), position_limits=tuple(plimits),
-        joint_types=tuple(j.type for j in plant.joints), outputs=_outputs(spec, q),
+        joint_types=tuple(j.type for j in plant.joints), outputs=output_expressions(spec, q),
     )
 
 
@@ -355,7 +386,7 @@ def _derive_lagrangian(spec: Spec, plant: LagrangianPlant, params: tuple[sp.Symb
     constraints = tuple(spec.expr(("plant", "constraints", i), c, pos)
                         for i, c in enumerate(plant.constraints))
     home = tuple(spec.expr(("plant", "home", c), (plant.home or {}).get(c, 0)) for c in coords)
-    acts = _with_limits(spec, plant, _actuators(spec, coords, dict(plant.inputs), False))
+    acts = _with_limits(spec, plant, actuator_infos(spec, coords, dict(plant.inputs), False))
     fr = _coordinate_friction(spec, plant, coords)
     indep = tuple(plant.independent) if plant.independent is not None else tuple(coords)
     return SymbolicModel(
@@ -364,7 +395,7 @@ def _derive_lagrangian(spec: Spec, plant: LagrangianPlant, params: tuple[sp.Symb
         viscous=tuple(f[0] for f in fr), coulomb=tuple(f[1] for f in fr),
         static=tuple(f[2] for f in fr), constraints=constraints, home=home,
         position_limits=tuple(_coord_limits(spec, plant, coords)),
-        joint_types=tuple("revolute" for _ in coords), outputs=_outputs(spec, q),
+        joint_types=tuple("revolute" for _ in coords), outputs=output_expressions(spec, q),
     )
 
 
@@ -405,7 +436,7 @@ def _derive_matrices(spec: Spec, plant: MatricesPlant, params: tuple[sp.Symbol, 
         g = sp.Matrix([sp.diff(U, qi) for qi in q])
     else:
         g = sp.zeros(n, 1)
-    acts = _with_limits(spec, plant, _actuators(spec, coords, dict(plant.inputs), False))
+    acts = _with_limits(spec, plant, actuator_infos(spec, coords, dict(plant.inputs), False))
     fr = _coordinate_friction(spec, plant, coords)
     return SymbolicModel(
         kind="matrices", coordinates=tuple(coords), independent=tuple(coords), q=q, qd=qd,
@@ -413,5 +444,5 @@ def _derive_matrices(spec: Spec, plant: MatricesPlant, params: tuple[sp.Symbol, 
         viscous=tuple(f[0] for f in fr), coulomb=tuple(f[1] for f in fr),
         static=tuple(f[2] for f in fr), C_is_christoffel=not given_C,
         position_limits=tuple(_coord_limits(spec, plant, coords)),
-        joint_types=tuple("revolute" for _ in coords), outputs=_outputs(spec, q),
+        joint_types=tuple("revolute" for _ in coords), outputs=output_expressions(spec, q),
     )

@@ -36,12 +36,33 @@ _NEWTON_TOL = 1e-12
 _SINGULAR_COND = 1e10
 
 
-def _compile(args: Sequence[Any], expr: Any) -> Callable[..., Any]:
+def lambdify_numpy(args: Sequence[Any], expr: Any) -> Callable[..., Any]:
+    """Compile a sympy expression to a numpy function of ``args`` (common subexpressions shared).
+
+    Parameters
+    ----------
+    args
+        The argument structure (symbols or lists of symbols), as `sympy.lambdify` takes it.
+    expr
+        A sympy expression, matrix or (nested) list of them.
+
+    Returns
+    -------
+    Callable
+        The numpy function.
+    """
     return sp.lambdify(args, expr, modules="numpy", cse=True)  # type: ignore[no-any-return]
 
 
 @dataclass(frozen=True)
-class _Compiled:
+class CompiledModel:
+    """The numpy functions of a model, each of ``(ρ[, ρ̇], p)`` (see `compile_model`).
+
+    ``dD`` returns the list over k of ∂D/∂ρ_k; ``consts`` maps p to (gains, inertias,
+    limits, viscous, coulomb, static); ``Mdot`` is Σ_k ∂M/∂ρ_k ρ̇_k, exact; ``gradU``
+    is ∂U/∂ρ compiled from the potential; ``C_christoffel`` is the Christoffel C of M.
+    """
+
     M: Callable[..., Any]
     C: Callable[..., Any]
     g: Callable[..., Any]
@@ -59,7 +80,7 @@ class _Compiled:
     C_christoffel: Callable[..., Any]  # Christoffel C of M (differs from C only for matrices)
 
 
-def compile_model(sym: SymbolicModel) -> _Compiled:
+def compile_model(sym: SymbolicModel) -> CompiledModel:
     """Lambdify every piece of a `SymbolicModel` once."""
     rho = sp.Matrix(sym.q)
     P = list(sym.params)
@@ -78,25 +99,25 @@ def compile_model(sym: SymbolicModel) -> _Compiled:
     ]
     outs = list(sym.outputs.values())
     h = sp.Matrix(outs) if outs else None
-    return _Compiled(
-        M=_compile([q, P], sym.M),
-        C=_compile([q, qd, P], sym.C),
-        g=_compile([q, P], sym.g),
-        dg=_compile([q, P], sym.g.jacobian(rho)),
-        U=_compile([q, P], sym.potential) if sym.potential is not None else None,
-        gamma=_compile([q, P], gamma) if gamma is not None else None,
-        D=_compile([q, P], D) if D is not None else None,
-        dD=_compile([q, P], dD) if dD is not None else None,
-        consts=_compile([P], consts),
-        home=_compile([P], list(sym.home)),
-        h=_compile([q, P], h) if h is not None else None,
-        dh=_compile([q, P], h.jacobian(rho)) if h is not None else None,
-        Mdot=_compile([q, qd, P], sum((sym.M.diff(s) * v for s, v in zip(q, qd, strict=True)),
+    return CompiledModel(
+        M=lambdify_numpy([q, P], sym.M),
+        C=lambdify_numpy([q, qd, P], sym.C),
+        g=lambdify_numpy([q, P], sym.g),
+        dg=lambdify_numpy([q, P], sym.g.jacobian(rho)),
+        U=lambdify_numpy([q, P], sym.potential) if sym.potential is not None else None,
+        gamma=lambdify_numpy([q, P], gamma) if gamma is not None else None,
+        D=lambdify_numpy([q, P], D) if D is not None else None,
+        dD=lambdify_numpy([q, P], dD) if dD is not None else None,
+        consts=lambdify_numpy([P], consts),
+        home=lambdify_numpy([P], list(sym.home)),
+        h=lambdify_numpy([q, P], h) if h is not None else None,
+        dh=lambdify_numpy([q, P], h.jacobian(rho)) if h is not None else None,
+        Mdot=lambdify_numpy([q, qd, P], sum((sym.M.diff(s) * v for s, v in zip(q, qd, strict=True)),
                                       sp.zeros(len(q), len(q)))),
-        gradU=(_compile([q, P], sp.Matrix([sp.diff(sym.potential, s) for s in q]))
+        gradU=(lambdify_numpy([q, P], sp.Matrix([sp.diff(sym.potential, s) for s in q]))
                if sym.potential is not None else None),
-        C_christoffel=(_compile([q, qd, P], christoffel(sym.M, sym.q, sym.qd))
-                       if not sym.C_is_christoffel else _compile([q, qd, P], sym.C)),
+        C_christoffel=(lambdify_numpy([q, qd, P], christoffel(sym.M, sym.q, sym.qd))
+                       if not sym.C_is_christoffel else lambdify_numpy([q, qd, P], sym.C)),
     )
 
 
@@ -145,7 +166,7 @@ class Plant:
     inputs: tuple[str, ...]
     params: dict[str, float]
     symbolic: SymbolicModel
-    _fn: _Compiled = field(repr=False)
+    _fn: CompiledModel = field(repr=False)
     _p: Array = field(repr=False)
     _indep_idx: tuple[int, ...] = field(repr=False)
     _dep_idx: tuple[int, ...] = field(repr=False)
@@ -156,7 +177,7 @@ class Plant:
     # ----- construction -------------------------------------------------------------------
     @classmethod
     def from_symbolic(cls, name: str, sym: SymbolicModel, params: Mapping[str, float],
-                      compiled: _Compiled | None = None) -> Plant:
+                      compiled: CompiledModel | None = None) -> Plant:
         """Compile a `SymbolicModel` (or reuse ``compiled``) at the given parameter values."""
         fn = compiled or compile_model(sym)
         p = np.array([params[str(s)] for s in sym.params], dtype=float)
@@ -193,6 +214,16 @@ class Plant:
     def constrained(self) -> bool:
         """True when the model is reduced through holonomic constraints."""
         return bool(self._dep_idx)
+
+    @property
+    def independent_indices(self) -> tuple[int, ...]:
+        """Positions of the independent coordinates q in the full coordinates ρ."""
+        return self._indep_idx
+
+    @property
+    def compiled(self) -> CompiledModel:
+        """The compiled numpy functions of the model, of the full coordinates ρ."""
+        return self._fn
 
     @property
     def parameter_vector(self) -> Array:
@@ -314,7 +345,7 @@ class Plant:
         N = len(self.all_coordinates)
         M = _arr(self._fn.M(np.asarray(rho, float), self._p), (N, N))
         if with_actuators:
-            M = M + np.diag(self._actuator_inertia())
+            M = M + np.diag(self.actuator_inertia())
         return M
 
     def C_full(self, rho: Any, rhod: Any) -> Array:
@@ -332,7 +363,8 @@ class Plant:
         N = len(self.all_coordinates)
         return _arr(self._fn.dg(np.asarray(rho, float), self._p), (N, N))
 
-    def _actuator_inertia(self) -> Array:
+    def actuator_inertia(self) -> Array:
+        """Reflected actuator (rotor) inertia added to the diagonal of M, per coordinate of ρ."""
         N = len(self.all_coordinates)
         J = np.zeros(N)
         inertia = self._consts()[1]

@@ -407,11 +407,11 @@ class PinocchioDynamics:
 
 def compiled_for_chain(chain: ChainData, consts: Callable[..., Any], home: Callable[..., Any],
                        h: Callable[..., Any] | None, dh: Callable[..., Any] | None) -> Any:
-    """A `_Compiled` whose model callables are Pinocchio's (see `PinocchioDynamics`)."""
-    from ctrlcheck.model.plant import _Compiled
+    """A `CompiledModel` whose model callables are Pinocchio's (see `PinocchioDynamics`)."""
+    from ctrlcheck.model.plant import CompiledModel
 
     dyn = PinocchioDynamics(chain)
-    return _Compiled(M=dyn.M, C=dyn.C, g=dyn.g, dg=dyn.dg, U=None, gamma=None, D=None, dD=None,
+    return CompiledModel(M=dyn.M, C=dyn.C, g=dyn.g, dg=dyn.dg, U=None, gamma=None, D=None, dD=None,
                      consts=consts, home=home, h=h, dh=dh, Mdot=dyn.Mdot, gradU=None,
                      C_christoffel=dyn.C)
 
@@ -429,8 +429,8 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
     ``plant.symbolic`` is a facade without M, C, g (``None``): it carries the
     coordinates, inputs, friction and limits only. ``plant.chain`` is the `ChainData`.
     """
-    from ctrlcheck.model.derive import ActuatorInfo, SymbolicModel, _actuators, _outputs
-    from ctrlcheck.model.plant import Plant, _compile
+    from ctrlcheck.model.derive import ActuatorInfo, SymbolicModel, actuator_infos, output_expressions
+    from ctrlcheck.model.plant import Plant, lambdify_numpy
     from ctrlcheck.spec import dot
 
     vals = dict(spec.nominal) if values is None else dict(values)
@@ -439,7 +439,7 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
     q = tuple(sp.Symbol(c, real=True) for c in coords)
     qd = tuple(sp.Symbol(dot(c), real=True) for c in coords)
     params = tuple(spec.symbols.values())
-    acts = _actuators(spec, coords, {}, all_actuated_by_default=True)
+    acts = actuator_infos(spec, coords, {}, all_actuated_by_default=True)
     eff = dict(zip(coords, ex.effort, strict=True))
     acts = tuple(ActuatorInfo(a.name, a.coordinate, a.kind, a.gain, a.inertia,
                               a.limit if a.limit is not None else
@@ -448,7 +448,7 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
                  for a in acts)
     plimits = tuple((sp.Float(float(lo)), sp.Float(float(hi))) if np.isfinite(lo) else None
                     for lo, hi in ex.position)
-    outputs = _outputs(spec, q)
+    outputs = output_expressions(spec, q)
     sym = SymbolicModel(
         kind=spec.model.plant.kind, coordinates=tuple(coords), independent=tuple(coords),
         q=q, qd=qd, params=params, M=None, C=None, g=None,  # type: ignore[arg-type]
@@ -458,16 +458,16 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
         position_limits=plimits, joint_types=chain.kinds, outputs=outputs)
     nan = sp.nan
     P = list(params)
-    consts = _compile([P], [
+    consts = lambdify_numpy([P], [
         [a.gain for a in acts], [a.inertia for a in acts],
         [a.limit if a.limit is not None else nan for a in acts],
         list(sym.viscous), list(sym.coulomb), [s if s is not None else nan for s in sym.static]])
-    home = _compile([P], [sp.Integer(0)] * len(coords))
+    home = lambdify_numpy([P], [sp.Integer(0)] * len(coords))
     h = dh = None
     if outputs:
         hm = sp.Matrix(list(outputs.values()))
-        h = _compile([list(q), P], hm)
-        dh = _compile([list(q), P], hm.jacobian(sp.Matrix(q)))
+        h = lambdify_numpy([list(q), P], hm)
+        dh = lambdify_numpy([list(q), P], hm.jacobian(sp.Matrix(q)))
     fn = compiled_for_chain(chain, consts, home, h, dh)
     plant = Plant.from_symbolic(spec.name, sym, {**spec.nominal, **vals}, compiled=fn)
 

@@ -47,7 +47,20 @@ RESIDUAL_MAX = 1e-9
 TILT_MAX_DEG = 90.0
 
 
-def _runnable(spec: Spec) -> list[str]:
+def runnable_controllers(spec: Spec) -> list[str]:
+    """The spec's controllers that can be simulated.
+
+    Parameters
+    ----------
+    spec
+        The spec.
+
+    Returns
+    -------
+    list[str]
+        Names of its PD/PID/hyperbolic-PID laws and of its state feedbacks that have a
+        gain ``K`` or a ``design:``, in spec order.
+    """
     out = []
     for name, c in spec.model.controllers.items():
         if isinstance(c, PD | PID | PIDTanh):
@@ -59,7 +72,7 @@ def _runnable(spec: Spec) -> list[str]:
 
 def _applies(spec: Spec) -> bool:
     return (spec.model.task is not None and spec.model.plant.kind != "linear"
-            and bool(_runnable(spec)))
+            and bool(runnable_controllers(spec)))
 
 
 def _options(ctx: CheckContext, name: str) -> dict[str, Any]:
@@ -216,7 +229,7 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
 def simulate_family(ctx: CheckContext) -> list[CheckResult]:
     """Closed-loop simulation of the spec's task with each of its controllers."""
     out: list[CheckResult] = []
-    for name in _runnable(ctx.spec):
+    for name in runnable_controllers(ctx.spec):
         try:
             traj = run_task(ctx, name, _options(ctx, name))
         except SpecError as exc:

@@ -343,7 +343,7 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
     n = plant.n
     constrained = bool(getattr(plant, "constrained", False))
     if constrained:
-        home = plant.home()[list(plant._indep_idx)]
+        home = plant.home()[list(plant.independent_indices)]
     else:
         home = np.zeros(n)
     q_star = law.q_star if law.q_star is not None else home

@@ -24,7 +24,7 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import NDArray
 
-from ctrlcheck.errors import PkgError, UsageError
+from ctrlcheck.errors import PkgError, SweepError
 from ctrlcheck.model import LinearModel, Plant
 from ctrlcheck.spec import Spec, dot
 from ctrlcheck.spec.schema import StateFeedback
@@ -271,23 +271,23 @@ def plan_sweep(spec: Spec, plant: Plant | LinearModel, controller: str, *, sampl
     from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL, _integrate
 
     if isinstance(plant, LinearModel):
-        raise UsageError(f"{spec.path}: a sweep needs a mechanical plant (the batch "
+        raise SweepError(f"{spec.path}: a sweep needs a mechanical plant (the batch "
                          "simulator integrates the nonlinear model)")
     if samples < 1:
-        raise UsageError(f"--samples must be >= 1; found {samples}")
+        raise SweepError(f"--samples must be >= 1; found {samples}")
     if spec.model.task is None:
-        raise UsageError(f"{spec.path}: a sweep simulates the spec's task; add `task:` "
+        raise SweepError(f"{spec.path}: a sweep simulates the spec's task; add `task:` "
                          "(initial, target, duration, optional initial_range)")
     if controller not in spec.model.controllers:
-        raise UsageError(f"{spec.path}: no controller {controller!r}; the spec has "
+        raise SweepError(f"{spec.path}: no controller {controller!r}; the spec has "
                          f"{sorted(spec.model.controllers)}")
     base = tuple(str(s) for s in plant.symbolic.params)
     params = parameter_draws(spec, base, ranges=ranges)
     init = initial_draws(spec, plant.coordinates)
     if init and plant.constrained:
-        raise UsageError(f"{spec.path}: task.initial_range needs an unconstrained plant")
+        raise SweepError(f"{spec.path}: task.initial_range needs an unconstrained plant")
     if not params and not init:
-        raise UsageError(f"{spec.path}: nothing to sample; give parameters a `range:` or the "
+        raise SweepError(f"{spec.path}: nothing to sample; give parameters a `range:` or the "
                          "task an `initial_range:`")
     setup = prepare(plant, spec, controller, duration=duration)
     T = setup.nsamp * setup.h
@@ -395,7 +395,7 @@ def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = Non
     if scheduler == "auto":
         scheduler = "threads" if plan.samples < THREADS_BELOW else "processes"
     if chunk is not None and chunk < 1:
-        raise UsageError(f"--chunk must be >= 1; found {chunk}")
+        raise SweepError(f"--chunk must be >= 1; found {chunk}")
     k = chunk or default_chunk(plan.samples, w)
     parts = chunks(plan.samples, k)
     results: dict[int, ChunkResult] = {}
@@ -432,7 +432,7 @@ def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = Non
             for f in dask_completed(futs):
                 done(f.result())
     else:
-        raise UsageError(f"--scheduler must be threads, processes or a Dask scheduler "
+        raise SweepError(f"--scheduler must be threads, processes or a Dask scheduler "
                          f"address such as tcp://host:8786; found {scheduler!r}")
     return [results[a] for a, _ in parts], ex
 

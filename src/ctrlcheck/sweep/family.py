@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SimulationError, SweepError, UsageError
 from ctrlcheck.spec import Spec
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
@@ -73,7 +73,8 @@ def montecarlo_family(ctx: CheckContext) -> list[CheckResult]:
             try:
                 res = run_sweep(ctx.spec, ctx.model, name, samples=int(samples),
                                 seed=int(seed), scheduler="threads")
-            except UsageError as exc:
+            # UsageError: what ctrlcheck.simulate raised before it had SimulationError
+            except (SweepError, SimulationError, UsageError) as exc:
                 out.append(CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION))
                 continue
             out.append(_result(cid, res.summary(), bound))
@@ -89,7 +90,7 @@ def _result(cid: str, s: dict[str, Any], bound: float | None) -> CheckResult:
                "worst_sample": s["worst"][0]["sample"] if s["worst"] else -1,
                "worst_check": s["worst"][0]["check_id"] if s["worst"] else "",
                # the measured value is a confidence bound: missing the threshold with it
-               # does not show the true rate misses it (see outcome._apply_entries)
+               # does not show the true rate misses it (see outcome.apply_entries)
                "recheck": "FAIL only if the whole Wilson interval lies below the bound"}
     b = DEFAULT_MIN if bound is None else bound
     r = CheckResult.from_bound(cid, measured=lo, bound=b, sense=">=", equation=EQUATION,

@@ -17,9 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.stats import truncnorm
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SweepError
 from ctrlcheck.spec import Spec, dot
 from ctrlcheck.spec.schema import Distribution, UncertainParameter
 
@@ -45,6 +44,8 @@ class Draw:
         """Inverse CDF of the (truncated) distribution at the uniforms ``u`` in [0, 1)."""
         if self.kind == "uniform" or self.lo == self.hi:
             return self.lo + (self.hi - self.lo) * u
+        from scipy.stats import truncnorm  # 1.5 s of imports: only when a sweep samples
+
         if self.kind == "normal":
             lo, hi, m, s = self.lo, self.hi, self.a, self.b
             x = np.asarray(truncnorm.ppf(u, (lo - m) / s, (hi - m) / s, loc=m, scale=s), float)
@@ -91,14 +92,14 @@ def parameter_draws(spec: Spec, base: tuple[str, ...], *,
     rng_map = dict(ranges) if ranges is not None else dict(spec.ranges)
     unknown = set(rng_map) - set(base)
     if unknown:
-        raise UsageError(f"{spec.path}: not base parameters of the plant: {sorted(unknown)}")
+        raise SweepError(f"{spec.path}: not base parameters of the plant: {sorted(unknown)}")
     order = [k for k in spec.model.parameters if k in rng_map] + sorted(
         set(rng_map) - set(spec.model.parameters))
     out = []
     for name in order:
         lo, hi = (float(v) for v in rng_map[name])
         if not lo <= hi:
-            raise UsageError(f"range of {name}: expected lo <= hi; found [{lo:g}, {hi:g}]")
+            raise SweepError(f"range of {name}: expected lo <= hi; found [{lo:g}, {hi:g}]")
         raw = spec.model.parameters.get(name)
         dist = raw.distribution if isinstance(raw, UncertainParameter) else None
         if isinstance(dist, Distribution):
@@ -108,7 +109,7 @@ def parameter_draws(spec: Spec, base: tuple[str, ...], *,
             path = ("parameters", name, "distribution", kind)
             a, b = (spec.value(path + (k,), v) for k, v in enumerate(pair))
             if kind == "lognormal" and not lo > 0:
-                raise UsageError(f"{name}: a lognormal parameter needs a positive range")
+                raise SweepError(f"{name}: a lognormal parameter needs a positive range")
             out.append(Draw(name, kind, lo, hi, a, b))
         else:
             out.append(Draw(name, "uniform", lo, hi))

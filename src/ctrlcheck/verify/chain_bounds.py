@@ -82,7 +82,7 @@ def rotor_lower_bound(plant: Plant) -> float:
     if np.any(ch.masses < 0) or any(np.linalg.eigvalsh(0.5 * (I + I.T)).min() < 0
                                     for I in ch.inertias):
         return -math.inf  # M_rb ⪰ 0 is not guaranteed for non-physical bodies
-    J = np.asarray(ch.rotor_inertia, dtype=float) + plant._actuator_inertia()
+    J = np.asarray(ch.rotor_inertia, dtype=float) + plant.actuator_inertia()
     lo = float(J.min(initial=math.inf))
     return lo if lo > 0 else -math.inf
 
@@ -176,7 +176,7 @@ def geometric_bounds(plant: Plant) -> dict[str, float]:
         return inf
     D, paths = res
     rev = [k == "revolute" for k in ch.kinds]
-    J = np.asarray(ch.rotor_inertia, dtype=float) + plant._actuator_inertia()
+    J = np.asarray(ch.rotor_inertia, dtype=float) + plant.actuator_inertia()
     lam = float(J.max(initial=0.0))
     for b in range(n):
         Ic = 0.5 * (ch.inertias[b] + ch.inertias[b].T)

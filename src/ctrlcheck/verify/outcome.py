@@ -105,13 +105,40 @@ def versions() -> dict[str, str]:
     return out
 
 
-def _matches(check_id: str, pattern: str) -> bool:
+def id_matches(check_id: str, pattern: str) -> bool:
+    """Does ``check_id`` match a ``verify:`` key or ``--only`` pattern?
+
+    Parameters
+    ----------
+    check_id
+        A dotted check id, e.g. ``closed_loop.lqr.stable``.
+    pattern
+        A glob (``closed_loop.*``), a full id or an id prefix (``closed_loop.lqr``).
+
+    Returns
+    -------
+    bool
+        True when the glob matches, the id is the pattern or starts with ``pattern.``.
+    """
     return fnmatch.fnmatchcase(check_id, pattern) or check_id == pattern or \
         check_id.startswith(pattern.rstrip("*").rstrip(".") + ".")
 
 
-def _prefix_may_match(prefix: str, pattern: str) -> bool:
-    """Could a check id starting with ``prefix`` match ``pattern``?"""
+def prefix_may_match(prefix: str, pattern: str) -> bool:
+    """Could a check id starting with ``prefix`` (e.g. ``closed_loop.``) match ``pattern``?
+
+    Parameters
+    ----------
+    prefix
+        A family's check-id prefix, ending in a dot.
+    pattern
+        A ``verify:`` key or ``--only`` pattern.
+
+    Returns
+    -------
+    bool
+        True when the pattern's first component may match the prefix's family name.
+    """
     head = prefix.rstrip(".")
     first = pattern.split(".")[0]
     return fnmatch.fnmatchcase(head, first) or pattern.startswith(prefix) or pattern == head
@@ -119,7 +146,7 @@ def _prefix_may_match(prefix: str, pattern: str) -> bool:
 
 def apply_expectations(spec: Spec, results: list[CheckResult]) -> list[Outcome]:
     """The spec's ``verify:`` thresholds and expectations applied to results."""
-    return [_apply_entries(spec, r) for r in results]
+    return [apply_entries(spec, r) for r in results]
 
 
 def exit_code_of(outcomes: list[Outcome]) -> int:
@@ -132,8 +159,23 @@ def exit_code_of(outcomes: list[Outcome]) -> int:
     return 0
 
 
-def _apply_entries(spec: Spec, r: CheckResult) -> Outcome:
-    entries = [(k, e) for k, e in spec.model.verify.items() if _matches(r.check_id, k)]
+def apply_entries(spec: Spec, r: CheckResult) -> Outcome:
+    """Apply the spec's ``verify:`` entries that match ``r`` (threshold, expectation, note).
+
+    Parameters
+    ----------
+    spec
+        The spec whose ``verify:`` section is applied.
+    r
+        One check result, as its family computed it.
+
+    Returns
+    -------
+    Outcome
+        The result (re-judged against a spec threshold when an entry gives one) with
+        its expected and actual status.
+    """
+    entries = [(k, e) for k, e in spec.model.verify.items() if id_matches(r.check_id, k)]
     expect, note = "pass", None
     for key, e in entries:
         base = ("verify", key)

@@ -138,7 +138,7 @@ class CheckResult:
             "sense": self.sense,
             "margin": num(self.margin),
             "equation": self.equation,
-            "details": _jsonable(self.details),
+            "details": jsonable(self.details),
         }
 
     @classmethod
@@ -152,17 +152,30 @@ class CheckResult:
                    d["sense"], num(d["margin"]), d["equation"], dict(d.get("details", {})))
 
 
-def _jsonable(x: Any) -> Any:
+def jsonable(x: Any) -> Any:
+    """``x`` with numpy values, NaN, infinities and complex numbers made JSON-safe.
+
+    Parameters
+    ----------
+    x
+        Nested mappings, sequences, numpy arrays and scalars.
+
+    Returns
+    -------
+    Any
+        The same structure of plain Python values: NaN becomes None, ``inf`` the string
+        ``"inf"``, a complex number ``[re, im]``.
+    """
     import numpy as np
 
     if isinstance(x, Mapping):
-        return {str(k): _jsonable(v) for k, v in x.items()}
+        return {str(k): jsonable(v) for k, v in x.items()}
     if isinstance(x, list | tuple):
-        return [_jsonable(v) for v in x]
+        return [jsonable(v) for v in x]
     if isinstance(x, np.ndarray):
-        return _jsonable(x.tolist())
+        return jsonable(x.tolist())
     if isinstance(x, np.generic):
-        return _jsonable(x.item())
+        return jsonable(x.item())
     if isinstance(x, float) and math.isnan(x):
         return None
     if isinstance(x, float) and math.isinf(x):

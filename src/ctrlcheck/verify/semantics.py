@@ -20,12 +20,15 @@ Two passes:
 
 from __future__ import annotations
 
-import fnmatch
 from collections.abc import Iterable, Sequence
 
 from ctrlcheck.errors import LinearizationError, ModelError, PkgError, SpecError, SpecIssue
 from ctrlcheck.spec import Spec
+from ctrlcheck.verify.outcome import id_matches, prefix_may_match
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo
+
+__all__ = ["PER_CONTROLLER", "id_matches", "key_families", "prefix_may_match", "unmatched_keys",
+           "validate"]
 
 #: families whose check ids read ``<family>.<controller>.<check>``
 PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "pid", "simulate"})
@@ -33,22 +36,9 @@ PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "pid", "simulate"})
 _GLOB = frozenset("*?[")
 
 
-def _may_match(prefix: str, pattern: str) -> bool:
-    """Could a check id starting with ``prefix`` (e.g. ``closed_loop.``) match ``pattern``?"""
-    head = prefix.rstrip(".")
-    first = pattern.split(".")[0]
-    return fnmatch.fnmatchcase(head, first) or pattern.startswith(prefix) or pattern == head
-
-
-def id_matches(check_id: str, pattern: str) -> bool:
-    """Does ``check_id`` match a ``verify:`` key or ``--only`` pattern (glob, id or id prefix)?"""
-    return fnmatch.fnmatchcase(check_id, pattern) or check_id == pattern or \
-        check_id.startswith(pattern.rstrip("*").rstrip(".") + ".")
-
-
 def key_families(key: str, fams: Iterable[FamilyInfo]) -> list[FamilyInfo]:
     """The families among ``fams`` whose check ids ``key`` may match."""
-    return [f for f in fams if any(_may_match(p, key) for p in f.prefixes)]
+    return [f for f in fams if any(prefix_may_match(p, key) for p in f.prefixes)]
 
 
 def validate(ctx: CheckContext, fams: Sequence[FamilyInfo], *, deep: bool = True) -> None:

@@ -24,7 +24,7 @@ SpecArg = Annotated[Path, typer.Argument(help="A plant spec (YAML).", show_defau
 def default_configuration(plant: Plant) -> np.ndarray:
     """Home for constrained plants, else zeros."""
     if plant.constrained:
-        return plant.home()[list(plant._indep_idx)]
+        return plant.home()[list(plant.independent_indices)]
     return np.zeros(plant.n)
 
 
@@ -196,10 +196,10 @@ def register(app: typer.Typer) -> None:
 def _validate(spec: Spec, plant: Plant | LinearModel) -> None:
     """The semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
     from ctrlcheck.pipeline import discover
-    from ctrlcheck.verify.registry import CheckContext, families
+    from ctrlcheck.verify.registry import CheckContext
     from ctrlcheck.verify.semantics import validate
 
-    discover()  # the check families say which verify: keys can match
+    fams = discover()  # the check families say which verify: keys can match
     ctx = CheckContext(spec)
     ctx.__dict__["model"] = plant  # the cached_property, already derived
-    validate(ctx, families())
+    validate(ctx, fams)

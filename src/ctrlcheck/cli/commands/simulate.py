@@ -10,7 +10,7 @@ import typer
 from rich.table import Table
 
 from ctrlcheck.cli import console
-from ctrlcheck.cli.common import atomic_write, handles_errors, parse_assignments
+from ctrlcheck.cli.common import atomic_write, default_controller, handles_errors, parse_assignments
 from ctrlcheck.errors import UsageError
 from ctrlcheck.model import LinearModel, derive_plant
 from ctrlcheck.spec import load_spec
@@ -36,16 +36,6 @@ def _choice(value: str, allowed: tuple[str, ...], option: str) -> str:
 
 def _fmt(x: float | None, digits: int = 4) -> str:
     return "—" if x is None or not math.isfinite(x) else f"{x:.{digits}g}"
-
-
-def _default_controller(spec: Any) -> str:
-    from ctrlcheck.simulate.checks import _runnable
-
-    names = _runnable(spec)
-    if len(names) == 1:
-        return names[0]
-    raise UsageError(f"{spec.path}: choose a controller with --controller; the spec has "
-                     f"{names or 'none that can be simulated'}")
 
 
 def register(app: typer.Typer) -> None:
@@ -99,7 +89,7 @@ def register(app: typer.Typer) -> None:
 
         spec = load_spec(spec_path)
         model = derive_plant(spec)
-        name = controller or _default_controller(spec)
+        name = controller or default_controller(spec)
         meas = Measurement(encoder_counts=_counts(encoder_counts),
                            velocity=_choice(velocity, ("true", "difference", "filtered"),
                                             "--velocity"),  # type: ignore[arg-type]

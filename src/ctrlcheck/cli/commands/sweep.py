@@ -121,9 +121,9 @@ def register(app: typer.Typer) -> None:
         spec = load_spec(spec_path)
         plant = derive_plant(spec)
         if controller is None:
-            from ctrlcheck.cli.commands.simulate import _default_controller
+            from ctrlcheck.cli.common import default_controller
 
-            controller = _default_controller(spec)
+            controller = default_controller(spec)
         bar = _Bar(sys.stderr.isatty())
         with bar:
             res = run_sweep(spec, plant, controller, samples=samples, seed=seed,

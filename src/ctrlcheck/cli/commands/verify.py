@@ -128,11 +128,9 @@ def _matches_any(check_id: str, pattern: str) -> bool:
 def _check_patterns(patterns: tuple[str, ...]) -> None:
     """An ``--only`` pattern no check family can produce is a usage error (before running)."""
     from ctrlcheck.pipeline import discover
-    from ctrlcheck.verify.registry import families
     from ctrlcheck.verify.semantics import key_families
 
-    discover()
-    fams = families()
+    fams = discover()
     bad = [p for p in patterns if not key_families(p, fams)]
     if bad:
         raise UsageError(f"--only {printable(bad[0])!r} matches no check: check ids start "

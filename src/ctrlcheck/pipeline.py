@@ -109,7 +109,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
             if any(prefix_may_match(p, k) for p in f.prefixes)]
     ctx = CheckContext(spec)
     rec = RunRecord(str(spec_path), spec.sha256, spec.name, versions(), opts.command,
-                    spec=spec, context=ctx)
+                    spec=spec, context=ctx, spec_title=spec.model.title or spec.name)
     produced: list[str] = []
     with warnings.catch_warnings(record=True) as caught:
         # numerical warnings become part of the results of the family they occur in

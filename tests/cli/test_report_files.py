@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import textwrap
 
+import pytest
+
 from ctrlcheck.cli.app import app
 
 SPEC = """
@@ -57,3 +59,29 @@ def test_verify_report_writes_an_index(runner, tmp_path):
     assert 'href="good.html"' in index and 'href="bad.html"' in index
     md = (out / "index.md").read_text()
     assert "**FAIL**" in md and "`closed_loop.pd.stable`" in md
+
+
+TITLED = SPEC.replace("name: {name}\n", "name: {name}\ntitle: {title}\n")
+
+
+@pytest.mark.slow
+def test_index_shows_titles_and_is_the_same_with_one_or_two_jobs(runner, tmp_path):
+    """Issue 10: with ``--jobs 2`` the records cross a process boundary without their spec;
+    the index must still show each spec's ``title:`` (a spec without one shows its name),
+    byte for byte what ``--jobs 1`` writes."""
+    specs = tmp_path / "specs"
+    specs.mkdir()
+    (specs / "a.yaml").write_text(TITLED.format(name="plant-a", title="Plant A, titled", k=1))
+    _spec(specs / "b.yaml", name="plant-b", k=-1)
+    texts = {}
+    for jobs in ("1", "2"):
+        out = tmp_path / f"reports-{jobs}"
+        res = runner.invoke(app, ["verify", str(specs / "a.yaml"), str(specs / "b.yaml"),
+                                  "--report", str(out), "--jobs", jobs])
+        assert res.exit_code == 1, res.stdout + res.stderr
+        texts[jobs] = {f: (out / f).read_bytes() for f in ("index.html", "index.md")}
+    assert texts["1"] == texts["2"]
+    html = texts["2"]["index.html"].decode()
+    md = texts["2"]["index.md"].decode()
+    assert "Plant A, titled" in html and "Plant A, titled" in md
+    assert "plant-b" in html and "plant-b" in md  # no title: the name

@@ -607,8 +607,7 @@ def index_view(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, st
     rows = []
     for rec in records:
         b = _banner(rec)
-        title = rec.spec.model.title if rec.spec is not None and rec.spec.model.title else \
-            rec.spec_name
+        title = rec.spec_title or rec.spec_name  # rec.spec is None after --jobs N
         rows.append({"path": rec.spec_path, "stem": report_stem(rec.spec_path), "title": title,
                      "name": rec.spec_name, "word": b["word"], "css": b["css"],
                      "exit_code": rec.exit_code, "counts": rec.counts(),

@@ -61,7 +61,11 @@ class Outcome:
 
 @dataclass
 class RunRecord:
-    """Everything one run of one spec produced."""
+    """Everything one run of one spec produced.
+
+    ``spec`` and ``context`` are None in records that crossed a process boundary
+    (``verify --jobs N``); everything a report index needs is in the other fields.
+    """
 
     spec_path: str
     spec_sha256: str
@@ -73,6 +77,8 @@ class RunRecord:
     spec: Spec | None = None
     context: CheckContext | None = None
     family_errors: dict[str, str] = field(default_factory=dict)
+    #: the spec's ``title:`` (else its name); kept when ``spec`` is dropped to cross processes
+    spec_title: str = ""
 
     @property
     def exit_code(self) -> int:

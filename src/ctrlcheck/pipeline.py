@@ -112,27 +112,15 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
                     spec=spec, context=ctx, spec_title=spec.model.title or spec.name)
     produced: list[str] = []
     with warnings.catch_warnings(record=True) as caught:
-        # numerical warnings become part of the results of the family they occur in
+        # numerical warnings become part of the check they occur in (see `_run_family`)
         warnings.simplefilter("always")
+        log = _Warnings(caught)
         validate(ctx, families())  # strict: every semantic problem before computing
-        seen = 0
         for i, f in enumerate(fams):
             if opts.progress:
                 opts.progress(f"{spec.name}: {f.name}", i, len(fams))
             ctx.entries = entries_by_family[f.name]
-            try:
-                results = f.fn(ctx)
-            except SpecError:
-                raise
-            except (LinearizationError, ModelError, SolverError, PkgError) as exc:
-                rec.family_errors[f.name] = str(exc)
-                results = [CheckResult.inconclusive(
-                    f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
-                    equation=f"family {f.name!r} could not run")]
-            if len(caught) > seen:
-                results = _with_warnings(results, caught[seen:])
-                seen = len(caught)
-            for r in results:
+            for r in _run_family(f, ctx, rec, log):
                 produced.append(r.check_id)
                 if opts.only and not any(id_matches(r.check_id, p) for p in opts.only):
                     continue
@@ -147,9 +135,76 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     return rec
 
 
+@dataclass
+class _Warnings:
+    """The list `warnings.catch_warnings` records into, and how far it has been attributed."""
+
+    caught: list[warnings.WarningMessage]
+    seen: int = 0
+
+    def new(self) -> list[warnings.WarningMessage]:
+        """Warnings recorded since the last call."""
+        out = self.caught[self.seen:]
+        self.seen = len(self.caught)
+        return out
+
+
+def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
+                log: _Warnings) -> list[CheckResult]:
+    """Run one family; its `PkgError` becomes an ``<family>.error`` result.
+
+    Warnings raised while a result was computed go into that result's ``warnings`` detail.
+    A family that *yields* its results one by one (a generator) gets each warning on the
+    result it yields next, i.e. on the check it occurred in. A family that *returns* a
+    list cannot be split that way: the warnings raised while it ran go on each of its
+    results. (Warnings of the semantic validation before the first family go to that
+    family's first results.)
+
+    Parameters
+    ----------
+    f
+        The family.
+    ctx
+        The shared check context (``ctx.entries`` already set for ``f``).
+    rec
+        The run record; a family error is recorded in its ``family_errors``.
+    log
+        The warnings recorded so far, with what has been attributed.
+
+    Returns
+    -------
+    list[CheckResult]
+        The family's results, with their warnings.
+    """
+    out: list[CheckResult] = []
+    per_check = False
+    try:
+        produced = f.fn(ctx)
+        if isinstance(produced, list | tuple):
+            out = list(produced)
+        else:
+            per_check = True
+            for r in produced:
+                new = log.new()
+                out.append(_with_warnings([r], new)[0] if new else r)
+    except SpecError:
+        raise
+    except (LinearizationError, ModelError, SolverError, PkgError) as exc:
+        rec.family_errors[f.name] = str(exc)
+        err = CheckResult.inconclusive(f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
+                                       equation=f"family {f.name!r} could not run")
+        out = [*out, err] if per_check else [err]
+    rest = log.new()
+    if rest and out:
+        # after the last yield (or a list family): on the last result, or on every result
+        out = out[:-1] + _with_warnings(out[-1:], rest) if per_check else \
+            _with_warnings(out, rest)
+    return out
+
+
 def _with_warnings(results: list[CheckResult],
                    caught: list[warnings.WarningMessage]) -> list[CheckResult]:
-    """Record the warnings a family raised in the details of its results."""
+    """The results with the warnings (deduplicated, sorted) in their ``warnings`` detail."""
     text = "; ".join(sorted({f"{w.category.__name__}: {w.message} ({Path(w.filename).name}:"
                              f"{w.lineno})" for w in caught}))
     return [dataclasses.replace(r, details={**r.details, "warnings": text}) for r in results]

@@ -16,6 +16,7 @@ samples would decide). Without ``samples`` the sweep draws 1000.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from typing import Any
 
 from ctrlcheck.errors import SimulationError, SweepError, UsageError
@@ -49,11 +50,14 @@ def _controllers(ctx: CheckContext, key: str) -> list[str]:
 
 
 @register("montecarlo", default=False, applies=_applies, order=90)
-def montecarlo_family(ctx: CheckContext) -> list[CheckResult]:
-    """Monte Carlo success rate of a controller over the spec's uncertainty (Wilson bound)."""
+def montecarlo_family(ctx: CheckContext) -> Iterator[CheckResult]:
+    """Monte Carlo success rate of a controller over the spec's uncertainty (Wilson bound).
+
+    Yields each controller's result as soon as its sweep is done, so that a numerical
+    warning of a sweep is recorded on that controller's check (`ctrlcheck.pipeline`).
+    """
     from ctrlcheck.sweep import run_sweep
 
-    out: list[CheckResult] = []
     seen: set[str] = set()
     for e in ctx.entries:
         key = e.get("key", "")
@@ -75,11 +79,10 @@ def montecarlo_family(ctx: CheckContext) -> list[CheckResult]:
                                 seed=int(seed), scheduler="threads")
             # UsageError: what ctrlcheck.simulate raised before it had SimulationError
             except (SweepError, SimulationError, UsageError) as exc:
-                out.append(CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION))
+                yield CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION)
                 continue
-            out.append(_result(cid, res.summary(), bound))
             ctx.artifacts.setdefault("figures", []).extend(_figures(res, name))
-    return out
+            yield _result(cid, res.summary(), bound)
 
 
 def _result(cid: str, s: dict[str, Any], bound: float | None) -> CheckResult:

@@ -13,7 +13,7 @@ get their spec-level options (thresholds, controller names) from
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -62,7 +62,9 @@ class CheckContext:
         return self._cache[key]
 
 
-Family = Callable[[CheckContext], list[CheckResult]]
+#: a family returns its results, or yields them one by one (then a numerical warning is
+#: attributed to the check it occurred in, see `ctrlcheck.pipeline`)
+Family = Callable[[CheckContext], Iterable[CheckResult]]
 
 
 @dataclass(frozen=True)

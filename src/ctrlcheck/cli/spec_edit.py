@@ -77,9 +77,24 @@ def _is_filler(line: str) -> bool:
 def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
     """New spec text with ``controllers.<name>`` updated by ``fields`` (created if absent).
 
-    Lists of lists are written in flow style per row, flat lists in flow style.
+    Lists of lists are written in flow style per row, flat lists in flow style. Only the
+    lines of that entry change: the rest of the text (comments, layout) is kept.
+
+    Parameters
+    ----------
+    spec
+        The spec whose text is edited.
+    name
+        The controller's name.
+    fields
+        Keys to set; a None value removes the key, a mapping is merged into the existing one.
+
+    Returns
+    -------
+    str
+        The new spec text.
     """
-    from ruamel.yaml.comments import CommentedMap, CommentedSeq
+    from ruamel.yaml.comments import CommentedMap
 
     y = _round_trip_yaml(spec.text)
     doc = y.load(spec.text)
@@ -93,54 +108,67 @@ def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
         entry = CommentedMap()
         ctrls[name] = entry
     for key, value in fields.items():
-        if isinstance(value, Mapping):
-            # a nested mapping (``design:``) is merged into the existing one so its
-            # comments stay; a None value removes that key; new mappings are flow style
-            sub = entry.get(key)
-            if not isinstance(sub, CommentedMap):
-                sub = CommentedMap()
-                sub.fa.set_flow_style()
-                entry[key] = sub
-            for k, v in value.items():
-                if v is None:
-                    sub.pop(k, None)
-                elif isinstance(v, list):
-                    seq = CommentedSeq(v)
-                    seq.fa.set_flow_style()
-                    sub[k] = seq
-                else:
-                    sub[k] = v
-        elif value is None:
-            entry.pop(key, None)
-        elif isinstance(value, list) and value and isinstance(value[0], list):
-            seq = CommentedSeq()
-            for row in value:
-                r = CommentedSeq(row)
-                r.fa.set_flow_style()
-                seq.append(r)
-            entry[key] = seq
-        elif isinstance(value, list):
-            seq = CommentedSeq(value)
-            seq.fa.set_flow_style()
-            entry[key] = seq
-        else:
-            entry[key] = value
+        _set_field(entry, key, value)
     buf = io.StringIO()
     y.dump(doc, buf)
-    new = buf.getvalue()
-    old_lines = spec.text.splitlines(keepends=True)
+    return _splice(spec.text, buf.getvalue(), name, created_section=created_section)
+
+
+def _flow(values: Any) -> Any:
+    from ruamel.yaml.comments import CommentedSeq
+
+    seq = CommentedSeq(values)
+    seq.fa.set_flow_style()
+    return seq
+
+
+def _set_field(entry: Any, key: str, value: Any) -> None:
+    """Set one key of a controller entry (ruamel round-trip map) in the spec's style."""
+    from ruamel.yaml.comments import CommentedMap, CommentedSeq
+
+    if isinstance(value, Mapping):
+        # a nested mapping (``design:``) is merged into the existing one so its
+        # comments stay; a None value removes that key; new mappings are flow style
+        sub = entry.get(key)
+        if not isinstance(sub, CommentedMap):
+            sub = CommentedMap()
+            sub.fa.set_flow_style()
+            entry[key] = sub
+        for k, v in value.items():
+            if v is None:
+                sub.pop(k, None)
+            elif isinstance(v, list):
+                sub[k] = _flow(v)
+            else:
+                sub[k] = v
+    elif value is None:
+        entry.pop(key, None)
+    elif isinstance(value, list) and value and isinstance(value[0], list):
+        seq = CommentedSeq()
+        for row in value:
+            seq.append(_flow(row))
+        entry[key] = seq
+    elif isinstance(value, list):
+        entry[key] = _flow(value)
+    else:
+        entry[key] = value
+
+
+def _splice(old: str, new: str, name: str, *, created_section: bool) -> str:
+    """``old`` with the lines of ``controllers.<name>`` replaced by those of ``new``."""
+    old_lines = old.splitlines(keepends=True)
     new_lines = new.splitlines(keepends=True)
     nb = _block(new, "controllers", name)
     assert nb is not None
     if created_section:
         start = _block(new, "controllers", name)
         head = new_lines[start[0] - 1] if start else "controllers:\n"
-        tail = "" if spec.text.endswith("\n") or not spec.text else "\n"
-        out = spec.text + tail + head + "".join(new_lines[nb[0]:nb[1]])
+        tail = "" if old.endswith("\n") or not old else "\n"
+        out = old + tail + head + "".join(new_lines[nb[0]:nb[1]])
     else:
-        ob = _block(spec.text, "controllers", name)
+        ob = _block(old, "controllers", name)
         if ob is None:
-            pos = _section_end(spec.text, "controllers")
+            pos = _section_end(old, "controllers")
             assert pos is not None
             # blank and comment lines at the end of the section belong to what follows it
             # (ruamel moves them after the new entry): insert before them, copy them once

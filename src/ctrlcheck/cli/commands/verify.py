@@ -34,39 +34,56 @@ class Format(StrEnum):
     GITHUB = "github"
 
 
+PathsArg = Annotated[list[Path], typer.Argument(help="Spec files or folders of specs.")]
+JsonOutOpt = Annotated[Path | None, typer.Option(
+    "--json", help="Write the JSON document here ('-' for stdout).")]
+JunitOpt = Annotated[Path | None, typer.Option("--junit", help="Write JUnit XML here.")]
+ReportOpt = Annotated[Path | None, typer.Option(
+    "--report", help="Also write an HTML and Markdown report per spec here.")]
+OnlyOpt = Annotated[list[str] | None, typer.Option(
+    "--only", help="Run only checks whose id matches this glob (repeatable), "
+    "e.g. 'model.*' or 'closed_loop.lqr.*'; a pattern matching no check is an "
+    "error (exit 2).")]
+JobsOpt = Annotated[int | None, typer.Option(
+    "--jobs", "-j", min=1, help="Specs run in this many processes (default: the "
+    "number of cores); output order stays the input order.")]
+VerboseOpt = Annotated[bool, typer.Option(
+    "--verbose", "-v", help="Print the full table of every spec.")]
+QuietOpt = Annotated[bool, typer.Option(
+    "--quiet", "-q", help="Print only the final list of problems and the summary.")]
+ExitfirstOpt = Annotated[bool, typer.Option(
+    "--exitfirst", "-x", help="Stop after the first spec that fails the run.")]
+FormatOpt = Annotated[Format, typer.Option(
+    "--format", help="'github': also emit GitHub Actions annotations at the spec line "
+    "of each problem.")]
+NoTimingOpt = Annotated[bool, typer.Option(
+    "--no-timing", help="Leave the wall-time `timing` blocks out of the JSON document, "
+    "so that the same specs give a byte-identical file (make demo uses it).")]
+
+
 def register(app: typer.Typer) -> None:
-    """Add ``verify``."""
+    """Add ``verify``.
+
+    Parameters
+    ----------
+    app
+        The root typer application.
+    """
 
     @app.command("verify")
     @handles_errors
     def verify_command(
-        paths: Annotated[list[Path], typer.Argument(help="Spec files or folders of specs.")],
-        json_out: Annotated[Path | None, typer.Option(
-            "--json", help="Write the JSON document here ('-' for stdout).")] = None,
-        junit_out: Annotated[Path | None, typer.Option(
-            "--junit", help="Write JUnit XML here.")] = None,
-        report_dir: Annotated[Path | None, typer.Option(
-            "--report", help="Also write an HTML and Markdown report per spec here.")] = None,
-        only: Annotated[list[str] | None, typer.Option(
-            "--only", help="Run only checks whose id matches this glob (repeatable), "
-            "e.g. 'model.*' or 'closed_loop.lqr.*'; a pattern matching no check is an "
-            "error (exit 2).")] = None,
-        jobs: Annotated[int | None, typer.Option(
-            "--jobs", "-j", min=1, help="Specs run in this many processes (default: the "
-            "number of cores); output order stays the input order.")] = None,
-        verbose: Annotated[bool, typer.Option(
-            "--verbose", "-v", help="Print the full table of every spec.")] = False,
-        quiet: Annotated[bool, typer.Option(
-            "--quiet", "-q", help="Print only the final list of problems and the summary.")
-        ] = False,
-        exitfirst: Annotated[bool, typer.Option(
-            "--exitfirst", "-x", help="Stop after the first spec that fails the run.")] = False,
-        fmt: Annotated[Format, typer.Option(
-            "--format", help="'github': also emit GitHub Actions annotations at the spec line "
-            "of each problem.")] = Format.TEXT,
-        no_timing: Annotated[bool, typer.Option(
-            "--no-timing", help="Leave the wall-time `timing` blocks out of the JSON document, "
-            "so that the same specs give a byte-identical file (make demo uses it).")] = False,
+        paths: PathsArg,
+        json_out: JsonOutOpt = None,
+        junit_out: JunitOpt = None,
+        report_dir: ReportOpt = None,
+        only: OnlyOpt = None,
+        jobs: JobsOpt = None,
+        verbose: VerboseOpt = False,
+        quiet: QuietOpt = False,
+        exitfirst: ExitfirstOpt = False,
+        fmt: FormatOpt = Format.TEXT,
+        no_timing: NoTimingOpt = False,
     ) -> None:
         """Run every check each spec declares (and the default checks of its kind)."""
         t0 = time.perf_counter()

@@ -253,83 +253,99 @@ def decode(doc: Any) -> SymbolicModel | SymbolicLinear:
     m = doc.get("model")
     if not isinstance(m, dict):
         raise Invalid("missing model")
+    f = _Fields(m, dec)
+    try:
+        if m.get("type") == "linear":
+            return _decode_linear(f)
+        if m.get("type") != "mechanical":
+            raise Invalid("unknown model type")
+        return _decode_mechanical(f)
+    except (TypeError, ValueError, IndexError) as exc:
+        if isinstance(exc, Invalid):
+            raise
+        raise Invalid(f"malformed model: {exc}") from None
 
-    def get(key: str) -> Any:
-        if key not in m:
+
+class _Fields:
+    """Typed, checked access to the fields of a document's ``model`` object."""
+
+    def __init__(self, m: dict[str, Any], dec: _Decoder):
+        self.m, self.dec = m, dec
+
+    def get(self, key: str) -> Any:
+        if key not in self.m:
             raise Invalid(f"missing field {key!r}")
-        return m[key]
+        return self.m[key]
 
-    def lst(key: str) -> list[Any]:
-        v = get(key)
+    def lst(self, key: str) -> list[Any]:
+        v = self.get(key)
         if not isinstance(v, list):
             raise Invalid(f"{key} must be a list")
         return v
 
-    def exprs(key: str) -> tuple[Any, ...]:
-        return tuple(dec.expr(i) for i in lst(key))
+    def exprs(self, key: str) -> tuple[Any, ...]:
+        return tuple(self.dec.expr(i) for i in self.lst(key))
 
-    def opt(i: Any) -> Any:
-        return None if i is None else dec.expr(i)
+    def opt(self, i: Any) -> Any:
+        return None if i is None else self.dec.expr(i)
 
-    def mat(key: str) -> sp.Matrix | None:
-        v = get(key)
+    def mat(self, key: str) -> sp.Matrix | None:
+        v = self.get(key)
         if v is None:
             return None
         if (not isinstance(v, list) or len(v) != 3 or not all(isinstance(x, int) for x in v[:2])
                 or not isinstance(v[2], list) or v[0] < 0 or v[1] < 0
                 or len(v[2]) != v[0] * v[1]):
             raise Invalid(f"{key}: bad matrix")
-        return sp.Matrix(v[0], v[1], [dec.expr(i) for i in v[2]])
+        return sp.Matrix(v[0], v[1], [self.dec.expr(i) for i in v[2]])
 
-    def symbols(key: str) -> tuple[sp.Symbol, ...]:
-        out = exprs(key)
+    def symbols(self, key: str) -> tuple[sp.Symbol, ...]:
+        out = self.exprs(key)
         if not all(type(s) is sp.Symbol for s in out):
             raise Invalid(f"{key} must hold symbols")
         return out
 
-    try:
-        if m.get("type") == "linear":
-            A, B = mat("A"), mat("B")
-            if A is None or B is None:
-                raise Invalid("A and B are required")
-            return SymbolicLinear(_strs(get("states")), _strs(get("inputs")),
-                                  _strs(get("outputs")), symbols("params"), A, B, mat("C"),
-                                  mat("D"))
-        if m.get("type") != "mechanical":
-            raise Invalid("unknown model type")
-        M, C, g = mat("M"), mat("C"), mat("g")
-        if M is None or C is None or g is None:
-            raise Invalid("M, C and g are required")
-        acts = []
-        for a in lst("actuators"):
-            if not isinstance(a, list) or len(a) != 6 or not all(isinstance(s, str)
-                                                                  for s in a[:3]):
-                raise Invalid("bad actuator")
-            acts.append(ActuatorInfo(a[0], a[1], a[2], dec.expr(a[3]), dec.expr(a[4]),
-                                     opt(a[5])))
-        plimits = []
-        for pl in lst("position_limits"):
-            if pl is not None and (not isinstance(pl, list) or len(pl) != 2):
-                raise Invalid("bad position limit")
-            plimits.append(None if pl is None else (dec.expr(pl[0]), dec.expr(pl[1])))
-        outputs = {}
-        for o in lst("outputs"):
-            if not isinstance(o, list) or len(o) != 2 or not isinstance(o[0], str):
-                raise Invalid("bad output")
-            outputs[o[0]] = dec.expr(o[1])
-        kind = get("kind")
-        christ = get("C_is_christoffel")
-        if not isinstance(kind, str) or not isinstance(christ, bool):
-            raise Invalid("bad kind")
-        return SymbolicModel(
-            kind=kind, coordinates=_strs(get("coordinates")),
-            independent=_strs(get("independent")), q=symbols("q"), qd=symbols("qd"),
-            params=symbols("params"), M=M, C=C, g=g, potential=opt(get("potential")),
-            actuators=tuple(acts), viscous=exprs("viscous"), coulomb=exprs("coulomb"),
-            static=tuple(opt(i) for i in lst("static")), constraints=exprs("constraints"),
-            home=exprs("home"), C_is_christoffel=christ, position_limits=tuple(plimits),
-            joint_types=_strs(get("joint_types")), outputs=outputs)
-    except (TypeError, ValueError, IndexError) as exc:
-        if isinstance(exc, Invalid):
-            raise
-        raise Invalid(f"malformed model: {exc}") from None
+
+def _decode_linear(f: _Fields) -> SymbolicLinear:
+    A, B = f.mat("A"), f.mat("B")
+    if A is None or B is None:
+        raise Invalid("A and B are required")
+    return SymbolicLinear(_strs(f.get("states")), _strs(f.get("inputs")),
+                          _strs(f.get("outputs")), f.symbols("params"), A, B, f.mat("C"),
+                          f.mat("D"))
+
+
+def _decode_mechanical(f: _Fields) -> SymbolicModel:
+    dec = f.dec
+    M, C, g = f.mat("M"), f.mat("C"), f.mat("g")
+    if M is None or C is None or g is None:
+        raise Invalid("M, C and g are required")
+    acts = []
+    for a in f.lst("actuators"):
+        if not isinstance(a, list) or len(a) != 6 or not all(isinstance(s, str)
+                                                              for s in a[:3]):
+            raise Invalid("bad actuator")
+        acts.append(ActuatorInfo(a[0], a[1], a[2], dec.expr(a[3]), dec.expr(a[4]),
+                                 f.opt(a[5])))
+    plimits = []
+    for pl in f.lst("position_limits"):
+        if pl is not None and (not isinstance(pl, list) or len(pl) != 2):
+            raise Invalid("bad position limit")
+        plimits.append(None if pl is None else (dec.expr(pl[0]), dec.expr(pl[1])))
+    outputs = {}
+    for o in f.lst("outputs"):
+        if not isinstance(o, list) or len(o) != 2 or not isinstance(o[0], str):
+            raise Invalid("bad output")
+        outputs[o[0]] = dec.expr(o[1])
+    kind = f.get("kind")
+    christ = f.get("C_is_christoffel")
+    if not isinstance(kind, str) or not isinstance(christ, bool):
+        raise Invalid("bad kind")
+    return SymbolicModel(
+        kind=kind, coordinates=_strs(f.get("coordinates")),
+        independent=_strs(f.get("independent")), q=f.symbols("q"), qd=f.symbols("qd"),
+        params=f.symbols("params"), M=M, C=C, g=g, potential=f.opt(f.get("potential")),
+        actuators=tuple(acts), viscous=f.exprs("viscous"), coulomb=f.exprs("coulomb"),
+        static=tuple(f.opt(i) for i in f.lst("static")), constraints=f.exprs("constraints"),
+        home=f.exprs("home"), C_is_christoffel=christ, position_limits=tuple(plimits),
+        joint_types=_strs(f.get("joint_types")), outputs=outputs)

@@ -25,8 +25,10 @@ from ctrlcheck.errors import PkgError
 from ctrlcheck.model import Plant
 from ctrlcheck.report import plots
 from ctrlcheck.report.bibliography import cited
+from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
-from ctrlcheck.verify.outcome import TIMING_DETAILS, RunRecord, Status
+from ctrlcheck.verify.outcome import TIMING_DETAILS, Outcome, RunRecord, Status
+from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
 
 _TEMPLATES = Path(__file__).parent / "templates"
@@ -296,7 +298,19 @@ def _statement(o: Any) -> str:
 
 # ----- the view -------------------------------------------------------------------------------
 def build_view(rec: RunRecord) -> dict[str, Any]:
-    """Everything the templates show, as plain data."""
+    """Everything the templates show, as plain data.
+
+    Parameters
+    ----------
+    rec
+        A run record that still holds its spec and check context (not one that crossed
+        a process boundary).
+
+    Returns
+    -------
+    dict[str, Any]
+        The view: spec, model, linearization, controllers, results, figures, bibliography.
+    """
     spec = rec.spec
     ctx = rec.context
     assert spec is not None and ctx is not None
@@ -309,6 +323,37 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         "counts": rec.counts(), "exit_code": rec.exit_code, "banner": _banner(rec),
         "plots": {},
     }
+    view["parameters"] = _parameters_view(spec)
+    view["kind"] = m.plant.kind
+    try:
+        model = ctx.model
+    except PkgError as exc:
+        model = None
+        view["model_error"] = str(exc)
+    units = _units(model)
+    view["units"] = units
+    if isinstance(model, Plant) and model.symbolic.M is not None:
+        view["model"] = _model_view(model, units)
+    lin = _linearization_view(ctx, view, units)
+    outcomes = rec.outcomes
+    _controllability_view(outcomes, view)
+    _controllers_view(spec, lin, outcomes, units, view)
+    _results_view(outcomes, units, view)
+    view["simulations"] = _simulations(ctx, units, view["plots"])
+    _figures_view(ctx, outcomes, units, view)
+    view["constants"] = _constants(ctx, model)
+    texts = [str(view[k]) for k in ("source", "references", "results", "lyapunov", "bounds",
+                                    "constants", "model")  if k in view]
+    view["bibliography"] = [{"short": s, "entry": e}
+                            for s, e in cited(texts, listed=m.references)]
+    view["toc"] = _toc(view)
+    # ids unique across the page: every figure numbers its groups from 1
+    view["plots"] = {k: plots.scoped(svg, f"fig-{k}") for k, svg in view["plots"].items()}
+    return view
+
+
+def _parameters_view(spec: Spec) -> list[dict[str, Any]]:
+    m = spec.model
     params = []
     for name, raw in m.parameters.items():
         expr = spec.parameter_exprs.get(name)
@@ -319,32 +364,30 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
                        "expression": _expr(expr) if derived else "",
                        "range": f"[{_num(rng[0])}, {_num(rng[1])}]" if rng else "",
                        "uncertain": isinstance(raw, UncertainParameter)})
-    view["parameters"] = params
-    view["kind"] = m.plant.kind
-    try:
-        model = ctx.model
-    except PkgError as exc:
-        model = None
-        view["model_error"] = str(exc)
-    units = _units(model)
-    view["units"] = units
-    if isinstance(model, Plant) and model.symbolic.M is not None:
-        sym = model.symbolic
-        coords = list(sym.coordinates)
-        view["model"] = {
-            "coordinates": coords, "labels": [_label(c, units) for c in coords],
-            "independent": list(sym.independent),
-            "inputs": [_label(u, units) for u in model.inputs],
-            "M": [[_expr(sym.M[i, j]) for j in range(sym.M.cols)] for i in range(sym.M.rows)],
-            "C": [[_expr(sym.C[i, j]) for j in range(sym.C.cols)] for i in range(sym.C.rows)],
-            "g": [_expr(sym.g[i]) for i in range(sym.g.rows)],
-            "constraints": [_expr(c) for c in sym.constraints],
-            "actuators": [{"input": _label(a.name, units), "coordinate": a.coordinate,
-                           "kind": a.kind, "gain": _expr(a.gain), "inertia": _expr(a.inertia),
-                           "limit": _expr(a.limit) if a.limit is not None else "—"}
-                          for a in sym.actuators],
-            "C_is_christoffel": sym.C_is_christoffel,
-        }
+    return params
+
+
+def _model_view(model: Plant, units: Any) -> dict[str, Any]:
+    sym = model.symbolic
+    coords = list(sym.coordinates)
+    return {
+        "coordinates": coords, "labels": [_label(c, units) for c in coords],
+        "independent": list(sym.independent),
+        "inputs": [_label(u, units) for u in model.inputs],
+        "M": [[_expr(sym.M[i, j]) for j in range(sym.M.cols)] for i in range(sym.M.rows)],
+        "C": [[_expr(sym.C[i, j]) for j in range(sym.C.cols)] for i in range(sym.C.rows)],
+        "g": [_expr(sym.g[i]) for i in range(sym.g.rows)],
+        "constraints": [_expr(c) for c in sym.constraints],
+        "actuators": [{"input": _label(a.name, units), "coordinate": a.coordinate,
+                       "kind": a.kind, "gain": _expr(a.gain), "inertia": _expr(a.inertia),
+                       "limit": _expr(a.limit) if a.limit is not None else "—"}
+                      for a in sym.actuators],
+        "C_is_christoffel": sym.C_is_christoffel,
+    }
+
+
+def _linearization_view(ctx: CheckContext, view: dict[str, Any], units: Any) -> Any:
+    """The linearization about ``home`` (into ``view``); returned, or None if it failed."""
     lin = None
     try:
         lin = ctx.linearization("home")
@@ -362,7 +405,10 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
             "blocks": [{"states": list(b.states), "inputs": list(b.inputs)}
                        for b in decouple(lin)],
         }
-    outcomes = rec.outcomes
+    return lin
+
+
+def _controllability_view(outcomes: list[Outcome], view: dict[str, Any]) -> None:
     ctrl = next((o.result for o in outcomes if o.result.check_id == "linear.controllable"), None)
     if ctrl is not None:
         view["controllability"] = {
@@ -372,6 +418,11 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
                        "pbh": _num(p["pbh"], 3), "status": p["status"],
                        "states": ", ".join(p["states"])}
                       for p in ctrl.details.get("pbh", [])]}
+
+
+def _controllers_view(spec: Spec, lin: Any, outcomes: list[Outcome], units: Any,
+                      view: dict[str, Any]) -> None:
+    m = spec.model
     ctrls, poles = [], {}
     for name, c in m.controllers.items():
         entry: dict[str, Any] = {"name": name, "kind": c.kind, "note": c.note}
@@ -394,6 +445,9 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     view["controllers"] = ctrls
     if poles:
         view["plots"]["poles"] = plots.pole_map(poles)
+
+
+def _results_view(outcomes: list[Outcome], units: Any, view: dict[str, Any]) -> None:
     view["results"] = [_result_row(o) for o in outcomes]
     view["families"] = _families(view["results"])
     order = {Status.FAILED: 0, Status.XPASS: 1, Status.INCONCLUSIVE: 2}
@@ -409,7 +463,10 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     view["robustness"] = [r for r in view["lyapunov"] if "robust" in r["id"]]
     view["bounds"] = [_result_row(o, units=units, with_details=True) for o in outcomes
                       if o.result.check_id.startswith("bounds.")]
-    view["simulations"] = _simulations(ctx, units, view["plots"])
+
+
+def _figures_view(ctx: CheckContext, outcomes: list[Outcome], units: Any,
+                  view: dict[str, Any]) -> None:
     # figures a check family made itself (e.g. the Monte Carlo sweep's histograms):
     # {"key", "title", "caption", "svg"} each, shown under "Figures"
     view["figures"] = []
@@ -433,15 +490,6 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         except (KeyError, ValueError, TypeError, np.linalg.LinAlgError):
             pass
     view["roa_plots"] = [k for k in view["plots"] if k.startswith("roa-")]
-    view["constants"] = _constants(ctx, model)
-    texts = [str(view[k]) for k in ("source", "references", "results", "lyapunov", "bounds",
-                                    "constants", "model")  if k in view]
-    view["bibliography"] = [{"short": s, "entry": e}
-                            for s, e in cited(texts, listed=m.references)]
-    view["toc"] = _toc(view)
-    # ids unique across the page: every figure numbers its groups from 1
-    view["plots"] = {k: plots.scoped(svg, f"fig-{k}") for k, svg in view["plots"].items()}
-    return view
 
 
 _CSS_WORDS = {"pass": "pass", "fail": "failed", "xpass": "unexpectedly passing",

@@ -114,7 +114,8 @@ def linearize(spec: Spec | str | Path, point: str = "home", *,
     from ctrlcheck.linearize import linearize as _linearize
 
     if coordinates not in ("auto", "q", "outputs"):
-        raise LinearizationError(f"coordinates must be 'auto', 'q' or 'outputs'; found {coordinates!r}")
+        raise LinearizationError(f"coordinates must be 'auto', 'q' or 'outputs'; found "
+                                 f"{coordinates!r}")
     s = _spec(spec)
     ss = _linearize(derive(s), s, point=point)
     if coordinates == "outputs" or (coordinates == "auto" and ss.T is not None):

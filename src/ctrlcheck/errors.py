@@ -33,6 +33,7 @@ class SpecIssue:
     hint: str | None = None
 
     def __str__(self) -> str:
+        """Format as ``file:line:column: field: message`` (+ ``hint:`` line)."""
         loc = self.file
         if self.line is not None:
             loc += f":{self.line}"
@@ -102,9 +103,12 @@ class UsageError(PkgError):
 
 
 class SimulationError(PkgError):
-    """A simulation cannot be set up or run as asked (e.g. an unknown controller or a bad horizon)."""
+    """A simulation cannot be set up or run as asked (an unknown controller, a bad horizon)."""
 
 
 class SweepError(PkgError):
-    """A Monte Carlo sweep cannot be set up as asked (nothing to sample, a bad sample count,
-    chunk size or scheduler, a plant the batch simulator cannot run)."""
+    """A Monte Carlo sweep cannot be set up as asked.
+
+    Nothing to sample, a bad sample count, chunk size or scheduler, a plant the batch
+    simulator cannot run.
+    """

@@ -204,7 +204,7 @@ def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
 
 def _with_warnings(results: list[CheckResult],
                    caught: list[warnings.WarningMessage]) -> list[CheckResult]:
-    """The results with the warnings (deduplicated, sorted) in their ``warnings`` detail."""
+    """Return the results with the warnings (deduplicated, sorted) in their ``warnings`` detail."""
     text = "; ".join(sorted({f"{w.category.__name__}: {w.message} ({Path(w.filename).name}:"
                              f"{w.lineno})" for w in caught}))
     return [dataclasses.replace(r, details={**r.details, "warnings": text}) for r in results]

@@ -72,9 +72,11 @@ def parse_assignments(text: str | None, names: Sequence[str], *, option: str) ->
 
 
 def atomic_write(path: Path, data: str | bytes) -> Path:
-    """Write a file atomically (`ctrlcheck.model.cachedir.atomic_write`: temporary file in the
-    same folder, fsync, rename, fsync of the folder; a symlink's target is replaced and the
-    mode of a replaced file is kept); a failure is a `UsageError` (exit 2).
+    """Write a file atomically; a failure is a `UsageError` (exit 2).
+
+    As `ctrlcheck.model.cachedir.atomic_write`: temporary file in the same folder, fsync,
+    rename, fsync of the folder; a symlink's target is replaced and the mode of a replaced
+    file is kept.
 
     Returns
     -------
@@ -90,7 +92,7 @@ def atomic_write(path: Path, data: str | bytes) -> Path:
 
 
 def matrix_list(a: Any) -> Any:
-    """numpy -> nested lists of floats, with tiny round-off (|x| < 1e-14 max) set to 0."""
+    """Numpy -> nested lists of floats, with tiny round-off (|x| < 1e-14 max) set to 0."""
     arr = np.asarray(a, dtype=float)
     scale = max(1.0, float(np.abs(arr).max())) if arr.size else 1.0
     arr = np.where(np.abs(arr) < 1e-14 * scale, 0.0, arr)
@@ -98,7 +100,7 @@ def matrix_list(a: Any) -> Any:
 
 
 def default_controller(spec: Any) -> str:
-    """The spec's one simulable controller, for commands run without ``--controller``.
+    """Return the spec's one simulable controller, for commands run without ``--controller``.
 
     Parameters
     ----------

@@ -22,7 +22,7 @@ from ctrlcheck.spec import Spec, load_spec_text
 
 
 def _round_trip_yaml(text: str) -> Any:
-    """A ruamel YAML whose indentation reproduces ``text`` (picked by trying the usual styles)."""
+    """Return a ruamel YAML whose indentation reproduces ``text`` (tries the usual styles)."""
     from ruamel.yaml import YAML
 
     best, best_score = None, -1
@@ -69,13 +69,13 @@ def _section_end(text: str, section: str) -> int | None:
 
 
 def _is_filler(line: str) -> bool:
-    """A blank or comment-only line."""
+    """Return a blank or comment-only line."""
     t = line.strip()
     return not t or t.startswith("#")
 
 
 def update_controller(spec: Spec, name: str, fields: Mapping[str, Any]) -> str:
-    """New spec text with ``controllers.<name>`` updated by ``fields`` (created if absent).
+    """Return new spec text with ``controllers.<name>`` updated by ``fields`` (created if absent).
 
     Lists of lists are written in flow style per row, flat lists in flow style. Only the
     lines of that entry change: the rest of the text (comments, layout) is kept.

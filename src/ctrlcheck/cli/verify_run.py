@@ -38,7 +38,7 @@ class SpecRun:
     reports: list[str] = field(default_factory=list)
 
     def error_dict(self) -> dict[str, Any]:
-        """The JSON / JUnit form of an error."""
+        """Return the JSON / JUnit form of an error."""
         d: dict[str, Any] = {"spec": self.path, "error": self.error or "", "kind": self.kind,
                              "exit_code": self.exit_code}
         if self.traceback:

@@ -64,7 +64,8 @@ def _check_inertia(spec: Spec, plant: Plant) -> None:
                        dict(op.coordinates)))
     issues = []
     for path, label, coords in points:
-        q = plant.home()[list(plant.independent_indices)] if plant.constrained else np.zeros(plant.n)
+        q = (plant.home()[list(plant.independent_indices)] if plant.constrained
+             else np.zeros(plant.n))
         try:
             for c, v in coords.items():
                 if c in plant.coordinates:

@@ -1,10 +1,10 @@
-"""On-disk cache of derived symbolic models: data only, checksummed, locked per key.
+r"""On-disk cache of derived symbolic models: data only, checksummed, locked per key.
 
 Symbolic derivation (Christoffel symbols of a spatial chain) is the slow step, so its result is
 stored under ``$CTRLCHECK_CACHE_DIR`` (default ``~/.cache/ctrlcheck``) in ``models/``, as the
 JSON form of `ctrlcheck.model.exprjson` (never a pickle). An entry is::
 
-    ctrlcheck-model-cache 1 <sha256 of the rest, hex>\\n
+    ctrlcheck-model-cache 1 <sha256 of the rest, hex>\n
     <JSON document: {"key": ..., "document": {...}}>
 
 The key covers the spec text, ctrlcheck's version, the derivation version, the format version
@@ -56,12 +56,12 @@ def cache_key(spec_text: str) -> str:
 
 
 def enabled() -> bool:
-    """False when ``CTRLCHECK_NO_CACHE`` is set."""
+    """Return False when ``CTRLCHECK_NO_CACHE`` is set."""
     return not os.environ.get("CTRLCHECK_NO_CACHE")
 
 
 def models_dir() -> Path | None:
-    """The trusted ``models/`` folder, or None (no caching)."""
+    """Return the trusted ``models/`` folder, or None (no caching)."""
     root = cachedir.trusted_dir(cache_dir())
     if root is None:
         return None
@@ -77,7 +77,7 @@ def _entry(folder: Path, key: str) -> Path:
 
 
 def load(key: str, folder: Path | None = None) -> SymbolicModel | SymbolicLinear | None:
-    """The cached model for ``key``, or None (absent, or ignored with one warning)."""
+    """Return the cached model for ``key``, or None (absent, or ignored with one warning)."""
     folder = folder or models_dir()
     if folder is None:
         return None
@@ -115,7 +115,7 @@ def _parse(raw: bytes, key: str) -> SymbolicModel | SymbolicLinear:
 
 
 def serialize(key: str, sym: SymbolicModel | SymbolicLinear) -> bytes:
-    """The bytes of the cache entry of ``sym`` (raises `exprjson.Unsupported`)."""
+    """Return the bytes of the cache entry of ``sym`` (raises `exprjson.Unsupported`)."""
     body = json.dumps({"key": key, "document": exprjson.encode(sym)},
                       separators=(",", ":"), ensure_ascii=True).encode("ascii")
     return MAGIC + hashlib.sha256(body).hexdigest().encode("ascii") + b"\n" + body
@@ -137,7 +137,7 @@ def store(key: str, obj: SymbolicModel | SymbolicLinear, folder: Path | None = N
 
 
 def load_or_derive(key: str, derive: Any) -> SymbolicModel | SymbolicLinear:
-    """The cached model of ``key``, else ``derive()`` stored under a per-key lock.
+    """Return the cached model of ``key``, else ``derive()`` stored under a per-key lock.
 
     Several processes asking for the same key at once derive it once: the first takes the
     lock file ``models/<key>.lock`` (``flock``), the others wait for it (at most

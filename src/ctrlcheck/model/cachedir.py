@@ -167,8 +167,11 @@ def clean_stale_temps(folder: Path, name: str) -> None:
 
 
 def clean_legacy(folder: Path, patterns: tuple[str, ...]) -> None:
-    """Remove files of older ctrlcheck versions (ours, regular, matching ``patterns``) that are
-    never read any more, e.g. pickled model entries and their ``tmp*.tmp`` leftovers."""
+    """Remove files of older ctrlcheck versions that are never read any more.
+
+    Only ours, regular and matching ``patterns``: e.g. pickled model entries and their
+    ``tmp*.tmp`` leftovers.
+    """
     now = time.time()
     for pattern in patterns:
         try:

@@ -1,5 +1,7 @@
-"""Rigid-body kinematic trees as plain data: the interface between the model stage's
-Pinocchio backend and the simulator's compiled rigid-body kernel.
+"""Rigid-body kinematic trees as plain data.
+
+The interface between the model stage's Pinocchio backend and the simulator's compiled
+rigid-body kernel.
 
 A `ChainData` describes a tree of 1-DOF joints (revolute or prismatic) in
 Pinocchio's conventions [1]_: joint i has a parent (``-1`` = the base), a fixed
@@ -58,7 +60,7 @@ class ChainData:
 
     # ----- Pinocchio ------------------------------------------------------------------------
     def to_pinocchio(self) -> Any:
-        """A `pinocchio.Model` with the same joints, bodies, armature and gravity."""
+        """Return a `pinocchio.Model` with the same joints, bodies, armature and gravity."""
         import pinocchio as pin
 
         model = pin.Model()
@@ -135,7 +137,7 @@ class ChainData:
 
 
 def _joint_axis(jm: Any, short: str) -> Array:
-    """The unit motion axis of a 1-DOF Pinocchio joint, in its own frame."""
+    """Return the unit motion axis of a 1-DOF Pinocchio joint, in its own frame."""
     for suffix, axis in (("X", (1.0, 0.0, 0.0)), ("Y", (0.0, 1.0, 0.0)), ("Z", (0.0, 0.0, 1.0))):
         if short.endswith(suffix) and "Unaligned" not in short:
             return np.array(axis)

@@ -156,7 +156,7 @@ def _trans(x: sp.Expr, y: sp.Expr, z: sp.Expr) -> sp.Matrix:
 
 
 def dh_transform(theta: sp.Expr, d: sp.Expr, a: sp.Expr, alpha: sp.Expr) -> sp.Matrix:
-    """Standard DH link transform, Pérez Méndez 2022, eqs. (2.2)-(2.3): Rz(θ) Tz(d) Tx(a) Rx(α)."""
+    """Build the DH link transform, Pérez Méndez 2022, eqs. (2.2)-(2.3): Rz(θ) Tz(d) Tx(a) Rx(α)."""
     return _rot_z(theta) * _trans(0, 0, d) * _trans(a, 0, 0) * _rot_x(alpha)
 
 
@@ -171,7 +171,7 @@ def _friction(spec: Spec, fr: Friction | None, path: tuple) -> tuple[sp.Expr, sp
 
 def actuator_infos(spec: Spec, coords: list[str], default_inputs: dict[str, str],
                    all_actuated_by_default: bool) -> tuple[ActuatorInfo, ...]:
-    """Inputs in a stable order: spec input map first, then actuator-only coordinates.
+    """Return inputs in a stable order: spec input map first, then actuator-only coordinates.
 
     Parameters
     ----------
@@ -244,7 +244,7 @@ def derive_symbolic(spec: Spec) -> SymbolicModel | SymbolicLinear:
 
 
 def output_expressions(spec: Spec, q: tuple[sp.Symbol, ...]) -> dict[str, sp.Expr]:
-    """The spec's ``outputs:`` as sympy expressions of the coordinates.
+    """Return the spec's ``outputs:`` as sympy expressions of the coordinates.
 
     Parameters
     ----------

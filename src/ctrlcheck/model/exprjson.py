@@ -179,7 +179,7 @@ def _strs(v: Any) -> tuple[str, ...]:
 
 
 def encode(sym: SymbolicModel | SymbolicLinear) -> dict[str, Any]:
-    """The JSON document of a derived model.
+    """Return the JSON document of a derived model.
 
     Parameters
     ----------

@@ -122,7 +122,7 @@ def compile_model(sym: SymbolicModel) -> CompiledModel:
 
 
 def _arr(x: Any, shape: tuple[int, ...]) -> Array:
-    """lambdify output as a float array of ``shape`` (a constant entry comes back as a scalar)."""
+    """Lambdify output as a float array of ``shape`` (a constant entry comes back as a scalar)."""
     a = np.asarray(x, dtype=float)
     if a.shape != shape:
         a = np.broadcast_to(a, shape) if a.size == 1 else a.reshape(shape)
@@ -188,7 +188,7 @@ class Plant:
                    tuple(a.name for a in sym.actuators), dict(params), sym, fn, p, indep, dep)
 
     def with_params(self, **values: float) -> Plant:
-        """The same plant at other values of its base parameters (compiled code is shared)."""
+        """Return the plant at other values of its base parameters (compiled code is shared)."""
         unknown = set(values) - {str(s) for s in self.symbolic.params}
         if unknown:
             raise ModelError(f"{self.name}: not a base parameter: {sorted(unknown)}")
@@ -246,7 +246,7 @@ class Plant:
 
     # ----- configuration ----------------------------------------------------------------
     def home(self) -> Array:
-        """The spec's ``home`` configuration of all coordinates (zeros if none)."""
+        """Return the spec's ``home`` configuration of all coordinates (zeros if none)."""
         return np.asarray(self._fn.home(self._p), dtype=float).reshape(-1)
 
     def solve_configuration(self, q: Sequence[float] | Array,
@@ -383,15 +383,17 @@ class Plant:
 
     # ----- reduced model in q -----------------------------------------------------------
     def M(self, q: Any, *, with_actuators: bool = False) -> Array:
-        """Inertia matrix M̄(q) = Rᵀ M R (Alvarado, Campa & Ollervides, eq. (7)); + r²Jm with
-        actuators (eq. (10)).
+        """Inertia matrix M̄(q) = Rᵀ M R (Alvarado, Campa & Ollervides, eq. (7)).
+
+        With ``with_actuators``, + r²Jm (eq. (10)).
         """
         rho, R = self._state(q)
         return R.T @ self.M_full(rho, with_actuators=with_actuators) @ R
 
     def C(self, q: Any, qd: Any) -> Array:
-        """Coriolis matrix C̄ = Rᵀ M Ṙ + Rᵀ C(ρ, ρ̇) R (Alvarado, Campa & Ollervides, eq.
-        (7)); Christoffel form.
+        """Coriolis matrix C̄ = Rᵀ M Ṙ + Rᵀ C(ρ, ρ̇) R (Alvarado, Campa & Ollervides, eq. (7)).
+
+        Christoffel form.
         """
         qd = np.asarray(qd, dtype=float).reshape(-1)
         rho, R = self._state(q)
@@ -558,7 +560,7 @@ class LinearModel:
                    num(sym.D, (p, m)) if sym.D is not None else np.zeros((p, m)))
 
     def with_params(self, **values: float) -> LinearModel:
-        """The same model at other parameter values."""
+        """Return the same model at other parameter values."""
         params = dict(self.params)
         params.update(values)
         return LinearModel.from_symbolic(self.name, self.symbolic, params)

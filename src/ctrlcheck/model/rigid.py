@@ -146,7 +146,7 @@ class ChainExtras:
 
 def dh_chain(spec: Spec, plant: SerialDHPlant, values: Mapping[str, float]
              ) -> tuple[ChainData, ChainExtras]:
-    """A `ChainData` of DH rows (standard or modified) at the base-parameter ``values``."""
+    """Return a `ChainData` of DH rows (standard or modified) at the base-parameter ``values``."""
     num = _Num(spec, values)
     n = len(plant.joints)
     modified = plant.dh_convention == "modified"
@@ -246,7 +246,7 @@ class _FrictionTable:
 
 def urdf_chain(spec: Spec, plant: UrdfPlant, values: Mapping[str, float]
                ) -> tuple[ChainData, ChainExtras]:
-    """A `ChainData` of the spec's URDF: reduced to ``joints:``, with base, tool, overrides."""
+    """Read the spec's URDF as a `ChainData`, reduced to ``joints:``, with base, tool, overrides."""
     import pinocchio as pin
 
     from ctrlcheck.spec.urdf import build_pinocchio
@@ -306,7 +306,7 @@ def urdf_chain(spec: Spec, plant: UrdfPlant, values: Mapping[str, float]
 
 
 def chain_of(spec: Spec, values: Mapping[str, float]) -> tuple[ChainData, ChainExtras]:
-    """The chain of a ``serial_dh`` or ``urdf`` spec at the base-parameter ``values``."""
+    """Return the chain of a ``serial_dh`` or ``urdf`` spec at the base-parameter ``values``."""
     plant = spec.model.plant
     if isinstance(plant, UrdfPlant):
         return urdf_chain(spec, plant, values)
@@ -315,7 +315,7 @@ def chain_of(spec: Spec, values: Mapping[str, float]) -> tuple[ChainData, ChainE
 
 
 def uses_chain(spec: Spec) -> bool:
-    """True when the spec's plant is evaluated by this backend (see `SerialDHPlant`)."""
+    """Return True when the spec's plant is evaluated by this backend (see `SerialDHPlant`)."""
     plant = spec.model.plant
     if isinstance(plant, UrdfPlant):
         return True
@@ -407,7 +407,7 @@ class PinocchioDynamics:
 
 def compiled_for_chain(chain: ChainData, consts: Callable[..., Any], home: Callable[..., Any],
                        h: Callable[..., Any] | None, dh: Callable[..., Any] | None) -> Any:
-    """A `CompiledModel` whose model callables are Pinocchio's (see `PinocchioDynamics`)."""
+    """Return a `CompiledModel` whose model callables are Pinocchio's (see `PinocchioDynamics`)."""
     from ctrlcheck.model.plant import CompiledModel
 
     dyn = PinocchioDynamics(chain)
@@ -424,12 +424,17 @@ def sympy_numbers(values: Array) -> tuple[sp.Expr, ...]:
 # ==== the Plant ============================================================================
 
 def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
-    """The `Plant` of a chain spec at ``values`` (default: nominal), evaluated by Pinocchio.
+    """Return the `Plant` of a chain spec at ``values`` (default: nominal), evaluated by Pinocchio.
 
     ``plant.symbolic`` is a facade without M, C, g (``None``): it carries the
     coordinates, inputs, friction and limits only. ``plant.chain`` is the `ChainData`.
     """
-    from ctrlcheck.model.derive import ActuatorInfo, SymbolicModel, actuator_infos, output_expressions
+    from ctrlcheck.model.derive import (
+        ActuatorInfo,
+        SymbolicModel,
+        actuator_infos,
+        output_expressions,
+    )
     from ctrlcheck.model.plant import Plant, lambdify_numpy
     from ctrlcheck.spec import dot
 

@@ -204,7 +204,7 @@ def ellipse(P: Sequence[Sequence[float]], *, labels: tuple[str, str], title: str
 
 
 def roa_slice(sim: dict[str, Any], *, title: str) -> str:
-    """A 2-D slice of a certified region of attraction with the simulated starts.
+    """Return a 2-D slice of a certified region of attraction with the simulated starts.
 
     ``sim`` is the artifact of ``roa.<c>.simulated``: the slice's state names,
     ``P_slice`` (the slice of P/ρ, so the certified set is {xᵀP_slice x ≤ 1}),

@@ -93,7 +93,7 @@ def _label(name: str, units: Mapping[str, str]) -> str:
 
 def _matrix(a: Any, rows: Sequence[str], cols: Sequence[str],
             units: Mapping[str, str] | None = None) -> dict[str, Any]:
-    """A matrix for the templates: rows and columns labelled ``name (unit)``, numbers formatted."""
+    """Format a matrix for the templates: rows and columns labelled ``name (unit)``."""
     arr = np.atleast_2d(np.asarray(a, dtype=float))
     units = units or {}
     scale = max(1.0, float(np.abs(arr).max())) if arr.size else 1.0
@@ -110,7 +110,7 @@ def _is_numeric_list(v: Any, depth: int) -> bool:
 
 
 def _inline(v: Any) -> str:
-    """A detail value as short readable text (never a Python repr)."""
+    """Return a detail value as short readable text (never a Python repr)."""
     if v is None or isinstance(v, bool | int | float | np.generic):
         return _num(v)
     if isinstance(v, str):
@@ -156,8 +156,11 @@ _LINEAR_NAME = re.compile(r"^(x|y|z|d|s|p)(\d|_|$)")
 
 
 def _coordinate_units(model: Any) -> dict[str, str]:
-    """rad or m per coordinate (prismatic joints, or Lagrangian coordinates named like a
-    position, x, y, z, d1, ..., that no sine or cosine takes as argument)."""
+    """Return rad or m per coordinate.
+
+    m for prismatic joints, and for Lagrangian coordinates named like a position (x, y, z,
+    d1, ...) that no sine or cosine takes as argument.
+    """
     if model is None or model.kind == "linear":
         return {}
     chain = getattr(model, "chain", None)
@@ -181,7 +184,7 @@ def _coordinate_units(model: Any) -> dict[str, str]:
 
 
 def _units(model: Any) -> dict[str, str]:
-    """Unit of every coordinate, velocity and input name of a mechanical model."""
+    """Return the unit of every coordinate, velocity and input name of a mechanical model."""
     cu = _coordinate_units(model)
     if not cu:
         return {}
@@ -240,8 +243,11 @@ def _anchor(prefix: str, check_id: str) -> str:
 
 
 def _cert_states(o: Any, outcomes: Sequence[Any]) -> list[str]:
-    """State names of a certificate: its own, else those of its controller's other certificates
-    (e.g. the simulation re-check of ``lyapunov.<controller>.saturated``)."""
+    """Return the state names of a certificate.
+
+    Its own, else those of its controller's other certificates (e.g. the simulation
+    re-check of ``lyapunov.<controller>.saturated``).
+    """
     own = o.result.details.get("states")
     if own:
         return [str(s) for s in own]
@@ -387,7 +393,7 @@ def _model_view(model: Plant, units: Any) -> dict[str, Any]:
 
 
 def _linearization_view(ctx: CheckContext, view: dict[str, Any], units: Any) -> Any:
-    """The linearization about ``home`` (into ``view``); returned, or None if it failed."""
+    """Return the linearization about ``home`` (into ``view``); returned, or None if it failed."""
     lin = None
     try:
         lin = ctx.linearization("home")
@@ -497,7 +503,7 @@ _CSS_WORDS = {"pass": "pass", "fail": "failed", "xpass": "unexpectedly passing",
 
 
 def _families(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Result rows grouped by family (the first part of the check id), in run order.
+    """Group result rows by family (the first part of the check id), in run order.
 
     A family is shown folded when none of its checks needs attention.
     """

@@ -72,12 +72,12 @@ class Spec:
         return self.model.name
 
     def issue(self, path: Path_, message: str, hint: str | None = None) -> SpecIssue:
-        """A `SpecIssue` located at ``path`` (or its nearest located ancestor)."""
+        """Return a `SpecIssue` located at ``path`` (or its nearest located ancestor)."""
         line, col = locate(self.locations, path)
         return SpecIssue(str(self.path), path, line, col, message, hint)
 
     def error(self, path: Path_, message: str, hint: str | None = None) -> SpecError:
-        """A `SpecError` for one problem at ``path``."""
+        """Return a `SpecError` for one problem at ``path``."""
         return SpecError([self.issue(path, message, hint)])
 
     def expr(

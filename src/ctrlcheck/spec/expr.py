@@ -189,8 +189,10 @@ def _depth(node: ast.AST) -> tuple[int, int]:
 
 
 def expanded_terms(e: sp.Basic, *, cap: int) -> int:
-    """Upper bound on the work of expanding ``e``: terms of ``expand(e)`` plus those of the
-    function arguments and bases expanded inside it; stops counting past ``cap``.
+    """Bound the work of expanding ``e`` from above; stop counting past ``cap``.
+
+    Counts the terms of ``expand(e)`` plus those of the function arguments and bases
+    expanded inside it.
 
     Sums add, products multiply, an integer power n of a sum of t terms gives at most
     C(n + t - 1, t - 1) terms, and sin(x)**n becomes n//2 + 1 terms once sin² = 1 − cos²

@@ -1,7 +1,9 @@
-"""Bounds on the cost of any input: every spec is read, validated and derived in bounded
-time and memory. Each limit is named (``limit <NAME> = <value>``) in the exit-2 error that it
-triggers and listed in docs/limits.md; the values are generous for real plants (the bundled
-specs use at most a few percent of each).
+"""Bounds on the cost of any input.
+
+Every spec is read, validated and derived in bounded time and memory. Each limit is named
+(``limit <NAME> = <value>``) in the exit-2 error that it triggers and listed in
+docs/limits.md; the values are generous for real plants (the bundled specs use at most a few
+percent of each).
 """
 
 from __future__ import annotations

@@ -72,7 +72,7 @@ def load_spec(path: str | Path) -> Spec:
 
 
 def _read_bounded(p: Path) -> str:
-    """The text of a regular file of at most `limits.MAX_FILE_BYTES` bytes (symlinks followed)."""
+    """Read a regular file of at most `limits.MAX_FILE_BYTES` bytes (symlinks followed)."""
     import os
     import stat
 

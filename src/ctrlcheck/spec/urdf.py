@@ -145,7 +145,7 @@ def _check_kinds(path: Path, joints: dict[str, UrdfJoint]) -> None:
 
 
 def _parser_messages(raw: str) -> list[str]:
-    """urdfdom's ``Error:`` lines (its ``at line N in file.cpp`` continuations dropped)."""
+    """Urdfdom's ``Error:`` lines (its ``at line N in file.cpp`` continuations dropped)."""
     out = []
     for line in raw.splitlines():
         line = line.strip()
@@ -158,7 +158,7 @@ _CONTINUOUS = re.compile(rb"""(type\s*=\s*)(["'])continuous\2""")
 
 
 def _revolute_text(text: str, joints: dict[str, UrdfJoint]) -> str:
-    """The URDF with every ``continuous`` joint written as a limit-free ``revolute`` one.
+    """Return the URDF with every ``continuous`` joint written as a limit-free ``revolute`` one.
 
     A ``<limit>`` with effort and velocity 0 (meaning: none) is added where the
     joint has none, because urdfdom requires one on a revolute joint; its

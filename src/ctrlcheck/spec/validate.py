@@ -80,10 +80,12 @@ class SpecChecker:
         self.issues: list[SpecIssue] = []
 
     def fail(self, path: Path_, message: str, hint: str | None = None) -> None:
+        """Record a problem at ``path``."""
         self.issues.append(self.spec.issue(path, message, hint))
 
     def parse(self, path: Path_, value: Any, extra: Mapping[str, sp.Expr] | None = None
               ) -> sp.Expr | None:
+        """Parse the expression at ``path`` (None, and a recorded problem, if it is invalid)."""
         try:
             return self.spec.expr(path, value, extra)
         except SpecError as exc:
@@ -92,6 +94,7 @@ class SpecChecker:
 
     def number(self, path: Path_, value: Any, *, positive: bool = False,
                nonnegative: bool = False) -> float | None:
+        """Evaluate the number at ``path`` (None, and a recorded problem, if it is invalid)."""
         e = self.parse(path, value)
         if e is None:
             return None
@@ -239,7 +242,7 @@ class SpecChecker:
                           f"[{bounds[0]:g}, {bounds[1]:g}]")
 
     def _sizes(self, plant: Any) -> None:
-        """Counts that bound the derivation's cost; raised at once (nothing else is checked)."""
+        """Check the counts that bound the derivation's cost; raise at once (nothing else)."""
         if isinstance(plant, SerialDHPlant) and plant.backend == "sympy" and len(
                 plant.joints) > limits.MAX_SERIAL_JOINTS:
             self.fail(("plant", "joints"), f"{len(plant.joints)} joints; symbolic derivation "
@@ -263,8 +266,11 @@ class SpecChecker:
             raise SpecError(self.issues)
 
     def _name_clashes(self, coords: list[str], plant: Any) -> None:
-        """A name must mean one thing: ``q1_dot`` is the velocity of ``q1``, never a coordinate
-        or a parameter; coordinates may not take reserved names; inputs may not reuse names."""
+        """Check that a name means one thing.
+
+        ``q1_dot`` is the velocity of ``q1``, never a coordinate or a parameter; coordinates
+        may not take reserved names; inputs may not reuse names.
+        """
         velocities = {dot(c): c for c in coords}
         key = "states" if isinstance(plant, LinearPlant) else (
             "joints" if isinstance(plant, SerialDHPlant) else "coordinates")
@@ -304,8 +310,11 @@ class SpecChecker:
         return out
 
     def _samples(self, T: float) -> None:
-        """Every controller period is at least `MIN_SAMPLE_TIME` and the task at most
-        `MAX_SAMPLES` periods long (1 ms when a controller gives no period)."""
+        """Check the sample times against `MIN_SAMPLE_TIME` and the task's length.
+
+        The task is at most `MAX_SAMPLES` periods long (1 ms when a controller gives no
+        period).
+        """
         periods = self._sample_times()
         for path, h in periods:
             if 0 < h < limits.MIN_SAMPLE_TIME:

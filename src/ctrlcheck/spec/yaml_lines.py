@@ -23,6 +23,20 @@ Locations = Mapping[Path_, tuple[int, int]]
 
 
 def locate(locations: Locations, path: Path_) -> tuple[int | None, int | None]:
+    """Return the (line, column) of ``path``, or of its nearest located ancestor.
+
+    Parameters
+    ----------
+    locations
+        The spec's line map (`line_map`).
+    path
+        A key path such as ``("plant", "params", "m")``.
+
+    Returns
+    -------
+    tuple
+        1-based (line, column), or (None, None) when nothing of the path is located.
+    """
     p = tuple(path)
     while p:
         if p in locations:
@@ -32,7 +46,20 @@ def locate(locations: Locations, path: Path_) -> tuple[int | None, int | None]:
 
 
 def line_map(node: yaml.Node, path: Path_, out: dict[Path_, tuple[int, int]],
-              issues: list[tuple[Path_, str, tuple[int, int]]]) -> None:
+             issues: list[tuple[Path_, str, tuple[int, int]]]) -> None:
+    """Record the (line, column) of every key path under ``node`` into ``out``.
+
+    Parameters
+    ----------
+    node
+        A node of ``yaml.compose``.
+    path
+        Its key path.
+    out
+        The map being built, ``{key path: (line, column)}`` (1-based).
+    issues
+        Receives ``(path, message, (line, column))`` for each duplicate key.
+    """
     out[path] = (node.start_mark.line + 1, node.start_mark.column + 1)
     if isinstance(node, yaml.MappingNode):
         seen: set[str] = set()
@@ -55,9 +82,11 @@ _INT_TAG = "tag:yaml.org,2002:int"
 
 
 def check_yaml_graph(root: yaml.Node, fname: str) -> None:
-    """Bound the document before anything walks it: no recursive alias, at most
-    `limits.MAX_YAML_NODES` nodes once aliases are expanded, at most `limits.MAX_YAML_DEPTH`
-    levels, integers of at most `limits.MAX_INT_DIGITS` digits. Iterative (no recursion)."""
+    """Bound the document before anything walks it (iteratively, no recursion).
+
+    No recursive alias, at most `limits.MAX_YAML_NODES` nodes once aliases are expanded, at
+    most `limits.MAX_YAML_DEPTH` levels, integers of at most `limits.MAX_INT_DIGITS` digits.
+    """
 
     def err(node: yaml.Node, message: str) -> SpecError:
         return SpecError.single(fname, (), message, line=node.start_mark.line + 1,
@@ -148,6 +177,18 @@ def clean_loc(loc: tuple[Any, ...], data: Any) -> Path_:
 
 
 def pydantic_message(err: Mapping[str, Any]) -> str:
+    """Return the spec message for one pydantic error (what was expected, what was found).
+
+    Parameters
+    ----------
+    err
+        One item of ``ValidationError.errors()``.
+
+    Returns
+    -------
+    str
+        The message, without location.
+    """
     typ = err.get("type", "")
     if typ == "extra_forbidden":
         return "unknown key"

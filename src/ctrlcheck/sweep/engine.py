@@ -76,7 +76,7 @@ _CACHE: dict[tuple[str, str], tuple[Spec, Plant]] = {}
 
 
 def _context(plan: SweepPlan) -> tuple[Spec, Plant]:
-    """The plan's spec and derived plant, built once per process (the model cache helps)."""
+    """Return the plan's spec and derived plant, built once per process (the model cache helps)."""
     from ctrlcheck.model import derive_plant
     from ctrlcheck.spec.load import load_spec_text as _load
 
@@ -111,7 +111,7 @@ def _initial_states(plant: Plant, setup: Any, draws: tuple[Draw, ...], values: A
 
 
 def _stable(plant: Plant, spec: Spec, plan: SweepPlan, params: Array) -> Array:
-    """max Re λ(A(p) − B(p) K) per sample: the linearization of `ctrlcheck.linearize` at p.
+    """Max Re λ(A(p) − B(p) K) per sample: the linearization of `ctrlcheck.linearize` at p.
 
     The operating point and the gain are the nominal ones (the controller does not know
     the sample); A(p), B(p) follow `ctrlcheck.linearize.linearize` at the sample's
@@ -331,7 +331,7 @@ class Execution:
 
 @contextmanager
 def _dask_client(address: str | None, workers: int, execution: Execution) -> Iterator[Any]:
-    """A distributed Client on ``address``, or on a LocalCluster (127.0.0.1, no dashboard)."""
+    """Open a distributed Client on ``address``, or on a LocalCluster (127.0.0.1, no dashboard)."""
     import logging
 
     import distributed

@@ -65,7 +65,7 @@ def histograms(res: SweepResult) -> str:
 
 
 def scatter(res: SweepResult) -> str:
-    """The two most influential sampled quantities (Spearman ρ with the worst margin)."""
+    """Return the two most influential sampled quantities (Spearman ρ with the worst margin)."""
     import matplotlib
 
     names = res.most_influential(2)

@@ -104,7 +104,7 @@ def select_requirements(spec: Spec, name: str, coordinates: tuple[str, ...],
                         limits: tuple[float, ...], *, degrees: bool, underactuated: bool,
                         constrained: bool, duration: float, linear: bool
                         ) -> tuple[Requirement, ...]:
-    """The requirements of controller ``name`` (see the module docstring).
+    """Return the requirements of controller ``name`` (see the module docstring).
 
     Parameters
     ----------

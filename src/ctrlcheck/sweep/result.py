@@ -24,8 +24,11 @@ def _num(x: float) -> float | None:
 
 
 def _relative(plan: SweepPlan, margin: Array, bounds: Array) -> Array:
-    """margin / |bound| (the margin itself for a zero bound); a run that stopped early is
-    −inf on ``completed`` and NaN elsewhere (its indices do not describe the task)."""
+    """Return margin / |bound| (the margin itself for a zero bound).
+
+    A run that stopped early is −inf on ``completed`` and NaN elsewhere (its indices do not
+    describe the task).
+    """
     scale = np.where(np.isfinite(bounds) & (bounds != 0), np.abs(bounds), 1.0)
     rel = margin / scale
     for c, r in enumerate(plan.requirements):
@@ -126,12 +129,12 @@ class SweepResult:
                 for j, n in enumerate(self.names)}
 
     def most_influential(self, k: int = 2) -> list[str]:
-        """The ``k`` quantities with the largest |ρ| (ties: spec order)."""
+        """Return the ``k`` quantities with the largest |ρ| (ties: spec order)."""
         inf = self.influence()
         return sorted(inf, key=lambda n: (-abs(inf[n]), self.names.index(n)))[:k]
 
     def worst(self, k: int = WORST) -> list[dict[str, Any]]:
-        """The ``k`` samples with the smallest relative margin (a failed run first)."""
+        """Return the ``k`` samples with the smallest relative margin (a failed run first)."""
         key = np.where(np.isnan(self.worst_margin), -np.inf, self.worst_margin)
         order = np.lexsort((np.arange(self.count), key))[:k]
         out = []
@@ -150,7 +153,7 @@ class SweepResult:
 
     # ------------------------------------------------------------------ outputs
     def summary(self) -> dict[str, Any]:
-        """The JSON summary (``timing`` is the only part that depends on the scheduler)."""
+        """Return the JSON summary (``timing`` is the only part that depends on the scheduler)."""
         rate, ci = self.success_rate()
         reqs: dict[str, Any] = {}
         for c, r in enumerate(self.plan.requirements):

@@ -73,7 +73,7 @@ class Draw:
 def parameter_draws(spec: Spec, base: tuple[str, ...], *,
                     ranges: Mapping[str, tuple[float, float]] | None = None
                     ) -> tuple[Draw, ...]:
-    """The ranged base parameters in spec order, with their ``distribution:`` if any.
+    """Return the ranged base parameters in spec order, with their ``distribution:`` if any.
 
     Parameters
     ----------
@@ -140,7 +140,7 @@ def uniforms(seed: int, start: int, stop: int, width: int) -> Array:
 
 
 def draw(draws: tuple[Draw, ...], seed: int, start: int, stop: int) -> Array:
-    """The values of samples ``start .. stop − 1`` (rows) of every draw (columns).
+    """Return the values of samples ``start .. stop − 1`` (rows) of every draw (columns).
 
     Parameters
     ----------

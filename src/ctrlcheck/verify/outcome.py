@@ -86,7 +86,7 @@ class RunRecord:
         return exit_code_of(self.outcomes)
 
     def counts(self) -> dict[str, int]:
-        """Number of outcomes per status."""
+        """Return the number of outcomes per status."""
         out = {s.value: 0 for s in Status}
         for o in self.outcomes:
             out[o.status.value] += 1
@@ -112,7 +112,7 @@ def versions() -> dict[str, str]:
 
 
 def id_matches(check_id: str, pattern: str) -> bool:
-    """Does ``check_id`` match a ``verify:`` key or ``--only`` pattern?
+    """Tell whether ``check_id`` matches a ``verify:`` key or ``--only`` pattern.
 
     Parameters
     ----------
@@ -131,7 +131,7 @@ def id_matches(check_id: str, pattern: str) -> bool:
 
 
 def prefix_may_match(prefix: str, pattern: str) -> bool:
-    """Could a check id starting with ``prefix`` (e.g. ``closed_loop.``) match ``pattern``?
+    """Tell whether a check id starting with ``prefix`` (``closed_loop.``) may match ``pattern``.
 
     Parameters
     ----------
@@ -151,7 +151,7 @@ def prefix_may_match(prefix: str, pattern: str) -> bool:
 
 
 def apply_expectations(spec: Spec, results: list[CheckResult]) -> list[Outcome]:
-    """The spec's ``verify:`` thresholds and expectations applied to results."""
+    """Return the spec's ``verify:`` thresholds and expectations applied to results."""
     return [apply_entries(spec, r) for r in results]
 
 

@@ -106,7 +106,7 @@ class CheckResult:
         sense: Sense = "<=",
         details: Mapping[str, Any] | None = None,
     ) -> CheckResult:
-        """A result that cannot be decided (no candidate, bounds straddle, solver failed)."""
+        """Return a result that cannot be decided (no candidate, bounds straddle, solver failed)."""
         d = dict(details or {})
         d["reason"] = reason
         margin = math.nan

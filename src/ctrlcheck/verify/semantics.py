@@ -37,7 +37,7 @@ _GLOB = frozenset("*?[")
 
 
 def key_families(key: str, fams: Iterable[FamilyInfo]) -> list[FamilyInfo]:
-    """The families among ``fams`` whose check ids ``key`` may match."""
+    """Return the families among ``fams`` whose check ids ``key`` may match."""
     return [f for f in fams if any(prefix_may_match(p, key) for p in f.prefixes)]
 
 
@@ -96,7 +96,7 @@ def validate(ctx: CheckContext, fams: Sequence[FamilyInfo], *, deep: bool = True
 
 
 def _model_issues(ctx: CheckContext) -> list[SpecIssue]:
-    """Controllers and task read against the derived model (what the checks would reject)."""
+    """Read controllers and task against the derived model (what the checks would reject)."""
     from ctrlcheck.linearize import controller_gain
     from ctrlcheck.model import LinearModel
     from ctrlcheck.spec.schema import PD, PID, PIDTanh, StateFeedback

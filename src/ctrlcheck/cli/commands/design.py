@@ -46,7 +46,7 @@ def linear_model(spec: Spec, point: str, coordinates: str) -> StateSpace:
 
 
 def mat_file(ss: StateSpace) -> bytes:
-    """The linearization as MATLAB v5 .mat bytes: A, B, C, D and the signal names (cells)."""
+    """Return the linearization as MATLAB v5 .mat bytes: A, B, C, D and the signal names (cells)."""
     import io
 
     import scipy.io
@@ -158,7 +158,7 @@ def _write_controller(spec: Spec, name: str, summary: dict[str, Any],
 
 
 def _provenance_weights(text: str | None, value: Any) -> Any:
-    """A weight as `design:` records it: the diagonal when diagonal, else the matrix."""
+    """Return a weight as `design:` records it: the diagonal when diagonal, else the matrix."""
     if value is None:
         return None
 
@@ -176,7 +176,7 @@ def _provenance_weights(text: str | None, value: Any) -> Any:
 
 def _simulate_design(spec: Spec, name: str, d: StateFeedbackDesign, ss: StateSpace,
                      entry: Any) -> dict[str, Any] | None:
-    """The spec's task simulated on the nonlinear plant with the new gain (None without task)."""
+    """Simulate the spec's task on the nonlinear plant with the new gain (None without task)."""
     from ctrlcheck.simulate import simulate
 
     if spec.model.task is None:
@@ -566,7 +566,7 @@ def _synthesize(spec: Spec, plan: _Plan, ss: StateSpace,
 
 
 def _poles(spec: Spec, plan: _Plan, ss: StateSpace, opts: TuneOptions) -> list[complex]:
-    """The poles to place: the spec's, ``--poles``, or from damping and bandwidth."""
+    """Return the poles to place: the spec's, ``--poles``, or from damping and bandwidth."""
     design = plan.design
     if opts.poles is None and design is not None and design.poles is not None:
         base = ("controllers", plan.name, "design", "poles")

@@ -49,7 +49,7 @@ def _symbolic_table(title: str, rows: list[str], cols: list[str], a: sp.Matrix) 
 
 
 def _show_linear(model: LinearModel, name: str, *, as_json: bool) -> None:
-    """A linear spec's model is its matrices."""
+    """Return a linear spec's model is its matrices."""
     if as_json:
         console.print_json({"states": list(model.states), "inputs": list(model.inputs),
                             "A": matrix_list(model.A), "B": matrix_list(model.B),
@@ -253,7 +253,7 @@ def run_check_spec(paths: list[Path], *, as_json: bool, samples: int) -> None:
 
 
 def _validate(spec: Spec, plant: Plant | LinearModel) -> None:
-    """The semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
+    """Return the semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
     from ctrlcheck.pipeline import discover
     from ctrlcheck.verify.registry import CheckContext
     from ctrlcheck.verify.semantics import validate

@@ -336,9 +336,7 @@ def register(app: typer.Typer) -> None:
                                            "and the guaranteed bound.")] = 1e-3,
         as_json: Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")] = False,
     ) -> None:
-        """Certified model constants of Pérez Méndez 2022, §2.6 (λmin/λmax of M, k_C1, k_g,
-        k', ...).
-        """
+        """Certified model constants of Pérez Méndez 2022, §2.6 (λmin/λmax of M, k_C1, k_g, k', ...)."""  # noqa: E501 (the --help text)
         run_bounds(spec_path, gap=gap, as_json=as_json)
 
 

@@ -28,7 +28,7 @@ def spec_json_schema() -> dict[str, Any]:
 
 
 def schema_text() -> str:
-    """The schema as the text ``ctrlcheck schema`` prints (sorted keys: deterministic)."""
+    """Return the schema as the text ``ctrlcheck schema`` prints (sorted keys: deterministic)."""
     return json.dumps(spec_json_schema(), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
 
 

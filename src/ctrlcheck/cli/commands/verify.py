@@ -143,7 +143,7 @@ def _matches_any(check_id: str, pattern: str) -> bool:
 
 
 def _check_patterns(patterns: tuple[str, ...]) -> None:
-    """An ``--only`` pattern no check family can produce is a usage error (before running)."""
+    """Reject (before running) an ``--only`` pattern that no check family can produce."""
     from ctrlcheck.pipeline import discover
     from ctrlcheck.verify.semantics import key_families
 
@@ -215,7 +215,7 @@ def _code(runs: list[SpecRun], *, usage: bool = False) -> int:
 def _write_outputs(records: list[Any], errors: list[dict[str, Any]], *, command: str,
                    json_out: Path | None, junit_out: Path | None, elapsed: float,
                    no_timing: bool = False) -> None:
-    """The JSON document and JUnit XML, always written (atomically), whatever failed."""
+    """Return the JSON document and JUnit XML, always written (atomically), whatever failed."""
     from ctrlcheck.report.documents import json_document, junit_xml
 
     if json_out is not None:
@@ -323,7 +323,7 @@ class _Log:
 
     def summary(self, runs: list[SpecRun], unmatched: list[str], *, not_run: int,
                 elapsed: float) -> None:
-        """The final list of problems and one summary line."""
+        """Return the final list of problems and one summary line."""
         for p in unmatched:
             self.problems.append(f"--only {p!r} matches no check of any spec")
         if self.problems:

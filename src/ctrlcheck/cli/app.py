@@ -23,9 +23,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated
 
-import click
 import typer
-from typer.core import TyperGroup
+
+# typer vendors its own click (typer._click); its group calls these hooks with those types
+from typer._click import Command, Context, HelpFormatter
+from typer.core import TyperCommand, TyperGroup
 
 from ctrlcheck import __version__
 
@@ -80,10 +82,10 @@ def _entries_by_import(mod: str) -> list[_Entry]:
     return [_Entry(n, mod, c.help or "") for n, c in sub.items()]
 
 
-_LOADED: dict[str, dict[str, click.Command]] = {}
+_LOADED: dict[str, dict[str, Command]] = {}
 
 
-def _load(mod: str) -> dict[str, click.Command]:
+def _load(mod: str) -> dict[str, Command]:
     """Import one command module and build its click commands (once)."""
     if mod not in _LOADED:
         module = importlib.import_module(f"ctrlcheck.cli.commands.{mod}")
@@ -97,35 +99,35 @@ def _load(mod: str) -> dict[str, click.Command]:
             pass
 
         group = typer.main.get_group(sub)
-        _LOADED[mod] = dict(group.commands)  # type: ignore[attr-defined]
+        _LOADED[mod] = dict(group.commands)
     return _LOADED[mod]
 
 
 class _LazyGroup(TyperGroup):
     """A typer group whose commands are imported only when they run (or their help shows)."""
 
-    def list_commands(self, ctx: click.Context) -> list[str]:
+    def list_commands(self, ctx: Context) -> list[str]:
         return [e.name for e in _manifest_cached()]
 
-    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+    def get_command(self, ctx: Context, cmd_name: str) -> Command | None:
         entry = next((e for e in _manifest_cached() if e.name == cmd_name), None)
         if entry is None:
             return None
         if entry.module in _LOADED or not getattr(self, "_listing", False):
             return _load(entry.module).get(cmd_name)
         # listing the commands in the root --help: a stub with the help text is enough
-        return click.Command(cmd_name, help=entry.help)
+        return TyperCommand(cmd_name, help=entry.help)
 
-    def format_help(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+    def format_help(self, ctx: Context, formatter: HelpFormatter) -> None:
         self._listing = True
         try:
             super().format_help(ctx, formatter)
         finally:
             self._listing = False
 
-    def resolve_command(self, ctx: click.Context,
-                        args: list[str]) -> tuple[str | None, click.Command | None, list[str]]:
-        self.commands = {e.name: click.Command(e.name) for e in _manifest_cached()}  # typo hints
+    def resolve_command(self, ctx: Context,
+                        args: list[str]) -> tuple[str | None, Command | None, list[str]]:
+        self.commands = {e.name: TyperCommand(e.name) for e in _manifest_cached()}  # typo hints
         return super().resolve_command(ctx, args)
 
 

@@ -45,7 +45,7 @@ def reset_consoles() -> None:
 
 
 def fmt(x: float, digits: int = 6) -> str:
-    """Return a number in a table: NaN shows as '—'."""
+    """Format a number for a table: NaN shows as '—'."""
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "—"
     return f"{x:.{digits}g}"

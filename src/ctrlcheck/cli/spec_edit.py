@@ -63,13 +63,13 @@ def _section_end(text: str, section: str) -> int | None:
     root = pyyaml.compose(text, Loader=pyyaml.SafeLoader)
     for k, v in root.value:
         if k.value == section:
-            end = v.end_mark.line
+            end = int(v.end_mark.line)
             return end + 1 if v.end_mark.column > 0 else end
     return None
 
 
 def _is_filler(line: str) -> bool:
-    """Return a blank or comment-only line."""
+    """Tell whether a line is blank or comment-only."""
     t = line.strip()
     return not t or t.startswith("#")
 

@@ -64,7 +64,7 @@ class ChainData:
         import pinocchio as pin
 
         model = pin.Model()
-        ids = []
+        ids: list[int] = []
         for i in range(self.n):
             parent = 0 if self.parents[i] < 0 else ids[self.parents[i]]
             axis = np.asarray(self.axes[i], dtype=float)
@@ -142,4 +142,5 @@ def _joint_axis(jm: Any, short: str) -> Array:
         if short.endswith(suffix) and "Unaligned" not in short:
             return np.array(axis)
     a = np.asarray(jm.axis, dtype=float).reshape(3)
-    return a / np.linalg.norm(a)
+    out: Array = a / np.linalg.norm(a)
+    return out

@@ -17,6 +17,7 @@ as given so that the checks can audit it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import sympy as sp
 
@@ -160,8 +161,8 @@ def dh_transform(theta: sp.Expr, d: sp.Expr, a: sp.Expr, alpha: sp.Expr) -> sp.M
     return _rot_z(theta) * _trans(0, 0, d) * _trans(a, 0, 0) * _rot_x(alpha)
 
 
-def _friction(spec: Spec, fr: Friction | None, path: tuple) -> tuple[sp.Expr, sp.Expr,
-                                                                     sp.Expr | None]:
+def _friction(spec: Spec, fr: Friction | None, path: tuple[str | int, ...]
+              ) -> tuple[sp.Expr, sp.Expr, sp.Expr | None]:
     if fr is None:
         return sp.Integer(0), sp.Integer(0), None
     static = spec.expr(path + ("static",), fr.static) if fr.static is not None else None
@@ -193,11 +194,11 @@ def actuator_infos(spec: Spec, coords: list[str], default_inputs: dict[str, str]
     names: dict[str, str] = dict(default_inputs)
     if all_actuated_by_default and not acts:
         names = {c: f"tau_{c}" for c in coords}
-    for c, act in acts.items():
+    for c, declared in acts.items():
         if c not in names:
-            prefix = "v" if isinstance(act, DCMotor) else "tau"
-            names[c] = act.input or f"{prefix}_{c}"
-        elif act.input is not None and act.input != names[c]:
+            prefix = "v" if isinstance(declared, DCMotor) else "tau"
+            names[c] = declared.input or f"{prefix}_{c}"
+        elif declared.input is not None and declared.input != names[c]:
             raise spec.error(("actuators", c, "input"), f"the input of {c} is already named "
                              f"{names[c]!r} in the plant's `inputs:`")
     out = []
@@ -224,7 +225,7 @@ def derive_symbolic(spec: Spec) -> SymbolicModel | SymbolicLinear:
     plant = spec.model.plant
     params = tuple(spec.symbols.values())
     if isinstance(plant, LinearPlant):
-        def mat(key: str, rows: list[list] | None) -> sp.Matrix | None:
+        def mat(key: str, rows: list[list[Any]] | None) -> sp.Matrix | None:
             if rows is None:
                 return None
             return sp.Matrix([[spec.expr(("plant", key, i, j), v) for j, v in enumerate(r)]

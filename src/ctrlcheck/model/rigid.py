@@ -358,7 +358,8 @@ class PinocchioDynamics:
         """Inertia matrix by the CRBA (Featherstone 2008, sec. 6.2), rotor inertia included."""
         q = np.asarray(q, dtype=float).reshape(-1)
         U = np.array(self.pin.crba(self.model, self.data, q), dtype=float)
-        return np.triu(U) + np.triu(U, 1).T
+        M: Array = np.triu(U) + np.triu(U, 1).T
+        return M
 
     def g(self, q: Any, p: Any = None) -> Array:
         """Gravity vector g(q) = RNEA(q, 0, 0)."""
@@ -392,12 +393,14 @@ class PinocchioDynamics:
         t1 = np.einsum("ikj,i->kj", D, qd)   # Σ_i ∂M_kj/∂q_i q̇_i
         t2 = np.einsum("jki,i->kj", D, qd)   # Σ_i ∂M_ki/∂q_j q̇_i
         t3 = np.einsum("kij,i->kj", D, qd)   # Σ_i ∂M_ij/∂q_k q̇_i
-        return 0.5 * (t1 + t2 - t3)
+        C: Array = 0.5 * (t1 + t2 - t3)
+        return C
 
     def Mdot(self, q: Any, qd: Any, p: Any = None) -> Array:
         """Ṁ = Σ_i ∂M/∂q_i q̇_i."""
         qd = np.asarray(qd, dtype=float).reshape(-1)
-        return np.einsum("ikj,i->kj", self.dM(q), qd)
+        Md: Array = np.einsum("ikj,i->kj", self.dM(q), qd)
+        return Md
 
     def aba(self, q: Any, qd: Any, tau: Any) -> Array:
         """q̈ by the articulated-body algorithm (no friction)."""
@@ -456,7 +459,7 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
     outputs = output_expressions(spec, q)
     sym = SymbolicModel(
         kind=spec.model.plant.kind, coordinates=tuple(coords), independent=tuple(coords),
-        q=q, qd=qd, params=params, M=None, C=None, g=None,  # type: ignore[arg-type]
+        q=q, qd=qd, params=params, M=None, C=None, g=None,
         potential=None, actuators=acts, viscous=sympy_numbers(ex.viscous),
         coulomb=sympy_numbers(ex.coulomb),
         static=tuple(None if not np.isfinite(s) else sp.Float(float(s)) for s in ex.static),

@@ -97,8 +97,8 @@ def junit_xml(records: Sequence[RunRecord], errors: Sequence[dict[str, str]] = (
         err.text = e["error"] + (f"\n{e['traceback']}" if e.get("traceback") else "")
         total["tests"] += 1
         total["errors"] += 1
-    for k, v in total.items():
-        root.set(k, str(v))
+    for k, n in total.items():
+        root.set(k, str(n))
     _escape_control(root)
     ET.indent(root)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") \

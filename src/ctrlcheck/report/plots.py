@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib import cycler
+from matplotlib import cycler  # type: ignore[attr-defined]  # re-exported, not in the stubs
 
 #: Okabe–Ito: blue, vermillion, bluish green, reddish purple, orange, sky blue, yellow, black.
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442",

@@ -393,7 +393,7 @@ def _model_view(model: Plant, units: Any) -> dict[str, Any]:
 
 
 def _linearization_view(ctx: CheckContext, view: dict[str, Any], units: Any) -> Any:
-    """Return the linearization about ``home`` (into ``view``); returned, or None if it failed."""
+    """Put the linearization about ``home`` into ``view``; return it (None if it failed)."""
     lin = None
     try:
         lin = ctx.linearization("home")

@@ -318,7 +318,7 @@ def as_expr(x: object) -> sp.Expr:
     programmer error (`TypeError`). Used instead of ``sympify``, which would parse text.
     """
     if isinstance(x, sp.Basic):
-        return x  # type: ignore[return-value]
+        return x
     if isinstance(x, bool) or not isinstance(x, numbers.Real):
         raise TypeError(f"expected a sympy expression or a real number, found {type(x).__name__}")
     return sp.Integer(int(x)) if isinstance(x, numbers.Integral) else sp.Float(float(x))

@@ -19,6 +19,11 @@ Ident = Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]*$")]
 Vector3 = Annotated[list[Expr], Field(min_length=3, max_length=3)]
 
 
+def _exprs(*values: Expr) -> list[Expr]:
+    """Return a default list of numbers, typed as the field's list of expressions."""
+    return list(values)
+
+
 class Strict(BaseModel):
     """Base: unknown keys are errors (misspellings must not pass silently)."""
 
@@ -102,17 +107,17 @@ class Motor(Strict):
 class Transform(Strict):
     """A fixed transform: translation ``xyz`` then rotation ``rpy`` (URDF's roll-pitch-yaw)."""
 
-    xyz: Vector3 = Field(default_factory=lambda: [0, 0, 0])
-    rpy: Vector3 = Field(default_factory=lambda: [0, 0, 0])
+    xyz: Vector3 = Field(default_factory=lambda: _exprs(0, 0, 0))
+    rpy: Vector3 = Field(default_factory=lambda: _exprs(0, 0, 0))
 
 
 class Payload(Strict):
     """A rigid tool or payload fixed to the last link (centre of mass in that link's frame)."""
 
     mass: Expr
-    com: Vector3 = Field(default_factory=lambda: [0, 0, 0])
+    com: Vector3 = Field(default_factory=lambda: _exprs(0, 0, 0))
     inertia: Annotated[list[Expr], Field(min_length=6, max_length=6)] = Field(
-        default_factory=lambda: [0, 0, 0, 0, 0, 0]
+        default_factory=lambda: _exprs(0, 0, 0, 0, 0, 0)
     )
 
 
@@ -123,9 +128,9 @@ class Joint(Strict):
     type: Literal["revolute", "prismatic"]
     dh: DH
     mass: Expr
-    com: Vector3 = Field(default_factory=lambda: [0, 0, 0])
+    com: Vector3 = Field(default_factory=lambda: _exprs(0, 0, 0))
     inertia: Annotated[list[Expr], Field(min_length=6, max_length=6)] = Field(
-        default_factory=lambda: [0, 0, 0, 0, 0, 0]
+        default_factory=lambda: _exprs(0, 0, 0, 0, 0, 0)
     )
     friction: Friction | None = None
     limits: Limits | None = None
@@ -142,7 +147,7 @@ class SerialDHPlant(Strict):
     """
 
     kind: Literal["serial_dh"]
-    gravity: Vector3 = Field(default_factory=lambda: [0, 0, -9.81])
+    gravity: Vector3 = Field(default_factory=lambda: _exprs(0, 0, -9.81))
     joints: Annotated[list[Joint], Field(min_length=1)]
     dh_convention: Literal["standard", "modified"] = "standard"
     base: Transform | None = None

@@ -42,7 +42,7 @@ def locate(locations: Locations, path: Path_) -> tuple[int | None, int | None]:
         if p in locations:
             return locations[p]
         p = p[:-1]
-    return locations.get((), (None, None))  # type: ignore[return-value]
+    return locations.get((), (None, None))
 
 
 def line_map(node: yaml.Node, path: Path_, out: dict[Path_, tuple[int, int]],

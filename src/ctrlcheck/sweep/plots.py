@@ -65,7 +65,7 @@ def histograms(res: SweepResult) -> str:
 
 
 def scatter(res: SweepResult) -> str:
-    """Return the two most influential sampled quantities (Spearman ρ with the worst margin)."""
+    """Plot (SVG) the two most influential sampled quantities (Spearman ρ, worst margin)."""
     import matplotlib
 
     names = res.most_influential(2)

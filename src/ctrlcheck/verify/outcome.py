@@ -11,7 +11,7 @@ import platform
 from dataclasses import dataclass, field
 from enum import StrEnum
 from importlib import metadata
-from typing import Any
+from typing import Any, Literal
 
 import ctrlcheck
 from ctrlcheck.spec import Spec
@@ -186,7 +186,7 @@ def apply_entries(spec: Spec, r: CheckResult) -> Outcome:
     for key, e in entries:
         base = ("verify", key)
         if e.min is not None or e.max is not None:
-            sense = ">=" if e.min is not None else "<="
+            sense: Literal["<=", ">="] = ">=" if e.min is not None else "<="
             bound = spec.value(base + (("min",) if e.min is not None else ("max",)),
                                e.min if e.min is not None else e.max)
             details = dict(r.details)

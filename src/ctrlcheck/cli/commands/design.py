@@ -97,7 +97,7 @@ def _poles_arg(text: str) -> list[complex]:
                          f"'-2,-3,-4+1j,-4-1j'; found {text!r}") from None
 
 
-def _spec_weights(spec: Spec, path: tuple, value: Any) -> Any:
+def _spec_weights(spec: Spec, path: tuple[str | int, ...], value: Any) -> Any:
     if value is None:
         return None
     if isinstance(value, list):

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 import sympy as sp
@@ -49,7 +49,7 @@ def _symbolic_table(title: str, rows: list[str], cols: list[str], a: sp.Matrix) 
 
 
 def _show_linear(model: LinearModel, name: str, *, as_json: bool) -> None:
-    """Return a linear spec's model is its matrices."""
+    """Show a linear spec's model: its matrices."""
     if as_json:
         console.print_json({"states": list(model.states), "inputs": list(model.inputs),
                             "A": matrix_list(model.A), "B": matrix_list(model.B),
@@ -217,7 +217,7 @@ def run_check_spec(paths: list[Path], *, as_json: bool, samples: int) -> None:
     files = list(iter_spec_files(paths))
     if not files:
         raise SpecError.single(", ".join(map(str, paths)), (), "no spec files found")
-    report = []
+    report: list[dict[str, Any]] = []
     errors: list[PkgError] = []
     all_outcomes: list[Outcome] = []
     for f in files:
@@ -253,7 +253,7 @@ def run_check_spec(paths: list[Path], *, as_json: bool, samples: int) -> None:
 
 
 def _validate(spec: Spec, plant: Plant | LinearModel) -> None:
-    """Return the semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
+    """Run the semantic validation `ctrlcheck verify` runs (`ctrlcheck.verify.semantics`)."""
     from ctrlcheck.pipeline import discover
     from ctrlcheck.verify.registry import CheckContext
     from ctrlcheck.verify.semantics import validate

@@ -9,6 +9,7 @@ from typing import Annotated, Any
 
 import numpy as np
 import typer
+from numpy.typing import NDArray
 from rich.progress import BarColumn, Progress, TextColumn
 from rich.table import Table
 
@@ -62,8 +63,12 @@ def _list(a: np.ndarray) -> str:
     return "[" + ", ".join(f"{float(v):.6g}" for v in a) + "]"
 
 
-def _rounded(a: np.ndarray | None) -> np.ndarray | None:
-    return None if a is None else np.array([float(f"{v:.6g}") for v in a])
+def _round6(a: np.ndarray) -> NDArray[np.float64]:
+    return np.array([float(f"{v:.6g}") for v in a])
+
+
+def _rounded(a: np.ndarray | None) -> NDArray[np.float64] | None:
+    return None if a is None else _round6(a)
 
 
 def run_bounds(spec_path: Path, *, gap: float, as_json: bool) -> None:
@@ -236,7 +241,7 @@ def run_tune_pid(spec_path: Path, *, controller: str | None, rule: str | None, w
     with console.err.status("tuning ..."):
         d = tune_pid(prob, rule=rule)
     design_prob = replace(prob, b=np.zeros(prob.n))  # the tuner's margins leave friction out
-    d = evaluate_gains(design_prob, _rounded(d.kp), _rounded(d.kv), _rounded(d.ki),
+    d = evaluate_gains(design_prob, _round6(d.kp), _round6(d.kv), _rounded(d.ki),
                        rule=d.rule, coefficients=d.coefficients)
 
     def recheck(des: PIDDesign, cname: str) -> list[CheckResult]:

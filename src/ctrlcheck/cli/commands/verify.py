@@ -215,7 +215,7 @@ def _code(runs: list[SpecRun], *, usage: bool = False) -> int:
 def _write_outputs(records: list[Any], errors: list[dict[str, Any]], *, command: str,
                    json_out: Path | None, junit_out: Path | None, elapsed: float,
                    no_timing: bool = False) -> None:
-    """Return the JSON document and JUnit XML, always written (atomically), whatever failed."""
+    """Write the JSON document and JUnit XML, always (atomically), whatever failed."""
     from ctrlcheck.report.documents import json_document, junit_xml
 
     if json_out is not None:
@@ -313,17 +313,17 @@ class _Log:
                 msg += f"; {res.details['reason']}"
             if "warnings" in res.details:
                 msg += f"; warnings: {res.details['warnings']}"
-            line = f"{what} {res.check_id}: {msg}"
+            text = f"{what} {res.check_id}: {msg}"
             if st != "inconclusive":
-                self.problems.append(f"{rec.spec_path}: {line}")
+                self.problems.append(f"{rec.spec_path}: {text}")
             if not self.quiet:
-                self._err("  " + line)
+                self._err("  " + text)
             self._annotate("warning" if st == "inconclusive" else "error", rec.spec_path,
                            r.lines.get(res.check_id), f"{what} {res.check_id}", msg)
 
     def summary(self, runs: list[SpecRun], unmatched: list[str], *, not_run: int,
                 elapsed: float) -> None:
-        """Return the final list of problems and one summary line."""
+        """Print the final list of problems and one summary line."""
         for p in unmatched:
             self.problems.append(f"--only {p!r} matches no check of any spec")
         if self.problems:

@@ -138,6 +138,13 @@ def verify(path: str | Path, *, only: Iterable[str] | str = ()) -> RunRecord:
     RunRecord
         ``.outcomes`` (each a `CheckResult` with the spec's expectation
         applied), ``.counts()``, ``.exit_code`` and ``.to_dict()``.
+
+
+    Raises
+    ------
+    ctrlcheck.errors.SpecError
+        The spec is malformed, or a ``verify:`` key matches no check of it (checks that
+        merely fail never raise: their verdicts are in the record).
     """
     from ctrlcheck.pipeline import RunOptions, run
 
@@ -163,6 +170,13 @@ def simulate(spec: Spec | str | Path, controller: str | None = None, **options: 
     ctrlcheck.simulate.Trajectory
         Samples ``t``, ``q``, ``qd``, ``u``, metrics; ``.to_pandas()`` gives a
         DataFrame when pandas is installed.
+
+
+    Raises
+    ------
+    ctrlcheck.errors.PkgError
+        A `SpecError` for a malformed spec; the simulate stage's error (an unknown
+        controller, a bad horizon, ...) otherwise.
     """
     from ctrlcheck.simulate import simulate as _simulate
 

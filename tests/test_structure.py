@@ -183,8 +183,8 @@ def _registering_modules() -> set[str]:
             if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
                 for d in node.decorator_list:
                     f = d.func if isinstance(d, ast.Call) else d
-                    if isinstance(f, ast.Name) and f.id == "register" or \
-                            isinstance(f, ast.Attribute) and f.attr == "register":
+                    if (isinstance(f, ast.Name) and f.id == "register") or \
+                            (isinstance(f, ast.Attribute) and f.attr == "register"):
                         out.add(_modname(p))
     return out
 

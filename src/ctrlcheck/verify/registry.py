@@ -1,9 +1,10 @@
-"""Registry of check families: each family registers itself; there is no central list.
+"""Registry of check families: each family module registers its families with `register`.
 
-A family is a function ``(ctx: CheckContext) -> list[CheckResult]`` decorated with
-`register`. `ctrlcheck.pipeline` imports every module of the ``ctrlcheck``
-package once (pkgutil), so a new module that registers a family is picked up
-without editing anything else.
+A family is a function ``(ctx: CheckContext) -> Iterable[CheckResult]`` decorated with
+`register` (it may return a list, or yield its results one by one so that a numerical
+warning is recorded on the check it occurred in). The modules that register families are
+listed in `ctrlcheck.pipeline.FAMILY_MODULES`, imported on demand (`ctrlcheck.pipeline.
+discover`): a new family module must be added there (tests/test_structure.py checks it).
 
 A family runs when it is a *default* family whose ``applies(spec)`` is true,
 or when the spec's ``verify:`` section names one of its check ids. Families

@@ -35,7 +35,8 @@ from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
 from ctrlcheck.verify.result import CheckResult
 from ctrlcheck.verify.semantics import unmatched_keys, validate
 
-__all__ = ["Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations", "discover",
+__all__ = ["FAMILY_MODULES", "Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations",
+           "discover",
            "exit_code_of", "run", "versions"]
 
 #: Every module that registers check families (`ctrlcheck.verify.registry.register`),

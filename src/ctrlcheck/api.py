@@ -104,12 +104,18 @@ def linearize(spec: Spec | str | Path, point: str = "home", *,
     StateSpace
         ``A``, ``B``, ``C``, ``D`` with state and input names;
         ``.to_control()`` gives a python-control ``StateSpace``.
+
+    Raises
+    ------
+    ctrlcheck.errors.LinearizationError
+        ``coordinates`` is not one of the three, or ``point`` is not an equilibrium.
     """
-    from ctrlcheck.errors import UsageError
+    from ctrlcheck.errors import LinearizationError
     from ctrlcheck.linearize import linearize as _linearize
 
     if coordinates not in ("auto", "q", "outputs"):
-        raise UsageError(f"coordinates must be 'auto', 'q' or 'outputs'; found {coordinates!r}")
+        raise LinearizationError(f"coordinates must be 'auto', 'q' or 'outputs'; found "
+                                 f"{coordinates!r}")
     s = _spec(spec)
     ss = _linearize(derive(s), s, point=point)
     if coordinates == "outputs" or (coordinates == "auto" and ss.T is not None):
@@ -132,6 +138,13 @@ def verify(path: str | Path, *, only: Iterable[str] | str = ()) -> RunRecord:
     RunRecord
         ``.outcomes`` (each a `CheckResult` with the spec's expectation
         applied), ``.counts()``, ``.exit_code`` and ``.to_dict()``.
+
+
+    Raises
+    ------
+    ctrlcheck.errors.SpecError
+        The spec is malformed, or a ``verify:`` key matches no check of it (checks that
+        merely fail never raise: their verdicts are in the record).
     """
     from ctrlcheck.pipeline import RunOptions, run
 
@@ -157,6 +170,13 @@ def simulate(spec: Spec | str | Path, controller: str | None = None, **options: 
     ctrlcheck.simulate.Trajectory
         Samples ``t``, ``q``, ``qd``, ``u``, metrics; ``.to_pandas()`` gives a
         DataFrame when pandas is installed.
+
+
+    Raises
+    ------
+    ctrlcheck.errors.PkgError
+        A `SpecError` for a malformed spec; the simulate stage's error (an unknown
+        controller, a bad horizon, ...) otherwise.
     """
     from ctrlcheck.simulate import simulate as _simulate
 

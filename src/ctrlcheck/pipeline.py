@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
-import pkgutil
 import time
 import warnings
 from collections.abc import Callable
@@ -19,40 +18,57 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import ctrlcheck
 from ctrlcheck.errors import LinearizationError, ModelError, PkgError, SolverError, SpecError
 from ctrlcheck.spec import Spec, load_spec
 from ctrlcheck.verify.outcome import (
     Outcome,
     RunRecord,
     Status,
-    _apply_entries,
-    _matches,
-    _prefix_may_match,
+    apply_entries,
     apply_expectations,
     exit_code_of,
+    id_matches,
+    prefix_may_match,
     versions,
 )
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
 from ctrlcheck.verify.result import CheckResult
 from ctrlcheck.verify.semantics import unmatched_keys, validate
 
-__all__ = ["Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations", "discover",
+__all__ = ["FAMILY_MODULES", "Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations",
+           "discover",
            "exit_code_of", "run", "versions"]
 
-_DISCOVERED = False
+#: Every module that registers check families (`ctrlcheck.verify.registry.register`),
+#: imported in this order by `discover`. The run order of the families is their
+#: ``order`` (then name), not this order. A module with ``@register`` must be listed here
+#: (tests/test_structure.py checks it); nothing else is imported to find families.
+FAMILY_MODULES: tuple[str, ...] = (
+    "ctrlcheck.verify.model_checks",     # model      (order 10)
+    "ctrlcheck.verify.controllability",  # linear     (20)
+    "ctrlcheck.verify.closed_loop",      # closed_loop (30)
+    "ctrlcheck.verify.design_checks",    # design     (35)
+    "ctrlcheck.verify.pid_conditions",   # pid        (40)
+    "ctrlcheck.verify.lyapunov",         # lyapunov   (60)
+    "ctrlcheck.verify.roa",              # roa        (70)
+    "ctrlcheck.simulate.checks",         # simulate   (80)
+    "ctrlcheck.simulate.roa_checks",     # roa_simulated (85)
+    "ctrlcheck.sweep.family",            # montecarlo (90)
+    "ctrlcheck.verify.audit",            # audit      (90)
+)
 
 
-def discover() -> None:
-    """Import every module of the package once, so all check families register."""
-    global _DISCOVERED
-    if _DISCOVERED:
-        return
-    for mod in pkgutil.walk_packages(ctrlcheck.__path__, prefix="ctrlcheck."):
-        if mod.name.startswith("ctrlcheck.cli") or mod.name.endswith("__main__"):
-            continue
-        importlib.import_module(mod.name)
-    _DISCOVERED = True
+def discover() -> list[FamilyInfo]:
+    """Import the modules of `FAMILY_MODULES` (once), so their check families register.
+
+    Returns
+    -------
+    list[FamilyInfo]
+        Every registered family, in run order (`ctrlcheck.verify.registry.families`).
+    """
+    for name in FAMILY_MODULES:
+        importlib.import_module(name)
+    return families()
 
 
 @dataclass(frozen=True)
@@ -68,8 +84,8 @@ class RunOptions:
 def _family_wanted(fam: FamilyInfo, spec: Spec, only: tuple[str, ...]) -> bool:
     if not fam.applies(spec):
         return False
-    named = any(any(_prefix_may_match(p, k) for p in fam.prefixes) for k in spec.model.verify)
-    if only and not any(any(_prefix_may_match(p, pat) for p in fam.prefixes) for pat in only):
+    named = any(any(prefix_may_match(p, k) for p in fam.prefixes) for k in spec.model.verify)
+    if only and not any(any(prefix_may_match(p, pat) for p in fam.prefixes) for pat in only):
         return False
     return fam.default or named
 
@@ -91,37 +107,25 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     for f in fams:
         entries_by_family[f.name] = [
             {"key": k, **e.model_dump()} for k, e in spec.model.verify.items()
-            if any(_prefix_may_match(p, k) for p in f.prefixes)]
+            if any(prefix_may_match(p, k) for p in f.prefixes)]
     ctx = CheckContext(spec)
     rec = RunRecord(str(spec_path), spec.sha256, spec.name, versions(), opts.command,
-                    spec=spec, context=ctx)
+                    spec=spec, context=ctx, spec_title=spec.model.title or spec.name)
     produced: list[str] = []
     with warnings.catch_warnings(record=True) as caught:
-        # numerical warnings become part of the results of the family they occur in
+        # numerical warnings become part of the check they occur in (see `_run_family`)
         warnings.simplefilter("always")
+        log = _Warnings(caught)
         validate(ctx, families())  # strict: every semantic problem before computing
-        seen = 0
         for i, f in enumerate(fams):
             if opts.progress:
                 opts.progress(f"{spec.name}: {f.name}", i, len(fams))
             ctx.entries = entries_by_family[f.name]
-            try:
-                results = f.fn(ctx)
-            except SpecError:
-                raise
-            except (LinearizationError, ModelError, SolverError, PkgError) as exc:
-                rec.family_errors[f.name] = str(exc)
-                results = [CheckResult.inconclusive(
-                    f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
-                    equation=f"family {f.name!r} could not run")]
-            if len(caught) > seen:
-                results = _with_warnings(results, caught[seen:])
-                seen = len(caught)
-            for r in results:
+            for r in _run_family(f, ctx, rec, log):
                 produced.append(r.check_id)
-                if opts.only and not any(_matches(r.check_id, p) for p in opts.only):
+                if opts.only and not any(id_matches(r.check_id, p) for p in opts.only):
                     continue
-                rec.outcomes.append(_apply_entries(spec, r))
+                rec.outcomes.append(apply_entries(spec, r))
     unmatched = unmatched_keys(spec, produced,
                                [f for f in fams if f.name not in rec.family_errors])
     if unmatched:
@@ -132,9 +136,76 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     return rec
 
 
+@dataclass
+class _Warnings:
+    """The list `warnings.catch_warnings` records into, and how far it has been attributed."""
+
+    caught: list[warnings.WarningMessage]
+    seen: int = 0
+
+    def new(self) -> list[warnings.WarningMessage]:
+        """Warnings recorded since the last call."""
+        out = self.caught[self.seen:]
+        self.seen = len(self.caught)
+        return out
+
+
+def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
+                log: _Warnings) -> list[CheckResult]:
+    """Run one family; its `PkgError` becomes an ``<family>.error`` result.
+
+    Warnings raised while a result was computed go into that result's ``warnings`` detail.
+    A family that *yields* its results one by one (a generator) gets each warning on the
+    result it yields next, i.e. on the check it occurred in. A family that *returns* a
+    list cannot be split that way: the warnings raised while it ran go on each of its
+    results. (Warnings of the semantic validation before the first family go to that
+    family's first results.)
+
+    Parameters
+    ----------
+    f
+        The family.
+    ctx
+        The shared check context (``ctx.entries`` already set for ``f``).
+    rec
+        The run record; a family error is recorded in its ``family_errors``.
+    log
+        The warnings recorded so far, with what has been attributed.
+
+    Returns
+    -------
+    list[CheckResult]
+        The family's results, with their warnings.
+    """
+    out: list[CheckResult] = []
+    per_check = False
+    try:
+        produced = f.fn(ctx)
+        if isinstance(produced, list | tuple):
+            out = list(produced)
+        else:
+            per_check = True
+            for r in produced:
+                new = log.new()
+                out.append(_with_warnings([r], new)[0] if new else r)
+    except SpecError:
+        raise
+    except (LinearizationError, ModelError, SolverError, PkgError) as exc:
+        rec.family_errors[f.name] = str(exc)
+        err = CheckResult.inconclusive(f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
+                                       equation=f"family {f.name!r} could not run")
+        out = [*out, err] if per_check else [err]
+    rest = log.new()
+    if rest and out:
+        # after the last yield (or a list family): on the last result, or on every result
+        out = out[:-1] + _with_warnings(out[-1:], rest) if per_check else \
+            _with_warnings(out, rest)
+    return out
+
+
 def _with_warnings(results: list[CheckResult],
                    caught: list[warnings.WarningMessage]) -> list[CheckResult]:
-    """Record the warnings a family raised in the details of its results."""
+    """Return the results with the warnings (deduplicated, sorted) in their ``warnings`` detail."""
     text = "; ".join(sorted({f"{w.category.__name__}: {w.message} ({Path(w.filename).name}:"
                              f"{w.lineno})" for w in caught}))
     return [dataclasses.replace(r, details={**r.details, "warnings": text}) for r in results]

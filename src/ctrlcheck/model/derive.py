@@ -17,6 +17,7 @@ as given so that the checks can audit it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import sympy as sp
 
@@ -156,12 +157,12 @@ def _trans(x: sp.Expr, y: sp.Expr, z: sp.Expr) -> sp.Matrix:
 
 
 def dh_transform(theta: sp.Expr, d: sp.Expr, a: sp.Expr, alpha: sp.Expr) -> sp.Matrix:
-    """Standard DH link transform, Pérez Méndez 2022, eqs. (2.2)-(2.3): Rz(θ) Tz(d) Tx(a) Rx(α)."""
+    """Build the DH link transform, Pérez Méndez 2022, eqs. (2.2)-(2.3): Rz(θ) Tz(d) Tx(a) Rx(α)."""
     return _rot_z(theta) * _trans(0, 0, d) * _trans(a, 0, 0) * _rot_x(alpha)
 
 
-def _friction(spec: Spec, fr: Friction | None, path: tuple) -> tuple[sp.Expr, sp.Expr,
-                                                                     sp.Expr | None]:
+def _friction(spec: Spec, fr: Friction | None, path: tuple[str | int, ...]
+              ) -> tuple[sp.Expr, sp.Expr, sp.Expr | None]:
     if fr is None:
         return sp.Integer(0), sp.Integer(0), None
     static = spec.expr(path + ("static",), fr.static) if fr.static is not None else None
@@ -169,18 +170,35 @@ def _friction(spec: Spec, fr: Friction | None, path: tuple) -> tuple[sp.Expr, sp
             spec.expr(path + ("coulomb",), fr.coulomb), static)
 
 
-def _actuators(spec: Spec, coords: list[str], default_inputs: dict[str, str],
-               all_actuated_by_default: bool) -> tuple[ActuatorInfo, ...]:
-    """Inputs in a stable order: spec input map first, then actuator-only coordinates."""
+def actuator_infos(spec: Spec, coords: list[str], default_inputs: dict[str, str],
+                   all_actuated_by_default: bool) -> tuple[ActuatorInfo, ...]:
+    """Return inputs in a stable order: spec input map first, then actuator-only coordinates.
+
+    Parameters
+    ----------
+    spec
+        The spec (its ``actuators:`` section).
+    coords
+        The plant's coordinates.
+    default_inputs
+        Input names the plant section gives, ``{coordinate: input}``.
+    all_actuated_by_default
+        Without ``actuators:``, every coordinate gets an input ``tau_<coordinate>``.
+
+    Returns
+    -------
+    tuple[ActuatorInfo, ...]
+        One entry per input.
+    """
     acts = spec.model.actuators
     names: dict[str, str] = dict(default_inputs)
     if all_actuated_by_default and not acts:
         names = {c: f"tau_{c}" for c in coords}
-    for c, act in acts.items():
+    for c, declared in acts.items():
         if c not in names:
-            prefix = "v" if isinstance(act, DCMotor) else "tau"
-            names[c] = act.input or f"{prefix}_{c}"
-        elif act.input is not None and act.input != names[c]:
+            prefix = "v" if isinstance(declared, DCMotor) else "tau"
+            names[c] = declared.input or f"{prefix}_{c}"
+        elif declared.input is not None and declared.input != names[c]:
             raise spec.error(("actuators", c, "input"), f"the input of {c} is already named "
                              f"{names[c]!r} in the plant's `inputs:`")
     out = []
@@ -207,7 +225,7 @@ def derive_symbolic(spec: Spec) -> SymbolicModel | SymbolicLinear:
     plant = spec.model.plant
     params = tuple(spec.symbols.values())
     if isinstance(plant, LinearPlant):
-        def mat(key: str, rows: list[list] | None) -> sp.Matrix | None:
+        def mat(key: str, rows: list[list[Any]] | None) -> sp.Matrix | None:
             if rows is None:
                 return None
             return sp.Matrix([[spec.expr(("plant", key, i, j), v) for j, v in enumerate(r)]
@@ -226,7 +244,21 @@ def derive_symbolic(spec: Spec) -> SymbolicModel | SymbolicLinear:
     return _derive_matrices(spec, plant, params)
 
 
-def _outputs(spec: Spec, q: tuple[sp.Symbol, ...]) -> dict[str, sp.Expr]:
+def output_expressions(spec: Spec, q: tuple[sp.Symbol, ...]) -> dict[str, sp.Expr]:
+    """Return the spec's ``outputs:`` as sympy expressions of the coordinates.
+
+    Parameters
+    ----------
+    spec
+        The spec.
+    q
+        The coordinate symbols.
+
+    Returns
+    -------
+    dict[str, sympy.Expr]
+        ``{output name: expression}`` in spec order.
+    """
     names = {str(s): s for s in q}
     return {k: spec.expr(("outputs", k), v, names) for k, v in spec.model.outputs.items()}
 
@@ -288,7 +320,7 @@ def _derive_serial(spec: Spec, plant: SerialDHPlant, params: tuple[sp.Symbol, ..
     U = _tidy(U)
     g = sp.Matrix([_tidy(sp.diff(U, qi)) for qi in q])
     C = _tidy_matrix(christoffel(M, q, qd))
-    acts = _actuators(spec, coords, {}, all_actuated_by_default=True)
+    acts = actuator_infos(spec, coords, {}, all_actuated_by_default=True)
     # joint limits double as effort limits for torque inputs
     acts = tuple(
         ActuatorInfo(a.name, a.coordinate, a.kind, a.gain, a.inertia,
@@ -300,7 +332,7 @@ def _derive_serial(spec: Spec, plant: SerialDHPlant, params: tuple[sp.Symbol, ..
         params=params, M=M, C=C, g=g, potential=U, actuators=acts,
         viscous=tuple(f[0] for f in friction), coulomb=tuple(f[1] for f in friction),
         static=tuple(f[2] for f in friction), position_limits=tuple(plimits),
-        joint_types=tuple(j.type for j in plant.joints), outputs=_outputs(spec, q),
+        joint_types=tuple(j.type for j in plant.joints), outputs=output_expressions(spec, q),
     )
 
 
@@ -355,7 +387,7 @@ def _derive_lagrangian(spec: Spec, plant: LagrangianPlant, params: tuple[sp.Symb
     constraints = tuple(spec.expr(("plant", "constraints", i), c, pos)
                         for i, c in enumerate(plant.constraints))
     home = tuple(spec.expr(("plant", "home", c), (plant.home or {}).get(c, 0)) for c in coords)
-    acts = _with_limits(spec, plant, _actuators(spec, coords, dict(plant.inputs), False))
+    acts = _with_limits(spec, plant, actuator_infos(spec, coords, dict(plant.inputs), False))
     fr = _coordinate_friction(spec, plant, coords)
     indep = tuple(plant.independent) if plant.independent is not None else tuple(coords)
     return SymbolicModel(
@@ -364,7 +396,7 @@ def _derive_lagrangian(spec: Spec, plant: LagrangianPlant, params: tuple[sp.Symb
         viscous=tuple(f[0] for f in fr), coulomb=tuple(f[1] for f in fr),
         static=tuple(f[2] for f in fr), constraints=constraints, home=home,
         position_limits=tuple(_coord_limits(spec, plant, coords)),
-        joint_types=tuple("revolute" for _ in coords), outputs=_outputs(spec, q),
+        joint_types=tuple("revolute" for _ in coords), outputs=output_expressions(spec, q),
     )
 
 
@@ -405,7 +437,7 @@ def _derive_matrices(spec: Spec, plant: MatricesPlant, params: tuple[sp.Symbol, 
         g = sp.Matrix([sp.diff(U, qi) for qi in q])
     else:
         g = sp.zeros(n, 1)
-    acts = _with_limits(spec, plant, _actuators(spec, coords, dict(plant.inputs), False))
+    acts = _with_limits(spec, plant, actuator_infos(spec, coords, dict(plant.inputs), False))
     fr = _coordinate_friction(spec, plant, coords)
     return SymbolicModel(
         kind="matrices", coordinates=tuple(coords), independent=tuple(coords), q=q, qd=qd,
@@ -413,5 +445,5 @@ def _derive_matrices(spec: Spec, plant: MatricesPlant, params: tuple[sp.Symbol, 
         viscous=tuple(f[0] for f in fr), coulomb=tuple(f[1] for f in fr),
         static=tuple(f[2] for f in fr), C_is_christoffel=not given_C,
         position_limits=tuple(_coord_limits(spec, plant, coords)),
-        joint_types=tuple("revolute" for _ in coords), outputs=_outputs(spec, q),
+        joint_types=tuple("revolute" for _ in coords), outputs=output_expressions(spec, q),
     )

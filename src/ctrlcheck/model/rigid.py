@@ -146,7 +146,7 @@ class ChainExtras:
 
 def dh_chain(spec: Spec, plant: SerialDHPlant, values: Mapping[str, float]
              ) -> tuple[ChainData, ChainExtras]:
-    """A `ChainData` of DH rows (standard or modified) at the base-parameter ``values``."""
+    """Return a `ChainData` of DH rows (standard or modified) at the base-parameter ``values``."""
     num = _Num(spec, values)
     n = len(plant.joints)
     modified = plant.dh_convention == "modified"
@@ -246,7 +246,7 @@ class _FrictionTable:
 
 def urdf_chain(spec: Spec, plant: UrdfPlant, values: Mapping[str, float]
                ) -> tuple[ChainData, ChainExtras]:
-    """A `ChainData` of the spec's URDF: reduced to ``joints:``, with base, tool, overrides."""
+    """Read the spec's URDF as a `ChainData`, reduced to ``joints:``, with base, tool, overrides."""
     import pinocchio as pin
 
     from ctrlcheck.spec.urdf import build_pinocchio
@@ -306,7 +306,7 @@ def urdf_chain(spec: Spec, plant: UrdfPlant, values: Mapping[str, float]
 
 
 def chain_of(spec: Spec, values: Mapping[str, float]) -> tuple[ChainData, ChainExtras]:
-    """The chain of a ``serial_dh`` or ``urdf`` spec at the base-parameter ``values``."""
+    """Return the chain of a ``serial_dh`` or ``urdf`` spec at the base-parameter ``values``."""
     plant = spec.model.plant
     if isinstance(plant, UrdfPlant):
         return urdf_chain(spec, plant, values)
@@ -315,7 +315,7 @@ def chain_of(spec: Spec, values: Mapping[str, float]) -> tuple[ChainData, ChainE
 
 
 def uses_chain(spec: Spec) -> bool:
-    """True when the spec's plant is evaluated by this backend (see `SerialDHPlant`)."""
+    """Return True when the spec's plant is evaluated by this backend (see `SerialDHPlant`)."""
     plant = spec.model.plant
     if isinstance(plant, UrdfPlant):
         return True
@@ -358,7 +358,8 @@ class PinocchioDynamics:
         """Inertia matrix by the CRBA (Featherstone 2008, sec. 6.2), rotor inertia included."""
         q = np.asarray(q, dtype=float).reshape(-1)
         U = np.array(self.pin.crba(self.model, self.data, q), dtype=float)
-        return np.triu(U) + np.triu(U, 1).T
+        M: Array = np.triu(U) + np.triu(U, 1).T
+        return M
 
     def g(self, q: Any, p: Any = None) -> Array:
         """Gravity vector g(q) = RNEA(q, 0, 0)."""
@@ -392,12 +393,14 @@ class PinocchioDynamics:
         t1 = np.einsum("ikj,i->kj", D, qd)   # Σ_i ∂M_kj/∂q_i q̇_i
         t2 = np.einsum("jki,i->kj", D, qd)   # Σ_i ∂M_ki/∂q_j q̇_i
         t3 = np.einsum("kij,i->kj", D, qd)   # Σ_i ∂M_ij/∂q_k q̇_i
-        return 0.5 * (t1 + t2 - t3)
+        C: Array = 0.5 * (t1 + t2 - t3)
+        return C
 
     def Mdot(self, q: Any, qd: Any, p: Any = None) -> Array:
         """Ṁ = Σ_i ∂M/∂q_i q̇_i."""
         qd = np.asarray(qd, dtype=float).reshape(-1)
-        return np.einsum("ikj,i->kj", self.dM(q), qd)
+        Md: Array = np.einsum("ikj,i->kj", self.dM(q), qd)
+        return Md
 
     def aba(self, q: Any, qd: Any, tau: Any) -> Array:
         """q̈ by the articulated-body algorithm (no friction)."""
@@ -407,11 +410,11 @@ class PinocchioDynamics:
 
 def compiled_for_chain(chain: ChainData, consts: Callable[..., Any], home: Callable[..., Any],
                        h: Callable[..., Any] | None, dh: Callable[..., Any] | None) -> Any:
-    """A `_Compiled` whose model callables are Pinocchio's (see `PinocchioDynamics`)."""
-    from ctrlcheck.model.plant import _Compiled
+    """Return a `CompiledModel` whose model callables are Pinocchio's (see `PinocchioDynamics`)."""
+    from ctrlcheck.model.plant import CompiledModel
 
     dyn = PinocchioDynamics(chain)
-    return _Compiled(M=dyn.M, C=dyn.C, g=dyn.g, dg=dyn.dg, U=None, gamma=None, D=None, dD=None,
+    return CompiledModel(M=dyn.M, C=dyn.C, g=dyn.g, dg=dyn.dg, U=None, gamma=None, D=None, dD=None,
                      consts=consts, home=home, h=h, dh=dh, Mdot=dyn.Mdot, gradU=None,
                      C_christoffel=dyn.C)
 
@@ -424,13 +427,18 @@ def sympy_numbers(values: Array) -> tuple[sp.Expr, ...]:
 # ==== the Plant ============================================================================
 
 def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
-    """The `Plant` of a chain spec at ``values`` (default: nominal), evaluated by Pinocchio.
+    """Return the `Plant` of a chain spec at ``values`` (default: nominal), evaluated by Pinocchio.
 
     ``plant.symbolic`` is a facade without M, C, g (``None``): it carries the
     coordinates, inputs, friction and limits only. ``plant.chain`` is the `ChainData`.
     """
-    from ctrlcheck.model.derive import ActuatorInfo, SymbolicModel, _actuators, _outputs
-    from ctrlcheck.model.plant import Plant, _compile
+    from ctrlcheck.model.derive import (
+        ActuatorInfo,
+        SymbolicModel,
+        actuator_infos,
+        output_expressions,
+    )
+    from ctrlcheck.model.plant import Plant, lambdify_numpy
     from ctrlcheck.spec import dot
 
     vals = dict(spec.nominal) if values is None else dict(values)
@@ -439,7 +447,7 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
     q = tuple(sp.Symbol(c, real=True) for c in coords)
     qd = tuple(sp.Symbol(dot(c), real=True) for c in coords)
     params = tuple(spec.symbols.values())
-    acts = _actuators(spec, coords, {}, all_actuated_by_default=True)
+    acts = actuator_infos(spec, coords, {}, all_actuated_by_default=True)
     eff = dict(zip(coords, ex.effort, strict=True))
     acts = tuple(ActuatorInfo(a.name, a.coordinate, a.kind, a.gain, a.inertia,
                               a.limit if a.limit is not None else
@@ -448,26 +456,26 @@ def chain_plant(spec: Spec, values: Mapping[str, float] | None = None) -> Any:
                  for a in acts)
     plimits = tuple((sp.Float(float(lo)), sp.Float(float(hi))) if np.isfinite(lo) else None
                     for lo, hi in ex.position)
-    outputs = _outputs(spec, q)
+    outputs = output_expressions(spec, q)
     sym = SymbolicModel(
         kind=spec.model.plant.kind, coordinates=tuple(coords), independent=tuple(coords),
-        q=q, qd=qd, params=params, M=None, C=None, g=None,  # type: ignore[arg-type]
+        q=q, qd=qd, params=params, M=None, C=None, g=None,
         potential=None, actuators=acts, viscous=sympy_numbers(ex.viscous),
         coulomb=sympy_numbers(ex.coulomb),
         static=tuple(None if not np.isfinite(s) else sp.Float(float(s)) for s in ex.static),
         position_limits=plimits, joint_types=chain.kinds, outputs=outputs)
     nan = sp.nan
     P = list(params)
-    consts = _compile([P], [
+    consts = lambdify_numpy([P], [
         [a.gain for a in acts], [a.inertia for a in acts],
         [a.limit if a.limit is not None else nan for a in acts],
         list(sym.viscous), list(sym.coulomb), [s if s is not None else nan for s in sym.static]])
-    home = _compile([P], [sp.Integer(0)] * len(coords))
+    home = lambdify_numpy([P], [sp.Integer(0)] * len(coords))
     h = dh = None
     if outputs:
         hm = sp.Matrix(list(outputs.values()))
-        h = _compile([list(q), P], hm)
-        dh = _compile([list(q), P], hm.jacobian(sp.Matrix(q)))
+        h = lambdify_numpy([list(q), P], hm)
+        dh = lambdify_numpy([list(q), P], hm.jacobian(sp.Matrix(q)))
     fn = compiled_for_chain(chain, consts, home, h, dh)
     plant = Plant.from_symbolic(spec.name, sym, {**spec.nominal, **vals}, compiled=fn)
 

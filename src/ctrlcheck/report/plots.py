@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib import cycler
+from matplotlib import cycler  # type: ignore[attr-defined]  # re-exported, not in the stubs
 
 #: Okabe–Ito: blue, vermillion, bluish green, reddish purple, orange, sky blue, yellow, black.
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442",
@@ -204,7 +204,7 @@ def ellipse(P: Sequence[Sequence[float]], *, labels: tuple[str, str], title: str
 
 
 def roa_slice(sim: dict[str, Any], *, title: str) -> str:
-    """A 2-D slice of a certified region of attraction with the simulated starts.
+    """Return a 2-D slice of a certified region of attraction with the simulated starts.
 
     ``sim`` is the artifact of ``roa.<c>.simulated``: the slice's state names,
     ``P_slice`` (the slice of P/ρ, so the certified set is {xᵀP_slice x ≤ 1}),

@@ -16,9 +16,10 @@ samples would decide). Without ``samples`` the sweep draws 1000.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from typing import Any
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SimulationError, SweepError, UsageError
 from ctrlcheck.spec import Spec
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
@@ -49,11 +50,14 @@ def _controllers(ctx: CheckContext, key: str) -> list[str]:
 
 
 @register("montecarlo", default=False, applies=_applies, order=90)
-def montecarlo_family(ctx: CheckContext) -> list[CheckResult]:
-    """Monte Carlo success rate of a controller over the spec's uncertainty (Wilson bound)."""
+def montecarlo_family(ctx: CheckContext) -> Iterator[CheckResult]:
+    """Monte Carlo success rate of a controller over the spec's uncertainty (Wilson bound).
+
+    Yields each controller's result as soon as its sweep is done, so that a numerical
+    warning of a sweep is recorded on that controller's check (`ctrlcheck.pipeline`).
+    """
     from ctrlcheck.sweep import run_sweep
 
-    out: list[CheckResult] = []
     seen: set[str] = set()
     for e in ctx.entries:
         key = e.get("key", "")
@@ -73,12 +77,12 @@ def montecarlo_family(ctx: CheckContext) -> list[CheckResult]:
             try:
                 res = run_sweep(ctx.spec, ctx.model, name, samples=int(samples),
                                 seed=int(seed), scheduler="threads")
-            except UsageError as exc:
-                out.append(CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION))
+            # UsageError: what ctrlcheck.simulate raised before it had SimulationError
+            except (SweepError, SimulationError, UsageError) as exc:
+                yield CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION)
                 continue
-            out.append(_result(cid, res.summary(), bound))
             ctx.artifacts.setdefault("figures", []).extend(_figures(res, name))
-    return out
+            yield _result(cid, res.summary(), bound)
 
 
 def _result(cid: str, s: dict[str, Any], bound: float | None) -> CheckResult:
@@ -89,7 +93,7 @@ def _result(cid: str, s: dict[str, Any], bound: float | None) -> CheckResult:
                "worst_sample": s["worst"][0]["sample"] if s["worst"] else -1,
                "worst_check": s["worst"][0]["check_id"] if s["worst"] else "",
                # the measured value is a confidence bound: missing the threshold with it
-               # does not show the true rate misses it (see outcome._apply_entries)
+               # does not show the true rate misses it (see outcome.apply_entries)
                "recheck": "FAIL only if the whole Wilson interval lies below the bound"}
     b = DEFAULT_MIN if bound is None else bound
     r = CheckResult.from_bound(cid, measured=lo, bound=b, sense=">=", equation=EQUATION,

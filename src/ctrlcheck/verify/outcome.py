@@ -11,7 +11,7 @@ import platform
 from dataclasses import dataclass, field
 from enum import StrEnum
 from importlib import metadata
-from typing import Any
+from typing import Any, Literal
 
 import ctrlcheck
 from ctrlcheck.spec import Spec
@@ -61,7 +61,11 @@ class Outcome:
 
 @dataclass
 class RunRecord:
-    """Everything one run of one spec produced."""
+    """Everything one run of one spec produced.
+
+    ``spec`` and ``context`` are None in records that crossed a process boundary
+    (``verify --jobs N``); everything a report index needs is in the other fields.
+    """
 
     spec_path: str
     spec_sha256: str
@@ -73,6 +77,8 @@ class RunRecord:
     spec: Spec | None = None
     context: CheckContext | None = None
     family_errors: dict[str, str] = field(default_factory=dict)
+    #: the spec's ``title:`` (else its name); kept when ``spec`` is dropped to cross processes
+    spec_title: str = ""
 
     @property
     def exit_code(self) -> int:
@@ -80,7 +86,7 @@ class RunRecord:
         return exit_code_of(self.outcomes)
 
     def counts(self) -> dict[str, int]:
-        """Number of outcomes per status."""
+        """Return the number of outcomes per status."""
         out = {s.value: 0 for s in Status}
         for o in self.outcomes:
             out[o.status.value] += 1
@@ -105,21 +111,48 @@ def versions() -> dict[str, str]:
     return out
 
 
-def _matches(check_id: str, pattern: str) -> bool:
+def id_matches(check_id: str, pattern: str) -> bool:
+    """Tell whether ``check_id`` matches a ``verify:`` key or ``--only`` pattern.
+
+    Parameters
+    ----------
+    check_id
+        A dotted check id, e.g. ``closed_loop.lqr.stable``.
+    pattern
+        A glob (``closed_loop.*``), a full id or an id prefix (``closed_loop.lqr``).
+
+    Returns
+    -------
+    bool
+        True when the glob matches, the id is the pattern or starts with ``pattern.``.
+    """
     return fnmatch.fnmatchcase(check_id, pattern) or check_id == pattern or \
         check_id.startswith(pattern.rstrip("*").rstrip(".") + ".")
 
 
-def _prefix_may_match(prefix: str, pattern: str) -> bool:
-    """Could a check id starting with ``prefix`` match ``pattern``?"""
+def prefix_may_match(prefix: str, pattern: str) -> bool:
+    """Tell whether a check id starting with ``prefix`` (``closed_loop.``) may match ``pattern``.
+
+    Parameters
+    ----------
+    prefix
+        A family's check-id prefix, ending in a dot.
+    pattern
+        A ``verify:`` key or ``--only`` pattern.
+
+    Returns
+    -------
+    bool
+        True when the pattern's first component may match the prefix's family name.
+    """
     head = prefix.rstrip(".")
     first = pattern.split(".")[0]
     return fnmatch.fnmatchcase(head, first) or pattern.startswith(prefix) or pattern == head
 
 
 def apply_expectations(spec: Spec, results: list[CheckResult]) -> list[Outcome]:
-    """The spec's ``verify:`` thresholds and expectations applied to results."""
-    return [_apply_entries(spec, r) for r in results]
+    """Return the spec's ``verify:`` thresholds and expectations applied to results."""
+    return [apply_entries(spec, r) for r in results]
 
 
 def exit_code_of(outcomes: list[Outcome]) -> int:
@@ -132,13 +165,28 @@ def exit_code_of(outcomes: list[Outcome]) -> int:
     return 0
 
 
-def _apply_entries(spec: Spec, r: CheckResult) -> Outcome:
-    entries = [(k, e) for k, e in spec.model.verify.items() if _matches(r.check_id, k)]
+def apply_entries(spec: Spec, r: CheckResult) -> Outcome:
+    """Apply the spec's ``verify:`` entries that match ``r`` (threshold, expectation, note).
+
+    Parameters
+    ----------
+    spec
+        The spec whose ``verify:`` section is applied.
+    r
+        One check result, as its family computed it.
+
+    Returns
+    -------
+    Outcome
+        The result (re-judged against a spec threshold when an entry gives one) with
+        its expected and actual status.
+    """
+    entries = [(k, e) for k, e in spec.model.verify.items() if id_matches(r.check_id, k)]
     expect, note = "pass", None
     for key, e in entries:
         base = ("verify", key)
         if e.min is not None or e.max is not None:
-            sense = ">=" if e.min is not None else "<="
+            sense: Literal["<=", ">="] = ">=" if e.min is not None else "<="
             bound = spec.value(base + (("min",) if e.min is not None else ("max",)),
                                e.min if e.min is not None else e.max)
             details = dict(r.details)

@@ -34,39 +34,56 @@ class Format(StrEnum):
     GITHUB = "github"
 
 
+PathsArg = Annotated[list[Path], typer.Argument(help="Spec files or folders of specs.")]
+JsonOutOpt = Annotated[Path | None, typer.Option(
+    "--json", help="Write the JSON document here ('-' for stdout).")]
+JunitOpt = Annotated[Path | None, typer.Option("--junit", help="Write JUnit XML here.")]
+ReportOpt = Annotated[Path | None, typer.Option(
+    "--report", help="Also write an HTML and Markdown report per spec here.")]
+OnlyOpt = Annotated[list[str] | None, typer.Option(
+    "--only", help="Run only checks whose id matches this glob (repeatable), "
+    "e.g. 'model.*' or 'closed_loop.lqr.*'; a pattern matching no check is an "
+    "error (exit 2).")]
+JobsOpt = Annotated[int | None, typer.Option(
+    "--jobs", "-j", min=1, help="Specs run in this many processes (default: the "
+    "number of cores); output order stays the input order.")]
+VerboseOpt = Annotated[bool, typer.Option(
+    "--verbose", "-v", help="Print the full table of every spec.")]
+QuietOpt = Annotated[bool, typer.Option(
+    "--quiet", "-q", help="Print only the final list of problems and the summary.")]
+ExitfirstOpt = Annotated[bool, typer.Option(
+    "--exitfirst", "-x", help="Stop after the first spec that fails the run.")]
+FormatOpt = Annotated[Format, typer.Option(
+    "--format", help="'github': also emit GitHub Actions annotations at the spec line "
+    "of each problem.")]
+NoTimingOpt = Annotated[bool, typer.Option(
+    "--no-timing", help="Leave the wall-time `timing` blocks out of the JSON document, "
+    "so that the same specs give a byte-identical file (make demo uses it).")]
+
+
 def register(app: typer.Typer) -> None:
-    """Add ``verify``."""
+    """Add ``verify``.
+
+    Parameters
+    ----------
+    app
+        The root typer application.
+    """
 
     @app.command("verify")
     @handles_errors
     def verify_command(
-        paths: Annotated[list[Path], typer.Argument(help="Spec files or folders of specs.")],
-        json_out: Annotated[Path | None, typer.Option(
-            "--json", help="Write the JSON document here ('-' for stdout).")] = None,
-        junit_out: Annotated[Path | None, typer.Option(
-            "--junit", help="Write JUnit XML here.")] = None,
-        report_dir: Annotated[Path | None, typer.Option(
-            "--report", help="Also write an HTML and Markdown report per spec here.")] = None,
-        only: Annotated[list[str] | None, typer.Option(
-            "--only", help="Run only checks whose id matches this glob (repeatable), "
-            "e.g. 'model.*' or 'closed_loop.lqr.*'; a pattern matching no check is an "
-            "error (exit 2).")] = None,
-        jobs: Annotated[int | None, typer.Option(
-            "--jobs", "-j", min=1, help="Specs run in this many processes (default: the "
-            "number of cores); output order stays the input order.")] = None,
-        verbose: Annotated[bool, typer.Option(
-            "--verbose", "-v", help="Print the full table of every spec.")] = False,
-        quiet: Annotated[bool, typer.Option(
-            "--quiet", "-q", help="Print only the final list of problems and the summary.")
-        ] = False,
-        exitfirst: Annotated[bool, typer.Option(
-            "--exitfirst", "-x", help="Stop after the first spec that fails the run.")] = False,
-        fmt: Annotated[Format, typer.Option(
-            "--format", help="'github': also emit GitHub Actions annotations at the spec line "
-            "of each problem.")] = Format.TEXT,
-        no_timing: Annotated[bool, typer.Option(
-            "--no-timing", help="Leave the wall-time `timing` blocks out of the JSON document, "
-            "so that the same specs give a byte-identical file (make demo uses it).")] = False,
+        paths: PathsArg,
+        json_out: JsonOutOpt = None,
+        junit_out: JunitOpt = None,
+        report_dir: ReportOpt = None,
+        only: OnlyOpt = None,
+        jobs: JobsOpt = None,
+        verbose: VerboseOpt = False,
+        quiet: QuietOpt = False,
+        exitfirst: ExitfirstOpt = False,
+        fmt: FormatOpt = Format.TEXT,
+        no_timing: NoTimingOpt = False,
     ) -> None:
         """Run every check each spec declares (and the default checks of its kind)."""
         t0 = time.perf_counter()
@@ -126,13 +143,11 @@ def _matches_any(check_id: str, pattern: str) -> bool:
 
 
 def _check_patterns(patterns: tuple[str, ...]) -> None:
-    """An ``--only`` pattern no check family can produce is a usage error (before running)."""
+    """Reject (before running) an ``--only`` pattern that no check family can produce."""
     from ctrlcheck.pipeline import discover
-    from ctrlcheck.verify.registry import families
     from ctrlcheck.verify.semantics import key_families
 
-    discover()
-    fams = families()
+    fams = discover()
     bad = [p for p in patterns if not key_families(p, fams)]
     if bad:
         raise UsageError(f"--only {printable(bad[0])!r} matches no check: check ids start "
@@ -200,7 +215,7 @@ def _code(runs: list[SpecRun], *, usage: bool = False) -> int:
 def _write_outputs(records: list[Any], errors: list[dict[str, Any]], *, command: str,
                    json_out: Path | None, junit_out: Path | None, elapsed: float,
                    no_timing: bool = False) -> None:
-    """The JSON document and JUnit XML, always written (atomically), whatever failed."""
+    """Write the JSON document and JUnit XML, always (atomically), whatever failed."""
     from ctrlcheck.report.documents import json_document, junit_xml
 
     if json_out is not None:
@@ -298,17 +313,17 @@ class _Log:
                 msg += f"; {res.details['reason']}"
             if "warnings" in res.details:
                 msg += f"; warnings: {res.details['warnings']}"
-            line = f"{what} {res.check_id}: {msg}"
+            text = f"{what} {res.check_id}: {msg}"
             if st != "inconclusive":
-                self.problems.append(f"{rec.spec_path}: {line}")
+                self.problems.append(f"{rec.spec_path}: {text}")
             if not self.quiet:
-                self._err("  " + line)
+                self._err("  " + text)
             self._annotate("warning" if st == "inconclusive" else "error", rec.spec_path,
                            r.lines.get(res.check_id), f"{what} {res.check_id}", msg)
 
     def summary(self, runs: list[SpecRun], unmatched: list[str], *, not_run: int,
                 elapsed: float) -> None:
-        """The final list of problems and one summary line."""
+        """Print the final list of problems and one summary line."""
         for p in unmatched:
             self.problems.append(f"--only {p!r} matches no check of any spec")
         if self.problems:

@@ -31,6 +31,7 @@ from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
 from ctrlcheck.spec.expr import as_expr
+from ctrlcheck.verify.rounded import RoundedBoxes
 
 Array = NDArray[np.float64]
 _INF = math.inf
@@ -184,10 +185,41 @@ class Program:
         return self._exec(env, self._fconsts)
 
     def arb(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
-        """Evaluate with ``arb`` balls (rigorous)."""
+        """Evaluate with ``arb`` balls (rigorous).
+
+        Parameters
+        ----------
+        env
+            A ball (or a float, taken exactly) per free symbol.
+
+        Returns
+        -------
+        list
+            One ball per expression.
+        """
         if self._aconsts is None:
             self._aconsts = [_arb_const(c) for c in self._consts]
         return self._exec(env, self._aconsts)
+
+    def rounded(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
+        """Evaluate with `RoundedBoxes` (rigorous, vectorized over a batch of boxes).
+
+        Constants that are not floats (π, 1/3) enter as their arb enclosures.
+
+        Parameters
+        ----------
+        env
+            A `RoundedBoxes` (or a float, taken exactly) per free symbol.
+
+        Returns
+        -------
+        list
+            One `RoundedBoxes` (or a constant) per expression.
+        """
+        if self._rconsts is None:
+            self._rconsts = [RoundedBoxes(float(c)) if c.is_Float or c.is_Integer else
+                             RoundedBoxes.of_arb(_arb_const(c)) for c in self._consts]
+        return self._exec(env, self._rconsts)
 
     # a flat instruction list: walking sympy trees (hashing every node) cost ~15 µs a node
     def _compile(self) -> None:
@@ -240,6 +272,7 @@ class Program:
         self._consts = consts
         self._fconsts = [float(c) for c in consts]
         self._aconsts: list[Any] | None = None
+        self._rconsts: list[Any] | None = None
 
     def _exec(self, env: Mapping[sp.Symbol, Any], consts: list[Any]) -> list[Any]:
         v: list[Any] = [None] * self._nslots
@@ -272,13 +305,13 @@ _ADD, _MUL, _POW, _SIN, _COS, _CONST, _INPUT = range(7)
 
 
 def _sin(x: Any) -> Any:
-    if isinstance(x, FloatBoxes | arb):
+    if isinstance(x, FloatBoxes | RoundedBoxes | arb):
         return x.sin()
     return np.sin(x)
 
 
 def _cos(x: Any) -> Any:
-    if isinstance(x, FloatBoxes | arb):
+    if isinstance(x, FloatBoxes | RoundedBoxes | arb):
         return x.cos()
     return np.cos(x)
 
@@ -286,7 +319,7 @@ def _cos(x: Any) -> Any:
 def _pow(b: Any, ex: sp.Expr, const: Callable[[sp.Expr], Any]) -> Any:
     if ex.is_Integer:
         n = int(ex)
-        if isinstance(b, FloatBoxes):
+        if isinstance(b, FloatBoxes | RoundedBoxes):
             return b.pow_int(n)
         if isinstance(b, arb):
             if n >= 0:
@@ -294,41 +327,11 @@ def _pow(b: Any, ex: sp.Expr, const: Callable[[sp.Expr], Any]) -> Any:
             return 1 / (b ** (-n))
         return b**n
     if ex == sp.Rational(1, 2):
-        return b.sqrt() if isinstance(b, FloatBoxes | arb) else np.sqrt(b)
+        return b.sqrt() if isinstance(b, FloatBoxes | RoundedBoxes | arb) else np.sqrt(b)
     if ex == sp.Rational(-1, 2):
-        r = b.sqrt() if isinstance(b, FloatBoxes | arb) else np.sqrt(b)
+        r = b.sqrt() if isinstance(b, FloatBoxes | RoundedBoxes | arb) else np.sqrt(b)
         return 1 / r
     raise ModelError(f"interval evaluation: unsupported power with exponent {ex}")
-
-
-def _walk(e: sp.Expr, memo: dict[Any, Any], const: Callable[[sp.Expr], Any]) -> Any:
-    if e in memo:
-        return memo[e]
-    if e.is_Number or e is sp.pi or e is sp.E:
-        r = const(e)
-    elif isinstance(e, sp.Symbol):
-        raise ModelError(f"interval evaluation: no value for the symbol {e}")
-    elif isinstance(e, sp.Add):
-        args = [_walk(a, memo, const) for a in e.args]
-        r = args[0]
-        for a in args[1:]:
-            r = r + a
-    elif isinstance(e, sp.Mul):
-        args = [_walk(a, memo, const) for a in e.args]
-        r = args[0]
-        for a in args[1:]:
-            r = r * a
-    elif isinstance(e, sp.Pow):
-        r = _pow(_walk(e.base, memo, const), e.exp, const)
-    elif isinstance(e, sp.sin):
-        r = _sin(_walk(e.args[0], memo, const))
-    elif isinstance(e, sp.cos):
-        r = _cos(_walk(e.args[0], memo, const))
-    else:
-        raise ModelError(f"interval evaluation: unsupported operation {type(e).__name__} "
-                         f"in {e}")
-    memo[e] = r
-    return r
 
 
 # ==== rigorous helpers on arb ===========================================================

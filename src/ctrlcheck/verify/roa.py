@@ -49,7 +49,8 @@ from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
 from ctrlcheck.spec.expr import as_expr
-from ctrlcheck.verify import _roa_search as S
+from ctrlcheck.verify import roa_enclosures as E
+from ctrlcheck.verify import roa_search as S
 from ctrlcheck.verify._intervals import arb_description
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
@@ -60,15 +61,25 @@ EQUATION = ("V̇ = ∇V·f < 0 on {0 < V ≤ ρ}, V = (x − x*)ᵀP(x − x*): 
             "attraction (Khalil, Nonlinear Systems, 3rd ed., 2002, Thm 4.1, sec. 8.2)")
 #: Default time budget of one certificate (seconds): search and proof together.
 TIME_BUDGET = 60.0
+
+
+def ARITHMETIC() -> str:  # noqa: N802 (reads as the constant it describes)
+    """Which arithmetic proves the certificate, for its ``arithmetic`` field.
+
+    Returns
+    -------
+    str
+        The description (library versions included).
+    """
+    return ("float64 intervals in numpy, every end rounded outward by one ulp (IEEE 754 "
+            "correct rounding; sin/cos by Taylor with a rigorous error bound, no libm), "
+            "constant matrices and the sublevel-set cover in " + arb_description())
+
+
 #: Default box budget of the search.
 MAX_BOXES = 3_000_000
 #: Requested relative gap between the proved level and the refuted one.
 GAP = 0.02
-#: Share of the time budget the float search may use (the arb proof gets the rest).
-SEARCH_SHARE = 0.4
-#: Measured cost of the arb proof per leaf box (cart-pole, this machine), to pick the
-#: highest closed level whose proof fits the remaining time.
-PROOF_S_PER_BOX = 1.2e-3
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
 
@@ -92,7 +103,7 @@ class RoaLoop:
     states: tuple[str, ...]
     x_star: Array
     A_cl: Array
-    loop: S.LoopExpressions
+    loop: E.LoopExpressions
     units: tuple[str, ...]  # "rad", "m", "rad/s", "m/s", "rad s", "m s"
     box_kind: tuple[str, ...]
     linear: Any = None  # the `ctrlcheck.verify.lyapunov.ClosedLoop` it linearizes to
@@ -236,7 +247,7 @@ def loop_of(ctx: CheckContext, name: str, *, coulomb: str = "refuse") -> RoaLoop
         units = tuple(f"{x} s" for x in unit[:ni]) + tuple(unit) + tuple(f"{x}/s" for x in unit)
         kinds = ("integral",) * ni + tuple(("prismatic" if t == "prismatic" else "revolute")
                                            for t in lin_types) + ("velocity",) * n
-    loop = S.LoopExpressions(e=e, u=u, params=tuple(sym.params), param_values=pvals,
+    loop = E.LoopExpressions(e=e, u=u, params=tuple(sym.params), param_values=pvals,
                              F=tuple(as_expr(f) for f in F),
                              w=tuple(as_expr(x) for x in w), limits=limits)
     return RoaLoop(name, c.kind, states, x_star, np.asarray(cl.A_cl, float), loop, units, kinds,
@@ -392,12 +403,35 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     t0 = time.monotonic()
     P = np.asarray(P, float)
     P = 0.5 * (P + P.T)
-    enc = S.Enclosures(rl.loop)
+    enc = E.Enclosures(rl.loop)
     half = _box(rl, search_box)
-    ar = arb_description()
-    common = dict(controller=rl.name, states=rl.states, units=rl.units, x_star=rl.x_star,
-                  P=P, arithmetic=ar, search_box=half)
-    # the equilibrium and the linearization must be those of the linear certificate
+    common: dict[str, Any] = dict(controller=rl.name, states=rl.states, units=rl.units,
+                                  x_star=rl.x_star, P=P, arithmetic=ARITHMETIC(),
+                                  search_box=half)
+    J0 = _check_linearization(rl, enc)
+    early = _refuted_at_x_star(rl, enc, P, common, t0)
+    if early is not None:
+        return early
+    frame = E.Frame.of(P, J0)
+    rho_max = float(np.min(half**2 / np.diag(np.linalg.inv(P))))
+    res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
+                   time_budget=max(0.5, time_budget - (time.monotonic() - t0)),
+                   wstar=enc.w_at_zero())
+    cex = res.counterexample
+    if cex is not None and not E.confirm_counterexample(enc, P, cex)[0]:
+        cex = None  # not confirmed in arb: keep the bracket from the search only
+    level = res.level_lower if res.level_lower > 0 and \
+        S.covered_cube_ok(frame, res.level_lower, res.cube) else 0.0
+    pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
+             "leaves": len(res.leaves), "leaves_by_method": res.by_tag,
+             "search_closed": res.closed, "gap": gap, "level_search": res.level_lower,
+             "restarts": res.restarts, "levels_tried": res.levels_tried,
+             "frame": "e = T z, TᵀPT ≈ I (boxes in z)"}
+    return _verdict(common, level, res, cex, rho_max, gap, pinfo, time.monotonic() - t0)
+
+
+def _check_linearization(rl: RoaLoop, enc: E.Enclosures) -> Array:
+    """The Jacobian at x*, after checking x* is an equilibrium with the linear A_cl."""
     f0 = enc.f_points(np.zeros((1, len(rl.states))))[0]
     J0 = enc.jacobian_at_zero()
     if np.abs(f0).max() > 1e-8 * max(1.0, float(np.abs(J0).max())):
@@ -406,7 +440,12 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     if np.abs(J0 - rl.A_cl).max() > 1e-6 * max(1.0, float(np.abs(rl.A_cl).max())):
         raise ModelError(f"{rl.name}: the Jacobian of the nonlinear loop differs from the "
                          f"linearized A_cl by {np.abs(J0 - rl.A_cl).max():.3g}")
-    wstar = enc.w_at_zero()
+    return J0
+
+
+def _refuted_at_x_star(rl: RoaLoop, enc: E.Enclosures, P: Array, common: dict[str, Any],
+                       t0: float) -> RoaCertificate | None:
+    """FAIL for an unstable linearization or a V that is not a Lyapunov function at x*."""
     lam = np.linalg.eigvals(rl.A_cl)
     if np.max(lam.real) >= 0:
         return RoaCertificate(**common, level=0.0, level_refuted=0.0, counterexample=None,
@@ -415,83 +454,38 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
                               "asymptotically stable", boxes=0,
                               time_s=time.monotonic() - t0, proof={})
     eigP = np.linalg.eigvalsh(P)
-    Q = P @ rl.A_cl + rl.A_cl.T @ P
-    wq, vq = np.linalg.eigh(Q)
-    if eigP[0] <= 0 or wq[-1] >= 0:
-        # refuted near x*: V is not positive definite or V̇ is not negative definite there
-        v = vq[:, -1] if eigP[0] > 0 else np.linalg.eigh(P)[1][:, 0]
-        for scale in 10.0 ** -np.arange(2, 9):
-            e = v * scale
-            ok, Vu, vdl = S.confirm_counterexample(enc, P, e)
-            if ok or eigP[0] <= 0:
-                return RoaCertificate(**common, level=0.0, level_refuted=max(Vu, 0.0),
-                                      counterexample=e, verdict=Verdict.FAIL,
-                                      reason="the candidate is refuted at every level: "
-                                      + ("P is not positive definite" if eigP[0] <= 0 else
-                                         f"V̇ >= 0 (lower end {vdl:.3g}, arb) at a state with "
-                                         f"V = {Vu:.3g} next to x*"),
-                                      boxes=0, time_s=time.monotonic() - t0, proof={})
-        return RoaCertificate(**common, level=0.0, level_refuted=math.inf, counterexample=None,
-                              verdict=Verdict.INCONCLUSIVE, reason="PA + AᵀP is not negative "
-                              "definite but no counterexample was confirmed", boxes=0,
-                              time_s=time.monotonic() - t0, proof={})
-    frame = S.Frame.of(P, J0)
-    Pinv = np.linalg.inv(P)
-    rho_max = float(np.min(half**2 / np.diag(Pinv)))
-    proof_time = (1 - SEARCH_SHARE) * time_budget
-    res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
-                   time_budget=SEARCH_SHARE * time_budget, wstar=wstar,
-                   max_leaves=int(0.8 * proof_time / PROOF_S_PER_BOX))
-    cex = res.counterexample
-    if cex is not None:
-        ok, Vu, _ = S.confirm_counterexample(enc, P, cex)
-        if not ok:
-            cex = None  # not confirmed in arb: keep the bracket from the search only
-    # prove the highest closed level whose leaves fit the remaining time (arb costs about
-    # PROOF_S_PER_BOX a box); fall back to lower closed levels (fewer leaves)
-    proof = S.ProofResult(False, 0, {}, None, 0.0)
-    level = 0.0
-    tried: list[dict[str, Any]] = []
-    levels = res.closed_levels
-    for k, (lev, leaves, cube) in enumerate(levels):
-        remaining = time_budget - (time.monotonic() - t0)
-        if remaining <= 0.5:
-            break
-        # keep enough time for the next lower level, should this one not close in time
-        reserve = 0.5 * len(levels[k + 1][1]) * PROOF_S_PER_BOX if k + 1 < len(levels) \
-            else 0.0
-        if len(leaves) * PROOF_S_PER_BOX > remaining - reserve and k + 1 < len(levels):
-            tried.append({"level": lev, "leaves": len(leaves), "skipped": "too many leaves"})
-            continue
-        cand = lev * (1 - 1e-6)  # a hair below: boxes touching the level set's boundary
-        pr = S.prove(enc, frame, leaves, cand, wstar=wstar,
-                     time_budget=max(0.5, remaining - reserve))
-        if pr.proved and not S.covered_cube_ok(frame, cand, cube):
-            pr = S.ProofResult(False, pr.boxes, pr.by_tag, np.zeros(len(P)), pr.time_s)
-        tried.append({"level": lev, "leaves": len(leaves), "proved": pr.proved,
-                      "boxes": pr.boxes, "s": round(pr.time_s, 3)})
-        proof = S.ProofResult(pr.proved, proof.boxes + pr.boxes, pr.by_tag, pr.failed_at,
-                              proof.time_s + pr.time_s)
-        if pr.proved:
-            level = cand
-            break
-    by = dict(proof.by_tag)
-    pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
-             "proof_boxes": proof.boxes, "proof_s": round(proof.time_s, 3),
-             "leaves_by_method": by, "search_closed": res.closed,
-             "gap": gap, "level_search": res.level_lower, "restarts": res.restarts,
-             "levels_tried": tried,
-             "frame": "z = Lᵀ(x − x*), P = L Lᵀ (boxes in z)"}
-    boxes = res.boxes + proof.boxes
-    elapsed = time.monotonic() - t0
-    if not proof.proved:
-        why = ("no closed level to prove" if not res.closed_levels else
-               "the arb pass ran out of time" if proof.failed_at is None else
-               "the arb enclosure did not close a box the float search closed at "
-               f"{(proof.failed_at + rl.x_star).round(6).tolist()}")
+    wq, vq = np.linalg.eigh(P @ rl.A_cl + rl.A_cl.T @ P)
+    if eigP[0] > 0 and wq[-1] < 0:
+        return None
+    # refuted near x*: V is not positive definite or V̇ is not negative definite there
+    v = vq[:, -1] if eigP[0] > 0 else np.linalg.eigh(P)[1][:, 0]
+    for scale in 10.0 ** -np.arange(2, 9):
+        e = v * scale
+        ok, Vu, vdl = E.confirm_counterexample(enc, P, e)
+        if ok or eigP[0] <= 0:
+            return RoaCertificate(**common, level=0.0, level_refuted=max(Vu, 0.0),
+                                  counterexample=e, verdict=Verdict.FAIL,
+                                  reason="the candidate is refuted at every level: "
+                                  + ("P is not positive definite" if eigP[0] <= 0 else
+                                     f"V̇ >= 0 (lower end {vdl:.3g}, arb) at a state with "
+                                     f"V = {Vu:.3g} next to x*"),
+                                  boxes=0, time_s=time.monotonic() - t0, proof={})
+    return RoaCertificate(**common, level=0.0, level_refuted=math.inf, counterexample=None,
+                          verdict=Verdict.INCONCLUSIVE, reason="PA + AᵀP is not negative "
+                          "definite but no counterexample was confirmed", boxes=0,
+                          time_s=time.monotonic() - t0, proof={})
+
+
+def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Array | None,
+             rho_max: float, gap: float, pinfo: dict[str, Any], elapsed: float
+             ) -> RoaCertificate:
+    """PASS when the proved level is the best of V (search box, or within the gap)."""
+    if level <= 0:
+        why = "no level was closed within the budget" if res.level_lower <= 0 else \
+            "the cover of the sublevel set by the cube of boxes was not proved in arb"
         return RoaCertificate(**common, level=0.0, level_refuted=res.level_upper,
                               counterexample=cex, verdict=Verdict.INCONCLUSIVE, reason=why,
-                              boxes=boxes, time_s=elapsed, proof=pinfo)
+                              boxes=res.boxes, time_s=elapsed, proof=pinfo)
     full = level >= rho_max * (1 - 1e-5)
     refuted_close = math.isfinite(res.level_upper) and level >= (1 - gap) * res.level_upper
     if full:
@@ -501,13 +495,11 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
                f"the gap {gap} of the proved level")
     else:
         why = ("the levels above the proved one were not decided within the budget (no "
-               f"counterexample closer than the gap {gap}; best level closed by the float "
-               f"search {res.level_lower:.4g}); the level given is proved")
-    ok = level > 0 and (full or refuted_close)
+               f"counterexample closer than the gap {gap}); the level given is proved")
     return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
-                          counterexample=cex, verdict=Verdict.PASS if ok else
-                          Verdict.INCONCLUSIVE, reason=why, boxes=boxes, time_s=elapsed,
-                          proof=pinfo)
+                          counterexample=cex, verdict=Verdict.PASS if full or refuted_close
+                          else Verdict.INCONCLUSIVE, reason=why, boxes=res.boxes,
+                          time_s=elapsed, proof=pinfo)
 
 
 # ===== the check family =======================================================================

@@ -1,0 +1,424 @@
+"""The branch and bound of the region-of-attraction certificate (`ctrlcheck.verify.roa`).
+
+A level ρ is *closed* when boxes (in z, e = T z) covering the cube around
+{V ≤ ρ} are each proved either outside the sublevel set (V > ρ on the box) or
+to have V̇ < 0 on it (`ctrlcheck.verify.roa_enclosures`). The search runs in
+`ctrlcheck.verify.rounded.RoundedBoxes` (numpy, outward rounded): a closed level
+is a proof, not a candidate for one. `prove` re-checks leaves one by one in arb
+(an independent second arithmetic, used by the tests and on request).
+
+Nothing here decides a verdict.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ctrlcheck.verify._intervals import arb_negative_definite
+from ctrlcheck.verify.roa_enclosures import (
+    ArbOps,
+    Enclosures,
+    Frame,
+    VectorOps,
+    ZBox,
+    linear_form,
+    remainder_form,
+    v_lower,
+    vdot_upper,
+)
+
+Array = NDArray[np.float64]
+Leaf = tuple[Array, Array, int]
+
+#: proof tags: how a box was closed
+OUTSIDE, NATURAL, CENTRED, LINEAR, REMAINDER = 1, 2, 3, 4, 5
+TAG_NAMES = {OUTSIDE: "outside", NATURAL: "natural", CENTRED: "centred", LINEAR: "linearization",
+             REMAINDER: "quadratic+remainder"}
+#: A box side this many times wider than the side chosen for the split is split instead.
+SLIVER = 4.0
+
+
+@dataclass
+class SearchResult:
+    """Outcome of the search: the highest closed (proved) level and the bracket.
+
+    Parameters
+    ----------
+    level_lower
+        Largest level closed (proved in rounded arithmetic).
+    level_upper
+        Lowest V of a point found with V̇ >= 0 (inf if none).
+    counterexample
+        That point (e coordinates), or None.
+    closed
+        The bracket reached the gap (else the budget ran out).
+    """
+
+    level_lower: float
+    level_upper: float
+    counterexample: Array | None
+    closed: bool
+    leaves: list[Leaf] = field(default_factory=list)
+    boxes: int = 0
+    time_s: float = 0.0
+    restarts: int = 0
+    cube: float = 0.0
+    by_tag: dict[str, int] = field(default_factory=dict)
+    levels_tried: list[dict[str, Any]] = field(default_factory=list)
+
+
+def cube_half(frame: Frame, rho: float) -> float:
+    """Half-width of a z-cube containing {zᵀMz z <= ρ} (λmin(Mz) ≈ 1, with margin).
+
+    Parameters
+    ----------
+    frame
+        The coordinates.
+    rho
+        The level.
+
+    Returns
+    -------
+    float
+        The half-width (checked in arb by `covered_cube_ok`).
+    """
+    lam = float(np.linalg.eigvalsh(0.5 * (frame.Mz + frame.Mz.T))[0])
+    return math.sqrt(rho / (lam * (1 - 1e-6)))
+
+
+@dataclass
+class _Batch:
+    """The tags of one batch of boxes and where to split the rest."""
+
+    tags: Array
+    width: Array
+
+
+def _classify(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float,
+              wstar: Array) -> _Batch:
+    """Tag each box: outside, closed by a form (tag), or 0 (to split)."""
+    k, nx = lo.shape
+    tags = np.zeros(k, dtype=int)
+    width = np.full((k, nx), np.inf)
+    with np.errstate(all="ignore"):
+        tags[v_lower(frame, ZBox(frame, lo, hi, VectorOps(k))) > rho] = OUTSIDE
+        idx = np.nonzero(tags == 0)[0]
+        if len(idx):
+            zs = ZBox(frame, lo[idx], hi[idx], VectorOps(len(idx)))
+            nat, cen = vdot_upper(enc, frame, zs)
+            assert zs.width is not None
+            width[idx] = np.where(np.isfinite(zs.width), zs.width, np.inf)
+            tags[idx[nat < 0]] = NATURAL
+            tags[idx[(nat >= 0) & (cen < 0)]] = CENTRED
+        for tag, form in ((REMAINDER, remainder_form), (LINEAR, linear_form)):
+            idx = np.nonzero(tags == 0)[0]
+            if len(idx):
+                zs = ZBox(frame, lo[idx], hi[idx], VectorOps(len(idx)))
+                r = form(enc, frame, zs, wstar)
+                ok = r if tag == LINEAR else (r < 0)
+                tags[idx[np.asarray(ok, bool)]] = tag
+    return _Batch(tags, width)
+
+
+def _refute(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float
+            ) -> tuple[float, Array] | None:
+    """A box centre with V <= ρ and V̇ >= 0 (floats), the one with the lowest V."""
+    ce = (0.5 * (lo + hi)) @ frame.T.T
+    fc = enc.f_points(ce)
+    vd = 2 * np.einsum("bi,bi->b", ce @ frame.P, fc)
+    V = np.einsum("bi,bi->b", ce @ frame.P, ce)
+    bad = (vd >= 0) & (V > 0) & (V <= rho)
+    if not np.any(bad):
+        return None
+    j = int(np.argmin(np.where(bad, V, np.inf)))
+    return float(V[j]), ce[j].copy()
+
+
+def _split(lo: Array, hi: Array, width: Array) -> tuple[Array, Array]:
+    """Halve each box where the centred form loses most (|∂V̇/∂z_k| r_k), unless a side
+    is much wider than the others (keeps boxes from degenerating into slivers)."""
+    ext = hi - lo
+    dim = np.argmax(np.where(np.isfinite(width), width, -1.0), axis=1)
+    rows = np.arange(len(lo))
+    wide = ext.max(axis=1) > SLIVER * ext[rows, dim]
+    dim = np.where(wide | ~np.isfinite(width).all(axis=1), np.argmax(ext, axis=1), dim)
+    mid = 0.5 * (lo[rows, dim] + hi[rows, dim])
+    h1, l2 = hi.copy(), lo.copy()
+    h1[rows, dim] = mid
+    l2[rows, dim] = mid
+    return np.concatenate([lo, l2]), np.concatenate([h1, hi])
+
+
+@dataclass
+class Attempt:
+    """Outcome of one level: ``closed``, ``refuted`` or ``budget``."""
+
+    status: str
+    leaves: list[Leaf]
+    boxes: int
+    cube: float
+    v_bad: float = math.inf
+    cex: Array | None = None
+
+
+def attempt(enc: Enclosures, frame: Frame, rho: float, *, max_boxes: int, deadline: float,
+            wstar: Array, batch: int = 2048) -> Attempt:
+    """Try to close level ρ by branch and bound over z-boxes (rigorous arithmetic).
+
+    Parameters
+    ----------
+    enc, frame
+        Programs and coordinates.
+    rho
+        The level.
+    max_boxes, deadline
+        Budget (boxes, `time.monotonic` deadline).
+    wstar
+        w(0).
+    batch
+        Boxes evaluated at once.
+
+    Returns
+    -------
+    Attempt
+        ``closed`` with the leaves (a proof of the level, given `covered_cube_ok`),
+        ``refuted`` with a float counterexample, or ``budget``.
+    """
+    nx = enc.nx
+    h = cube_half(frame, rho)
+    LO, HI = np.full((1, nx), -h), np.full((1, nx), h)
+    leaves: list[Leaf] = []
+    boxes = 0
+    while len(LO):
+        if boxes >= max_boxes or time.monotonic() > deadline:
+            return Attempt("budget", leaves, boxes, h)
+        k = min(len(LO), batch)
+        lo, hi, LO, HI = LO[:k], HI[:k], LO[k:], HI[k:]
+        b = _classify(enc, frame, lo, hi, rho, wstar)
+        boxes += k
+        leaves.extend((lo[i], hi[i], int(b.tags[i])) for i in np.nonzero(b.tags)[0])
+        rest = np.nonzero(b.tags == 0)[0]
+        if not len(rest):
+            continue
+        bad = _refute(enc, frame, lo[rest], hi[rest], rho)
+        if bad is not None:
+            return Attempt("refuted", leaves, boxes, h, bad[0], bad[1])
+        nlo, nhi = _split(lo[rest], hi[rest], b.width[rest])
+        LO, HI = np.concatenate([LO, nlo]), np.concatenate([HI, nhi])
+    return Attempt("closed", leaves, boxes, h)
+
+
+@dataclass
+class _Bracket:
+    lo: float = 0.0
+    hi: float = math.inf
+    refuted: float = math.inf
+    cex: Array | None = None
+    best: Attempt | None = None
+    rho_best: float = 0.0
+
+    def update(self, rho: float, a: Attempt) -> None:
+        if a.status == "closed":
+            self.lo, self.best, self.rho_best = rho, a, rho
+        elif a.status == "refuted":
+            self.hi = min(self.hi, a.v_bad)
+            if a.v_bad < self.refuted:
+                self.refuted, self.cex = a.v_bad, a.cex
+        else:
+            self.hi = min(self.hi, rho)
+
+    def next_level(self, rho: float, status: str, rho_max: float, gap: float) -> float:
+        if status == "refuted" and self.best is None:
+            return self.hi * (1 - gap / 2)
+        if self.best is not None and self.hi >= rho_max and status == "closed":
+            return min(rho_max, 4 * rho)  # grow geometrically until a level fails
+        if self.best is not None:
+            return math.sqrt(self.lo * self.hi) if self.hi > 1.2 * self.lo else \
+                0.5 * (self.lo + self.hi)
+        return rho / 8
+
+
+def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_boxes: int,
+           time_budget: float, wstar: Array, batch: int = 2048) -> SearchResult:
+    """Bisection on ρ, each level tried by `attempt`.
+
+    A level is *refuted* by a box centre with V <= ρ and V̇ >= 0 (the next upper
+    end of the bracket is its V), *closed* when no box is left (proved), and
+    *undecided* when its share of the budget runs out (the bisection goes down,
+    but the level is not refuted). Stops when the bracket [closed, refuted or
+    undecided] is within the relative ``gap``, or the budget is spent.
+
+    Parameters
+    ----------
+    enc, frame
+        Programs and coordinates.
+    rho_max
+        The largest level inside the search box.
+    gap, max_boxes, time_budget
+        Stopping rule and budget.
+    wstar
+        w(0).
+    batch
+        Boxes evaluated at once.
+
+    Returns
+    -------
+    SearchResult
+        The highest closed level with its leaves, and the bracket.
+    """
+    t0 = time.monotonic()
+    deadline = t0 + time_budget
+    br = _Bracket(hi=rho_max)
+    boxes, tries, rho = 0, 0, rho_max * 1e-4
+    tried: list[dict[str, Any]] = []
+    while True:
+        tries += 1
+        now = time.monotonic()
+        # one level may use half of the remaining time (at least a second)
+        dl = min(deadline, now + max(1.0, 0.5 * (deadline - now)))
+        a = attempt(enc, frame, rho, max_boxes=max(20_000, (max_boxes - boxes) // 2),
+                    deadline=dl, wstar=wstar, batch=batch)
+        boxes += a.boxes
+        tried.append({"level": rho, "status": a.status, "boxes": a.boxes,
+                      "s": round(time.monotonic() - now, 3)})
+        br.update(rho, a)
+        if br.lo >= br.hi * (1 - gap) or br.lo >= rho_max:
+            break
+        if time.monotonic() > deadline or boxes >= max_boxes:
+            break
+        rho = br.next_level(rho, a.status, rho_max, gap)
+    done = br.best is not None and (br.lo >= br.hi * (1 - gap) or br.lo >= rho_max)
+    leaves = br.best.leaves if br.best is not None else []
+    by = {v: 0 for v in TAG_NAMES.values()}
+    for _, _, t in leaves:
+        by[TAG_NAMES[t]] += 1
+    return SearchResult(br.lo, br.refuted, br.cex, done, leaves, boxes,
+                        time.monotonic() - t0, tries,
+                        br.best.cube if br.best is not None else 0.0, by, tried)
+
+
+# ==== the arb re-proof ====================================================================
+
+@dataclass
+class ProofResult:
+    """Outcome of the arb pass at one level.
+
+    Parameters
+    ----------
+    proved
+        Every leaf closed.
+    boxes
+        Boxes evaluated (leaves and their splits).
+    by_tag
+        Leaves by method.
+    failed_at
+        A box centre (e coordinates) that did not close, or None.
+    time_s
+        Seconds.
+    """
+
+    proved: bool
+    boxes: int
+    by_tag: dict[str, int]
+    failed_at: Array | None
+    time_s: float
+
+
+def _arb_closes(enc: Enclosures, frame: Frame, zb: ZBox, tag: int, wstar: Array
+                ) -> str | None:
+    """The name of the form that closes the box in arb, or None."""
+    order = [tag, REMAINDER if tag == LINEAR else LINEAR, NATURAL] \
+        if tag in (LINEAR, REMAINDER) else [NATURAL, REMAINDER, LINEAR]
+    for t in order:
+        if t == LINEAR and bool(linear_form(enc, frame, zb, wstar)):
+            return "linearization"
+        if t == REMAINDER and remainder_form(enc, frame, zb, wstar) < 0:
+            return "quadratic+remainder"
+        if t == NATURAL:
+            nat, cen = vdot_upper(enc, frame, zb)
+            if nat < 0 or cen < 0:
+                return "natural" if nat <= cen else "centred"
+    return None
+
+
+def prove(enc: Enclosures, frame: Frame, leaves: list[Leaf], level: float, *, wstar: Array,
+          time_budget: float, max_splits: int = 6) -> ProofResult:
+    """Re-prove every leaf in arb, splitting a leaf that does not close (``max_splits``).
+
+    Parameters
+    ----------
+    enc, frame
+        Programs and coordinates.
+    leaves
+        z-boxes with their tags; they must cover the z-cube of `cube_half` at
+        ``level`` (`covered_cube_ok` checks that {V <= level} lies in it).
+    level
+        The level.
+    wstar
+        w(0).
+    time_budget, max_splits
+        Budget.
+
+    Returns
+    -------
+    ProofResult
+        Whether every leaf closed in arb.
+    """
+    t0 = time.monotonic()
+    ops = ArbOps()
+    by = {v: 0 for v in TAG_NAMES.values()}
+    stack = [(np.asarray(lo, float), np.asarray(hi, float), tag, 0) for lo, hi, tag in leaves]
+    boxes = 0
+    while stack:
+        if time.monotonic() - t0 > time_budget:
+            return ProofResult(False, boxes, by, None, time.monotonic() - t0)
+        lo, hi, tag, depth = stack.pop()
+        boxes += 1
+        zb = ZBox(frame, lo, hi, ops)
+        name = "outside" if v_lower(frame, zb) > level else \
+            _arb_closes(enc, frame, zb, tag, wstar)
+        if name is not None:
+            by[name] += 1
+            continue
+        if depth >= max_splits:
+            return ProofResult(False, boxes, by, zb.zc @ frame.T.T, time.monotonic() - t0)
+        d = int(np.argmax(hi - lo))
+        mid = 0.5 * (lo[d] + hi[d])
+        h1, l2 = hi.copy(), lo.copy()
+        h1[d] = mid
+        l2[d] = mid
+        stack += [(lo, h1, tag, depth + 1), (l2, hi, tag, depth + 1)]
+    return ProofResult(True, boxes, by, None, time.monotonic() - t0)
+
+
+def covered_cube_ok(frame: Frame, level: float, h: float) -> bool:
+    """Proof (arb) that {z: zᵀMz z <= level} lies in the cube |z_k| <= h.
+
+    Mz − (level / h²) I positive definite (arb LDLᵀ) gives zᵀMz z >= (level/h²)|z|²,
+    so zᵀMz z <= level implies |z_k|² <= |z|² <= h².
+
+    Parameters
+    ----------
+    frame
+        The coordinates.
+    level, h
+        Level and cube half-width.
+
+    Returns
+    -------
+    bool
+        True when proved.
+    """
+    from flint import arb
+
+    Mz = frame.arb_matrices()["Mz"]
+    n = len(Mz)
+    c = arb(level) / (arb(h) ** 2)
+    neg = [[-(Mz[i][j] - (c if i == j else 0)) for j in range(n)] for i in range(n)]
+    return arb_negative_definite(neg)

@@ -1,0 +1,335 @@
+"""Rigorous interval arithmetic vectorized in numpy: float ends rounded outward.
+
+`RoundedBoxes` holds intervals [lo, hi] with float64 ends over a batch of boxes,
+like `ctrlcheck.verify._intervals.FloatBoxes`, but every operation rounds its
+ends outward, so the result contains every exact value. The argument:
+
+* IEEE 754 (binary64, round to nearest, as numpy computes +, −, ×, / and √)
+  returns the correctly rounded exact result, so the exact value x of each
+  operation on float operands satisfies ``nextafter(fl(x), −inf) <= x <=
+  nextafter(fl(x), +inf)`` (also under gradual underflow, and at overflow, where
+  ``fl(x) = ±inf`` is on the safe side). Each lower end is therefore moved one
+  float down and each upper end one float up (`numpy.nextafter`): an interval
+  operation on enclosures returns an enclosure (the ends of x·y are among the
+  four products of the ends; x/y = x·(1/y) for 0 ∉ y).
+* Negation, comparisons, ``min``/``max``/``clip`` and ``abs`` are exact.
+* Integer powers are repeated rounded products (libm's ``pow`` is not relied on).
+* sin and cos do not use libm either: the argument is reduced by k·π/2 with π/2
+  enclosed by two adjacent floats (in this arithmetic), and sin r, cos r
+  (|r| < 0.8) are Taylor polynomials in Horner form with a bound on the tail
+  and on the rounding of the evaluation (`_series`); an interval's image takes
+  the ends' enclosures and ±1 where an extremum may lie inside (tested with a
+  margin, so an extremum is never missed).
+
+This needs the processor's default rounding mode (round to nearest) and no
+flush-to-zero, which numpy does not change. Constants that are not floats (π,
+1/3) enter as enclosures computed by ``arb`` (python-flint). Used for the search
+*and* proof of `ctrlcheck.verify.roa` (the boxes it closes are proved).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.float64]
+_INF = math.inf
+_NINF = -math.inf
+
+
+def down(x: Any) -> Array:
+    """The float just below ``x`` (a lower bound of any exact value ``x`` rounds to)."""
+    return np.nextafter(x, _NINF)  # type: ignore[no-any-return]
+
+
+def up(x: Any) -> Array:
+    """The float just above ``x`` (an upper bound of any exact value ``x`` rounds to)."""
+    return np.nextafter(x, _INF)  # type: ignore[no-any-return]
+
+
+def _arb_bounds(value: Any) -> tuple[float, float]:
+    """Float ends enclosing an arb ball (outward)."""
+    from flint import arb
+
+    a = value if isinstance(value, arb) else arb(value)
+    lo, hi = a.lower(), a.upper()
+    flo, fhi = float(lo), float(hi)
+    if arb(flo) > lo:
+        flo = math.nextafter(flo, _NINF)
+    if arb(fhi) < hi:
+        fhi = math.nextafter(fhi, _INF)
+    return flo, fhi
+
+
+class RoundedBoxes:
+    """Intervals [lo, hi] with float ends over a batch of boxes, rounded outward.
+
+    Parameters
+    ----------
+    lo, hi
+        The ends (arrays or scalars, broadcast together); ``hi`` defaults to ``lo``
+        (a point, exact).
+    """
+
+    __slots__ = ("hi", "lo")
+    __array_priority__ = 1000
+    __array_ufunc__ = None
+
+    def __init__(self, lo: Any, hi: Any | None = None):
+        self.lo = np.asarray(lo, dtype=float)
+        self.hi = self.lo if hi is None else np.asarray(hi, dtype=float)
+
+    @classmethod
+    def of_arb(cls, value: Any) -> RoundedBoxes:
+        """The float interval enclosing an ``arb`` ball (or a number arb holds exactly).
+
+        Parameters
+        ----------
+        value
+            An ``arb`` ball or an int / float / string arb accepts.
+
+        Returns
+        -------
+        RoundedBoxes
+            A 0-d interval containing the ball.
+        """
+        return cls(*_arb_bounds(value))
+
+    @staticmethod
+    def _wrap(o: Any) -> tuple[Any, Any]:
+        if isinstance(o, RoundedBoxes):
+            return o.lo, o.hi
+        c = np.asarray(o, dtype=float)
+        return c, c
+
+    # arithmetic ---------------------------------------------------------------------
+    def __add__(self, o: Any) -> RoundedBoxes:
+        olo, ohi = self._wrap(o)
+        return RoundedBoxes(down(self.lo + olo), up(self.hi + ohi))
+
+    def __radd__(self, o: Any) -> RoundedBoxes:
+        return self.__add__(o)
+
+    def __neg__(self) -> RoundedBoxes:
+        return RoundedBoxes(-self.hi, -self.lo)
+
+    def __sub__(self, o: Any) -> RoundedBoxes:
+        olo, ohi = self._wrap(o)
+        return RoundedBoxes(down(self.lo - ohi), up(self.hi - olo))
+
+    def __rsub__(self, o: Any) -> RoundedBoxes:
+        return (-self).__add__(o)
+
+    def __mul__(self, o: Any) -> RoundedBoxes:
+        olo, ohi = self._wrap(o)
+        p = (self.lo * olo, self.lo * ohi, self.hi * olo, self.hi * ohi)
+        lo = np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3]))
+        hi = np.maximum(np.maximum(p[0], p[1]), np.maximum(p[2], p[3]))
+        bad = np.isnan(lo) | np.isnan(hi)  # 0 · inf: the whole line
+        if np.any(bad):
+            lo = np.where(bad, _NINF, lo)
+            hi = np.where(bad, _INF, hi)
+        return RoundedBoxes(down(lo), up(hi))
+
+    def __rmul__(self, o: Any) -> RoundedBoxes:
+        return self.__mul__(o)
+
+    def reciprocal(self) -> RoundedBoxes:
+        """1/x; the whole line where the interval contains 0.
+
+        Returns
+        -------
+        RoundedBoxes
+            An enclosure of 1/x.
+        """
+        zero_in = (self.lo <= 0) & (self.hi >= 0)
+        with np.errstate(divide="ignore"):
+            lo = np.where(zero_in, _NINF, down(1.0 / self.hi))
+            hi = np.where(zero_in, _INF, up(1.0 / self.lo))
+        return RoundedBoxes(lo, hi)
+
+    def __truediv__(self, o: Any) -> RoundedBoxes:
+        other = o if isinstance(o, RoundedBoxes) else RoundedBoxes(o)
+        return self * other.reciprocal()
+
+    def __rtruediv__(self, o: Any) -> RoundedBoxes:
+        return self.reciprocal() * o
+
+    def pow_int(self, n: int) -> RoundedBoxes:
+        """x**n for an integer n, by rounded products (even powers are tight).
+
+        Parameters
+        ----------
+        n
+            The exponent.
+
+        Returns
+        -------
+        RoundedBoxes
+            An enclosure of x**n.
+        """
+        if n == 0:
+            return RoundedBoxes(np.ones_like(self.lo))
+        if n < 0:
+            return self.pow_int(-n).reciprocal()
+        if n % 2 == 1:
+            return self * self.pow_int(n - 1) if n > 1 else self
+        zero_in = (self.lo <= 0) & (self.hi >= 0)
+        a = np.where(zero_in, 0.0, np.minimum(np.abs(self.lo), np.abs(self.hi)))
+        b = np.maximum(np.abs(self.lo), np.abs(self.hi))
+        plo, phi = np.ones_like(a), np.ones_like(b)
+        for _ in range(n):  # nonnegative factors: round each product down / up
+            plo, phi = down(plo * a), up(phi * b)
+        return RoundedBoxes(np.maximum(plo, 0.0), phi)
+
+    def sqrt(self) -> RoundedBoxes:
+        """√x (correctly rounded by IEEE 754; NaN where the interval reaches below 0).
+
+        Returns
+        -------
+        RoundedBoxes
+            An enclosure of √x.
+        """
+        with np.errstate(invalid="ignore"):
+            return RoundedBoxes(np.maximum(down(np.sqrt(self.lo)), 0.0), up(np.sqrt(self.hi)))
+
+    def sin(self) -> RoundedBoxes:
+        """Enclosure of sin x (see the module docstring).
+
+        Returns
+        -------
+        RoundedBoxes
+            An enclosure of sin over each interval.
+        """
+        return _trig(self, 0)
+
+    def cos(self) -> RoundedBoxes:
+        """Enclosure of cos x (sin shifted by a quarter turn in the reduction).
+
+        Returns
+        -------
+        RoundedBoxes
+            An enclosure of cos over each interval.
+        """
+        return _trig(self, 1)
+
+    # helpers ------------------------------------------------------------------------
+    @property
+    def mag(self) -> Array:
+        """max(|lo|, |hi|) (exact)."""
+        return np.maximum(np.abs(self.lo), np.abs(self.hi))  # type: ignore[no-any-return]
+
+    def broadcast(self, n: int) -> RoundedBoxes:
+        """The interval repeated over a batch of ``n`` boxes.
+
+        Parameters
+        ----------
+        n
+            Batch size.
+
+        Returns
+        -------
+        RoundedBoxes
+            Ends of shape (n,).
+        """
+        return RoundedBoxes(np.broadcast_to(self.lo, (n,)), np.broadcast_to(self.hi, (n,)))
+
+
+# ==== sin / cos without libm ==========================================================
+#: π/2 enclosed by two floats, and the Taylor depth N (|r| <= π/4 + 1e-15 < 0.8)
+_PIO2: tuple[float, float] | None = None
+_TAYLOR_N = 12
+#: |x| above this gets [−1, 1] (the reduction below is meant for angles, not 1e300)
+_MAX_ARG = 1.0e6
+
+
+def _pio2() -> tuple[float, float]:
+    global _PIO2
+    if _PIO2 is None:
+        from flint import arb
+
+        _PIO2 = _arb_bounds(arb.pi() / 2)
+    return _PIO2
+
+
+def _series(r: RoundedBoxes) -> tuple[RoundedBoxes, RoundedBoxes]:
+    """(sin r, cos r) for r in narrow intervals with |r| <= 0.8.
+
+    The Taylor polynomials are evaluated in plain floats (Horner) at the midpoint
+    m of r; the exact values differ from those by at most
+
+    * rad(r): |sin'|, |cos'| <= 1 over r;
+    * the tail of the alternating series after degree 2N−1 (sin) and 2N−2 (cos),
+      at most the next term, |m|^(2N+1)/(2N+1)! < 1e-26 and |m|^(2N)/(2N)! < 1e-25;
+    * the rounding of the nested Horner form s_k = 1 − m² c_k s_{k+1}: at most
+      3N + 2 roundings, each relative u = 2⁻⁵³ on a value of magnitude ≤ 1 (the
+      factors m² c_k ≤ 0.64/2 keep every partial value in [0, 1]), so the error
+      compounds to below (3N + 2) u (1 + 0.32 + 0.32² + …) < 1.2e-14 (the argument of
+      Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., SIAM 2002,
+      sec. 5.1), plus the coefficients' own rounding (relative u each).
+
+    `_HORNER_MARGIN` (5e-14) covers the last two with a factor 4 to spare.
+    """
+    m = 0.5 * (r.lo + r.hi)
+    rad = np.maximum(up(r.hi - m), up(m - r.lo))
+    m2 = m * m
+    s = np.ones_like(m)
+    c = np.ones_like(m)
+    for k in range(_TAYLOR_N - 1, 0, -1):
+        s = 1.0 - m2 * _SIN_COEF[k] * s
+        c = 1.0 - m2 * _COS_COEF[k] * c
+    s = m * s
+    err = up(rad + _HORNER_MARGIN)
+    return RoundedBoxes(down(s - err), up(s + err)), RoundedBoxes(down(c - err), up(c + err))
+
+
+#: 1/((2k)(2k+1)) and 1/((2k−1)(2k)) of the Horner forms
+#: sin r = r(1 − r²/(2·3)(1 − r²/(4·5)(…))), cos r = 1 − r²/(1·2)(1 − r²/(3·4)(…))
+_SIN_COEF = [0.0] + [1.0 / ((2 * k) * (2 * k + 1)) for k in range(1, _TAYLOR_N)]
+_COS_COEF = [0.0] + [1.0 / ((2 * k - 1) * (2 * k)) for k in range(1, _TAYLOR_N)]
+_HORNER_MARGIN = 5e-14
+
+
+def _trig_points(x: Array, shift: int) -> RoundedBoxes:
+    """Enclosure of sin(x + shift·π/2) at float points x (|x| <= _MAX_ARG)."""
+    plo, phi = _pio2()
+    k = np.rint(x / 1.5707963267948966)
+    kpio2 = RoundedBoxes(k) * RoundedBoxes(plo, phi)  # k is an exact integer float
+    r = RoundedBoxes(x) - kpio2
+    s, c = _series(r)
+    q = (k.astype(np.int64) + shift) % 4
+    lo = np.select([q == 0, q == 1, q == 2], [s.lo, c.lo, -s.hi], -c.hi)
+    hi = np.select([q == 0, q == 1, q == 2], [s.hi, c.hi, -s.lo], -c.lo)
+    return RoundedBoxes(np.maximum(lo, -1.0), np.minimum(hi, 1.0))
+
+
+def _contains(lo: Array, hi: Array, phase: float) -> Array:
+    """May [lo, hi] contain a point phase + 2πk (tested with a margin, never missed)?"""
+    t = np.floor((lo - phase) / (2 * math.pi))
+    tol = 1e-9 * (1.0 + np.abs(lo) + np.abs(hi))
+    out = np.zeros(lo.shape, dtype=bool)
+    for dk in (-1.0, 0.0, 1.0, 2.0):
+        c = phase + 2 * math.pi * (t + dk)
+        out |= (c >= lo - tol) & (c <= hi + tol)
+    return out
+
+
+def _trig(x: RoundedBoxes, shift: int) -> RoundedBoxes:
+    """Enclosure of sin(x + shift·π/2) over intervals x."""
+    lo, hi = np.broadcast_arrays(x.lo, x.hi)
+    lo, hi = lo.astype(float), hi.astype(float)
+    finite = np.isfinite(lo) & np.isfinite(hi) & (np.abs(lo) <= _MAX_ARG) & \
+        (np.abs(hi) <= _MAX_ARG)
+    slo = np.where(finite, lo, 0.0)
+    shi = np.where(finite, hi, 0.0)
+    a, b = _trig_points(slo, shift), _trig_points(shi, shift)
+    out_lo, out_hi = np.minimum(a.lo, b.lo), np.maximum(a.hi, b.hi)
+    # sin(x + s π/2) has its maxima at x = π/2 − s π/2 + 2πk, minima π further
+    ph = math.pi / 2 - shift * math.pi / 2
+    out_hi = np.where(_contains(slo, shi, ph), 1.0, out_hi)
+    out_lo = np.where(_contains(slo, shi, ph + math.pi), -1.0, out_lo)
+    wide = ~finite | ~((shi - slo) < 6.0)  # wider than ~2π minus a margin
+    return RoundedBoxes(np.where(wide, -1.0, out_lo), np.where(wide, 1.0, out_hi))

@@ -398,6 +398,30 @@ class ArbOps:
 Ops = VectorOps | ArbOps
 
 
+class IntervalMatrix:
+    """A float interval matrix as midpoint ± radius (both float matrices, radius rounded
+    up), so that M v costs point products: M v ⊆ mid v + [−1, 1] rad |v|.
+
+    Parameters
+    ----------
+    entries
+        `RoundedBoxes` 0-d entries (nested lists).
+    """
+
+    def __init__(self, entries: IMatrix):
+        lo = np.array([[float(x.lo) for x in row] for row in entries])
+        hi = np.array([[float(x.hi) for x in row] for row in entries])
+        self.mid = 0.5 * (lo + hi)
+        self.rad = np.maximum(round_up(hi - self.mid), round_up(self.mid - lo))
+        self.entries = entries
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+    def __getitem__(self, i: int) -> list[Any]:
+        return self.entries[i]
+
+
 # ==== coordinates =========================================================================
 
 @dataclass
@@ -418,7 +442,7 @@ class Frame:
     T: Array
     A0: Array
     _arb: dict[str, IMatrix] | None = None
-    _iv: dict[str, IMatrix] | None = None
+    _iv: dict[str, Any] | None = None
 
     @classmethod
     def of(cls, P: Array, A0: Array) -> Frame:
@@ -475,7 +499,7 @@ class Frame:
             self._arb = {"PT": PT, "Mz": mm(Tt, PT), "Qz": mm(Tt, mm(Q, Ta))}
         return self._arb
 
-    def matrices(self, ops: Ops) -> dict[str, IMatrix]:
+    def matrices(self, ops: Ops) -> dict[str, Any]:
         """The same matrices in the arithmetic of ``ops``.
 
         Parameters
@@ -492,7 +516,7 @@ class Frame:
         if ops.arb:
             return a
         if self._iv is None:
-            self._iv = {k: [[RoundedBoxes.of_arb(x) for x in row] for row in M]
+            self._iv = {k: IntervalMatrix([[RoundedBoxes.of_arb(x) for x in row] for row in M])
                         for k, M in a.items()}
         return self._iv
 
@@ -514,6 +538,10 @@ def matvec(M: Any, v: list[Any], ops: Ops) -> list[Any]:
     list
         The product's entries.
     """
+    if isinstance(ops, VectorOps) and (isinstance(M, IntervalMatrix | np.ndarray)):
+        if isinstance(M, IntervalMatrix):
+            return _matvec_midrad(M.mid, M.rad, v, ops)
+        return _matvec_midrad(np.asarray(M, float), None, v, ops)
     out = []
     for i in range(len(M)):
         acc = ops.point(0.0)
@@ -526,6 +554,40 @@ def matvec(M: Any, v: list[Any], ops: Ops) -> list[Any]:
                 acc = acc + v[j] * mij
         out.append(acc)
     return out
+
+
+_U = 2.0**-53
+_TINY = 2.0**-1074
+
+
+def _matvec_midrad(Mm: Array, Mr: Array | None, v: list[Any], ops: VectorOps
+                   ) -> list[RoundedBoxes]:
+    """M v in midpoint-radius form for a batch: one float matrix product and a bound.
+
+    With v = c ± r and M = Mm ± Mr: M v ⊆ fl(Mm c) ± (γ_{n+2} |Mm||c| + |Mm| r +
+    Mr(|c| + r)), where γ_k = k u/(1 − k u) bounds the rounding of any float inner
+    product of length n (Higham, *Accuracy and Stability of Numerical Algorithms*,
+    2nd ed., 2002, eq. (3.5), any summation order, with or without FMA; Rump,
+    "Fast and parallel interval arithmetic", BIT 39, 1999). The bound, a sum of
+    nonnegative float products, is itself inflated by (1 + 4(n + 3)u) and by n
+    times the smallest subnormal (products that underflow), then rounded up.
+    """
+    n = len(v)
+    lo = np.stack(np.broadcast_arrays(*[x.lo for x in v]), axis=-1).reshape(-1, n)
+    hi = np.stack(np.broadcast_arrays(*[x.hi for x in v]), axis=-1).reshape(-1, n)
+    c = 0.5 * (lo + hi)
+    r = np.maximum(round_up(hi - c), round_up(c - lo))
+    y = c @ Mm.T
+    A = np.abs(Mm)
+    ac = np.abs(c)
+    g = (n + 2) * _U / (1 - (n + 2) * _U)
+    rad = g * (ac @ A.T) + r @ A.T
+    if Mr is not None:
+        rad = rad + (ac + r) @ Mr.T
+    rad = round_up(rad * (1 + 4 * (n + 3) * _U) + (n + 3) * _TINY)
+    rad = np.where(np.isfinite(y), rad, np.nan)  # an infinite end: nothing proved
+    return [RoundedBoxes(down(y[:, i] - rad[:, i]), round_up(y[:, i] + rad[:, i]))
+            for i in range(Mm.shape[0])]
 
 
 class ZBox:
@@ -815,7 +877,9 @@ def hull(zb: ZBox) -> tuple[Array, Array]:
     tuple
         Lower and upper ends in e.
     """
-    return -_round_out(-np.minimum(zb.elo, 0.0)), _round_out(np.maximum(zb.ehi, 0.0))
+    lo = np.where(np.isnan(zb.elo), -math.inf, zb.elo)  # a NaN end: the whole line
+    hi = np.where(np.isnan(zb.ehi), math.inf, zb.ehi)
+    return -_round_out(-np.minimum(lo, 0.0)), _round_out(np.maximum(hi, 0.0))
 
 
 def hull_jacobian(enc: Enclosures, ops: Ops, hlo: Array, hhi: Array, wstar: Array) -> IMatrix:

@@ -94,9 +94,10 @@ def cube_half(frame: Frame, rho: float) -> float:
 
 @dataclass
 class _Batch:
-    """The tags of one batch of boxes and where to split the rest."""
+    """The tags of one batch of boxes, V's lower ends and where to split the rest."""
 
     tags: Array
+    vlo: Array
     width: Array
 
 
@@ -107,7 +108,8 @@ def _classify(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float,
     tags = np.zeros(k, dtype=int)
     width = np.full((k, nx), np.inf)
     with np.errstate(all="ignore"):
-        tags[v_lower(frame, ZBox(frame, lo, hi, VectorOps(k))) > rho] = OUTSIDE
+        vlo = np.asarray(v_lower(frame, ZBox(frame, lo, hi, VectorOps(k))), float)
+        tags[vlo > rho] = OUTSIDE
         idx = np.nonzero(tags == 0)[0]
         if len(idx):
             zs = ZBox(frame, lo[idx], hi[idx], VectorOps(len(idx)))
@@ -116,14 +118,17 @@ def _classify(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float,
             width[idx] = np.where(np.isfinite(zs.width), zs.width, np.inf)
             tags[idx[nat < 0]] = NATURAL
             tags[idx[(nat >= 0) & (cen < 0)]] = CENTRED
+        # the linearization form only where the box contains x* (elsewhere the
+        # quadratic + remainder form is as good and cheaper)
+        at_zero = np.all((lo <= 0) & (hi >= 0), axis=1)
         for tag, form in ((REMAINDER, remainder_form), (LINEAR, linear_form)):
-            idx = np.nonzero(tags == 0)[0]
+            idx = np.nonzero((tags == 0) & (at_zero if tag == LINEAR else True))[0]
             if len(idx):
                 zs = ZBox(frame, lo[idx], hi[idx], VectorOps(len(idx)))
                 r = form(enc, frame, zs, wstar)
                 ok = r if tag == LINEAR else (r < 0)
                 tags[idx[np.asarray(ok, bool)]] = tag
-    return _Batch(tags, width)
+    return _Batch(tags, vlo, width)
 
 
 def _refute(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float
@@ -160,21 +165,76 @@ class Attempt:
     """Outcome of one level: ``closed``, ``refuted`` or ``budget``."""
 
     status: str
-    leaves: list[Leaf]
     boxes: int
-    cube: float
     v_bad: float = math.inf
     cex: Array | None = None
 
 
-def attempt(enc: Enclosures, frame: Frame, rho: float, *, max_boxes: int, deadline: float,
-            wstar: Array, batch: int = 2048) -> Attempt:
-    """Try to close level ρ by branch and bound over z-boxes (rigorous arithmetic).
+class Tree:
+    """The boxes of the branch and bound, kept across levels.
+
+    A box on which V̇ < 0 is proved stays closed at every level; a box with V > ρ
+    (its lower end of V is kept) is reopened when a higher level is tried, and the
+    boxes still to split are tested again at the next level. So raising or lowering
+    ρ never repeats the work done, and the cube |z_k| <= h, fixed for the whole
+    search, is covered by closed ∪ outside ∪ pending boxes at all times.
+
+    Parameters
+    ----------
+    nx
+        Dimension.
+    h
+        Half-width of the cube (`cube_half` at the largest level the search may try).
+    """
+
+    def __init__(self, nx: int, h: float):
+        self.h = h
+        e = np.zeros((0, nx))
+        self.closed: list[Leaf] = []
+        self.out_lo, self.out_hi, self.out_v = e, e, np.zeros(0)
+        self.pend_lo, self.pend_hi = np.full((1, nx), -h), np.full((1, nx), h)
+
+    def leaves(self) -> list[Leaf]:
+        """The closed and outside boxes (a cover of the cube once nothing is pending).
+
+        Returns
+        -------
+        list
+            (lo, hi, tag) per box.
+        """
+        return self.closed + [(self.out_lo[i], self.out_hi[i], OUTSIDE)
+                              for i in range(len(self.out_v))]
+
+    def reopen(self, rho: float) -> None:
+        """Move the outside boxes with V's lower end <= ρ back to the pending ones."""
+        back = self.out_v <= rho
+        if np.any(back):
+            self.pend_lo = np.concatenate([self.out_lo[back], self.pend_lo])
+            self.pend_hi = np.concatenate([self.out_hi[back], self.pend_hi])
+            keep = ~back
+            self.out_lo, self.out_hi, self.out_v = (self.out_lo[keep], self.out_hi[keep],
+                                                    self.out_v[keep])
+
+    def store(self, lo: Array, hi: Array, b: _Batch) -> None:
+        """Keep the tagged boxes of a batch."""
+        out = b.tags == OUTSIDE
+        self.out_lo = np.concatenate([self.out_lo, lo[out]])
+        self.out_hi = np.concatenate([self.out_hi, hi[out]])
+        self.out_v = np.concatenate([self.out_v, b.vlo[out]])
+        self.closed.extend((lo[i], hi[i], int(b.tags[i]))
+                           for i in np.nonzero(b.tags > OUTSIDE)[0])
+
+
+def attempt(enc: Enclosures, frame: Frame, tree: Tree, rho: float, *, max_boxes: int,
+            deadline: float, wstar: Array, batch: int = 2048) -> Attempt:
+    """Try to close level ρ by branch and bound over the tree's boxes (rigorous arithmetic).
 
     Parameters
     ----------
     enc, frame
         Programs and coordinates.
+    tree
+        The boxes (updated in place).
     rho
         The level.
     max_boxes, deadline
@@ -187,66 +247,83 @@ def attempt(enc: Enclosures, frame: Frame, rho: float, *, max_boxes: int, deadli
     Returns
     -------
     Attempt
-        ``closed`` with the leaves (a proof of the level, given `covered_cube_ok`),
+        ``closed`` (the tree's leaves prove the level, given `covered_cube_ok`),
         ``refuted`` with a float counterexample, or ``budget``.
     """
-    nx = enc.nx
-    h = cube_half(frame, rho)
-    LO, HI = np.full((1, nx), -h), np.full((1, nx), h)
-    leaves: list[Leaf] = []
+    tree.reopen(rho)
     boxes = 0
-    while len(LO):
+    while len(tree.pend_lo):
         if boxes >= max_boxes or time.monotonic() > deadline:
-            return Attempt("budget", leaves, boxes, h)
-        k = min(len(LO), batch)
-        lo, hi, LO, HI = LO[:k], HI[:k], LO[k:], HI[k:]
+            return Attempt("budget", boxes)
+        k = min(len(tree.pend_lo), batch)
+        lo, hi = tree.pend_lo[:k], tree.pend_hi[:k]
+        tree.pend_lo, tree.pend_hi = tree.pend_lo[k:], tree.pend_hi[k:]
         b = _classify(enc, frame, lo, hi, rho, wstar)
         boxes += k
-        leaves.extend((lo[i], hi[i], int(b.tags[i])) for i in np.nonzero(b.tags)[0])
+        tree.store(lo, hi, b)
         rest = np.nonzero(b.tags == 0)[0]
         if not len(rest):
             continue
         bad = _refute(enc, frame, lo[rest], hi[rest], rho)
-        if bad is not None:
-            return Attempt("refuted", leaves, boxes, h, bad[0], bad[1])
         nlo, nhi = _split(lo[rest], hi[rest], b.width[rest])
-        LO, HI = np.concatenate([LO, nlo]), np.concatenate([HI, nhi])
-    return Attempt("closed", leaves, boxes, h)
+        # depth first (new boxes in front): the queue stays short
+        tree.pend_lo = np.concatenate([nlo, tree.pend_lo])
+        tree.pend_hi = np.concatenate([nhi, tree.pend_hi])
+        if bad is not None:
+            return Attempt("refuted", boxes, bad[0], bad[1])
+    return Attempt("closed", boxes)
 
 
 @dataclass
 class _Bracket:
+    """Closed level, refuted level and the lowest undecided level of the bisection."""
+
     lo: float = 0.0
-    hi: float = math.inf
+    hi: float = math.inf  # lowest refuted or undecided level
     refuted: float = math.inf
     cex: Array | None = None
-    best: Attempt | None = None
-    rho_best: float = 0.0
+    leaves: list[Leaf] | None = None
+    undecided_levels: list[float] = field(default_factory=list)
 
-    def update(self, rho: float, a: Attempt) -> None:
+    @property
+    def undecided(self) -> float:
+        return min(self.undecided_levels, default=math.inf)
+
+    def update(self, rho: float, a: Attempt, tree: Tree) -> None:
         if a.status == "closed":
-            self.lo, self.best, self.rho_best = rho, a, rho
+            self.lo, self.leaves = rho, tree.leaves()
+            self.undecided_levels = [v for v in self.undecided_levels if v > rho]
+            self.hi = min(self.refuted, self.undecided)
         elif a.status == "refuted":
             self.hi = min(self.hi, a.v_bad)
             if a.v_bad < self.refuted:
                 self.refuted, self.cex = a.v_bad, a.cex
         else:
             self.hi = min(self.hi, rho)
+            self.undecided_levels.append(rho)
+
+    def done(self, gap: float, rho_max: float) -> bool:
+        """Closed within the gap of a refuted level, or at the largest level."""
+        return self.lo >= rho_max or self.lo >= self.refuted * (1 - gap)
 
     def next_level(self, rho: float, status: str, rho_max: float, gap: float) -> float:
-        if status == "refuted" and self.best is None:
-            return self.hi * (1 - gap / 2)
-        if self.best is not None and self.hi >= rho_max and status == "closed":
-            return min(rho_max, 4 * rho)  # grow geometrically until a level fails
-        if self.best is not None:
-            return math.sqrt(self.lo * self.hi) if self.hi > 1.2 * self.lo else \
-                0.5 * (self.lo + self.hi)
-        return rho / 8
+        if self.leaves is None:
+            return self.hi * (1 - gap / 2) if status == "refuted" else rho / 8
+        if self.lo >= self.hi * (1 - gap) and math.isfinite(self.undecided):
+            return self.undecided  # the bracket closed on an undecided level: resume it
+        if self.hi >= rho_max and status == "closed":
+            return min(rho_max, GROWTH * rho)  # grow geometrically until a level fails
+        return math.sqrt(self.lo * self.hi) if self.hi > 1.2 * self.lo else \
+            0.5 * (self.lo + self.hi)
+
+
+#: Factor by which the level grows while levels close.
+GROWTH = 2.0
 
 
 def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_boxes: int,
            time_budget: float, wstar: Array, batch: int = 2048) -> SearchResult:
-    """Bisection on ρ, each level tried by `attempt`.
+    """Bisection on ρ, each level tried by `attempt` on one `Tree`.
 
     A level is *refuted* by a box centre with V <= ρ and V̇ >= 0 (the next upper
     end of the bracket is its V), *closed* when no box is left (proved), and
@@ -275,32 +352,33 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     t0 = time.monotonic()
     deadline = t0 + time_budget
     br = _Bracket(hi=rho_max)
+    tree = Tree(enc.nx, cube_half(frame, rho_max))
     boxes, tries, rho = 0, 0, rho_max * 1e-4
     tried: list[dict[str, Any]] = []
     while True:
         tries += 1
         now = time.monotonic()
-        # one level may use half of the remaining time (at least a second)
-        dl = min(deadline, now + max(1.0, 0.5 * (deadline - now)))
-        a = attempt(enc, frame, rho, max_boxes=max(20_000, (max_boxes - boxes) // 2),
+        # one level may use a third of the remaining time (at least a second); the work
+        # of an undecided level is kept in the tree
+        dl = min(deadline, now + max(1.0, (deadline - now) / 3))
+        a = attempt(enc, frame, tree, rho, max_boxes=max(20_000, (max_boxes - boxes) // 3),
                     deadline=dl, wstar=wstar, batch=batch)
         boxes += a.boxes
         tried.append({"level": rho, "status": a.status, "boxes": a.boxes,
                       "s": round(time.monotonic() - now, 3)})
-        br.update(rho, a)
-        if br.lo >= br.hi * (1 - gap) or br.lo >= rho_max:
+        br.update(rho, a, tree)
+        if br.done(gap, rho_max):
             break
         if time.monotonic() > deadline or boxes >= max_boxes:
             break
         rho = br.next_level(rho, a.status, rho_max, gap)
-    done = br.best is not None and (br.lo >= br.hi * (1 - gap) or br.lo >= rho_max)
-    leaves = br.best.leaves if br.best is not None else []
+    done = br.leaves is not None and br.done(gap, rho_max)
+    leaves = br.leaves or []
     by = {v: 0 for v in TAG_NAMES.values()}
     for _, _, t in leaves:
         by[TAG_NAMES[t]] += 1
     return SearchResult(br.lo, br.refuted, br.cex, done, leaves, boxes,
-                        time.monotonic() - t0, tries,
-                        br.best.cube if br.best is not None else 0.0, by, tried)
+                        time.monotonic() - t0, tries, tree.h, by, tried)
 
 
 # ==== the arb re-proof ====================================================================

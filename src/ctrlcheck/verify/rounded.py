@@ -21,6 +21,9 @@ ends outward, so the result contains every exact value. The argument:
   the ends' enclosures and ±1 where an extremum may lie inside (tested with a
   margin, so an extremum is never missed).
 
+A NaN end (0 · inf, √ of a negative number) propagates: every test that closes
+a box is a strict comparison, false on NaN, so a NaN never proves anything.
+
 This needs the processor's default rounding mode (round to nearest) and no
 flush-to-zero, which numpy does not change. Constants that are not floats (π,
 1/3) enter as enclosures computed by ``arb`` (python-flint). Used for the search
@@ -124,15 +127,14 @@ class RoundedBoxes:
         return (-self).__add__(o)
 
     def __mul__(self, o: Any) -> RoundedBoxes:
-        olo, ohi = self._wrap(o)
-        p = (self.lo * olo, self.lo * ohi, self.hi * olo, self.hi * ohi)
-        lo = np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3]))
-        hi = np.maximum(np.maximum(p[0], p[1]), np.maximum(p[2], p[3]))
-        bad = np.isnan(lo) | np.isnan(hi)  # 0 · inf: the whole line
-        if np.any(bad):
-            lo = np.where(bad, _NINF, lo)
-            hi = np.where(bad, _INF, hi)
-        return RoundedBoxes(down(lo), up(hi))
+        if not isinstance(o, RoundedBoxes) or o.lo is o.hi:  # times a point: 2 products
+            c = o.lo if isinstance(o, RoundedBoxes) else np.asarray(o, dtype=float)
+            a, b = self.lo * c, self.hi * c
+            return RoundedBoxes(down(np.minimum(a, b)), up(np.maximum(a, b)))
+        p0, p1, p2, p3 = self.lo * o.lo, self.lo * o.hi, self.hi * o.lo, self.hi * o.hi
+        # 0 · inf gives NaN, which every later test treats as "not proved"
+        return RoundedBoxes(down(np.minimum(np.minimum(p0, p1), np.minimum(p2, p3))),
+                            up(np.maximum(np.maximum(p0, p1), np.maximum(p2, p3))))
 
     def __rmul__(self, o: Any) -> RoundedBoxes:
         return self.__mul__(o)
@@ -319,14 +321,20 @@ def _contains(lo: Array, hi: Array, phase: float) -> Array:
 
 def _trig(x: RoundedBoxes, shift: int) -> RoundedBoxes:
     """Enclosure of sin(x + shift·π/2) over intervals x."""
+    point = x.lo is x.hi
     lo, hi = np.broadcast_arrays(x.lo, x.hi)
     lo, hi = lo.astype(float), hi.astype(float)
     finite = np.isfinite(lo) & np.isfinite(hi) & (np.abs(lo) <= _MAX_ARG) & \
         (np.abs(hi) <= _MAX_ARG)
     slo = np.where(finite, lo, 0.0)
     shi = np.where(finite, hi, 0.0)
-    a, b = _trig_points(slo, shift), _trig_points(shi, shift)
-    out_lo, out_hi = np.minimum(a.lo, b.lo), np.maximum(a.hi, b.hi)
+    if point:  # the centre of a box: one evaluation, no extremum inside
+        a = _trig_points(slo, shift)
+        return RoundedBoxes(np.where(finite, a.lo, -1.0), np.where(finite, a.hi, 1.0))
+    n = slo.size
+    both = _trig_points(np.concatenate([slo.ravel(), shi.ravel()]), shift)
+    out_lo = np.minimum(both.lo[:n], both.lo[n:]).reshape(slo.shape)
+    out_hi = np.maximum(both.hi[:n], both.hi[n:]).reshape(slo.shape)
     # sin(x + s π/2) has its maxima at x = π/2 − s π/2 + 2πk, minima π further
     ph = math.pi / 2 - shift * math.pi / 2
     out_hi = np.where(_contains(slo, shi, ph), 1.0, out_hi)

@@ -40,7 +40,7 @@ def _asked(spec: Any) -> bool:
 
 
 def _slice_axes(cert: Any) -> tuple[int, int]:
-    """The first angle (unactuated if any: largest certified tilt) and its velocity."""
+    """Return the first angle (unactuated if any: largest certified tilt) and its velocity."""
     states = list(cert.states)
     n_int = sum(1 for u in cert.units if u.endswith(" s"))
     n = (len(states) - n_int) // 2
@@ -69,11 +69,13 @@ def _converged(cert: Any, P: Array, e_final: Array) -> bool:
 def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int = 0,
                          duration: float | None = None) -> dict[str, Any]:
     """Run the starts for one certificate; returns the runs and the slice for the plot."""
+    from ctrlcheck.model import Plant
     from ctrlcheck.simulate import Status, simulate
     from ctrlcheck.verify.roa import loop_of, options_for
 
     rl = loop_of(ctx, name, coulomb=str(options_for(ctx, name).get("coulomb", "refuse")))
     plant = ctx.model
+    assert isinstance(plant, Plant)  # loop_of refuses linear models
     n = plant.n
     P = np.asarray(cert.P, float)
     nx = len(cert.states)
@@ -144,7 +146,7 @@ def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int =
 
 @register("roa_simulated", prefixes=("roa.",), applies=_asked, default=False, order=85)
 def roa_simulated_family(ctx: CheckContext) -> list[CheckResult]:
-    """Simulated starts on and beyond the certified regions of attraction."""
+    """Run the simulated starts on and beyond the certified regions of attraction."""
     from ctrlcheck.verify.roa import NotApplicable, asked_controllers, certificate_for
 
     out: list[CheckResult] = []

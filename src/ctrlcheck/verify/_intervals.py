@@ -73,10 +73,11 @@ class FloatBoxes:
         return FloatBoxes(-self.hi, -self.lo)
 
     def __sub__(self, o: Any) -> FloatBoxes:
-        return self + (-o if isinstance(o, FloatBoxes) else -np.asarray(o, float))
+        neg: Any = -o if isinstance(o, FloatBoxes) else -np.asarray(o, float)
+        return self.__add__(neg)
 
     def __rsub__(self, o: Any) -> FloatBoxes:
-        return (-self) + o
+        return (-self).__add__(o)
 
     def __mul__(self, o: Any) -> FloatBoxes:
         if not isinstance(o, FloatBoxes):
@@ -100,7 +101,7 @@ class FloatBoxes:
         return self * o.pow_int(-1)
 
     def __rtruediv__(self, o: Any) -> FloatBoxes:
-        return self.pow_int(-1) * o
+        return self.pow_int(-1).__mul__(o)
 
     def pow_int(self, n: int) -> FloatBoxes:
         """x**n for an integer n (even powers are tight; 1/x is (−inf, inf) across 0)."""
@@ -132,7 +133,7 @@ class FloatBoxes:
         return FloatBoxes(np.where(wide, -1.0, out_lo), np.where(wide, 1.0, out_hi))
 
     def cos(self) -> FloatBoxes:
-        """cos x = sin(x + π/2)."""
+        """Return cos x = sin(x + π/2)."""
         return (self + math.pi / 2).sin()
 
     def sqrt(self) -> FloatBoxes:
@@ -177,6 +178,8 @@ class Program:
     """
 
     def __init__(self, exprs: Sequence[sp.Expr]):
+        self._aconsts: list[Any] | None = None
+        self._rconsts: list[Any] | None = None
         self.replacements, self.reduced = sp.cse([as_expr(e) for e in exprs])
         self._compile()
 
@@ -271,8 +274,8 @@ class Program:
         self._nslots = len(slots)
         self._consts = consts
         self._fconsts = [float(c) for c in consts]
-        self._aconsts: list[Any] | None = None
-        self._rconsts: list[Any] | None = None
+        self._aconsts = None
+        self._rconsts = None
 
     def _exec(self, env: Mapping[sp.Symbol, Any], consts: list[Any]) -> list[Any]:
         v: list[Any] = [None] * self._nslots
@@ -337,12 +340,12 @@ def _pow(b: Any, ex: sp.Expr, const: Callable[[sp.Expr], Any]) -> Any:
 # ==== rigorous helpers on arb ===========================================================
 
 def arb_interval(lo: float, hi: float) -> Any:
-    """The ball enclosing [lo, hi] exactly (both ends are floats, i.e. exact binary numbers)."""
+    """Return the ball enclosing [lo, hi] exactly (float ends are exact binary numbers)."""
     return arb(lo).union(arb(hi))
 
 
 def upper(x: Any) -> float:
-    """A float >= every value of the ball ``x`` (+inf when it is not finite)."""
+    """Return a float >= every value of the ball ``x`` (+inf when it is not finite)."""
     if not x.is_finite():
         return _INF
     u = x.upper()
@@ -353,7 +356,7 @@ def upper(x: Any) -> float:
 
 
 def lower(x: Any) -> float:
-    """A float <= every value of the ball ``x`` (−inf when it is not finite)."""
+    """Return a float <= every value of the ball ``x`` (−inf when it is not finite)."""
     if not x.is_finite():
         return -_INF
     lo = x.lower()
@@ -364,7 +367,7 @@ def lower(x: Any) -> float:
 
 
 def arb_negative_definite(S: Sequence[Sequence[Any]]) -> bool:
-    """True only if every symmetric matrix in the interval matrix ``S`` is negative definite.
+    """Return True only if every symmetric matrix in the interval matrix ``S`` is negative definite.
 
     Symmetric Gaussian elimination (LDLᵀ) of −S in ball arithmetic: if every
     pivot is a ball of positive numbers, −Sym is positive definite for every
@@ -387,5 +390,5 @@ def arb_negative_definite(S: Sequence[Sequence[Any]]) -> bool:
 
 
 def _common(a: Any, b: Any) -> Any:
-    """A ball containing the (symmetric) entry known to lie in both ``a`` and ``b``."""
+    """Return a ball containing the (symmetric) entry known to lie in both ``a`` and ``b``."""
     return a.intersection(b) if a.overlaps(b) else a.union(b)

@@ -44,16 +44,18 @@ from typing import Any
 
 import numpy as np
 import scipy.linalg
-import sympy as sp
 from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
-from ctrlcheck.spec.expr import as_expr
 from ctrlcheck.verify import roa_enclosures as E
 from ctrlcheck.verify import roa_search as S
 from ctrlcheck.verify._intervals import arb_description
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
+from ctrlcheck.verify.roa_loop import NotApplicable, RoaLoop, loop_of
+
+__all__ = ["NotApplicable", "RoaCertificate", "RoaLoop", "asked_controllers", "candidate_P",
+           "certificate_for", "certify", "loop_of", "options_for", "result_of"]
 
 Array = NDArray[np.float64]
 
@@ -63,7 +65,7 @@ EQUATION = ("V̇ = ∇V·f < 0 on {0 < V ≤ ρ}, V = (x − x*)ᵀP(x − x*): 
 TIME_BUDGET = 60.0
 
 
-def ARITHMETIC() -> str:  # noqa: N802 (reads as the constant it describes)
+def arithmetic_description() -> str:
     """Which arithmetic proves the certificate, for its ``arithmetic`` field.
 
     Returns
@@ -88,170 +90,6 @@ OPTIONS: dict[str, type | tuple[type, ...]] = {
     "candidate": str, "time_budget": (int, float), "max_boxes": int, "gap": (int, float),
     "search_box": dict, "lyapunov_q": str, "min_extent": dict, "coulomb": str,
 }
-
-
-class NotApplicable(Exception):
-    """The loop is outside what the certificate handles (reported, never raised to users)."""
-
-
-@dataclass(frozen=True)
-class RoaLoop:
-    """A closed loop ready for the certificate."""
-
-    name: str
-    kind: str
-    states: tuple[str, ...]
-    x_star: Array
-    A_cl: Array
-    loop: E.LoopExpressions
-    units: tuple[str, ...]  # "rad", "m", "rad/s", "m/s", "rad s", "m s"
-    box_kind: tuple[str, ...]
-    linear: Any = None  # the `ctrlcheck.verify.lyapunov.ClosedLoop` it linearizes to
-
-
-def _e_symbols(n: int) -> tuple[sp.Symbol, ...]:
-    return tuple(sp.Symbol(f"roa_e{j}", real=True) for j in range(n))
-
-
-def _plant_dynamics(plant: Any) -> tuple[Any, Any, Any, Any]:
-    """(q̈(q, q̇, u), u symbols, E, g) symbolic, with actuator inertia and viscous friction."""
-    sym = plant.symbolic
-    n, m = plant.n, plant.m
-    coords = list(sym.coordinates)
-    M = sp.Matrix(sym.M)
-    E = sp.zeros(n, m)
-    for j, a in enumerate(sym.actuators):
-        i = coords.index(a.coordinate)
-        M[i, i] = M[i, i] + a.inertia
-        E[i, j] = a.gain
-    u = tuple(sp.Symbol(f"roa_u{k}", real=True) for k in range(m))
-    qd = sp.Matrix(sym.qd)
-    b = sp.diag(*sym.viscous) if n else sp.zeros(0, 0)
-    r = E * sp.Matrix(u) - sp.Matrix(sym.C) * qd - sp.Matrix(sym.g) - b * qd
-    if n == 1:
-        qdd = sp.Matrix([r[0] / M[0, 0]])
-    else:
-        qdd = M.adjugate() * r / M.det()
-    return qdd, u, E, sp.Matrix(sym.g)
-
-
-def _joint_type(plant: Any, i: int) -> str:
-    """``revolute`` or ``prismatic``; a ``lagrangian`` coordinate is taken as an angle
-    when it enters a trigonometric function of M, g or the potential (the cart of a
-    cart-pole does not; a cyclic wheel angle is then also reported in m)."""
-    sym = plant.symbolic
-    if sym.kind != "lagrangian":
-        return sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
-    s = sym.q[i]
-    exprs = list(sym.M) + list(sym.g) + ([sym.potential] if sym.potential is not None else [])
-    for e in exprs:
-        for f in as_expr(e).atoms(sp.sin, sp.cos):
-            if s in f.free_symbols:
-                return "revolute"
-    return "prismatic"
-
-
-def loop_of(ctx: CheckContext, name: str, *, coulomb: str = "refuse") -> RoaLoop:
-    """The nonlinear closed loop of controller ``name`` in error coordinates.
-
-    ``coulomb="ignore"`` leaves Coulomb friction out (as the linearization does); the
-    certificate is then about the loop with viscous friction only, and says so.
-
-    Raises
-    ------
-    NotApplicable
-        For a loop the certificate does not handle (with the reason).
-    """
-    from ctrlcheck.model import Plant
-    from ctrlcheck.spec.schema import PD, PID, StateFeedback
-    from ctrlcheck.verify.lyapunov import closed_loop
-
-    spec = ctx.spec
-    c = spec.model.controllers[name]
-    plant = ctx.model
-    if not isinstance(plant, Plant):
-        raise NotApplicable("the spec is a linear model: there is no nonlinear loop")
-    if plant.constrained:
-        raise NotApplicable("constrained plants (holonomic constraints) are not handled yet")
-    if np.any(np.asarray(plant.friction["coulomb"], float) != 0) and coulomb != "ignore":
-        raise NotApplicable("Coulomb friction is discontinuous at q̇ = 0 (and makes a PD "
-                            "loop stop short of x*); not handled. `options: {coulomb: "
-                            "ignore}` certifies the loop with viscous friction only")
-    if not isinstance(c, StateFeedback | PD | PID) or c.kind == "pid_tanh":
-        raise NotApplicable(f"controller kind {c.kind!r} is not handled")
-    sym = plant.symbolic
-    n = plant.n
-    coords = list(plant.coordinates)
-    qdd, u, _, g = _plant_dynamics(plant)
-    limits = tuple(float(x) if np.isfinite(x) else math.inf
-                   for x in np.asarray(plant.input_limits, float))
-    pvals = tuple(float(v) for v in plant.parameter_vector)
-    cl = closed_loop(ctx, name)
-    lin_types = [_joint_type(plant, i) for i in range(n)]
-    if isinstance(c, StateFeedback):
-        if c.states is not None and sorted(c.states) != sorted(cl.states):
-            raise NotApplicable("the gain is written over output coordinates; the law then "
-                                "uses the nonlinear output map, not handled yet")
-        states = tuple(cl.states)
-        if list(states) != coords + [f"{s}_dot" for s in coords]:
-            raise NotApplicable(f"unexpected state order {list(states)}")
-        assert cl.K is not None and cl.x0 is not None and cl.u0 is not None
-        e = _e_symbols(2 * n)
-        x_star = np.asarray(cl.x0, float)
-        qsub = {sym.q[i]: float(x_star[i]) + e[i] for i in range(n)}
-        qsub.update({sym.qd[i]: e[n + i] for i in range(n)})
-        K = np.asarray(cl.K, float)
-        w = [float(cl.u0[k]) - sum((float(K[k, j]) * e[j] for j in range(2 * n) if K[k, j]),
-                                    sp.Integer(0)) for k in range(plant.m)]
-        F = list(e[n:]) + [qdd[i].xreplace(qsub) for i in range(n)]
-        units = tuple(("m" if t == "prismatic" else "rad") for t in lin_types) + \
-            tuple(("m/s" if t == "prismatic" else "rad/s") for t in lin_types)
-        kinds = tuple(("prismatic" if t == "prismatic" else "revolute") for t in lin_types) + \
-            ("velocity",) * n
-    else:
-        info = cl.info
-        q_d = np.asarray(info["q_d"], float)
-        q_star = np.asarray(info["q_star"], float)
-        Kp, Kv = np.asarray(info["Kp"], float), np.asarray(info["Kv"], float)
-        Ki = np.asarray(info["Ki"], float) if info.get("Ki") is not None else None
-        zstar = (np.asarray(info["integrator_equilibrium"], float)
-                 if Ki is not None else np.zeros(0))
-        ni = n if Ki is not None else 0
-        e = _e_symbols(ni + 2 * n)
-        ez, eq, ev = e[:ni], e[ni:ni + n], e[ni + n:]
-        qsub = {sym.q[i]: float(q_star[i]) - eq[i] for i in range(n)}
-        qsub.update({sym.qd[i]: ev[i] for i in range(n)})
-        qtil = [float(q_d[i] - q_star[i]) + eq[i] for i in range(n)]
-        tau = []
-        for i in range(n):
-            t = sum((float(Kp[i, j]) * qtil[j] - float(Kv[i, j]) * ev[j] for j in range(n)),
-                    sp.Integer(0))
-            if Ki is not None:
-                t += sum((float(Ki[i, j]) * (float(zstar[j]) + ez[j]) for j in range(n)),
-                         sp.Integer(0))
-            if c.gravity_compensation:
-                t += g[i].xreplace(qsub)
-            tau.append(t)
-        Enum = np.asarray(plant.input_map_full(), float)
-        if Enum.shape != (n, n):
-            raise NotApplicable("a PD/PID law needs one input per coordinate")
-        Einv = np.linalg.inv(Enum)
-        w = [sum((float(Einv[k, i]) * tau[i] for i in range(n) if Einv[k, i]), sp.Integer(0))
-             for k in range(n)]
-        F = (list(qtil) if ni else []) + [-v for v in ev] + \
-            [qdd[i].xreplace(qsub) for i in range(n)]
-        states = tuple(cl.states)
-        x_star = np.concatenate([zstar, q_d - q_star, np.zeros(n)]) if ni else \
-            np.concatenate([q_d - q_star, np.zeros(n)])
-        unit = ["m" if t == "prismatic" else "rad" for t in lin_types]
-        units = tuple(f"{x} s" for x in unit[:ni]) + tuple(unit) + tuple(f"{x}/s" for x in unit)
-        kinds = ("integral",) * ni + tuple(("prismatic" if t == "prismatic" else "revolute")
-                                           for t in lin_types) + ("velocity",) * n
-    loop = E.LoopExpressions(e=e, u=u, params=tuple(sym.params), param_values=pvals,
-                             F=tuple(as_expr(f) for f in F),
-                             w=tuple(as_expr(x) for x in w), limits=limits)
-    return RoaLoop(name, c.kind, states, x_star, np.asarray(cl.A_cl, float), loop, units, kinds,
-                   cl)
 
 
 #: Decay rate fraction of the saturated-ellipsoid candidate: a P with a decay margin (the
@@ -292,8 +130,8 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
         dirs = [i for i in range(n) if not np.any(np.abs(Bq[i]) > 1e-12 * np.abs(Bq).max())]
         dirs = dirs or list(range(n))
         D = np.zeros((len(dirs), len(rl.states)))
-        for r, i in enumerate(dirs):
-            D[r, i] = 1.0
+        for row, i in enumerate(dirs):
+            D[row, i] = 1.0
         _, cert = certify_saturated(cl.A, cl.B, cl.K, cl.limits - np.abs(cl.u0), D,
                                     rate_fraction=SATURATED_RATE)
         if cert is None:
@@ -303,17 +141,17 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
         from ctrlcheck.verify.lyapunov import certify_decay
 
         r = certify_decay(rl.A_cl, states=rl.states)
-        P = r.details.get("P")
-        if P is None:
+        Pd = r.details.get("P")
+        if Pd is None:
             raise ModelError(f"{rl.name}: the decay certificate gave no P")
-        P = np.asarray(P, float)
+        P = np.asarray(Pd, float)
     elif lyapunov_q == "identity":
         P = scipy.linalg.solve_continuous_lyapunov(rl.A_cl.T, -np.eye(len(rl.states)))
     else:
         raise ModelError("lyapunov_q must be 'auto', 'identity', 'decay' or 'saturated' "
                          f"(got {lyapunov_q!r})")
     P = 0.5 * (P + P.T)
-    return P / float(np.abs(P).max())
+    return np.asarray(P / float(np.abs(P).max()), dtype=float)
 
 
 @dataclass(frozen=True)
@@ -343,7 +181,7 @@ class RoaCertificate:
                 for i, s in enumerate(self.states)}
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON contract: states, candidate, P, level, certified_extent, verdict, ..."""
+        """Return the JSON contract: states, candidate, P, level, certified_extent, verdict, ..."""
         ext = self.extent
         deg = {s: math.degrees(v) for (s, v), u in zip(ext.items(), self.units, strict=True)
                if u == "rad"}
@@ -406,7 +244,7 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     enc = E.Enclosures(rl.loop)
     half = _box(rl, search_box)
     common: dict[str, Any] = dict(controller=rl.name, states=rl.states, units=rl.units,
-                                  x_star=rl.x_star, P=P, arithmetic=ARITHMETIC(),
+                                  x_star=rl.x_star, P=P, arithmetic=arithmetic_description(),
                                   search_box=half)
     J0 = _check_linearization(rl, enc)
     early = _refuted_at_x_star(rl, enc, P, common, t0)
@@ -418,7 +256,7 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
                    time_budget=max(0.5, time_budget - (time.monotonic() - t0)),
                    wstar=enc.w_at_zero())
     cex = res.counterexample
-    if cex is not None and not E.confirm_counterexample(enc, P, cex)[0]:
+    if cex is not None and not S.confirm_counterexample(enc, P, cex)[0]:
         cex = None  # not confirmed in arb: keep the bracket from the search only
     level = res.level_lower if res.level_lower > 0 and \
         S.covered_cube_ok(frame, res.level_lower, res.cube) else 0.0
@@ -431,7 +269,7 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
 
 
 def _check_linearization(rl: RoaLoop, enc: E.Enclosures) -> Array:
-    """The Jacobian at x*, after checking x* is an equilibrium with the linear A_cl."""
+    """Return the Jacobian at x*, after checking x* is an equilibrium with the linear A_cl."""
     f0 = enc.f_points(np.zeros((1, len(rl.states))))[0]
     J0 = enc.jacobian_at_zero()
     if np.abs(f0).max() > 1e-8 * max(1.0, float(np.abs(J0).max())):
@@ -461,7 +299,7 @@ def _refuted_at_x_star(rl: RoaLoop, enc: E.Enclosures, P: Array, common: dict[st
     v = vq[:, -1] if eigP[0] > 0 else np.linalg.eigh(P)[1][:, 0]
     for scale in 10.0 ** -np.arange(2, 9):
         e = v * scale
-        ok, Vu, vdl = E.confirm_counterexample(enc, P, e)
+        ok, Vu, vdl = S.confirm_counterexample(enc, P, e)
         if ok or eigP[0] <= 0:
             return RoaCertificate(**common, level=0.0, level_refuted=max(Vu, 0.0),
                                   counterexample=e, verdict=Verdict.FAIL,
@@ -528,7 +366,7 @@ def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
 
 def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None
                     ) -> RoaCertificate:
-    """The certificate of controller ``name`` with the spec's options (memoized per context).
+    """Return the certificate of controller ``name`` with the spec's options (memoized per context).
 
     Raises
     ------
@@ -551,7 +389,8 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
                                                                       TIME_BUDGET)),
                        max_boxes=int(o.get("max_boxes", MAX_BOXES)),
                        gap=float(o.get("gap", GAP)))
-        if coul == "ignore" and np.any(np.asarray(ctx.model.friction["coulomb"]) != 0):
+        if coul == "ignore" and np.any(np.asarray(getattr(ctx.model, "friction", {}).get(
+                "coulomb", 0.0)) != 0):
             from dataclasses import replace
 
             cert = replace(cert, reason=cert.reason + "; Coulomb friction left out "
@@ -565,7 +404,7 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
 
 def result_of(cert: RoaCertificate, check_id: str, min_extent: Mapping[str, float] | None = None
               ) -> CheckResult:
-    """The `CheckResult` of a certificate: measured = proved level ρ (or extent ratio)."""
+    """Return the `CheckResult` of a certificate: measured = proved level ρ (or extent ratio)."""
     d = cert.to_dict()
     details = {k: v for k, v in d.items() if k not in ("verdict",)}
     details["equation"] = EQUATION
@@ -628,7 +467,7 @@ def roa_family(ctx: CheckContext) -> list[CheckResult]:
 
 
 def asked_controllers(ctx: CheckContext) -> list[str]:
-    """Controllers named by ``roa.<c>...`` entries (``roa.*`` or ``roa``: every one with a loop)."""
+    """Return the controllers named by ``roa.<c>...`` entries (``roa.*``: every one)."""
     from ctrlcheck.spec.schema import StateFeedback
 
     names: list[str] = []

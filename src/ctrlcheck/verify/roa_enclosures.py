@@ -43,18 +43,12 @@ import numpy as np
 import sympy as sp
 from numpy.typing import NDArray
 
-from ctrlcheck.verify._intervals import (
-    Program,
-    arb_interval,
-    arb_negative_definite,
-    lower,
-    upper,
-)
-from ctrlcheck.verify.rounded import RoundedBoxes, down
+from ctrlcheck.verify._intervals import Program
+from ctrlcheck.verify.roa_arith import IMatrix, IntervalMatrix, Ops, matvec
+from ctrlcheck.verify.rounded import RoundedBoxes
 from ctrlcheck.verify.rounded import up as round_up
 
 Array = NDArray[np.float64]
-IMatrix = list[list[Any]]
 
 
 @dataclass(frozen=True)
@@ -157,7 +151,7 @@ class Enclosures:
         return W, J
 
     def jacobian_at_zero(self) -> Array:
-        """d ė / d e at e = 0 (floats), saturation inactive.
+        """Return d ė / d e at e = 0 (floats), saturation inactive.
 
         Returns
         -------
@@ -174,7 +168,7 @@ class Enclosures:
         return Fe + Fu @ We  # type: ignore[no-any-return]
 
     def w_at_zero(self) -> Array:
-        """The commanded input at the equilibrium.
+        """Return the commanded input at the equilibrium.
 
         Returns
         -------
@@ -182,245 +176,6 @@ class Enclosures:
             w(0), one value per input.
         """
         return np.array(self._zero_values()[0])
-
-
-# ==== the two arithmetics ================================================================
-
-class VectorOps:
-    """`RoundedBoxes` operations on a batch of B boxes (rigorous, numpy).
-
-    Parameters
-    ----------
-    B
-        Batch size.
-    """
-
-    arb = False
-
-    def __init__(self, B: int):
-        self.B = B
-
-    def box(self, lo: Array, hi: Array) -> list[RoundedBoxes]:
-        """One interval per coordinate of boxes (B, n)."""
-        return [RoundedBoxes(lo[:, j], hi[:, j]) for j in range(lo.shape[1])]
-
-    def points(self, c: Array) -> list[RoundedBoxes]:
-        """One exact point per coordinate of points (B, n)."""
-        return [RoundedBoxes(c[:, j]) for j in range(c.shape[1])]
-
-    def point(self, x: Any) -> RoundedBoxes:
-        """An exact point (broadcast over the batch)."""
-        return RoundedBoxes(np.broadcast_to(np.asarray(x, float), (self.B,)))
-
-    def lift(self, v: Any) -> RoundedBoxes:
-        """A program output as an interval over the batch."""
-        if isinstance(v, RoundedBoxes):
-            return v.broadcast(self.B)
-        return self.point(v)
-
-    def sym(self, v: Any) -> RoundedBoxes:
-        """[−v, v] for v >= 0."""
-        return RoundedBoxes(-np.asarray(v, float), np.asarray(v, float))
-
-    def square(self, a: Array, b: Array) -> RoundedBoxes:
-        """{x²: a <= |x| <= b} for 0 <= a <= b, from the ends."""
-        return RoundedBoxes(down(a * a), round_up(b * b))
-
-    def run(self, prog: Program, env: dict[sp.Symbol, Any]) -> list[Any]:
-        """Evaluate a program."""
-        return [self.lift(v) for v in prog.rounded(env)]
-
-    def params(self, enc: Enclosures) -> list[Any]:
-        """The parameter values (exact floats)."""
-        return enc.pvals
-
-    def sat(self, x: RoundedBoxes, L: float) -> RoundedBoxes:
-        """Image of the saturation at ±L (exact)."""
-        return RoundedBoxes(np.clip(x.lo, -L, L), np.clip(x.hi, -L, L))
-
-    def dsat(self, x: RoundedBoxes, L: float) -> RoundedBoxes:
-        """Clarke's generalized derivative of the saturation over x, in [0, 1]."""
-        inside = (x.lo > -L) & (x.hi < L)
-        outside = (x.lo > L) | (x.hi < -L)
-        return RoundedBoxes(np.where(inside, 1.0, 0.0), np.where(outside, 0.0, 1.0))
-
-    def sigma(self, x: RoundedBoxes, wstar: float, L: float) -> RoundedBoxes:
-        """The difference quotient (sat(w) − sat(w*))/(w − w*) for w in x: [σ_lo, 1]."""
-        q = np.ones(self.B)
-        if math.isfinite(L):
-            with np.errstate(divide="ignore", invalid="ignore"):
-                qh = ((RoundedBoxes(L) - wstar) / (RoundedBoxes(x.hi) - wstar)).lo
-                ql = ((RoundedBoxes(-L) - wstar) / (RoundedBoxes(x.lo) - wstar)).lo
-            q = np.where(x.hi > L, np.minimum(q, qh), q)
-            q = np.where(x.lo < -L, np.minimum(q, ql), q)
-            q = np.where(np.isnan(q), -math.inf, q)
-        return RoundedBoxes(q, np.ones(self.B))
-
-    def lo(self, v: Any) -> Array:
-        """Lower ends (floats)."""
-        return np.broadcast_to(self.lift(v).lo, (self.B,)).copy()
-
-    def hi(self, v: Any) -> Array:
-        """Upper ends (floats)."""
-        return np.broadcast_to(self.lift(v).hi, (self.B,)).copy()
-
-    def mag(self, v: Any) -> Array:
-        """Upper bounds of |v|."""
-        return np.broadcast_to(self.lift(v).mag, (self.B,)).copy()
-
-    def common(self, a: RoundedBoxes, b: RoundedBoxes) -> RoundedBoxes:
-        """An interval containing a value known to lie in both a and b."""
-        lo, hi = np.maximum(a.lo, b.lo), np.minimum(a.hi, b.hi)
-        split = lo > hi
-        return RoundedBoxes(np.where(split, np.minimum(a.lo, b.lo), lo),
-                            np.where(split, np.maximum(a.hi, b.hi), hi))
-
-    def neg_definite(self, S: IMatrix) -> Array:
-        """True where every symmetric member of the interval matrix S is negative definite.
-
-        Symmetric Gaussian elimination of −S in rounded intervals, as
-        `ctrlcheck.verify._intervals.arb_negative_definite` does in arb.
-        """
-        n = len(S)
-        A = [[-(self.common(S[i][j], S[j][i]) if i != j else S[i][i]) for j in range(n)]
-             for i in range(n)]
-        ok = np.ones(self.B, dtype=bool)
-        with np.errstate(all="ignore"):
-            for k in range(n):
-                piv = A[k][k]
-                ok &= piv.lo > 0
-                for i in range(k + 1, n):
-                    f = A[i][k] / piv
-                    for j in range(k + 1, n):
-                        A[i][j] = A[i][j] - f * A[k][j]
-        return ok
-
-
-class ArbOps:
-    """The same operations on one box, in arb balls (rigorous)."""
-
-    arb = True
-    B = 1
-
-    def box(self, lo: Array, hi: Array) -> list[Any]:
-        """One ball per coordinate of a box (n,)."""
-        return [arb_interval(float(a), float(b)) for a, b in zip(lo, hi, strict=True)]
-
-    def points(self, c: Array) -> list[Any]:
-        """One exact ball per coordinate of a point (n,)."""
-        return [self.point(x) for x in c]
-
-    def point(self, x: Any) -> Any:
-        """An exact point."""
-        from flint import arb
-
-        return arb(float(x))
-
-    def lift(self, v: Any) -> Any:
-        """A program output as a ball."""
-        from flint import arb
-
-        return v if isinstance(v, arb) else arb(float(v))
-
-    def sym(self, v: Any) -> Any:
-        """The ball [−v, v] (radius rounded up)."""
-        from flint import arb
-
-        return arb(0, float(v))
-
-    def square(self, a: Any, b: Any) -> Any:
-        """{x²: a <= |x| <= b} for 0 <= a <= b, from the ends (a ball product would
-        lose 2 rad² at the lower end)."""
-        from flint import arb
-
-        return (arb(float(a)) ** 2).union(arb(float(b)) ** 2)
-
-    def run(self, prog: Program, env: dict[sp.Symbol, Any]) -> list[Any]:
-        """Evaluate a program."""
-        return [self.lift(v) for v in prog.arb(env)]
-
-    def params(self, enc: Enclosures) -> list[Any]:
-        """The parameter values as exact balls."""
-        return [self.point(p) for p in enc.pvals]
-
-    def sat(self, x: Any, L: float) -> Any:
-        """Image of the saturation at ±L."""
-        from flint import arb
-
-        if not math.isfinite(L):
-            return x
-        lo, hi, Lb = x.lower(), x.upper(), arb(L)
-        lo = -Lb if lo < -Lb else (Lb if lo > Lb else lo)
-        hi = Lb if hi > Lb else (-Lb if hi < -Lb else hi)
-        return lo.union(hi)
-
-    def dsat(self, x: Any, L: float) -> Any:
-        """Clarke's generalized derivative of the saturation over x."""
-        from flint import arb
-
-        if not math.isfinite(L) or (x > -L and x < L):
-            return arb(1)
-        if x > L or x < -L:
-            return arb(0)
-        return arb_interval(0.0, 1.0)
-
-    def sigma(self, x: Any, wstar: float, L: float) -> Any:
-        """The difference quotient of the saturation: [σ_lo, 1]."""
-        from flint import arb
-
-        if not math.isfinite(L):
-            return arb(1)
-        q = 1.0
-        hi, lo = x.upper(), x.lower()
-        if hi > L:
-            q = min(q, lower((arb(L) - wstar) / (hi - wstar)))
-        if lo < -L:
-            q = min(q, lower((arb(-L) - wstar) / (lo - wstar)))
-        return arb_interval(q, 1.0)
-
-    def lo(self, v: Any) -> float:
-        """Lower end (a float below the ball)."""
-        return lower(self.lift(v))
-
-    def hi(self, v: Any) -> float:
-        """Upper end (a float above the ball)."""
-        return upper(self.lift(v))
-
-    def mag(self, v: Any) -> float:
-        """A float above |v|."""
-        return upper(self.lift(v).abs_upper())
-
-    def neg_definite(self, S: IMatrix) -> bool:
-        """Every symmetric member of S negative definite (arb LDLᵀ)."""
-        return arb_negative_definite(S)
-
-
-Ops = VectorOps | ArbOps
-
-
-class IntervalMatrix:
-    """A float interval matrix as midpoint ± radius (both float matrices, radius rounded
-    up), so that M v costs point products: M v ⊆ mid v + [−1, 1] rad |v|.
-
-    Parameters
-    ----------
-    entries
-        `RoundedBoxes` 0-d entries (nested lists).
-    """
-
-    def __init__(self, entries: IMatrix):
-        lo = np.array([[float(x.lo) for x in row] for row in entries])
-        hi = np.array([[float(x.hi) for x in row] for row in entries])
-        self.mid = 0.5 * (lo + hi)
-        self.rad = np.maximum(round_up(hi - self.mid), round_up(self.mid - lo))
-        self.entries = entries
-
-    def __len__(self) -> int:
-        return len(self.entries)
-
-    def __getitem__(self, i: int) -> list[Any]:
-        return self.entries[i]
-
 
 # ==== coordinates =========================================================================
 
@@ -470,7 +225,7 @@ class Frame:
     @property
     def Mz(self) -> Array:
         """Tᵀ P T in floats (≈ I; for sizing only)."""
-        return self.T.T @ self.P @ self.T  # type: ignore[no-any-return]
+        return np.asarray(self.T.T @ self.P @ self.T, dtype=float)
 
     def arb_matrices(self) -> dict[str, IMatrix]:
         """P T, Tᵀ P T and Tᵀ Q T in arb (keys ``PT``, ``Mz``, ``Qz``).
@@ -500,7 +255,7 @@ class Frame:
         return self._arb
 
     def matrices(self, ops: Ops) -> dict[str, Any]:
-        """The same matrices in the arithmetic of ``ops``.
+        """Return the same matrices in the arithmetic of ``ops``.
 
         Parameters
         ----------
@@ -519,76 +274,6 @@ class Frame:
             self._iv = {k: IntervalMatrix([[RoundedBoxes.of_arb(x) for x in row] for row in M])
                         for k, M in a.items()}
         return self._iv
-
-
-def matvec(M: Any, v: list[Any], ops: Ops) -> list[Any]:
-    """M v with M a float matrix (exact) or an interval matrix, v intervals.
-
-    Parameters
-    ----------
-    M
-        Matrix (numpy array of floats, or nested lists of intervals).
-    v
-        Vector of intervals.
-    ops
-        The arithmetic.
-
-    Returns
-    -------
-    list
-        The product's entries.
-    """
-    if isinstance(ops, VectorOps) and (isinstance(M, IntervalMatrix | np.ndarray)):
-        if isinstance(M, IntervalMatrix):
-            return _matvec_midrad(M.mid, M.rad, v, ops)
-        return _matvec_midrad(np.asarray(M, float), None, v, ops)
-    out = []
-    for i in range(len(M)):
-        acc = ops.point(0.0)
-        for j in range(len(v)):
-            mij = M[i][j]
-            if isinstance(mij, float):
-                if mij != 0.0:
-                    acc = acc + v[j] * float(mij)
-            else:
-                acc = acc + v[j] * mij
-        out.append(acc)
-    return out
-
-
-_U = 2.0**-53
-_TINY = 2.0**-1074
-
-
-def _matvec_midrad(Mm: Array, Mr: Array | None, v: list[Any], ops: VectorOps
-                   ) -> list[RoundedBoxes]:
-    """M v in midpoint-radius form for a batch: one float matrix product and a bound.
-
-    With v = c ± r and M = Mm ± Mr: M v ⊆ fl(Mm c) ± (γ_{n+2} |Mm||c| + |Mm| r +
-    Mr(|c| + r)), where γ_k = k u/(1 − k u) bounds the rounding of any float inner
-    product of length n (Higham, *Accuracy and Stability of Numerical Algorithms*,
-    2nd ed., 2002, eq. (3.5), any summation order, with or without FMA; Rump,
-    "Fast and parallel interval arithmetic", BIT 39, 1999). The bound, a sum of
-    nonnegative float products, is itself inflated by (1 + 4(n + 3)u) and by n
-    times the smallest subnormal (products that underflow), then rounded up.
-    """
-    n = len(v)
-    lo = np.stack(np.broadcast_arrays(*[x.lo for x in v]), axis=-1).reshape(-1, n)
-    hi = np.stack(np.broadcast_arrays(*[x.hi for x in v]), axis=-1).reshape(-1, n)
-    c = 0.5 * (lo + hi)
-    r = np.maximum(round_up(hi - c), round_up(c - lo))
-    y = c @ Mm.T
-    A = np.abs(Mm)
-    ac = np.abs(c)
-    g = (n + 2) * _U / (1 - (n + 2) * _U)
-    rad = g * (ac @ A.T) + r @ A.T
-    if Mr is not None:
-        rad = rad + (ac + r) @ Mr.T
-    rad = round_up(rad * (1 + 4 * (n + 3) * _U) + (n + 3) * _TINY)
-    rad = np.where(np.isfinite(y), rad, np.nan)  # an infinite end: nothing proved
-    return [RoundedBoxes(down(y[:, i] - rad[:, i]), round_up(y[:, i] + rad[:, i]))
-            for i in range(Mm.shape[0])]
-
 
 class ZBox:
     """A batch of z-boxes (`VectorOps`) or one z-box (`ArbOps`) with its e enclosure.
@@ -685,7 +370,7 @@ def inputs(enc: Enclosures, ops: Ops, ev: list[Any]) -> tuple[list[Any], list[An
     tuple
         Commanded and saturated inputs.
     """
-    W = ops.run(enc.w_prog, enc.env(ev, None, ops.params(enc)))
+    W = ops.run(enc.w_prog, enc.env(ev, None, ops.params(enc.pvals)))
     return W, [ops.sat(W[k], float(enc.limits[k])) for k in range(enc.m)]
 
 
@@ -705,7 +390,7 @@ def f_values(enc: Enclosures, ops: Ops, ev: list[Any]) -> tuple[list[Any], list[
         ė, commanded and saturated inputs.
     """
     W, U = inputs(enc, ops, ev)
-    return ops.run(enc.f_prog, enc.env(ev, U, ops.params(enc))), W, U
+    return ops.run(enc.f_prog, enc.env(ev, U, ops.params(enc.pvals))), W, U
 
 
 def jacobians(enc: Enclosures, ops: Ops, ev: list[Any], U: list[Any]
@@ -724,7 +409,7 @@ def jacobians(enc: Enclosures, ops: Ops, ev: list[Any], U: list[Any]
     tuple
         The three Jacobians as interval matrices.
     """
-    J = ops.run(enc.jac_prog, enc.env(ev, U, ops.params(enc)))
+    J = ops.run(enc.jac_prog, enc.env(ev, U, ops.params(enc.pvals)))
     nx, m = enc.nx, enc.m
     Fe = [[J[i * nx + j] for j in range(nx)] for i in range(nx)]
     o = nx * nx
@@ -949,7 +634,7 @@ def remainder_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any
 
 
 def linear_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any:
-    """True where every member of P𝒜 + 𝒜ᵀP over hull(e-box ∪ {0}) is negative definite.
+    """Return True where every member of P𝒜 + 𝒜ᵀP over hull(e-box ∪ {0}) is negative definite.
 
     Parameters
     ----------
@@ -987,33 +672,3 @@ def linear_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any:
     if key is not None:
         enc.cache[key] = out
     return out
-
-
-def confirm_counterexample(enc: Enclosures, P: Array, e: Array) -> tuple[bool, float, float]:
-    """Whether V̇(e) >= 0 is proved in arb at the point e.
-
-    Parameters
-    ----------
-    enc
-        Programs.
-    P
-        The candidate.
-    e
-        The state (e coordinates).
-
-    Returns
-    -------
-    tuple
-        (V̇(e) >= 0 proved, upper end of V(e), lower end of V̇(e)).
-    """
-    ops = ArbOps()
-    ev = ops.points(np.asarray(e, float))
-    F, _, _ = f_values(enc, ops, ev)
-    Pe = matvec(np.asarray(P, float), ev, ops)
-    vd = ops.point(0.0)
-    V = ops.point(0.0)
-    for i in range(enc.nx):
-        vd = vd + Pe[i] * F[i]
-        V = V + Pe[i] * ev[i]
-    vd = vd * 2.0
-    return bool(vd >= 0), ops.hi(V), ops.lo(vd)

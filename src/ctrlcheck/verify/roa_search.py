@@ -12,6 +12,7 @@ Nothing here decides a verdict.
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from dataclasses import dataclass, field
@@ -21,12 +22,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ctrlcheck.verify._intervals import arb_negative_definite
+from ctrlcheck.verify.roa_arith import ArbOps, VectorOps, matvec
 from ctrlcheck.verify.roa_enclosures import (
-    ArbOps,
     Enclosures,
     Frame,
-    VectorOps,
     ZBox,
+    f_values,
     linear_form,
     remainder_form,
     v_lower,
@@ -133,7 +134,7 @@ def _classify(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float,
 
 def _refute(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float
             ) -> tuple[float, Array] | None:
-    """A box centre with V <= ρ and V̇ >= 0 (floats), the one with the lowest V."""
+    """Return a box centre with V <= ρ and V̇ >= 0 (floats), the one with the lowest V."""
     ce = (0.5 * (lo + hi)) @ frame.T.T
     fc = enc.f_points(ce)
     vd = 2 * np.einsum("bi,bi->b", ce @ frame.P, fc)
@@ -146,8 +147,11 @@ def _refute(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float
 
 
 def _split(lo: Array, hi: Array, width: Array) -> tuple[Array, Array]:
-    """Halve each box where the centred form loses most (|∂V̇/∂z_k| r_k), unless a side
-    is much wider than the others (keeps boxes from degenerating into slivers)."""
+    """Halve each box where the centred form loses most (|∂V̇/∂z_k| r_k).
+
+    Unless a side is much wider than the others: that one is halved (keeps boxes
+    from degenerating into slivers).
+    """
     ext = hi - lo
     dim = np.argmax(np.where(np.isfinite(width), width, -1.0), axis=1)
     rows = np.arange(len(lo))
@@ -176,15 +180,16 @@ class Tree:
     A box on which V̇ < 0 is proved stays closed at every level; a box with V > ρ
     (its lower end of V is kept) is reopened when a higher level is tried, and the
     boxes still to split are tested again at the next level. So raising or lowering
-    ρ never repeats the work done, and the cube |z_k| <= h, fixed for the whole
-    search, is covered by closed ∪ outside ∪ pending boxes at all times.
+    ρ never repeats the work done; the cube |z_k| <= h (doubled when a level needs
+    more, `grow`) is partitioned by the closed, outside and pending boxes at all
+    times.
 
     Parameters
     ----------
     nx
         Dimension.
     h
-        Half-width of the cube (`cube_half` at the largest level the search may try).
+        Initial half-width of the cube.
     """
 
     def __init__(self, nx: int, h: float):
@@ -194,8 +199,31 @@ class Tree:
         self.out_lo, self.out_hi, self.out_v = e, e, np.zeros(0)
         self.pend_lo, self.pend_hi = np.full((1, nx), -h), np.full((1, nx), h)
 
+    def grow(self, h: float) -> None:
+        """Double the cube until its half-width reaches ``h``.
+
+        The cube [−2h₀, 2h₀]ⁿ is the old one plus the 3ⁿ − 1 cells of the grid
+        {[−2h₀, −h₀], [−h₀, h₀], [h₀, 2h₀]}ⁿ other than the centre, which become
+        pending: the boxes still partition the cube.
+
+        Parameters
+        ----------
+        h
+            The half-width needed.
+        """
+        nx = self.pend_lo.shape[1]
+        while self.h < h:
+            h0 = self.h
+            cells = np.array(list(itertools.product((0, 1, 2), repeat=nx)))
+            cells = cells[np.any(cells != 1, axis=1)]
+            edges_lo = np.array([-2 * h0, -h0, h0])
+            edges_hi = np.array([-h0, h0, 2 * h0])
+            self.pend_lo = np.concatenate([self.pend_lo, edges_lo[cells]])
+            self.pend_hi = np.concatenate([self.pend_hi, edges_hi[cells]])
+            self.h = 2 * h0
+
     def leaves(self) -> list[Leaf]:
-        """The closed and outside boxes (a cover of the cube once nothing is pending).
+        """Return the closed and outside boxes (a cover of the cube once nothing is pending).
 
         Returns
         -------
@@ -250,6 +278,7 @@ def attempt(enc: Enclosures, frame: Frame, tree: Tree, rho: float, *, max_boxes:
         ``closed`` (the tree's leaves prove the level, given `covered_cube_ok`),
         ``refuted`` with a float counterexample, or ``budget``.
     """
+    tree.grow(cube_half(frame, rho))
     tree.reopen(rho)
     boxes = 0
     while len(tree.pend_lo):
@@ -283,6 +312,7 @@ class _Bracket:
     refuted: float = math.inf
     cex: Array | None = None
     leaves: list[Leaf] | None = None
+    cube: float = 0.0
     undecided_levels: list[float] = field(default_factory=list)
 
     @property
@@ -291,7 +321,7 @@ class _Bracket:
 
     def update(self, rho: float, a: Attempt, tree: Tree) -> None:
         if a.status == "closed":
-            self.lo, self.leaves = rho, tree.leaves()
+            self.lo, self.leaves, self.cube = rho, tree.leaves(), tree.h
             self.undecided_levels = [v for v in self.undecided_levels if v > rho]
             self.hi = min(self.refuted, self.undecided)
         elif a.status == "refuted":
@@ -303,7 +333,7 @@ class _Bracket:
             self.undecided_levels.append(rho)
 
     def done(self, gap: float, rho_max: float) -> bool:
-        """Closed within the gap of a refuted level, or at the largest level."""
+        """Tell whether the closed level is within the gap of a refuted one, or the largest."""
         return self.lo >= rho_max or self.lo >= self.refuted * (1 - gap)
 
     def next_level(self, rho: float, status: str, rho_max: float, gap: float) -> float:
@@ -352,8 +382,8 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     t0 = time.monotonic()
     deadline = t0 + time_budget
     br = _Bracket(hi=rho_max)
-    tree = Tree(enc.nx, cube_half(frame, rho_max))
     boxes, tries, rho = 0, 0, rho_max * 1e-4
+    tree = Tree(enc.nx, cube_half(frame, rho))
     tried: list[dict[str, Any]] = []
     while True:
         tries += 1
@@ -378,7 +408,7 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     for _, _, t in leaves:
         by[TAG_NAMES[t]] += 1
     return SearchResult(br.lo, br.refuted, br.cex, done, leaves, boxes,
-                        time.monotonic() - t0, tries, tree.h, by, tried)
+                        time.monotonic() - t0, tries, br.cube, by, tried)
 
 
 # ==== the arb re-proof ====================================================================
@@ -410,7 +440,7 @@ class ProofResult:
 
 def _arb_closes(enc: Enclosures, frame: Frame, zb: ZBox, tag: int, wstar: Array
                 ) -> str | None:
-    """The name of the form that closes the box in arb, or None."""
+    """Return the name of the form that closes the box in arb, or None."""
     order = [tag, REMAINDER if tag == LINEAR else LINEAR, NATURAL] \
         if tag in (LINEAR, REMAINDER) else [NATURAL, REMAINDER, LINEAR]
     for t in order:
@@ -500,3 +530,33 @@ def covered_cube_ok(frame: Frame, level: float, h: float) -> bool:
     c = arb(level) / (arb(h) ** 2)
     neg = [[-(Mz[i][j] - (c if i == j else 0)) for j in range(n)] for i in range(n)]
     return arb_negative_definite(neg)
+
+
+def confirm_counterexample(enc: Enclosures, P: Array, e: Array) -> tuple[bool, float, float]:
+    """Whether V̇(e) >= 0 is proved in arb at the point e.
+
+    Parameters
+    ----------
+    enc
+        Programs.
+    P
+        The candidate.
+    e
+        The state (e coordinates).
+
+    Returns
+    -------
+    tuple
+        (V̇(e) >= 0 proved, upper end of V(e), lower end of V̇(e)).
+    """
+    ops = ArbOps()
+    ev = ops.points(np.asarray(e, float))
+    F, _, _ = f_values(enc, ops, ev)
+    Pe = matvec(np.asarray(P, float), ev, ops)
+    vd = ops.point(0.0)
+    V = ops.point(0.0)
+    for i in range(enc.nx):
+        vd = vd + Pe[i] * F[i]
+        V = V + Pe[i] * ev[i]
+    vd = vd * 2.0
+    return bool(vd >= 0), ops.hi(V), ops.lo(vd)

@@ -44,12 +44,12 @@ _NINF = -math.inf
 
 
 def down(x: Any) -> Array:
-    """The float just below ``x`` (a lower bound of any exact value ``x`` rounds to)."""
+    """Return the float just below ``x`` (a lower bound of any exact value ``x`` rounds to)."""
     return np.nextafter(x, _NINF)  # type: ignore[no-any-return]
 
 
 def up(x: Any) -> Array:
-    """The float just above ``x`` (an upper bound of any exact value ``x`` rounds to)."""
+    """Return the float just above ``x`` (an upper bound of any exact value ``x`` rounds to)."""
     return np.nextafter(x, _INF)  # type: ignore[no-any-return]
 
 
@@ -87,7 +87,7 @@ class RoundedBoxes:
 
     @classmethod
     def of_arb(cls, value: Any) -> RoundedBoxes:
-        """The float interval enclosing an ``arb`` ball (or a number arb holds exactly).
+        """Return the float interval enclosing an ``arb`` ball (or a number arb holds exactly).
 
         Parameters
         ----------
@@ -110,23 +110,29 @@ class RoundedBoxes:
 
     # arithmetic ---------------------------------------------------------------------
     def __add__(self, o: Any) -> RoundedBoxes:
+        """Return x + o, rounded outward."""
         olo, ohi = self._wrap(o)
         return RoundedBoxes(down(self.lo + olo), up(self.hi + ohi))
 
     def __radd__(self, o: Any) -> RoundedBoxes:
+        """Return o + x, rounded outward."""
         return self.__add__(o)
 
     def __neg__(self) -> RoundedBoxes:
+        """Return −x (exact)."""
         return RoundedBoxes(-self.hi, -self.lo)
 
     def __sub__(self, o: Any) -> RoundedBoxes:
+        """Return x − o, rounded outward."""
         olo, ohi = self._wrap(o)
         return RoundedBoxes(down(self.lo - ohi), up(self.hi - olo))
 
     def __rsub__(self, o: Any) -> RoundedBoxes:
+        """Return o − x, rounded outward."""
         return (-self).__add__(o)
 
     def __mul__(self, o: Any) -> RoundedBoxes:
+        """Return x · o, rounded outward."""
         if not isinstance(o, RoundedBoxes) or o.lo is o.hi:  # times a point: 2 products
             c = o.lo if isinstance(o, RoundedBoxes) else np.asarray(o, dtype=float)
             a, b = self.lo * c, self.hi * c
@@ -137,6 +143,7 @@ class RoundedBoxes:
                             up(np.maximum(np.maximum(p0, p1), np.maximum(p2, p3))))
 
     def __rmul__(self, o: Any) -> RoundedBoxes:
+        """Return o · x, rounded outward."""
         return self.__mul__(o)
 
     def reciprocal(self) -> RoundedBoxes:
@@ -148,17 +155,19 @@ class RoundedBoxes:
             An enclosure of 1/x.
         """
         zero_in = (self.lo <= 0) & (self.hi >= 0)
-        with np.errstate(divide="ignore"):
+        with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
             lo = np.where(zero_in, _NINF, down(1.0 / self.hi))
             hi = np.where(zero_in, _INF, up(1.0 / self.lo))
         return RoundedBoxes(lo, hi)
 
     def __truediv__(self, o: Any) -> RoundedBoxes:
+        """Return x / o, rounded outward."""
         other = o if isinstance(o, RoundedBoxes) else RoundedBoxes(o)
         return self * other.reciprocal()
 
     def __rtruediv__(self, o: Any) -> RoundedBoxes:
-        return self.reciprocal() * o
+        """Return o / x, rounded outward."""
+        return self.reciprocal().__mul__(o)
 
     def pow_int(self, n: int) -> RoundedBoxes:
         """x**n for an integer n, by rounded products (even powers are tight).
@@ -225,7 +234,7 @@ class RoundedBoxes:
         return np.maximum(np.abs(self.lo), np.abs(self.hi))  # type: ignore[no-any-return]
 
     def broadcast(self, n: int) -> RoundedBoxes:
-        """The interval repeated over a batch of ``n`` boxes.
+        """Return the interval repeated over a batch of ``n`` boxes.
 
         Parameters
         ----------
@@ -309,7 +318,7 @@ def _trig_points(x: Array, shift: int) -> RoundedBoxes:
 
 
 def _contains(lo: Array, hi: Array, phase: float) -> Array:
-    """May [lo, hi] contain a point phase + 2πk (tested with a margin, never missed)?"""
+    """Tell whether [lo, hi] may contain a point phase + 2πk (with a margin: never missed)."""
     t = np.floor((lo - phase) / (2 * math.pi))
     tol = 1e-9 * (1.0 + np.abs(lo) + np.abs(hi))
     out = np.zeros(lo.shape, dtype=bool)

@@ -3,8 +3,10 @@
 Oracles: numpy eigenvalues (an unstable linearization, a candidate whose V̇ is
 not negative definite), the plant's own numeric forward dynamics
 (`Plant.forward_dynamics`, lambdify, independent of the interval walker) for the
-counterexample, lambdify for the enclosures, and mpmath at 60 digits for the
-outward rounding.
+counterexample and for V̇ sampled inside the certified set, lambdify for the
+enclosures, mpmath at 60 digits / exact fractions for the outward rounding, the
+closed form ρ = minᵢ hᵢ²/(P⁻¹)ᵢᵢ of a loop that is exactly linear, and arb
+re-proving the leaves of the numpy search.
 """
 
 from __future__ import annotations
@@ -13,14 +15,25 @@ from pathlib import Path
 
 import mpmath
 import numpy as np
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ctrlcheck.spec import load_spec
-from ctrlcheck.verify import _roa_search as S
 from ctrlcheck.verify import roa
-from ctrlcheck.verify._intervals import FloatBoxes, Program, arb_interval, lower, upper
+from ctrlcheck.verify import roa_enclosures as E
+from ctrlcheck.verify import roa_search as S
+from ctrlcheck.verify._intervals import (
+    FloatBoxes,
+    Program,
+    arb_interval,
+    arb_negative_definite,
+    lower,
+    upper,
+)
+from ctrlcheck.verify.roa_arith import ArbOps, VectorOps
+from ctrlcheck.verify.rounded import RoundedBoxes
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
 
@@ -74,7 +87,7 @@ def test_perturbed_candidate_is_refuted_with_a_counterexample() -> None:
     assert 2 * e @ P @ f >= 0
 
 
-def test_pendulum_pd_region_is_certified_in_arb() -> None:
+def test_pendulum_pd_region_is_certified_rigorously() -> None:
     ctx = _ctx()
     cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
     assert cert.verdict is Verdict.PASS
@@ -101,10 +114,13 @@ def test_enclosures_contain_point_values(cx: float, cy: float, rx: float, ry: fl
     fl = prog.floats({_x: FloatBoxes(np.array([cx - rx]), np.array([cx + rx])),
                       _y: FloatBoxes(np.array([cy - ry]), np.array([cy + ry]))})
     ab = prog.arb({_x: arb_interval(cx - rx, cx + rx), _y: arb_interval(cy - ry, cy + ry)})
-    for v, a, b in zip(vals, fl, ab, strict=True):
+    rd = prog.rounded({_x: RoundedBoxes(np.array([cx - rx]), np.array([cx + rx])),
+                       _y: RoundedBoxes(np.array([cy - ry]), np.array([cy + ry]))})
+    for v, a, b, c in zip(vals, fl, ab, rd, strict=True):
         tol = 1e-12 * max(1.0, abs(v))
         assert float(a.lo[0]) - tol <= v <= float(a.hi[0]) + tol
         assert lower(b) - tol <= v <= upper(b) + tol
+        assert float(np.min(c.lo)) - tol <= v <= float(np.max(c.hi)) + tol
 
 
 def test_arb_is_outward_rounded() -> None:
@@ -128,7 +144,9 @@ def test_negative_definite_check_agrees_with_numpy() -> None:
         ball = [[arb_interval(float(v), float(v)) for v in row] for row in S_]
         lam = np.linalg.eigvalsh(S_).max()
         if abs(lam) > 1e-9:
-            assert S.arb_negative_definite(ball) == (lam < 0)
+            assert arb_negative_definite(ball) == (lam < 0)
+            iv = [[RoundedBoxes(np.array([v])) for v in row] for row in S_]
+            assert bool(VectorOps(1).neg_definite(iv)[0]) == (lam < 0)
 
 
 def test_json_contract_fields() -> None:
@@ -150,7 +168,6 @@ def test_loop_enclosures_contain_the_plants_own_dynamics(u: list[float], t: list
     """Float-box and arb enclosures of ė on a box contain Plant.forward_dynamics (lambdify)."""
     ctx = _cartpole()
     rl = roa.loop_of(ctx, "lqr")
-    enc = S.Enclosures(rl.loop)
     plant = ctx.model
     scale = np.array([0.5, 0.6, 1.0, 2.0])
     c = np.array(u) * scale
@@ -160,16 +177,11 @@ def test_loop_enclosures_contain_the_plants_own_dynamics(u: list[float], t: list
     force = np.clip(-K @ pt, -10, 10)
     qdd = plant.forward_dynamics(pt[:2], pt[2:], force)
     f = np.concatenate([pt[2:], qdd])
-    ops = S._ArbOps()
-    ev = ops.box(lo, hi)
-    _, U = S._inputs(enc, ops, ev)
-    F = S._run(enc.f_prog, ops, enc._env(ev, U, S._pv(enc, ops)))
-    fops = S._FloatOps(1)
-    evf = [fops.box(lo[j:j + 1], hi[j:j + 1]) for j in range(4)]
-    _, Uf = S._inputs(enc, fops, evf)
-    Ff = S._run(enc.f_prog, fops, enc._env(evf, Uf, enc.pvals))
+    enc = E.Enclosures(rl.loop)
+    F, _, _ = E.f_values(enc, ArbOps(), ArbOps().box(lo, hi))
+    Ff, _, _ = E.f_values(enc, VectorOps(1), VectorOps(1).box(lo[None, :], hi[None, :]))
     for i in range(4):
-        tol = 1e-9 * max(1.0, abs(f[i]))
+        tol = 1e-12 * max(1.0, abs(f[i]))  # the oracle's own float rounding
         assert lower(F[i]) - tol <= f[i] <= upper(F[i]) + tol
         assert float(Ff[i].lo[0]) - tol <= f[i] <= float(Ff[i].hi[0]) + tol
 
@@ -181,3 +193,82 @@ def _cartpole() -> CheckContext:
     if "cp" not in _CTX:
         _CTX["cp"] = CheckContext(load_spec(SPECS / "cart-pole.yaml"))
     return _CTX["cp"]
+
+
+def _pendulum_vdot(ctx: CheckContext, P: np.ndarray, E_: np.ndarray, limit: float = 15.0
+                   ) -> np.ndarray:
+    """V̇ = 2 eᵀP ė of the PD + g pendulum at error states E_ (N, 2), by lambdify."""
+    plant = ctx.model
+    q_d = np.pi / 2
+    out = np.empty(len(E_))
+    for k, e in enumerate(E_):
+        q = np.array([q_d - e[0]])
+        qd = np.array([e[1]])
+        tau = np.clip(9 * (q_d - q) - 1.5 * qd + plant.g(q), -limit, limit)
+        f = np.array([-qd[0], plant.forward_dynamics(q, qd, tau)[0]])
+        out[k] = 2 * e @ P @ f
+    return out
+
+
+@pytest.mark.slow
+def test_vdot_is_negative_on_a_fine_sample_of_the_certified_set() -> None:
+    ctx = _ctx()
+    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    assert cert.verdict is Verdict.PASS
+    P = cert.P
+    # a polar grid of Ω_ρ = {eᵀPe <= ρ}: 60 radii x 180 directions, e = √(rρ) L⁻ᵀ u
+    Lc = np.linalg.cholesky(P)
+    ang = np.linspace(0, 2 * np.pi, 180, endpoint=False)
+    U = np.column_stack([np.cos(ang), np.sin(ang)])
+    pts = np.concatenate([np.sqrt(r * cert.level) * np.linalg.solve(Lc.T, U.T).T
+                          for r in np.linspace(0.02, 1.0, 60)])
+    assert np.all(np.einsum("bi,ij,bj->b", pts, P, pts) <= cert.level * (1 + 1e-9))
+    assert np.all(_pendulum_vdot(ctx, P, pts) < 0)
+
+
+def test_exactly_linear_loop_certifies_the_closed_form_level(tmp_path: Path) -> None:
+    # PD + g on a 1-DOF pendulum without saturation is exactly linear (g cancels, M is
+    # constant): V̇ = −eᵀQe < 0 everywhere, so the largest sublevel set in the search
+    # box, ρ = minᵢ hᵢ²/(P⁻¹)ᵢᵢ, must be certified
+    text = (SPECS / "pendulum-1dof.yaml").read_text().replace(
+        "limits: {q1: {effort: 15}}", "limits: {q1: {effort: 1.0e9}}")
+    ctx = _ctx(text, tmp_path)
+    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    M = 1.2 * 0.2**2 + 0.012
+    A = np.array([[0.0, -1.0], [9.0 / M, -(1.5 + 0.05) / M]])
+    np.testing.assert_allclose(cert.P @ A + A.T @ cert.P,
+                               (cert.P @ A + A.T @ cert.P)[0, 0] * np.eye(2), atol=1e-9)
+    h = np.array([np.pi, 20.0])  # the default search box: angle π, velocity 20
+    rho = float(np.min(h**2 / np.diag(np.linalg.inv(cert.P))))
+    assert cert.verdict is Verdict.PASS
+    np.testing.assert_allclose(cert.level, rho, rtol=1e-5)
+
+
+def test_arb_reproves_the_leaves_of_the_numpy_search() -> None:
+    ctx = _ctx()
+    rl = roa.loop_of(ctx, "pd")
+    P = roa.candidate_P(rl)
+    enc = E.Enclosures(rl.loop)
+    frame = E.Frame.of(P, enc.jacobian_at_zero())
+    rho_max = float(np.min(np.array([np.pi, 20.0]) ** 2 / np.diag(np.linalg.inv(P))))
+    res = S.search(enc, frame, rho_max, gap=0.02, max_boxes=100_000, time_budget=20,
+                   wstar=enc.w_at_zero())
+    assert res.level_lower > 0 and res.leaves
+    pr = S.prove(enc, frame, res.leaves, res.level_lower, wstar=enc.w_at_zero(),
+                 time_budget=60)
+    assert pr.proved
+    assert S.covered_cube_ok(frame, res.level_lower, res.cube)
+    # and the cover is a partition of the cube: volumes add up (exact in floats here)
+    vol = sum(float(np.prod(hi - lo)) for lo, hi, _ in res.leaves)
+    np.testing.assert_allclose(vol, (2 * res.cube) ** 2, rtol=1e-12)
+
+
+@pytest.mark.slow
+def test_simulation_from_the_boundary_converges() -> None:
+    from ctrlcheck.simulate.roa_checks import simulate_certificate
+
+    ctx = _ctx()
+    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    out = simulate_certificate(ctx, "pd", cert, seed=1)
+    inside = [r for r in out["runs"] if r["where"] != "beyond"]
+    assert inside and all(r["converged"] for r in inside)

@@ -1,0 +1,121 @@
+"""Outward-rounded numpy intervals (`ctrlcheck.verify.rounded`) and batched matrix products.
+
+Oracles: exact rational arithmetic (`fractions.Fraction`: a float is an exact binary
+number) for +, −, ×, / and integer powers, mpmath at 200 bits for √, sin and cos,
+and the defining property of an enclosure: every sampled point value lies inside.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ctrlcheck.verify.roa_arith import IntervalMatrix, VectorOps, matvec
+from ctrlcheck.verify.rounded import RoundedBoxes
+
+_f = st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False)
+_w = st.floats(0, 10, allow_nan=False)
+_t = st.floats(0, 1)
+
+
+def _inside(x: RoundedBoxes, v: Fraction | mpmath.mpf, i: int = 0) -> bool:
+    lo, hi = np.atleast_1d(x.lo)[i], np.atleast_1d(x.hi)[i]
+    if np.isnan(lo) or np.isnan(hi):
+        return True  # NaN ends carry no claim (0 · inf); they never close a box
+    conv = Fraction if isinstance(v, Fraction) else mpmath.mpf
+    ok_lo = lo == -np.inf or (np.isfinite(lo) and conv(float(lo)) <= v)
+    ok_hi = hi == np.inf or (np.isfinite(hi) and v <= conv(float(hi)))
+    return bool(ok_lo and ok_hi)
+
+
+def _point(lo: float, w: float, t: float) -> float:
+    return float(min(lo + t * w, lo + w))
+
+
+@settings(max_examples=300, deadline=None)
+@given(a=_f, wa=_w, b=_f, wb=_w, ta=_t, tb=_t, n=st.integers(-3, 5))
+def test_arithmetic_encloses_exact_results(a: float, wa: float, b: float, wb: float,
+                                           ta: float, tb: float, n: int) -> None:
+    with np.errstate(all="ignore"):  # as in the search: overflow gives inf, 0 · inf NaN
+        _check_arithmetic(a, wa, b, wb, ta, tb, n)
+
+
+def _check_arithmetic(a: float, wa: float, b: float, wb: float, ta: float, tb: float,
+                      n: int) -> None:
+    x = RoundedBoxes(np.array([a]), np.array([a + wa]))
+    y = RoundedBoxes(np.array([b]), np.array([b + wb]))
+    px, py = Fraction(_point(a, wa, ta)), Fraction(_point(b, wb, tb))
+    if not (Fraction(float(x.lo[0])) <= px <= Fraction(float(x.hi[0]))):
+        return  # a + wa rounded below the sample: not a point of x
+    if not (Fraction(float(y.lo[0])) <= py <= Fraction(float(y.hi[0]))):
+        return
+    assert _inside(x + y, px + py)
+    assert _inside(x - y, px - py)
+    assert _inside(x * y, px * py)
+    assert _inside(x * 0.1, px * Fraction(0.1))
+    assert _inside(0.3 - x, Fraction(0.3) - px)
+    if py != 0 and not (y.lo[0] <= 0 <= y.hi[0]):
+        assert _inside(x / y, px / py)
+    if n >= 0 or px != 0:
+        if n >= 0 or not (x.lo[0] <= 0 <= x.hi[0]):
+            assert _inside(x.pow_int(n), px**n)
+
+
+@settings(max_examples=300, deadline=None)
+@given(a=st.floats(-60, 60), w=st.floats(0, 3), t=_t)
+def test_sin_cos_sqrt_enclose_mpmath(a: float, w: float, t: float) -> None:
+    mpmath.mp.prec = 200
+    x = RoundedBoxes(np.array([a]), np.array([a + w]))
+    p = _point(a, w, t)
+    mp = mpmath.mpf(p)
+    assert _inside(x.sin(), mpmath.sin(mp))
+    assert _inside(x.cos(), mpmath.cos(mp))
+    pt = RoundedBoxes(np.array([p]))  # a point: one evaluation, no extremum test
+    assert _inside(pt.sin(), mpmath.sin(mp))
+    assert _inside(pt.cos(), mpmath.cos(mp))
+    assert float(pt.sin().hi[0] - pt.sin().lo[0]) < 1e-12
+    s = RoundedBoxes(np.array([abs(a)]), np.array([abs(a) + w]))
+    assert _inside(s.sqrt(), mpmath.sqrt(mpmath.mpf(_point(abs(a), w, t))))
+
+
+def test_rounding_is_outward_where_floats_are_not_exact() -> None:
+    x = RoundedBoxes(0.1) + RoundedBoxes(0.2)
+    exact = Fraction(0.1) + Fraction(0.2)
+    assert float(x.lo) < float(x.hi)
+    assert Fraction(float(x.lo)) < exact < Fraction(float(x.hi))
+    assert 0.1 + 0.2 != exact  # the float sum alone is not the exact value
+
+
+def test_nan_ends_never_prove() -> None:
+    with np.errstate(invalid="ignore"):
+        x = RoundedBoxes(np.array([0.0]), np.array([np.inf])) * RoundedBoxes(np.array([0.0]))
+    assert not (x.hi[0] < 0) and not (x.lo[0] > 0)  # 0 · inf: no sign is claimed
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 10_000), scale=st.floats(1e-3, 1e3))
+def test_batched_matvec_encloses_exact_products(seed: int, scale: float) -> None:
+    rng = np.random.default_rng(seed)
+    n, B = 4, 5
+    M = rng.normal(size=(n, n)) * scale
+    Mr = np.abs(rng.normal(size=(n, n))) * 1e-10
+    c = rng.normal(size=(B, n))
+    r = np.abs(rng.normal(size=(B, n))) * 1e-3
+    ops = VectorOps(B)
+    v = ops.box(c - r, c + r)
+    iv = IntervalMatrix([[RoundedBoxes(M[i, j] - Mr[i, j], M[i, j] + Mr[i, j])
+                          for j in range(n)] for i in range(n)])
+    out_f = matvec(M, v, ops)
+    out_i = matvec(iv, v, ops)
+    t = rng.uniform(size=(B, n))
+    pts = c - r + 2 * r * t
+    pts = np.clip(pts, c - r, c + r)
+    for b in range(B):
+        for i in range(n):
+            exact = sum(Fraction(M[i, j]) * Fraction(pts[b, j]) for j in range(n))
+            assert _inside(out_f[i], exact, b)
+            assert _inside(out_i[i], exact, b)  # M itself lies in the interval matrix

@@ -32,10 +32,10 @@ from ctrlcheck.verify._intervals import (
     lower,
     upper,
 )
-from ctrlcheck.verify.roa_arith import ArbOps, VectorOps
-from ctrlcheck.verify.rounded import RoundedBoxes
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
+from ctrlcheck.verify.roa_arith import ArbOps, VectorOps
+from ctrlcheck.verify.rounded import RoundedBoxes
 
 SPECS = Path(__file__).resolve().parents[3] / "specs"
 

@@ -76,3 +76,8 @@ verify:
     min: 0.99
     samples: 2000
     note: "Wilson 95 % lower bound of the fraction of sampled plants meeting the simulate thresholds above"
+  # Region of attraction of the nonlinear, saturated loop (docs/roa.md): at least 10° of
+  # initial tilt at rest proved in outward-rounded arithmetic; the search stops once reached
+  roa.lqr.certified:
+    options: {min_extent: {theta: 10 deg}}
+  roa.lqr.simulated: {}

@@ -213,8 +213,8 @@ def _box(rl: RoaLoop, given: Mapping[str, Any] | None) -> Array:
 
 
 def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = None,
-            time_budget: float = TIME_BUDGET, max_boxes: int = MAX_BOXES, gap: float = GAP
-            ) -> RoaCertificate:
+            time_budget: float = TIME_BUDGET, max_boxes: int = MAX_BOXES, gap: float = GAP,
+            goal_extent: Mapping[str, float] | None = None) -> RoaCertificate:
     """Prove the largest level ρ with V̇ < 0 on {0 < V ≤ ρ} (see the module docstring).
 
     Parameters
@@ -230,6 +230,9 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     time_budget, max_boxes, gap
         Budget of the whole certificate (search and proof), and the relative gap
         between the proved and the refuted level at which the search stops.
+    goal_extent
+        Extents per state (SI) at which the search may stop (the level
+        maxᵢ mᵢ² Pᵢᵢ gives them), e.g. the spec's ``min_extent``.
 
     Returns
     -------
@@ -252,9 +255,11 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         return early
     frame = E.Frame.of(P, J0)
     rho_max = float(np.min(half**2 / np.diag(np.linalg.inv(P))))
+    goal = max((float(v) ** 2 * P[rl.states.index(k), rl.states.index(k)]
+                for k, v in (goal_extent or {}).items() if k in rl.states), default=math.inf)
     res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
                    time_budget=max(0.5, time_budget - (time.monotonic() - t0)),
-                   wstar=enc.w_at_zero())
+                   wstar=enc.w_at_zero(), goal=goal * (1 + 1e-9))
     cex = res.counterexample
     if cex is not None and not S.confirm_counterexample(enc, P, cex)[0]:
         cex = None  # not confirmed in arb: keep the bracket from the search only
@@ -366,7 +371,7 @@ def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
 
 def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None
                     ) -> RoaCertificate:
-    """Return the certificate of controller ``name`` with the spec's options (memoized per context).
+    """Return the certificate of controller ``name`` with the spec's options (memoized).
 
     Raises
     ------
@@ -388,7 +393,7 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         cert = certify(rl, P, search_box=box, time_budget=float(o.get("time_budget",
                                                                       TIME_BUDGET)),
                        max_boxes=int(o.get("max_boxes", MAX_BOXES)),
-                       gap=float(o.get("gap", GAP)))
+                       gap=float(o.get("gap", GAP)), goal_extent=min_extent_of(ctx, name, o))
         if coul == "ignore" and np.any(np.asarray(getattr(ctx.model, "friction", {}).get(
                 "coulomb", 0.0)) != 0):
             from dataclasses import replace
@@ -402,11 +407,53 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
     return ctx.memo(key, run)  # type: ignore[no-any-return]
 
 
+def min_extent_of(ctx: CheckContext, name: str, opts: Mapping[str, Any]
+                  ) -> dict[str, float] | None:
+    """Return the ``min_extent`` option in SI units (None when not given).
+
+    Parameters
+    ----------
+    ctx
+        The check context (the spec converts units).
+    name
+        The controller.
+    opts
+        The roa options (`options_for`).
+
+    Returns
+    -------
+    dict or None
+        Extent per state.
+    """
+    me = opts.get("min_extent")
+    if me is None:
+        return None
+    return {k: float(ctx.spec.value(("verify", f"roa.{name}.certified", "options",
+                                     "min_extent", k), v)) for k, v in me.items()}
+
+
+def _without_wall_times(d: dict[str, Any]) -> dict[str, Any]:
+    """Return the certificate's fields with the wall times moved into a ``timing`` block.
+
+    ``verify --no-timing`` drops ``timing`` blocks, so the rest is byte-identical
+    between runs when the search ends before its time budget.
+    """
+    details = {k: v for k, v in d.items() if k not in ("verdict", "time_s")}
+    proof = dict(details.get("proof") or {})
+    levels = [dict(t) for t in proof.get("levels_tried", [])]
+    timing = {"time_s": d.get("time_s"), "search_s": proof.pop("search_s", None),
+              "levels_s": [t.pop("s", None) for t in levels]}
+    if levels:
+        proof["levels_tried"] = levels
+    details["proof"] = proof
+    details["timing"] = timing
+    return details
+
+
 def result_of(cert: RoaCertificate, check_id: str, min_extent: Mapping[str, float] | None = None
               ) -> CheckResult:
     """Return the `CheckResult` of a certificate: measured = proved level ρ (or extent ratio)."""
-    d = cert.to_dict()
-    details = {k: v for k, v in d.items() if k not in ("verdict",)}
+    details = _without_wall_times(cert.to_dict())
     details["equation"] = EQUATION
     if cert.verdict is Verdict.FAIL:
         return CheckResult.from_bound(check_id, measured=-1.0 if cert.level <= 0 else 0.0,
@@ -457,11 +504,7 @@ def roa_family(ctx: CheckContext) -> list[CheckResult]:
             out.append(CheckResult.inconclusive(cid, reason=f"not applicable: {exc}",
                                                 equation=EQUATION))
             continue
-        me = opts.get("min_extent")
-        if me is not None:
-            me = {k: ctx.spec.value(("verify", cid, "options", "min_extent", k), v)
-                  for k, v in me.items()}
-        out.append(result_of(cert, cid, me))
+        out.append(result_of(cert, cid, min_extent_of(ctx, name, opts)))
         ctx.artifacts.setdefault("roa", {})[name] = cert.to_dict()
     return out
 

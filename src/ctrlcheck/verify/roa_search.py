@@ -352,14 +352,21 @@ GROWTH = 2.0
 
 
 def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_boxes: int,
-           time_budget: float, wstar: Array, batch: int = 2048) -> SearchResult:
+           time_budget: float, wstar: Array, batch: int = 2048,
+           goal: float = math.inf) -> SearchResult:
     """Bisection on ρ, each level tried by `attempt` on one `Tree`.
 
     A level is *refuted* by a box centre with V <= ρ and V̇ >= 0 (the next upper
     end of the bracket is its V), *closed* when no box is left (proved), and
     *undecided* when its share of the budget runs out (the bisection goes down,
     but the level is not refuted). Stops when the bracket [closed, refuted or
-    undecided] is within the relative ``gap``, or the budget is spent.
+    undecided] is within the relative ``gap``, when a level >= ``goal`` is closed,
+    or when the budget is spent.
+
+    Each level may evaluate max(20 000, half the boxes evaluated so far) boxes (an
+    undecided level is resumed later with the work kept), so the sequence of levels
+    and the result do not depend on the machine's speed unless the time budget
+    (the safety net) runs out.
 
     Parameters
     ----------
@@ -369,6 +376,8 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
         The largest level inside the search box.
     gap, max_boxes, time_budget
         Stopping rule and budget.
+    goal
+        Stop once a level this high is closed.
     wstar
         w(0).
     batch
@@ -388,16 +397,14 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     while True:
         tries += 1
         now = time.monotonic()
-        # one level may use a third of the remaining time (at least a second); the work
-        # of an undecided level is kept in the tree
-        dl = min(deadline, now + max(1.0, (deadline - now) / 3))
-        a = attempt(enc, frame, tree, rho, max_boxes=max(20_000, (max_boxes - boxes) // 3),
-                    deadline=dl, wstar=wstar, batch=batch)
+        share = min(max(20_000, boxes // 2), max_boxes - boxes)
+        a = attempt(enc, frame, tree, rho, max_boxes=share, deadline=deadline, wstar=wstar,
+                    batch=batch)
         boxes += a.boxes
         tried.append({"level": rho, "status": a.status, "boxes": a.boxes,
                       "s": round(time.monotonic() - now, 3)})
         br.update(rho, a, tree)
-        if br.done(gap, rho_max):
+        if br.done(gap, rho_max) or br.lo >= goal:
             break
         if time.monotonic() > deadline or boxes >= max_boxes:
             break

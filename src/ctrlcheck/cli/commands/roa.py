@@ -31,14 +31,25 @@ def register(app: typer.Typer) -> None:
                                                   show_default=False)],
         controller: Annotated[str, typer.Option("--controller", help="Controller name.")],
         time_budget: Annotated[float | None, typer.Option(
-            "--time-budget", help="Seconds for search and proof (default: the spec's "
-            "option, else 60).")] = None,
+            "--time-budget", help="Seconds for the whole command: loading the model, "
+            "search and proof (default: the spec's option, else 60).")] = None,
         json_out: Annotated[bool, typer.Option("--json", help="Print the certificate as "
                                                "JSON on stdout.")] = False,
     ) -> None:
-        """Certified region of attraction (V̇ < 0 on {V ≤ ρ}, proved in arb) of a loop."""
+        """Certified region of attraction (V̇ < 0 on {V ≤ ρ}, proved rigorously) of a loop."""
+        import time
+
         from ctrlcheck.verify.registry import CheckContext
-        from ctrlcheck.verify.roa import NotApplicable, certificate_for, options_for
+        from ctrlcheck.verify.roa import (
+            TIME_BUDGET,
+            NotApplicable,
+            certificate_for,
+            min_extent_of,
+            options_for,
+            result_of,
+        )
+
+        started = time.monotonic()
 
         spec = load_spec(spec_path)
         if controller not in spec.model.controllers:
@@ -48,8 +59,10 @@ def register(app: typer.Typer) -> None:
                                           for k, e in spec.model.verify.items()
                                           if k.startswith("roa")])
         opts = options_for(ctx, controller)
-        if time_budget is not None:
-            opts["time_budget"] = time_budget
+        budget = time_budget if time_budget is not None else \
+            float(opts.get("time_budget", TIME_BUDGET))
+        # the budget covers the whole command: what loading the spec took is spent
+        opts["time_budget"] = max(1.0, budget - (time.monotonic() - started))
         try:
             cert = certificate_for(ctx, controller, opts)
         except NotApplicable as exc:
@@ -63,6 +76,12 @@ def register(app: typer.Typer) -> None:
                 console.err.print(f"roa.{controller}: not applicable: {exc}")
             raise typer.Exit(code=3) from None
         d = cert.to_dict()
+        # with the spec's min_extent, reaching it is the verdict (as in `verify`)
+        me = min_extent_of(ctx, controller, opts)
+        verdict = result_of(cert, f"roa.{controller}.certified", me).verdict
+        if me is not None:
+            d["min_extent"] = me
+            d["min_extent_met"] = verdict is Verdict.PASS
         if json_out:
             console.print_json(d)
         else:
@@ -77,4 +96,4 @@ def register(app: typer.Typer) -> None:
             out.print(f"  boxes {d['boxes']}, {d['time_s']:.1f} s; {d['arithmetic']}")
             console.err.print(f"roa.{controller}: {d['reason']}")
         raise typer.Exit(code={Verdict.PASS: 0, Verdict.FAIL: 1,
-                               Verdict.INCONCLUSIVE: 3}[cert.verdict])
+                               Verdict.INCONCLUSIVE: 3}[verdict])

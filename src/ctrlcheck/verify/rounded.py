@@ -282,7 +282,10 @@ def _series(r: RoundedBoxes) -> tuple[RoundedBoxes, RoundedBoxes]:
       Higham, *Accuracy and Stability of Numerical Algorithms*, 2nd ed., SIAM 2002,
       sec. 5.1), plus the coefficients' own rounding (relative u each).
 
-    `_HORNER_MARGIN` (5e-14) covers the last two with a factor 4 to spare.
+    `_HORNER_MARGIN` (5e-14) covers the last two with a factor 4 to spare, as an
+    absolute bound for cos and relative to |m| for sin (sin r = r · (nested value
+    in [0.9, 1]), whose rounding errors are relative; the final product adds one
+    more rounding, and `_TINY_ABS` covers underflow).
     """
     m = 0.5 * (r.lo + r.hi)
     rad = np.maximum(up(r.hi - m), up(m - r.lo))
@@ -293,8 +296,11 @@ def _series(r: RoundedBoxes) -> tuple[RoundedBoxes, RoundedBoxes]:
         s = 1.0 - m2 * _SIN_COEF[k] * s
         c = 1.0 - m2 * _COS_COEF[k] * c
     s = m * s
-    err = up(rad + _HORNER_MARGIN)
-    return RoundedBoxes(down(s - err), up(s + err)), RoundedBoxes(down(c - err), up(c + err))
+    # the nested sine is m times a value in [0.9, 1]: its error is relative to |m|
+    err_s = up(rad + up(np.abs(m) * _HORNER_MARGIN) + _TINY_ABS)
+    err_c = up(rad + _HORNER_MARGIN)
+    return (RoundedBoxes(down(s - err_s), up(s + err_s)),
+            RoundedBoxes(down(c - err_c), up(c + err_c)))
 
 
 #: 1/((2k)(2k+1)) and 1/((2k−1)(2k)) of the Horner forms
@@ -302,6 +308,7 @@ def _series(r: RoundedBoxes) -> tuple[RoundedBoxes, RoundedBoxes]:
 _SIN_COEF = [0.0] + [1.0 / ((2 * k) * (2 * k + 1)) for k in range(1, _TAYLOR_N)]
 _COS_COEF = [0.0] + [1.0 / ((2 * k - 1) * (2 * k)) for k in range(1, _TAYLOR_N)]
 _HORNER_MARGIN = 5e-14
+_TINY_ABS = 1e-300
 
 
 def _trig_points(x: Array, shift: int) -> RoundedBoxes:

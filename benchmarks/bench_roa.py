@@ -3,7 +3,10 @@
 Four numbers for the largest initial tilt θ₀ at rest (other states zero) and their times:
 
 * **certified** (`ctrlcheck.verify.roa.certify`, default candidate and budget 60 s):
-  V̇ < 0 on {V ≤ ρ} of the real nonlinear saturated loop, proved in arb;
+  V̇ < 0 on {V ≤ ρ} of the real nonlinear saturated loop, proved in outward-rounded
+  float intervals (numpy, `ctrlcheck.verify.rounded`; constant matrices and the
+  cover in arb); once with the whole budget, once stopping at 10° (the spec's
+  ``min_extent``), with wall and CPU seconds (the machine is shared: wall ≥ CPU);
 * **SOS of Taylor**: the same quadratic V, the largest ρ for which
   (xᵀx)(V − ρ) + λ(x) V̇₃(x) is a sum of squares (λ a free quadratic), with V̇₃ the
   gradient of V along the degree-3 Taylor polynomial of the *unsaturated* loop
@@ -101,13 +104,17 @@ def main() -> list[dict[str, Any]]:
     spec = load_spec(ROOT / "specs" / "cart-pole.yaml")
     ctx = CheckContext(spec)
     rows = []
-    t0 = time.perf_counter()
-    cert = roa.certificate_for(ctx, "lqr", {"time_budget": 60})
-    t_cert = time.perf_counter() - t0
+    for label, opts in (("budget 60 s", {"time_budget": 60}),
+                        ("stop at 10°", {"time_budget": 60,
+                                         "min_extent": {"theta": math.radians(10)}})):
+        t0, c0 = time.perf_counter(), time.process_time()
+        cert = roa.certificate_for(ctx, "lqr", opts)
+        t_cert, c_cert = time.perf_counter() - t0, time.process_time() - c0
+        rows.append({"method": f"certified, nonlinear saturated loop ({label}; "
+                     f"CPU {c_cert:.1f} s, {cert.boxes} boxes)",
+                     "tilt_deg": math.degrees(cert.extent["theta"]), "time_s": t_cert,
+                     "verdict": cert.verdict.value})
     P = cert.P
-    tilt_cert = math.degrees(cert.extent["theta"])
-    rows.append({"method": "certified (arb, nonlinear saturated loop)",
-                 "tilt_deg": tilt_cert, "time_s": t_cert, "verdict": cert.verdict.value})
     # SOS of the Taylor polynomial (unsaturated)
     rl = roa.loop_of(ctx, "lqr")
     e = list(rl.loop.e)
@@ -170,11 +177,9 @@ def main() -> list[dict[str, Any]]:
         rows.append({"method": "linear saturated certificate (lyapunov.lqr.saturated)",
                      "tilt_deg": float(res[0].measured), "time_s": math.nan,
                      "verdict": res[0].verdict.value})
-    print(f"{'method':72s} {'tilt (deg)':>10s} {'time (s)':>9s}  verdict")
+    print(f"{'method':90s} {'tilt (deg)':>10s} {'time (s)':>9s}  verdict")
     for r in rows:
-        print(f"{r['method']:72s} {r['tilt_deg']:10.2f} {r['time_s']:9.2f}  {r['verdict']}")
-    print(f"certificate: level {cert.level:.4g}, boxes {cert.boxes}, "
-          f"{cert.proof.get('levels_tried')}")
+        print(f"{r['method']:90s} {r['tilt_deg']:10.2f} {r['time_s']:9.2f}  {r['verdict']}")
     return rows
 
 

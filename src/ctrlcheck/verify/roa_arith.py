@@ -76,8 +76,11 @@ class VectorOps:
         return [self.lift(v) for v in prog.rounded(env)]
 
     def params(self, pvals: list[float]) -> list[Any]:
-        """Return the parameter values (exact floats)."""
-        return list(pvals)
+        """Return the parameter values as exact point intervals.
+
+        Not plain floats: a product of two parameters must be rounded outward too.
+        """
+        return [RoundedBoxes(float(p)) for p in pvals]
 
     def sat(self, x: RoundedBoxes, L: float) -> RoundedBoxes:
         """Image of the saturation at ±L (exact)."""

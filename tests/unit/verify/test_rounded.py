@@ -119,3 +119,17 @@ def test_batched_matvec_encloses_exact_products(seed: int, scale: float) -> None
             exact = sum(Fraction(M[i, j]) * Fraction(pts[b, j]) for j in range(n))
             assert _inside(out_f[i], exact, b)
             assert _inside(out_i[i], exact, b)  # M itself lies in the interval matrix
+
+
+def test_products_of_parameters_are_rounded_outward() -> None:
+    import sympy as sp
+
+    from ctrlcheck.verify._intervals import Program
+
+    p, q = sp.symbols("p q", real=True)
+    prog = Program([p * q + sp.Rational(1, 3) * p])
+    vals = VectorOps(1).params([0.1, 0.3])  # as the search passes the model's parameters
+    (out,) = prog.rounded({p: vals[0], q: vals[1]})
+    exact = Fraction(0.1) * Fraction(0.3) + Fraction(1, 3) * Fraction(0.1)
+    assert _inside(out, exact)
+    assert float(out.lo) < float(out.hi)  # an inexact result is an interval, not a float

@@ -383,6 +383,7 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         raise NotApplicable(f"candidate {o['candidate']!r} is not implemented (quadratic only)")
 
     def run() -> RoaCertificate:
+        started = time.monotonic()  # the budget covers building the loop and P too
         coul = str(o.get("coulomb", "refuse"))
         if coul not in ("refuse", "ignore"):
             raise ModelError(f"option coulomb must be 'refuse' or 'ignore' (got {coul!r})")
@@ -390,8 +391,8 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         P = candidate_P(rl, lyapunov_q=str(o.get("lyapunov_q", "auto")))
         box = {k: ctx.spec.value(("verify", "roa", "options", "search_box", k), v)
                for k, v in (o.get("search_box") or {}).items()}
-        cert = certify(rl, P, search_box=box, time_budget=float(o.get("time_budget",
-                                                                      TIME_BUDGET)),
+        budget = float(o.get("time_budget", TIME_BUDGET)) - (time.monotonic() - started)
+        cert = certify(rl, P, search_box=box, time_budget=max(1.0, budget),
                        max_boxes=int(o.get("max_boxes", MAX_BOXES)),
                        gap=float(o.get("gap", GAP)), goal_extent=min_extent_of(ctx, name, o))
         if coul == "ignore" and np.any(np.asarray(getattr(ctx.model, "friction", {}).get(

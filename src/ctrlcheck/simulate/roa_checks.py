@@ -66,20 +66,10 @@ def _converged(cert: Any, P: Array, e_final: Array) -> bool:
     return bool(e_final @ P @ e_final <= 1e-3 * cert.level or np.abs(e_final).max() <= 1e-6)
 
 
-def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int = 0,
-                         duration: float | None = None) -> dict[str, Any]:
-    """Run the starts for one certificate; returns the runs and the slice for the plot."""
-    from ctrlcheck.model import Plant
-    from ctrlcheck.simulate import Status, simulate
-    from ctrlcheck.verify.roa import loop_of, options_for
-
-    rl = loop_of(ctx, name, coulomb=str(options_for(ctx, name).get("coulomb", "refuse")))
-    plant = ctx.model
-    assert isinstance(plant, Plant)  # loop_of refuses linear models
-    n = plant.n
-    P = np.asarray(cert.P, float)
+def _starts(cert: Any, P: Array, n_int: int, seed: int
+            ) -> tuple[list[tuple[Array, str]], tuple[int, int], Array]:
+    """Seeded starts on the boundary of Ω_ρ, on its 2-D slice and on a grid beyond it."""
     nx = len(cert.states)
-    n_int = nx - 2 * n
     rng = np.random.default_rng(seed)
     starts: list[tuple[Array, str]] = []
     free = [k for k in range(nx) if k >= n_int]
@@ -108,6 +98,43 @@ def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int =
             e[[i, j]] = (a, b)
             if e @ P @ e > cert.level:
                 starts.append((e, "beyond"))
+    return starts, (i, j), Ps
+
+
+def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int = 0,
+                         duration: float | None = None) -> dict[str, Any]:
+    """Run the starts for one certificate; returns the runs and the slice for the plot.
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+    name
+        The controller.
+    cert
+        Its `ctrlcheck.verify.roa.RoaCertificate`.
+    seed
+        Seed of the boundary samples.
+    duration
+        Seconds per run (default from the slowest eigenvalue).
+
+    Returns
+    -------
+    dict
+        ``runs`` (start, where, converged) and the slice for the plot.
+    """
+    from ctrlcheck.model import Plant
+    from ctrlcheck.simulate import Status, simulate
+    from ctrlcheck.verify.roa import loop_of, options_for
+
+    rl = loop_of(ctx, name, coulomb=str(options_for(ctx, name).get("coulomb", "refuse")))
+    plant = ctx.model
+    assert isinstance(plant, Plant)  # loop_of refuses linear models
+    n = plant.n
+    P = np.asarray(cert.P, float)
+    nx = len(cert.states)
+    n_int = nx - 2 * n
+    starts, (i, j), Ps = _starts(cert, P, n_int, seed)
     lam = np.linalg.eigvals(rl.A_cl).real.max()
     T = duration if duration is not None else float(min(40.0, max(10.0, 12.0 / -lam)))
     c = ctx.spec.model.controllers[name]
@@ -146,7 +173,18 @@ def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int =
 
 @register("roa_simulated", prefixes=("roa.",), applies=_asked, default=False, order=85)
 def roa_simulated_family(ctx: CheckContext) -> list[CheckResult]:
-    """Run the simulated starts on and beyond the certified regions of attraction."""
+    """Run the simulated starts on and beyond the certified regions of attraction.
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+
+    Returns
+    -------
+    list of CheckResult
+        One ``roa.<c>.simulated`` per certified controller.
+    """
     from ctrlcheck.verify.roa import NotApplicable, asked_controllers, certificate_for
 
     out: list[CheckResult] = []

@@ -42,7 +42,13 @@ ARB_NAME = "arb ball arithmetic (python-flint {v}, Arb), outward rounding, {p}-b
 
 
 def arb_description() -> str:
-    """Which rigorous arithmetic is in use, for a result's ``details``."""
+    """Which rigorous arithmetic is in use, for a result's ``details``.
+
+    Returns
+    -------
+    str
+        Library, version and precision.
+    """
     import flint
 
     return ARB_NAME(v=flint.__version__, p=flint.ctx.prec)
@@ -184,7 +190,18 @@ class Program:
         self._compile()
 
     def floats(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
-        """Evaluate with `FloatBoxes` (or plain float arrays for point evaluation)."""
+        """Evaluate with `FloatBoxes` (or plain float arrays for point evaluation).
+
+        Parameters
+        ----------
+        env
+            A `FloatBoxes` or float array per free symbol.
+
+        Returns
+        -------
+        list
+            One value per expression (not rigorous).
+        """
         return self._exec(env, self._fconsts)
 
     def arb(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
@@ -340,12 +357,34 @@ def _pow(b: Any, ex: sp.Expr, const: Callable[[sp.Expr], Any]) -> Any:
 # ==== rigorous helpers on arb ===========================================================
 
 def arb_interval(lo: float, hi: float) -> Any:
-    """Return the ball enclosing [lo, hi] exactly (float ends are exact binary numbers)."""
+    """Return the ball enclosing [lo, hi] exactly (float ends are exact binary numbers).
+
+    Parameters
+    ----------
+    lo, hi
+        The ends.
+
+    Returns
+    -------
+    flint.arb
+        A ball containing [lo, hi].
+    """
     return arb(lo).union(arb(hi))
 
 
 def upper(x: Any) -> float:
-    """Return a float >= every value of the ball ``x`` (+inf when it is not finite)."""
+    """Return a float >= every value of the ball ``x`` (+inf when it is not finite).
+
+    Parameters
+    ----------
+    x
+        A ball.
+
+    Returns
+    -------
+    float
+        The upper bound.
+    """
     if not x.is_finite():
         return _INF
     u = x.upper()
@@ -356,7 +395,18 @@ def upper(x: Any) -> float:
 
 
 def lower(x: Any) -> float:
-    """Return a float <= every value of the ball ``x`` (−inf when it is not finite)."""
+    """Return a float <= every value of the ball ``x`` (−inf when it is not finite).
+
+    Parameters
+    ----------
+    x
+        A ball.
+
+    Returns
+    -------
+    float
+        The lower bound.
+    """
     if not x.is_finite():
         return -_INF
     lo = x.lower()
@@ -374,6 +424,16 @@ def arb_negative_definite(S: Sequence[Sequence[Any]]) -> bool:
     symmetric Sym whose entries lie in the balls (the pivots of each member lie
     in the computed balls, and a symmetric matrix is positive definite iff all
     its LDLᵀ pivots are positive, Sylvester's criterion in Gauss form).
+
+    Parameters
+    ----------
+    S
+        Square matrix of balls (symmetric members).
+
+    Returns
+    -------
+    bool
+        True when negative definiteness is proved.
     """
     n = len(S)
     A = [[-_common(S[i][j], S[j][i]) if i != j else -S[i][i] for j in range(n)]

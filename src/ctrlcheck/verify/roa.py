@@ -99,7 +99,18 @@ SATURATED_RATE = 0.3
 
 
 def default_candidate(rl: RoaLoop) -> str:
-    """``saturated`` for a state feedback with input limits, else ``identity``."""
+    """``saturated`` for a state feedback with input limits, else ``identity``.
+
+    Parameters
+    ----------
+    rl
+        The loop.
+
+    Returns
+    -------
+    str
+        The ``lyapunov_q`` used by ``auto``.
+    """
     cl = rl.linear
     if rl.kind == "state_feedback" and cl is not None and cl.limits is not None and \
             cl.limits.size and np.all(np.isfinite(cl.limits)):
@@ -115,6 +126,23 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
     ellipsoid certificate (`ctrlcheck.verify.lyapunov.certify_saturated`, largest
     invariant ellipsoid along the unactuated coordinates, decay fraction
     `SATURATED_RATE`); ``auto``: `default_candidate`.
+
+    Parameters
+    ----------
+    rl
+        The loop.
+    lyapunov_q
+        ``auto``, ``identity``, ``decay`` or ``saturated``.
+
+    Returns
+    -------
+    numpy.ndarray
+        P, symmetric, scaled to max |Pᵢⱼ| = 1.
+
+    Raises
+    ------
+    ModelError
+        For an unknown ``lyapunov_q`` or a certificate that gives no P.
     """
     if lyapunov_q == "auto":
         try:
@@ -176,12 +204,24 @@ class RoaCertificate:
 
     @property
     def extent(self) -> dict[str, float]:
-        """Largest certified deviation along each state axis, other states at x* (SI)."""
+        """Largest certified deviation along each state axis, other states at x* (SI).
+
+        Returns
+        -------
+        dict
+            State name to √(ρ/Pᵢᵢ) (SI).
+        """
         return {s: float(math.sqrt(max(self.level, 0.0) / self.P[i, i]))
                 for i, s in enumerate(self.states)}
 
     def to_dict(self) -> dict[str, Any]:
-        """Return the JSON contract: states, candidate, P, level, certified_extent, verdict, ..."""
+        """Return the JSON contract: states, candidate, P, level, certified_extent, verdict, ...
+
+        Returns
+        -------
+        dict
+            JSON-ready fields (docs/roa.md).
+        """
         ext = self.extent
         deg = {s: math.degrees(v) for (s, v), u in zip(ext.items(), self.units, strict=True)
                if u == "rad"}
@@ -347,7 +387,20 @@ def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Arr
 
 # ===== the check family =======================================================================
 def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
-    """Options of ``roa.<name>.*`` entries of the spec's ``verify:`` (validated)."""
+    """Options of ``roa.<name>.*`` entries of the spec's ``verify:`` (validated).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+    name
+        The controller.
+
+    Returns
+    -------
+    dict
+        Option name to value (``roa.*`` entries apply to every controller).
+    """
     out: dict[str, Any] = {}
     for e in ctx.entries:
         key = str(e.get("key", ""))
@@ -372,6 +425,20 @@ def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
 def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None
                     ) -> RoaCertificate:
     """Return the certificate of controller ``name`` with the spec's options (memoized).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+    name
+        The controller.
+    opts
+        The options (default: the spec's, `options_for`).
+
+    Returns
+    -------
+    RoaCertificate
+        The certificate.
 
     Raises
     ------
@@ -453,7 +520,22 @@ def _without_wall_times(d: dict[str, Any]) -> dict[str, Any]:
 
 def result_of(cert: RoaCertificate, check_id: str, min_extent: Mapping[str, float] | None = None
               ) -> CheckResult:
-    """Return the `CheckResult` of a certificate: measured = proved level ρ (or extent ratio)."""
+    """Return the `CheckResult` of a certificate: measured = proved level ρ (or extent ratio).
+
+    Parameters
+    ----------
+    cert
+        The certificate.
+    check_id
+        ``roa.<c>.certified``.
+    min_extent
+        Extents (SI) the check asks for, or None.
+
+    Returns
+    -------
+    CheckResult
+        PASS when the level is the best of V or the extents reach ``min_extent``.
+    """
     details = _without_wall_times(cert.to_dict())
     details["equation"] = EQUATION
     if cert.verdict is Verdict.FAIL:
@@ -494,7 +576,18 @@ def _asked(spec: Any) -> bool:
 
 @register("roa", applies=_asked, default=False, order=70)
 def roa_family(ctx: CheckContext) -> list[CheckResult]:
-    """Certified regions of attraction of the nonlinear closed loops (asked for in ``verify:``)."""
+    """Certified regions of attraction of the nonlinear closed loops (asked for in ``verify:``).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+
+    Returns
+    -------
+    list of CheckResult
+        One ``roa.<c>.certified`` per controller asked for.
+    """
     out: list[CheckResult] = []
     for name in asked_controllers(ctx):
         cid = f"roa.{name}.certified"
@@ -511,7 +604,18 @@ def roa_family(ctx: CheckContext) -> list[CheckResult]:
 
 
 def asked_controllers(ctx: CheckContext) -> list[str]:
-    """Return the controllers named by ``roa.<c>...`` entries (``roa.*``: every one)."""
+    """Return the controllers named by ``roa.<c>...`` entries (``roa.*``: every one).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+
+    Returns
+    -------
+    list of str
+        Controller names, in the spec's order.
+    """
     from ctrlcheck.spec.schema import StateFeedback
 
     names: list[str] = []

@@ -94,6 +94,20 @@ def loop_of(ctx: CheckContext, name: str, *, coulomb: str = "refuse") -> RoaLoop
     ``coulomb="ignore"`` leaves Coulomb friction out (as the linearization does); the
     certificate is then about the loop with viscous friction only, and says so.
 
+    Parameters
+    ----------
+    ctx
+        The check context.
+    name
+        The controller.
+    coulomb
+        ``refuse`` or ``ignore``.
+
+    Returns
+    -------
+    RoaLoop
+        The loop, its equilibrium and its linearization.
+
     Raises
     ------
     NotApplicable

@@ -44,12 +44,34 @@ _NINF = -math.inf
 
 
 def down(x: Any) -> Array:
-    """Return the float just below ``x`` (a lower bound of any exact value ``x`` rounds to)."""
+    """Return the float just below ``x`` (a lower bound of any exact value ``x`` rounds to).
+
+    Parameters
+    ----------
+    x
+        Floats (computed with round to nearest).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``nextafter(x, -inf)``.
+    """
     return np.nextafter(x, _NINF)  # type: ignore[no-any-return]
 
 
 def up(x: Any) -> Array:
-    """Return the float just above ``x`` (an upper bound of any exact value ``x`` rounds to)."""
+    """Return the float just above ``x`` (an upper bound of any exact value ``x`` rounds to).
+
+    Parameters
+    ----------
+    x
+        Floats (computed with round to nearest).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``nextafter(x, +inf)``.
+    """
     return np.nextafter(x, _INF)  # type: ignore[no-any-return]
 
 

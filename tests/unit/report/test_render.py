@@ -77,7 +77,10 @@ def test_banner_first_then_failures_then_contents(runs):
     assert "closed_loop.lqr.stable" in failed  # the flipped gain: a direct test fails
     attention = body[order[1]:order[2]]
     listed = re.findall(r'<a href="#check-[^"]+"><code>([^<]+)</code>', attention)
-    assert listed == failed
+    # failures first, then the inconclusive (roa.lqr.simulated: the flipped loop has no
+    # certified region to simulate)
+    inconclusive = [o.result.check_id for o in rec.outcomes if o.status is Status.INCONCLUSIVE]
+    assert listed == failed + inconclusive
     p = _Ids()
     p.feed(html)
     assert set(p.hrefs) <= set(p.ids)  # every link in the page lands somewhere

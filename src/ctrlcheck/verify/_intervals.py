@@ -31,6 +31,7 @@ from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
 from ctrlcheck.spec.expr import as_expr
+from ctrlcheck.verify.rounded import RoundedBoxes
 
 Array = NDArray[np.float64]
 _INF = math.inf
@@ -41,7 +42,13 @@ ARB_NAME = "arb ball arithmetic (python-flint {v}, Arb), outward rounding, {p}-b
 
 
 def arb_description() -> str:
-    """Which rigorous arithmetic is in use, for a result's ``details``."""
+    """Which rigorous arithmetic is in use, for a result's ``details``.
+
+    Returns
+    -------
+    str
+        Library, version and precision.
+    """
     import flint
 
     return ARB_NAME(v=flint.__version__, p=flint.ctx.prec)
@@ -72,10 +79,11 @@ class FloatBoxes:
         return FloatBoxes(-self.hi, -self.lo)
 
     def __sub__(self, o: Any) -> FloatBoxes:
-        return self + (-o if isinstance(o, FloatBoxes) else -np.asarray(o, float))
+        neg: Any = -o if isinstance(o, FloatBoxes) else -np.asarray(o, float)
+        return self.__add__(neg)
 
     def __rsub__(self, o: Any) -> FloatBoxes:
-        return (-self) + o
+        return (-self).__add__(o)
 
     def __mul__(self, o: Any) -> FloatBoxes:
         if not isinstance(o, FloatBoxes):
@@ -99,7 +107,7 @@ class FloatBoxes:
         return self * o.pow_int(-1)
 
     def __rtruediv__(self, o: Any) -> FloatBoxes:
-        return self.pow_int(-1) * o
+        return self.pow_int(-1).__mul__(o)
 
     def pow_int(self, n: int) -> FloatBoxes:
         """x**n for an integer n (even powers are tight; 1/x is (−inf, inf) across 0)."""
@@ -131,7 +139,7 @@ class FloatBoxes:
         return FloatBoxes(np.where(wide, -1.0, out_lo), np.where(wide, 1.0, out_hi))
 
     def cos(self) -> FloatBoxes:
-        """cos x = sin(x + π/2)."""
+        """Return cos x = sin(x + π/2)."""
         return (self + math.pi / 2).sin()
 
     def sqrt(self) -> FloatBoxes:
@@ -176,18 +184,62 @@ class Program:
     """
 
     def __init__(self, exprs: Sequence[sp.Expr]):
+        self._aconsts: list[Any] | None = None
+        self._rconsts: list[Any] | None = None
         self.replacements, self.reduced = sp.cse([as_expr(e) for e in exprs])
         self._compile()
 
     def floats(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
-        """Evaluate with `FloatBoxes` (or plain float arrays for point evaluation)."""
+        """Evaluate with `FloatBoxes` (or plain float arrays for point evaluation).
+
+        Parameters
+        ----------
+        env
+            A `FloatBoxes` or float array per free symbol.
+
+        Returns
+        -------
+        list
+            One value per expression (not rigorous).
+        """
         return self._exec(env, self._fconsts)
 
     def arb(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
-        """Evaluate with ``arb`` balls (rigorous)."""
+        """Evaluate with ``arb`` balls (rigorous).
+
+        Parameters
+        ----------
+        env
+            A ball (or a float, taken exactly) per free symbol.
+
+        Returns
+        -------
+        list
+            One ball per expression.
+        """
         if self._aconsts is None:
             self._aconsts = [_arb_const(c) for c in self._consts]
         return self._exec(env, self._aconsts)
+
+    def rounded(self, env: Mapping[sp.Symbol, Any]) -> list[Any]:
+        """Evaluate with `RoundedBoxes` (rigorous, vectorized over a batch of boxes).
+
+        Constants that are not floats (π, 1/3) enter as their arb enclosures.
+
+        Parameters
+        ----------
+        env
+            A `RoundedBoxes` (or a float, taken exactly) per free symbol.
+
+        Returns
+        -------
+        list
+            One `RoundedBoxes` (or a constant) per expression.
+        """
+        if self._rconsts is None:
+            self._rconsts = [RoundedBoxes(float(c)) if c.is_Float or c.is_Integer else
+                             RoundedBoxes.of_arb(_arb_const(c)) for c in self._consts]
+        return self._exec(env, self._rconsts)
 
     # a flat instruction list: walking sympy trees (hashing every node) cost ~15 µs a node
     def _compile(self) -> None:
@@ -239,7 +291,8 @@ class Program:
         self._nslots = len(slots)
         self._consts = consts
         self._fconsts = [float(c) for c in consts]
-        self._aconsts: list[Any] | None = None
+        self._aconsts = None
+        self._rconsts = None
 
     def _exec(self, env: Mapping[sp.Symbol, Any], consts: list[Any]) -> list[Any]:
         v: list[Any] = [None] * self._nslots
@@ -272,13 +325,13 @@ _ADD, _MUL, _POW, _SIN, _COS, _CONST, _INPUT = range(7)
 
 
 def _sin(x: Any) -> Any:
-    if isinstance(x, FloatBoxes | arb):
+    if isinstance(x, FloatBoxes | RoundedBoxes | arb):
         return x.sin()
     return np.sin(x)
 
 
 def _cos(x: Any) -> Any:
-    if isinstance(x, FloatBoxes | arb):
+    if isinstance(x, FloatBoxes | RoundedBoxes | arb):
         return x.cos()
     return np.cos(x)
 
@@ -286,7 +339,7 @@ def _cos(x: Any) -> Any:
 def _pow(b: Any, ex: sp.Expr, const: Callable[[sp.Expr], Any]) -> Any:
     if ex.is_Integer:
         n = int(ex)
-        if isinstance(b, FloatBoxes):
+        if isinstance(b, FloatBoxes | RoundedBoxes):
             return b.pow_int(n)
         if isinstance(b, arb):
             if n >= 0:
@@ -294,52 +347,44 @@ def _pow(b: Any, ex: sp.Expr, const: Callable[[sp.Expr], Any]) -> Any:
             return 1 / (b ** (-n))
         return b**n
     if ex == sp.Rational(1, 2):
-        return b.sqrt() if isinstance(b, FloatBoxes | arb) else np.sqrt(b)
+        return b.sqrt() if isinstance(b, FloatBoxes | RoundedBoxes | arb) else np.sqrt(b)
     if ex == sp.Rational(-1, 2):
-        r = b.sqrt() if isinstance(b, FloatBoxes | arb) else np.sqrt(b)
+        r = b.sqrt() if isinstance(b, FloatBoxes | RoundedBoxes | arb) else np.sqrt(b)
         return 1 / r
     raise ModelError(f"interval evaluation: unsupported power with exponent {ex}")
-
-
-def _walk(e: sp.Expr, memo: dict[Any, Any], const: Callable[[sp.Expr], Any]) -> Any:
-    if e in memo:
-        return memo[e]
-    if e.is_Number or e is sp.pi or e is sp.E:
-        r = const(e)
-    elif isinstance(e, sp.Symbol):
-        raise ModelError(f"interval evaluation: no value for the symbol {e}")
-    elif isinstance(e, sp.Add):
-        args = [_walk(a, memo, const) for a in e.args]
-        r = args[0]
-        for a in args[1:]:
-            r = r + a
-    elif isinstance(e, sp.Mul):
-        args = [_walk(a, memo, const) for a in e.args]
-        r = args[0]
-        for a in args[1:]:
-            r = r * a
-    elif isinstance(e, sp.Pow):
-        r = _pow(_walk(e.base, memo, const), e.exp, const)
-    elif isinstance(e, sp.sin):
-        r = _sin(_walk(e.args[0], memo, const))
-    elif isinstance(e, sp.cos):
-        r = _cos(_walk(e.args[0], memo, const))
-    else:
-        raise ModelError(f"interval evaluation: unsupported operation {type(e).__name__} "
-                         f"in {e}")
-    memo[e] = r
-    return r
 
 
 # ==== rigorous helpers on arb ===========================================================
 
 def arb_interval(lo: float, hi: float) -> Any:
-    """The ball enclosing [lo, hi] exactly (both ends are floats, i.e. exact binary numbers)."""
+    """Return the ball enclosing [lo, hi] exactly (float ends are exact binary numbers).
+
+    Parameters
+    ----------
+    lo, hi
+        The ends.
+
+    Returns
+    -------
+    flint.arb
+        A ball containing [lo, hi].
+    """
     return arb(lo).union(arb(hi))
 
 
 def upper(x: Any) -> float:
-    """A float >= every value of the ball ``x`` (+inf when it is not finite)."""
+    """Return a float >= every value of the ball ``x`` (+inf when it is not finite).
+
+    Parameters
+    ----------
+    x
+        A ball.
+
+    Returns
+    -------
+    float
+        The upper bound.
+    """
     if not x.is_finite():
         return _INF
     u = x.upper()
@@ -350,7 +395,18 @@ def upper(x: Any) -> float:
 
 
 def lower(x: Any) -> float:
-    """A float <= every value of the ball ``x`` (−inf when it is not finite)."""
+    """Return a float <= every value of the ball ``x`` (−inf when it is not finite).
+
+    Parameters
+    ----------
+    x
+        A ball.
+
+    Returns
+    -------
+    float
+        The lower bound.
+    """
     if not x.is_finite():
         return -_INF
     lo = x.lower()
@@ -361,13 +417,23 @@ def lower(x: Any) -> float:
 
 
 def arb_negative_definite(S: Sequence[Sequence[Any]]) -> bool:
-    """True only if every symmetric matrix in the interval matrix ``S`` is negative definite.
+    """Return True only if every symmetric matrix in the interval matrix ``S`` is negative definite.
 
     Symmetric Gaussian elimination (LDLᵀ) of −S in ball arithmetic: if every
     pivot is a ball of positive numbers, −Sym is positive definite for every
     symmetric Sym whose entries lie in the balls (the pivots of each member lie
     in the computed balls, and a symmetric matrix is positive definite iff all
     its LDLᵀ pivots are positive, Sylvester's criterion in Gauss form).
+
+    Parameters
+    ----------
+    S
+        Square matrix of balls (symmetric members).
+
+    Returns
+    -------
+    bool
+        True when negative definiteness is proved.
     """
     n = len(S)
     A = [[-_common(S[i][j], S[j][i]) if i != j else -S[i][i] for j in range(n)]
@@ -384,5 +450,5 @@ def arb_negative_definite(S: Sequence[Sequence[Any]]) -> bool:
 
 
 def _common(a: Any, b: Any) -> Any:
-    """A ball containing the (symmetric) entry known to lie in both ``a`` and ``b``."""
+    """Return a ball containing the (symmetric) entry known to lie in both ``a`` and ``b``."""
     return a.intersection(b) if a.overlaps(b) else a.union(b)

@@ -44,15 +44,18 @@ from typing import Any
 
 import numpy as np
 import scipy.linalg
-import sympy as sp
 from numpy.typing import NDArray
 
 from ctrlcheck.errors import ModelError
-from ctrlcheck.spec.expr import as_expr
-from ctrlcheck.verify import _roa_search as S
+from ctrlcheck.verify import roa_enclosures as E
+from ctrlcheck.verify import roa_search as S
 from ctrlcheck.verify._intervals import arb_description
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
+from ctrlcheck.verify.roa_loop import NotApplicable, RoaLoop, loop_of
+
+__all__ = ["NotApplicable", "RoaCertificate", "RoaLoop", "asked_controllers", "candidate_P",
+           "certificate_for", "certify", "loop_of", "options_for", "result_of"]
 
 Array = NDArray[np.float64]
 
@@ -60,15 +63,25 @@ EQUATION = ("V̇ = ∇V·f < 0 on {0 < V ≤ ρ}, V = (x − x*)ᵀP(x − x*): 
             "attraction (Khalil, Nonlinear Systems, 3rd ed., 2002, Thm 4.1, sec. 8.2)")
 #: Default time budget of one certificate (seconds): search and proof together.
 TIME_BUDGET = 60.0
+
+
+def arithmetic_description() -> str:
+    """Which arithmetic proves the certificate, for its ``arithmetic`` field.
+
+    Returns
+    -------
+    str
+        The description (library versions included).
+    """
+    return ("float64 intervals in numpy, every end rounded outward by one ulp (IEEE 754 "
+            "correct rounding; sin/cos by Taylor with a rigorous error bound, no libm), "
+            "constant matrices and the sublevel-set cover in " + arb_description())
+
+
 #: Default box budget of the search.
 MAX_BOXES = 3_000_000
 #: Requested relative gap between the proved level and the refuted one.
 GAP = 0.02
-#: Share of the time budget the float search may use (the arb proof gets the rest).
-SEARCH_SHARE = 0.4
-#: Measured cost of the arb proof per leaf box (cart-pole, this machine), to pick the
-#: highest closed level whose proof fits the remaining time.
-PROOF_S_PER_BOX = 1.2e-3
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
 
@@ -79,170 +92,6 @@ OPTIONS: dict[str, type | tuple[type, ...]] = {
 }
 
 
-class NotApplicable(Exception):
-    """The loop is outside what the certificate handles (reported, never raised to users)."""
-
-
-@dataclass(frozen=True)
-class RoaLoop:
-    """A closed loop ready for the certificate."""
-
-    name: str
-    kind: str
-    states: tuple[str, ...]
-    x_star: Array
-    A_cl: Array
-    loop: S.LoopExpressions
-    units: tuple[str, ...]  # "rad", "m", "rad/s", "m/s", "rad s", "m s"
-    box_kind: tuple[str, ...]
-    linear: Any = None  # the `ctrlcheck.verify.lyapunov.ClosedLoop` it linearizes to
-
-
-def _e_symbols(n: int) -> tuple[sp.Symbol, ...]:
-    return tuple(sp.Symbol(f"roa_e{j}", real=True) for j in range(n))
-
-
-def _plant_dynamics(plant: Any) -> tuple[Any, Any, Any, Any]:
-    """(q̈(q, q̇, u), u symbols, E, g) symbolic, with actuator inertia and viscous friction."""
-    sym = plant.symbolic
-    n, m = plant.n, plant.m
-    coords = list(sym.coordinates)
-    M = sp.Matrix(sym.M)
-    E = sp.zeros(n, m)
-    for j, a in enumerate(sym.actuators):
-        i = coords.index(a.coordinate)
-        M[i, i] = M[i, i] + a.inertia
-        E[i, j] = a.gain
-    u = tuple(sp.Symbol(f"roa_u{k}", real=True) for k in range(m))
-    qd = sp.Matrix(sym.qd)
-    b = sp.diag(*sym.viscous) if n else sp.zeros(0, 0)
-    r = E * sp.Matrix(u) - sp.Matrix(sym.C) * qd - sp.Matrix(sym.g) - b * qd
-    if n == 1:
-        qdd = sp.Matrix([r[0] / M[0, 0]])
-    else:
-        qdd = M.adjugate() * r / M.det()
-    return qdd, u, E, sp.Matrix(sym.g)
-
-
-def _joint_type(plant: Any, i: int) -> str:
-    """``revolute`` or ``prismatic``; a ``lagrangian`` coordinate is taken as an angle
-    when it enters a trigonometric function of M, g or the potential (the cart of a
-    cart-pole does not; a cyclic wheel angle is then also reported in m)."""
-    sym = plant.symbolic
-    if sym.kind != "lagrangian":
-        return sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
-    s = sym.q[i]
-    exprs = list(sym.M) + list(sym.g) + ([sym.potential] if sym.potential is not None else [])
-    for e in exprs:
-        for f in as_expr(e).atoms(sp.sin, sp.cos):
-            if s in f.free_symbols:
-                return "revolute"
-    return "prismatic"
-
-
-def loop_of(ctx: CheckContext, name: str, *, coulomb: str = "refuse") -> RoaLoop:
-    """The nonlinear closed loop of controller ``name`` in error coordinates.
-
-    ``coulomb="ignore"`` leaves Coulomb friction out (as the linearization does); the
-    certificate is then about the loop with viscous friction only, and says so.
-
-    Raises
-    ------
-    NotApplicable
-        For a loop the certificate does not handle (with the reason).
-    """
-    from ctrlcheck.model import Plant
-    from ctrlcheck.spec.schema import PD, PID, StateFeedback
-    from ctrlcheck.verify.lyapunov import closed_loop
-
-    spec = ctx.spec
-    c = spec.model.controllers[name]
-    plant = ctx.model
-    if not isinstance(plant, Plant):
-        raise NotApplicable("the spec is a linear model: there is no nonlinear loop")
-    if plant.constrained:
-        raise NotApplicable("constrained plants (holonomic constraints) are not handled yet")
-    if np.any(np.asarray(plant.friction["coulomb"], float) != 0) and coulomb != "ignore":
-        raise NotApplicable("Coulomb friction is discontinuous at q̇ = 0 (and makes a PD "
-                            "loop stop short of x*); not handled. `options: {coulomb: "
-                            "ignore}` certifies the loop with viscous friction only")
-    if not isinstance(c, StateFeedback | PD | PID) or c.kind == "pid_tanh":
-        raise NotApplicable(f"controller kind {c.kind!r} is not handled")
-    sym = plant.symbolic
-    n = plant.n
-    coords = list(plant.coordinates)
-    qdd, u, _, g = _plant_dynamics(plant)
-    limits = tuple(float(x) if np.isfinite(x) else math.inf
-                   for x in np.asarray(plant.input_limits, float))
-    pvals = tuple(float(v) for v in plant.parameter_vector)
-    cl = closed_loop(ctx, name)
-    lin_types = [_joint_type(plant, i) for i in range(n)]
-    if isinstance(c, StateFeedback):
-        if c.states is not None and sorted(c.states) != sorted(cl.states):
-            raise NotApplicable("the gain is written over output coordinates; the law then "
-                                "uses the nonlinear output map, not handled yet")
-        states = tuple(cl.states)
-        if list(states) != coords + [f"{s}_dot" for s in coords]:
-            raise NotApplicable(f"unexpected state order {list(states)}")
-        assert cl.K is not None and cl.x0 is not None and cl.u0 is not None
-        e = _e_symbols(2 * n)
-        x_star = np.asarray(cl.x0, float)
-        qsub = {sym.q[i]: float(x_star[i]) + e[i] for i in range(n)}
-        qsub.update({sym.qd[i]: e[n + i] for i in range(n)})
-        K = np.asarray(cl.K, float)
-        w = [float(cl.u0[k]) - sum((float(K[k, j]) * e[j] for j in range(2 * n) if K[k, j]),
-                                    sp.Integer(0)) for k in range(plant.m)]
-        F = list(e[n:]) + [qdd[i].xreplace(qsub) for i in range(n)]
-        units = tuple(("m" if t == "prismatic" else "rad") for t in lin_types) + \
-            tuple(("m/s" if t == "prismatic" else "rad/s") for t in lin_types)
-        kinds = tuple(("prismatic" if t == "prismatic" else "revolute") for t in lin_types) + \
-            ("velocity",) * n
-    else:
-        info = cl.info
-        q_d = np.asarray(info["q_d"], float)
-        q_star = np.asarray(info["q_star"], float)
-        Kp, Kv = np.asarray(info["Kp"], float), np.asarray(info["Kv"], float)
-        Ki = np.asarray(info["Ki"], float) if info.get("Ki") is not None else None
-        zstar = (np.asarray(info["integrator_equilibrium"], float)
-                 if Ki is not None else np.zeros(0))
-        ni = n if Ki is not None else 0
-        e = _e_symbols(ni + 2 * n)
-        ez, eq, ev = e[:ni], e[ni:ni + n], e[ni + n:]
-        qsub = {sym.q[i]: float(q_star[i]) - eq[i] for i in range(n)}
-        qsub.update({sym.qd[i]: ev[i] for i in range(n)})
-        qtil = [float(q_d[i] - q_star[i]) + eq[i] for i in range(n)]
-        tau = []
-        for i in range(n):
-            t = sum((float(Kp[i, j]) * qtil[j] - float(Kv[i, j]) * ev[j] for j in range(n)),
-                    sp.Integer(0))
-            if Ki is not None:
-                t += sum((float(Ki[i, j]) * (float(zstar[j]) + ez[j]) for j in range(n)),
-                         sp.Integer(0))
-            if c.gravity_compensation:
-                t += g[i].xreplace(qsub)
-            tau.append(t)
-        Enum = np.asarray(plant.input_map_full(), float)
-        if Enum.shape != (n, n):
-            raise NotApplicable("a PD/PID law needs one input per coordinate")
-        Einv = np.linalg.inv(Enum)
-        w = [sum((float(Einv[k, i]) * tau[i] for i in range(n) if Einv[k, i]), sp.Integer(0))
-             for k in range(n)]
-        F = (list(qtil) if ni else []) + [-v for v in ev] + \
-            [qdd[i].xreplace(qsub) for i in range(n)]
-        states = tuple(cl.states)
-        x_star = np.concatenate([zstar, q_d - q_star, np.zeros(n)]) if ni else \
-            np.concatenate([q_d - q_star, np.zeros(n)])
-        unit = ["m" if t == "prismatic" else "rad" for t in lin_types]
-        units = tuple(f"{x} s" for x in unit[:ni]) + tuple(unit) + tuple(f"{x}/s" for x in unit)
-        kinds = ("integral",) * ni + tuple(("prismatic" if t == "prismatic" else "revolute")
-                                           for t in lin_types) + ("velocity",) * n
-    loop = S.LoopExpressions(e=e, u=u, params=tuple(sym.params), param_values=pvals,
-                             F=tuple(as_expr(f) for f in F),
-                             w=tuple(as_expr(x) for x in w), limits=limits)
-    return RoaLoop(name, c.kind, states, x_star, np.asarray(cl.A_cl, float), loop, units, kinds,
-                   cl)
-
-
 #: Decay rate fraction of the saturated-ellipsoid candidate: a P with a decay margin (the
 #: default 1e-2 of the lyapunov family gives a nearly marginal V̇ that no nonlinear
 #: remainder survives; measured on the cart-pole: 0.3 certifies 7.4°, 0.6 less).
@@ -250,7 +99,18 @@ SATURATED_RATE = 0.3
 
 
 def default_candidate(rl: RoaLoop) -> str:
-    """``saturated`` for a state feedback with input limits, else ``identity``."""
+    """``saturated`` for a state feedback with input limits, else ``identity``.
+
+    Parameters
+    ----------
+    rl
+        The loop.
+
+    Returns
+    -------
+    str
+        The ``lyapunov_q`` used by ``auto``.
+    """
     cl = rl.linear
     if rl.kind == "state_feedback" and cl is not None and cl.limits is not None and \
             cl.limits.size and np.all(np.isfinite(cl.limits)):
@@ -266,6 +126,23 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
     ellipsoid certificate (`ctrlcheck.verify.lyapunov.certify_saturated`, largest
     invariant ellipsoid along the unactuated coordinates, decay fraction
     `SATURATED_RATE`); ``auto``: `default_candidate`.
+
+    Parameters
+    ----------
+    rl
+        The loop.
+    lyapunov_q
+        ``auto``, ``identity``, ``decay`` or ``saturated``.
+
+    Returns
+    -------
+    numpy.ndarray
+        P, symmetric, scaled to max |Pᵢⱼ| = 1.
+
+    Raises
+    ------
+    ModelError
+        For an unknown ``lyapunov_q`` or a certificate that gives no P.
     """
     if lyapunov_q == "auto":
         try:
@@ -281,8 +158,8 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
         dirs = [i for i in range(n) if not np.any(np.abs(Bq[i]) > 1e-12 * np.abs(Bq).max())]
         dirs = dirs or list(range(n))
         D = np.zeros((len(dirs), len(rl.states)))
-        for r, i in enumerate(dirs):
-            D[r, i] = 1.0
+        for row, i in enumerate(dirs):
+            D[row, i] = 1.0
         _, cert = certify_saturated(cl.A, cl.B, cl.K, cl.limits - np.abs(cl.u0), D,
                                     rate_fraction=SATURATED_RATE)
         if cert is None:
@@ -292,17 +169,17 @@ def candidate_P(rl: RoaLoop, *, lyapunov_q: str = "auto") -> Array:
         from ctrlcheck.verify.lyapunov import certify_decay
 
         r = certify_decay(rl.A_cl, states=rl.states)
-        P = r.details.get("P")
-        if P is None:
+        Pd = r.details.get("P")
+        if Pd is None:
             raise ModelError(f"{rl.name}: the decay certificate gave no P")
-        P = np.asarray(P, float)
+        P = np.asarray(Pd, float)
     elif lyapunov_q == "identity":
         P = scipy.linalg.solve_continuous_lyapunov(rl.A_cl.T, -np.eye(len(rl.states)))
     else:
         raise ModelError("lyapunov_q must be 'auto', 'identity', 'decay' or 'saturated' "
                          f"(got {lyapunov_q!r})")
     P = 0.5 * (P + P.T)
-    return P / float(np.abs(P).max())
+    return np.asarray(P / float(np.abs(P).max()), dtype=float)
 
 
 @dataclass(frozen=True)
@@ -327,12 +204,24 @@ class RoaCertificate:
 
     @property
     def extent(self) -> dict[str, float]:
-        """Largest certified deviation along each state axis, other states at x* (SI)."""
+        """Largest certified deviation along each state axis, other states at x* (SI).
+
+        Returns
+        -------
+        dict
+            State name to √(ρ/Pᵢᵢ) (SI).
+        """
         return {s: float(math.sqrt(max(self.level, 0.0) / self.P[i, i]))
                 for i, s in enumerate(self.states)}
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON contract: states, candidate, P, level, certified_extent, verdict, ..."""
+        """Return the JSON contract: states, candidate, P, level, certified_extent, verdict, ...
+
+        Returns
+        -------
+        dict
+            JSON-ready fields (docs/roa.md).
+        """
         ext = self.extent
         deg = {s: math.degrees(v) for (s, v), u in zip(ext.items(), self.units, strict=True)
                if u == "rad"}
@@ -364,8 +253,8 @@ def _box(rl: RoaLoop, given: Mapping[str, Any] | None) -> Array:
 
 
 def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = None,
-            time_budget: float = TIME_BUDGET, max_boxes: int = MAX_BOXES, gap: float = GAP
-            ) -> RoaCertificate:
+            time_budget: float = TIME_BUDGET, max_boxes: int = MAX_BOXES, gap: float = GAP,
+            goal_extent: Mapping[str, float] | None = None) -> RoaCertificate:
     """Prove the largest level ρ with V̇ < 0 on {0 < V ≤ ρ} (see the module docstring).
 
     Parameters
@@ -381,6 +270,9 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     time_budget, max_boxes, gap
         Budget of the whole certificate (search and proof), and the relative gap
         between the proved and the refuted level at which the search stops.
+    goal_extent
+        Extents per state (SI) at which the search may stop (the level
+        maxᵢ mᵢ² Pᵢᵢ gives them), e.g. the spec's ``min_extent``.
 
     Returns
     -------
@@ -392,12 +284,37 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     t0 = time.monotonic()
     P = np.asarray(P, float)
     P = 0.5 * (P + P.T)
-    enc = S.Enclosures(rl.loop)
+    enc = E.Enclosures(rl.loop)
     half = _box(rl, search_box)
-    ar = arb_description()
-    common = dict(controller=rl.name, states=rl.states, units=rl.units, x_star=rl.x_star,
-                  P=P, arithmetic=ar, search_box=half)
-    # the equilibrium and the linearization must be those of the linear certificate
+    common: dict[str, Any] = dict(controller=rl.name, states=rl.states, units=rl.units,
+                                  x_star=rl.x_star, P=P, arithmetic=arithmetic_description(),
+                                  search_box=half)
+    J0 = _check_linearization(rl, enc)
+    early = _refuted_at_x_star(rl, enc, P, common, t0)
+    if early is not None:
+        return early
+    frame = E.Frame.of(P, J0)
+    rho_max = float(np.min(half**2 / np.diag(np.linalg.inv(P))))
+    goal = max((float(v) ** 2 * P[rl.states.index(k), rl.states.index(k)]
+                for k, v in (goal_extent or {}).items() if k in rl.states), default=math.inf)
+    res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
+                   time_budget=max(0.5, time_budget - (time.monotonic() - t0)),
+                   wstar=enc.w_at_zero(), goal=goal * (1 + 1e-9))
+    cex = res.counterexample
+    if cex is not None and not S.confirm_counterexample(enc, P, cex)[0]:
+        cex = None  # not confirmed in arb: keep the bracket from the search only
+    level = res.level_lower if res.level_lower > 0 and \
+        S.covered_cube_ok(frame, res.level_lower, res.cube) else 0.0
+    pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
+             "leaves": len(res.leaves), "leaves_by_method": res.by_tag,
+             "search_closed": res.closed, "gap": gap, "level_search": res.level_lower,
+             "restarts": res.restarts, "levels_tried": res.levels_tried,
+             "frame": "e = T z, TᵀPT ≈ I (boxes in z)"}
+    return _verdict(common, level, res, cex, rho_max, gap, pinfo, time.monotonic() - t0)
+
+
+def _check_linearization(rl: RoaLoop, enc: E.Enclosures) -> Array:
+    """Return the Jacobian at x*, after checking x* is an equilibrium with the linear A_cl."""
     f0 = enc.f_points(np.zeros((1, len(rl.states))))[0]
     J0 = enc.jacobian_at_zero()
     if np.abs(f0).max() > 1e-8 * max(1.0, float(np.abs(J0).max())):
@@ -406,7 +323,12 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     if np.abs(J0 - rl.A_cl).max() > 1e-6 * max(1.0, float(np.abs(rl.A_cl).max())):
         raise ModelError(f"{rl.name}: the Jacobian of the nonlinear loop differs from the "
                          f"linearized A_cl by {np.abs(J0 - rl.A_cl).max():.3g}")
-    wstar = enc.w_at_zero()
+    return J0
+
+
+def _refuted_at_x_star(rl: RoaLoop, enc: E.Enclosures, P: Array, common: dict[str, Any],
+                       t0: float) -> RoaCertificate | None:
+    """FAIL for an unstable linearization or a V that is not a Lyapunov function at x*."""
     lam = np.linalg.eigvals(rl.A_cl)
     if np.max(lam.real) >= 0:
         return RoaCertificate(**common, level=0.0, level_refuted=0.0, counterexample=None,
@@ -415,83 +337,38 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
                               "asymptotically stable", boxes=0,
                               time_s=time.monotonic() - t0, proof={})
     eigP = np.linalg.eigvalsh(P)
-    Q = P @ rl.A_cl + rl.A_cl.T @ P
-    wq, vq = np.linalg.eigh(Q)
-    if eigP[0] <= 0 or wq[-1] >= 0:
-        # refuted near x*: V is not positive definite or V̇ is not negative definite there
-        v = vq[:, -1] if eigP[0] > 0 else np.linalg.eigh(P)[1][:, 0]
-        for scale in 10.0 ** -np.arange(2, 9):
-            e = v * scale
-            ok, Vu, vdl = S.confirm_counterexample(enc, P, e)
-            if ok or eigP[0] <= 0:
-                return RoaCertificate(**common, level=0.0, level_refuted=max(Vu, 0.0),
-                                      counterexample=e, verdict=Verdict.FAIL,
-                                      reason="the candidate is refuted at every level: "
-                                      + ("P is not positive definite" if eigP[0] <= 0 else
-                                         f"V̇ >= 0 (lower end {vdl:.3g}, arb) at a state with "
-                                         f"V = {Vu:.3g} next to x*"),
-                                      boxes=0, time_s=time.monotonic() - t0, proof={})
-        return RoaCertificate(**common, level=0.0, level_refuted=math.inf, counterexample=None,
-                              verdict=Verdict.INCONCLUSIVE, reason="PA + AᵀP is not negative "
-                              "definite but no counterexample was confirmed", boxes=0,
-                              time_s=time.monotonic() - t0, proof={})
-    frame = S.Frame.of(P, J0)
-    Pinv = np.linalg.inv(P)
-    rho_max = float(np.min(half**2 / np.diag(Pinv)))
-    proof_time = (1 - SEARCH_SHARE) * time_budget
-    res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
-                   time_budget=SEARCH_SHARE * time_budget, wstar=wstar,
-                   max_leaves=int(0.8 * proof_time / PROOF_S_PER_BOX))
-    cex = res.counterexample
-    if cex is not None:
-        ok, Vu, _ = S.confirm_counterexample(enc, P, cex)
-        if not ok:
-            cex = None  # not confirmed in arb: keep the bracket from the search only
-    # prove the highest closed level whose leaves fit the remaining time (arb costs about
-    # PROOF_S_PER_BOX a box); fall back to lower closed levels (fewer leaves)
-    proof = S.ProofResult(False, 0, {}, None, 0.0)
-    level = 0.0
-    tried: list[dict[str, Any]] = []
-    levels = res.closed_levels
-    for k, (lev, leaves, cube) in enumerate(levels):
-        remaining = time_budget - (time.monotonic() - t0)
-        if remaining <= 0.5:
-            break
-        # keep enough time for the next lower level, should this one not close in time
-        reserve = 0.5 * len(levels[k + 1][1]) * PROOF_S_PER_BOX if k + 1 < len(levels) \
-            else 0.0
-        if len(leaves) * PROOF_S_PER_BOX > remaining - reserve and k + 1 < len(levels):
-            tried.append({"level": lev, "leaves": len(leaves), "skipped": "too many leaves"})
-            continue
-        cand = lev * (1 - 1e-6)  # a hair below: boxes touching the level set's boundary
-        pr = S.prove(enc, frame, leaves, cand, wstar=wstar,
-                     time_budget=max(0.5, remaining - reserve))
-        if pr.proved and not S.covered_cube_ok(frame, cand, cube):
-            pr = S.ProofResult(False, pr.boxes, pr.by_tag, np.zeros(len(P)), pr.time_s)
-        tried.append({"level": lev, "leaves": len(leaves), "proved": pr.proved,
-                      "boxes": pr.boxes, "s": round(pr.time_s, 3)})
-        proof = S.ProofResult(pr.proved, proof.boxes + pr.boxes, pr.by_tag, pr.failed_at,
-                              proof.time_s + pr.time_s)
-        if pr.proved:
-            level = cand
-            break
-    by = dict(proof.by_tag)
-    pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
-             "proof_boxes": proof.boxes, "proof_s": round(proof.time_s, 3),
-             "leaves_by_method": by, "search_closed": res.closed,
-             "gap": gap, "level_search": res.level_lower, "restarts": res.restarts,
-             "levels_tried": tried,
-             "frame": "z = Lᵀ(x − x*), P = L Lᵀ (boxes in z)"}
-    boxes = res.boxes + proof.boxes
-    elapsed = time.monotonic() - t0
-    if not proof.proved:
-        why = ("no closed level to prove" if not res.closed_levels else
-               "the arb pass ran out of time" if proof.failed_at is None else
-               "the arb enclosure did not close a box the float search closed at "
-               f"{(proof.failed_at + rl.x_star).round(6).tolist()}")
+    wq, vq = np.linalg.eigh(P @ rl.A_cl + rl.A_cl.T @ P)
+    if eigP[0] > 0 and wq[-1] < 0:
+        return None
+    # refuted near x*: V is not positive definite or V̇ is not negative definite there
+    v = vq[:, -1] if eigP[0] > 0 else np.linalg.eigh(P)[1][:, 0]
+    for scale in 10.0 ** -np.arange(2, 9):
+        e = v * scale
+        ok, Vu, vdl = S.confirm_counterexample(enc, P, e)
+        if ok or eigP[0] <= 0:
+            return RoaCertificate(**common, level=0.0, level_refuted=max(Vu, 0.0),
+                                  counterexample=e, verdict=Verdict.FAIL,
+                                  reason="the candidate is refuted at every level: "
+                                  + ("P is not positive definite" if eigP[0] <= 0 else
+                                     f"V̇ >= 0 (lower end {vdl:.3g}, arb) at a state with "
+                                     f"V = {Vu:.3g} next to x*"),
+                                  boxes=0, time_s=time.monotonic() - t0, proof={})
+    return RoaCertificate(**common, level=0.0, level_refuted=math.inf, counterexample=None,
+                          verdict=Verdict.INCONCLUSIVE, reason="PA + AᵀP is not negative "
+                          "definite but no counterexample was confirmed", boxes=0,
+                          time_s=time.monotonic() - t0, proof={})
+
+
+def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Array | None,
+             rho_max: float, gap: float, pinfo: dict[str, Any], elapsed: float
+             ) -> RoaCertificate:
+    """PASS when the proved level is the best of V (search box, or within the gap)."""
+    if level <= 0:
+        why = "no level was closed within the budget" if res.level_lower <= 0 else \
+            "the cover of the sublevel set by the cube of boxes was not proved in arb"
         return RoaCertificate(**common, level=0.0, level_refuted=res.level_upper,
                               counterexample=cex, verdict=Verdict.INCONCLUSIVE, reason=why,
-                              boxes=boxes, time_s=elapsed, proof=pinfo)
+                              boxes=res.boxes, time_s=elapsed, proof=pinfo)
     full = level >= rho_max * (1 - 1e-5)
     refuted_close = math.isfinite(res.level_upper) and level >= (1 - gap) * res.level_upper
     if full:
@@ -501,18 +378,29 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
                f"the gap {gap} of the proved level")
     else:
         why = ("the levels above the proved one were not decided within the budget (no "
-               f"counterexample closer than the gap {gap}; best level closed by the float "
-               f"search {res.level_lower:.4g}); the level given is proved")
-    ok = level > 0 and (full or refuted_close)
+               f"counterexample closer than the gap {gap}); the level given is proved")
     return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
-                          counterexample=cex, verdict=Verdict.PASS if ok else
-                          Verdict.INCONCLUSIVE, reason=why, boxes=boxes, time_s=elapsed,
-                          proof=pinfo)
+                          counterexample=cex, verdict=Verdict.PASS if full or refuted_close
+                          else Verdict.INCONCLUSIVE, reason=why, boxes=res.boxes,
+                          time_s=elapsed, proof=pinfo)
 
 
 # ===== the check family =======================================================================
 def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
-    """Options of ``roa.<name>.*`` entries of the spec's ``verify:`` (validated)."""
+    """Options of ``roa.<name>.*`` entries of the spec's ``verify:`` (validated).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+    name
+        The controller.
+
+    Returns
+    -------
+    dict
+        Option name to value (``roa.*`` entries apply to every controller).
+    """
     out: dict[str, Any] = {}
     for e in ctx.entries:
         key = str(e.get("key", ""))
@@ -536,7 +424,21 @@ def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
 
 def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None
                     ) -> RoaCertificate:
-    """The certificate of controller ``name`` with the spec's options (memoized per context).
+    """Return the certificate of controller ``name`` with the spec's options (memoized).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+    name
+        The controller.
+    opts
+        The options (default: the spec's, `options_for`).
+
+    Returns
+    -------
+    RoaCertificate
+        The certificate.
 
     Raises
     ------
@@ -548,6 +450,7 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         raise NotApplicable(f"candidate {o['candidate']!r} is not implemented (quadratic only)")
 
     def run() -> RoaCertificate:
+        started = time.monotonic()  # the budget covers building the loop and P too
         coul = str(o.get("coulomb", "refuse"))
         if coul not in ("refuse", "ignore"):
             raise ModelError(f"option coulomb must be 'refuse' or 'ignore' (got {coul!r})")
@@ -555,11 +458,12 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         P = candidate_P(rl, lyapunov_q=str(o.get("lyapunov_q", "auto")))
         box = {k: ctx.spec.value(("verify", "roa", "options", "search_box", k), v)
                for k, v in (o.get("search_box") or {}).items()}
-        cert = certify(rl, P, search_box=box, time_budget=float(o.get("time_budget",
-                                                                      TIME_BUDGET)),
+        budget = float(o.get("time_budget", TIME_BUDGET)) - (time.monotonic() - started)
+        cert = certify(rl, P, search_box=box, time_budget=max(1.0, budget),
                        max_boxes=int(o.get("max_boxes", MAX_BOXES)),
-                       gap=float(o.get("gap", GAP)))
-        if coul == "ignore" and np.any(np.asarray(ctx.model.friction["coulomb"]) != 0):
+                       gap=float(o.get("gap", GAP)), goal_extent=min_extent_of(ctx, name, o))
+        if coul == "ignore" and np.any(np.asarray(getattr(ctx.model, "friction", {}).get(
+                "coulomb", 0.0)) != 0):
             from dataclasses import replace
 
             cert = replace(cert, reason=cert.reason + "; Coulomb friction left out "
@@ -571,11 +475,68 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
     return ctx.memo(key, run)  # type: ignore[no-any-return]
 
 
+def min_extent_of(ctx: CheckContext, name: str, opts: Mapping[str, Any]
+                  ) -> dict[str, float] | None:
+    """Return the ``min_extent`` option in SI units (None when not given).
+
+    Parameters
+    ----------
+    ctx
+        The check context (the spec converts units).
+    name
+        The controller.
+    opts
+        The roa options (`options_for`).
+
+    Returns
+    -------
+    dict or None
+        Extent per state.
+    """
+    me = opts.get("min_extent")
+    if me is None:
+        return None
+    return {k: float(ctx.spec.value(("verify", f"roa.{name}.certified", "options",
+                                     "min_extent", k), v)) for k, v in me.items()}
+
+
+def _without_wall_times(d: dict[str, Any]) -> dict[str, Any]:
+    """Return the certificate's fields with the wall times moved into a ``timing`` block.
+
+    ``verify --no-timing`` drops ``timing`` blocks, so the rest is byte-identical
+    between runs when the search ends before its time budget.
+    """
+    details = {k: v for k, v in d.items() if k not in ("verdict", "time_s")}
+    proof = dict(details.get("proof") or {})
+    levels = [dict(t) for t in proof.get("levels_tried", [])]
+    timing = {"time_s": d.get("time_s"), "search_s": proof.pop("search_s", None),
+              "levels_s": [t.pop("s", None) for t in levels]}
+    if levels:
+        proof["levels_tried"] = levels
+    details["proof"] = proof
+    details["timing"] = timing
+    return details
+
+
 def result_of(cert: RoaCertificate, check_id: str, min_extent: Mapping[str, float] | None = None
               ) -> CheckResult:
-    """The `CheckResult` of a certificate: measured = proved level ρ (or extent ratio)."""
-    d = cert.to_dict()
-    details = {k: v for k, v in d.items() if k not in ("verdict",)}
+    """Return the `CheckResult` of a certificate: measured = proved level ρ (or extent ratio).
+
+    Parameters
+    ----------
+    cert
+        The certificate.
+    check_id
+        ``roa.<c>.certified``.
+    min_extent
+        Extents (SI) the check asks for, or None.
+
+    Returns
+    -------
+    CheckResult
+        PASS when the level is the best of V or the extents reach ``min_extent``.
+    """
+    details = _without_wall_times(cert.to_dict())
     details["equation"] = EQUATION
     if cert.verdict is Verdict.FAIL:
         return CheckResult.from_bound(check_id, measured=-1.0 if cert.level <= 0 else 0.0,
@@ -615,7 +576,18 @@ def _asked(spec: Any) -> bool:
 
 @register("roa", applies=_asked, default=False, order=70)
 def roa_family(ctx: CheckContext) -> list[CheckResult]:
-    """Certified regions of attraction of the nonlinear closed loops (asked for in ``verify:``)."""
+    """Certified regions of attraction of the nonlinear closed loops (asked for in ``verify:``).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+
+    Returns
+    -------
+    list of CheckResult
+        One ``roa.<c>.certified`` per controller asked for.
+    """
     out: list[CheckResult] = []
     for name in asked_controllers(ctx):
         cid = f"roa.{name}.certified"
@@ -626,17 +598,24 @@ def roa_family(ctx: CheckContext) -> list[CheckResult]:
             out.append(CheckResult.inconclusive(cid, reason=f"not applicable: {exc}",
                                                 equation=EQUATION))
             continue
-        me = opts.get("min_extent")
-        if me is not None:
-            me = {k: ctx.spec.value(("verify", cid, "options", "min_extent", k), v)
-                  for k, v in me.items()}
-        out.append(result_of(cert, cid, me))
+        out.append(result_of(cert, cid, min_extent_of(ctx, name, opts)))
         ctx.artifacts.setdefault("roa", {})[name] = cert.to_dict()
     return out
 
 
 def asked_controllers(ctx: CheckContext) -> list[str]:
-    """Controllers named by ``roa.<c>...`` entries (``roa.*`` or ``roa``: every one with a loop)."""
+    """Return the controllers named by ``roa.<c>...`` entries (``roa.*``: every one).
+
+    Parameters
+    ----------
+    ctx
+        The check context.
+
+    Returns
+    -------
+    list of str
+        Controller names, in the spec's order.
+    """
     from ctrlcheck.spec.schema import StateFeedback
 
     names: list[str] = []

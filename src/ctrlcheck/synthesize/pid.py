@@ -58,6 +58,14 @@ from scipy.optimize import differential_evolution, minimize
 
 from ctrlcheck.errors import ExprError, SynthesisError, UsageError
 from ctrlcheck.spec.expr import CONSTANTS, FUNCTIONS, parse_expr
+from ctrlcheck.synthesize.pid_formulas import (
+    alpha_lower,
+    alpha_upper_region,
+    eta_alpha,
+    kv_lower_bound,
+    level_bound,
+    level_gamma,
+)
 
 Array = NDArray[np.float64]
 
@@ -306,31 +314,38 @@ def margins(p: PIDProblem, kp: Array, kv: Array, ki: Array | None
         out["kv"] = -math.inf
         out["task"] = -math.inf
         return out, None
-    bound = lki / den * p.lambda_max_M**2 / p.lambda_min_M
-    out["kv"] = 1.0 - bound / lkv
-    lo, hi = lki / den, lkv / p.lambda_max_M
+    out["kv"] = 1.0 - kv_lower_bound(lkp, lki, kg, p.lambda_min_M, p.lambda_max_M) / lkv
+    lo, hi = alpha_lower(lkp, lki, kg), alpha_upper_region(lkv, p.lambda_max_M)
     if not hi > lo:
         out["task"] = -(lo / hi - 1.0)
         return out, None
     a = np.exp(np.linspace(math.log(lo), math.log(hi), _ALPHA_POINTS + 2)[1:-1])
-    e = p.q_d - p.q0
-    z0 = np.zeros(p.n) if p.gravity_compensation else -p.g_qd / ki
-    # V(x0) is affine in α (the Ki/α terms cancel): V0 = a1 α + a0
-    a1 = 0.5 * np.sum(ki * z0**2) + 0.5 * np.sum(kvp * e**2) - e @ p.M0 @ p.qd0
-    a0 = np.sum(z0 * ki * e) + 0.5 * p.qd0 @ p.M0 @ p.qd0 + 0.5 * np.sum(kp * e**2)
-    if not p.gravity_compensation:
-        a0 += p.u_bracket
-    v0 = a1 * a + a0
-    eta = (lkv / a - p.lambda_max_M) / p.k_C1 if p.k_C1 > 0 else np.full_like(a, np.inf)
-    gam = a * (lkv - a * p.lambda_max_M) + (kp[None, :] - ki[None, :] / a[:, None]).min(
-        axis=1) - kg
+    v0 = _v0_affine(p, kp, kvp, ki, a)
+    eta = eta_alpha(lkv, a, p.lambda_max_M, p.k_C1)
+    gam = level_gamma(a, lkv, p.lambda_max_M,
+                      (kp[None, :] - ki[None, :] / a[:, None]).min(axis=1), kg)
+    cstar = level_bound(eta, gam)
     with np.errstate(invalid="ignore", over="ignore"):
-        cstar = np.where(np.isinf(eta), np.inf, 0.5 * eta**2 * gam)
         score = np.where(np.isinf(cstar), 1.0, 1.0 - v0 / np.where(cstar > 0, cstar, np.nan))
     score = np.where(np.isnan(score), -math.inf, score)
     j = int(np.argmax(score))
     out["task"] = float(score[j])
     return out, float(a[j])
+
+
+def _v0_affine(p: PIDProblem, kp: Array, kvp: Array, ki: Array, a: Array) -> Array:
+    """V(x0) of Pérez Méndez 2022, eq. (3.20) (corrected) for diagonal gains, per α in ``a``.
+
+    V(x0) is affine in α (the Ki/α terms cancel): V0 = a1 α + a0, with ξ(0) = 0 and
+    z0 = −ξ* = −Ki⁻¹ g(q_d) without gravity compensation (`pid_conditions`).
+    """
+    e = p.q_d - p.q0
+    z0 = np.zeros(p.n) if p.gravity_compensation else -p.g_qd / ki
+    a1 = 0.5 * np.sum(ki * z0**2) + 0.5 * np.sum(kvp * e**2) - e @ p.M0 @ p.qd0
+    a0 = np.sum(z0 * ki * e) + 0.5 * p.qd0 @ p.M0 @ p.qd0 + 0.5 * np.sum(kp * e**2)
+    if not p.gravity_compensation:
+        a0 += p.u_bracket
+    return a1 * a + a0  # type: ignore[no-any-return]
 
 
 def evaluate_gains(p: PIDProblem, kp: Array, kv: Array, ki: Array | None, *,
@@ -369,16 +384,58 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
     then a Nelder-Mead polish. Infeasible designs (a torque estimate above
     its limit less the headroom) rank below every feasible one.
 
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+    rule
+        A gain rule such as ``'kv=c*kp, ki=0.02*kv'`` (default: `default_rule`).
+    seed
+        Seed of the differential evolution.
+    maxiter
+        Generations of the differential evolution.
+
+    Returns
+    -------
+    PIDDesign
+        The gains found, with their margins (viscous friction left out).
+
     Raises
     ------
     SynthesisError
         When no gains satisfy the effort limits (e.g. a limit below the gravity
         torque the joint must hold).
+    UsageError
+        When the rule leaves the problem degenerate (see the module docstring).
     """
     text = rule or default_rule(p.kind)
     r = parse_rule(text, kind=p.kind)
     need = ["kp", "kv"] + (["ki"] if p.kind == "pid" else [])
     free = [g for g in need if g not in r.defined]
+    _check_problem(p, r, free)
+    lb, ub = _log_bounds(p, r, free)
+    design_p = replace(p, b=np.zeros(p.n))  # design margins without viscous friction
+    objective = _objective(p, design_p, r, free, need, lb, ub)
+    bounds = list(zip(lb, ub, strict=True))
+    res = differential_evolution(objective, bounds, seed=seed, maxiter=maxiter, popsize=15,
+                                 tol=1e-10, polish=False, init="sobol")
+    best = res.x
+    loc = minimize(objective, best, method="Nelder-Mead",
+                   options={"maxiter": 2000, "xatol": 1e-6, "fatol": 1e-10})
+    if loc.fun < res.fun:
+        best = np.clip(loc.x, lb, ub)
+    fr, co = _unpack(p, r, free, best)
+    g = apply_rule(r, p, fr, co)
+    design = evaluate_gains(design_p, g["kp"], g["kv"], g.get("ki"), rule=text,
+                            coefficients=co)
+    if np.any(design.torque_margins < 0):
+        raise SynthesisError("no gains found that keep the torque estimate within the effort "
+                             "limits for this step")
+    return design
+
+
+def _check_problem(p: PIDProblem, r: GainRule, free: list[str]) -> None:
+    """Raise when no gains can respect a limit, or when the rule makes the problem degenerate."""
     cap = (1.0 - p.headroom) * p.tau_max
     hopeless = np.isfinite(cap) & (cap <= p.g_max)
     if np.any(hopeless):
@@ -394,7 +451,11 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
         if "kv" in free and "kv" not in ki_deps:
             raise UsageError("--rule: with kv free, ki must depend on kv (e.g. 'ki=0.02*kv'); "
                              "otherwise the margins grow without bound as kv → ∞")
-    design_p = replace(p, b=np.zeros(p.n))  # design margins without viscous friction
+
+
+def _log_bounds(p: PIDProblem, r: GainRule, free: list[str]) -> tuple[list[float], list[float]]:
+    """Search box in log10 of the free gains (per joint) and of the rule's coefficients."""
+    cap = (1.0 - p.headroom) * p.tau_max
     lb: list[float] = []
     ub: list[float] = []
     for g in free:
@@ -416,18 +477,27 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
         ub.append(math.log10(COEFF_RANGE[1]))
     if not lb:
         raise UsageError("--rule defines every gain; nothing is left to tune")
+    return lb, ub
 
-    def unpack(x: Array) -> tuple[dict[str, Array], dict[str, float]]:
-        fr: dict[str, Array] = {}
-        k = 0
-        for g in free:
-            fr[g] = 10.0 ** x[k:k + p.n]
-            k += p.n
-        co = {c: float(10.0 ** x[k + j]) for j, c in enumerate(r.coefficients)}
-        return fr, co
+
+def _unpack(p: PIDProblem, r: GainRule, free: list[str], x: Array
+            ) -> tuple[dict[str, Array], dict[str, float]]:
+    """Free gains per joint and the rule's coefficients from a point of the log search box."""
+    fr: dict[str, Array] = {}
+    k = 0
+    for g in free:
+        fr[g] = 10.0 ** x[k:k + p.n]
+        k += p.n
+    co = {c: float(10.0 ** x[k + j]) for j, c in enumerate(r.coefficients)}
+    return fr, co
+
+
+def _objective(p: PIDProblem, design_p: PIDProblem, r: GainRule, free: list[str],
+               need: list[str], lb: list[float], ub: list[float]) -> Callable[[Array], float]:
+    """The minimized function: −(smallest margin + tie-breaks), or a penalty when infeasible."""
 
     def objective(x: Array) -> float:
-        fr, co = unpack(np.clip(x, lb, ub))
+        fr, co = _unpack(p, r, free, np.clip(x, lb, ub))
         g = apply_rule(r, p, fr, co)
         if any(not np.all(np.isfinite(g[k]) & (g[k] > 0)) for k in need):
             return 1e3
@@ -447,22 +517,7 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
         damping = float(np.mean(np.log(zeta) ** 2))
         return -(smallest + 1e-3 * usage - 1e-3 * min(damping, 10.0))
 
-    bounds = list(zip(lb, ub, strict=True))
-    res = differential_evolution(objective, bounds, seed=seed, maxiter=maxiter, popsize=15,
-                                 tol=1e-10, polish=False, init="sobol")
-    best = res.x
-    loc = minimize(objective, best, method="Nelder-Mead",
-                   options={"maxiter": 2000, "xatol": 1e-6, "fatol": 1e-10})
-    if loc.fun < res.fun:
-        best = np.clip(loc.x, lb, ub)
-    fr, co = unpack(best)
-    g = apply_rule(r, p, fr, co)
-    design = evaluate_gains(design_p, g["kp"], g["kv"], g.get("ki"), rule=text,
-                            coefficients=co)
-    if np.any(design.torque_margins < 0):
-        raise SynthesisError("no gains found that keep the torque estimate within the effort "
-                             "limits for this step")
-    return design
+    return objective
 
 
 __all__ = ["GainRule", "PIDDesign", "PIDProblem", "apply_rule", "default_rule",

@@ -28,11 +28,10 @@ from ctrlcheck.model import derive_plant
 from ctrlcheck.spec import load_spec, load_spec_text
 from ctrlcheck.verify.bounds import (
     CONSTANTS,
-    _canonical,
-    _isin,
     certified_bounds,
     gravity_sup,
 )
+from ctrlcheck.verify.bounds.taylor import _canonical, _isin
 
 SPECS = Path(__file__).parents[3] / "specs"
 

@@ -1,0 +1,171 @@
+"""Best-first branch and bound over boxes, and the search domain of each coordinate."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from itertools import product
+
+import numpy as np
+import sympy as sp
+from numpy.typing import NDArray
+
+from ctrlcheck.model import Plant
+from ctrlcheck.spec.expr import as_expr
+from ctrlcheck.verify.bounds.results import DROP_MARGIN
+from ctrlcheck.verify.bounds.taylor import TWO_PI, Prepared
+
+Array = NDArray[np.float64]
+
+
+# ==== branch and bound ====================================================================
+
+@dataclass
+class SearchResult:
+    lower: float  # best value found (of the maximized function)
+    upper: float  # guaranteed
+    nodes: int
+    converged: bool
+    at: Array
+    at_extra: Array | None = None
+    #: the boxes left at the end (centres, half-widths, tags, float upper bounds)
+    final: tuple[Array, Array, Array, Array] | None = None
+
+
+def relative_gap(lo: float, hi: float) -> float:
+    if hi == lo:
+        return 0.0
+    scale = max(abs(lo), abs(hi))
+    return (hi - lo) / scale if scale > 0 else math.inf
+
+
+def branch_and_bound(
+    evaluate: Callable[[Array, Array, Array], tuple[Array, Array, Array]],
+    centers: Array,
+    halfwidths: Array,
+    tags: Array,
+    scales: Array,
+    *,
+    gap: float,
+    max_nodes: int,
+    time_limit: float | None,
+    report: Callable[[float, float], None] | None,
+) -> SearchResult:
+    """Maximize over a union of boxes; ``evaluate(c, r, tags) -> (ub, lb, lb_point)``.
+
+    Best-first: the boxes with the largest upper bound are split in half along
+    their widest (scaled) side until the gap is reached or the budget is spent.
+    Boxes whose upper bound is below the best value found are dropped.
+    """
+    t0 = time.monotonic()
+    ub, lb, pts = evaluate(centers, halfwidths, tags)
+    nodes = len(ub)
+    best = int(np.argmax(lb))
+    best_lb, best_pt = float(lb[best]), pts[best].copy()
+    C, R, T, U = centers, halfwidths, tags, ub
+    converged = False
+    while True:
+        # a box is dropped only when its float bound is below the best value by a relative
+        # DROP_MARGIN, far beyond the rounding of these float evaluations (~1e-14), so the
+        # boxes left at the end carry the guaranteed end (re-proved in arb, `arb_upper`)
+        keep = U >= best_lb - DROP_MARGIN * abs(best_lb) - 1e-300
+        C, R, T, U = C[keep], R[keep], T[keep], U[keep]
+        top = float(U.max()) if len(U) else best_lb
+        top = max(top, best_lb)
+        if report is not None:
+            report(best_lb, top)
+        if top - best_lb <= gap * max(abs(top), abs(best_lb)):
+            converged = True
+            break
+        if nodes >= max_nodes or (time_limit is not None and time.monotonic() - t0 > time_limit):
+            break
+        k = min(len(U), max(32, len(U) // 16))
+        idx = np.argpartition(-U, k - 1)[:k] if k < len(U) else np.arange(len(U))
+        sc, sr, st = C[idx], R[idx], T[idx]
+        dim = np.argmax(sr * scales[None, :], axis=1)
+        rows = np.arange(k)
+        half = sr[rows, dim] / 2
+        r_new = sr.copy()
+        r_new[rows, dim] = half
+        c1, c2 = sc.copy(), sc.copy()
+        c1[rows, dim] -= half
+        c2[rows, dim] += half
+        cc = np.concatenate([c1, c2])
+        rr = np.concatenate([r_new, r_new])
+        tt = np.concatenate([st, st])
+        nub, nlb, npts = evaluate(cc, rr, tt)
+        nodes += len(nub)
+        j = int(np.argmax(nlb))
+        if nlb[j] > best_lb:
+            best_lb, best_pt = float(nlb[j]), npts[j].copy()
+        mask = np.ones(len(U), dtype=bool)
+        mask[idx] = False
+        C = np.concatenate([C[mask], cc])
+        R = np.concatenate([R[mask], rr])
+        T = np.concatenate([T[mask], tt])
+        U = np.concatenate([U[mask], nub])
+    return SearchResult(best_lb, top, nodes, converged, best_pt, None, (C, R, T, U))
+
+
+# ==== domains =============================================================================
+
+def _periodic_in(e: sp.Expr, s: sp.Symbol) -> bool:
+    """True when ``e`` is 2π-periodic in ``s`` because s enters only as sin/cos(k s + ...)."""
+    if s not in e.free_symbols:
+        return True
+    if isinstance(e, sp.sin | sp.cos):
+        arg = e.args[0]
+        k = sp.diff(arg, s)
+        return bool(k.is_Integer) and s not in (arg - k * s).free_symbols
+    if isinstance(e, sp.Symbol):
+        return False
+    return all(_periodic_in(a, s) for a in e.args)
+
+
+def domains(plant: Plant, prep: Prepared) -> list[tuple[float, float, bool] | None]:
+    """Per coordinate: (lo, hi, periodic) or None when it has no bounded domain."""
+    sym = plant.symbolic
+    subs = dict(zip(sym.params, plant.parameter_vector, strict=True))
+    mats = prep.matrices()
+    every = [e for m in mats.values() for e in m]
+    out: list[tuple[float, float, bool] | None] = []
+    for i, s in enumerate(prep.q):
+        typ = sym.joint_types[i] if i < len(sym.joint_types) else "revolute"
+        lim = sym.position_limits[i] if i < len(sym.position_limits) else None
+        periodic = typ == "revolute" and all(_periodic_in(e, s) for e in every)
+        if periodic and lim is not None:  # a revolute joint's declared range is searched
+            lo, hi = (float(as_expr(b).subs(subs)) for b in lim)
+            if hi - lo < 2 * math.pi:
+                out.append((lo, hi, False))
+                continue
+        if periodic:
+            out.append((-math.pi, math.pi, True))
+        elif lim is not None:
+            lo, hi = (float(as_expr(b).subs(subs)) for b in lim)
+            out.append((lo, hi, False))
+        else:
+            out.append(None)
+    return out
+
+
+def initial_boxes(doms: list[tuple[float, float, bool]], splits: int) -> tuple[Array, Array]:
+    d = len(doms)
+    if d == 0:
+        return np.zeros((1, 0)), np.zeros((1, 0))
+    per = []
+    for lo, hi, _ in doms:
+        w = (hi - lo) / splits
+        per.append([(lo + (k + 0.5) * w, w / 2) for k in range(splits)])
+    cs, rs = [], []
+    for combo in product(*per):
+        cs.append([c for c, _ in combo])
+        rs.append([r for _, r in combo])
+    return np.array(cs, dtype=float), np.array(rs, dtype=float)
+
+
+def box_scales(doms: list[tuple[float, float, bool]]) -> Array:
+    """Weights making widths comparable: radians for periodic, range → 2π for ranged."""
+    return np.array([1.0 if per else TWO_PI / max(hi - lo, 1e-300) for lo, hi, per in doms])
+

@@ -332,6 +332,16 @@ class Plant:
         N = len(self.all_coordinates)
         return _arr(self._fn.dg(np.asarray(rho, float), self._p), (N, N))
 
+    def actuator_inertia(self) -> Array:
+        """Reflected actuator inertia r² Jm per coordinate (added to M's diagonal).
+
+        Returns
+        -------
+        numpy.ndarray
+            One value per coordinate (0 where no actuator declares an inertia).
+        """
+        return self._actuator_inertia()
+
     def _actuator_inertia(self) -> Array:
         N = len(self.all_coordinates)
         J = np.zeros(N)

@@ -50,9 +50,14 @@ import numpy as np
 
 from ctrlcheck.model import Plant
 from ctrlcheck.model.rigid import PinocchioDynamics
+from ctrlcheck.verify._intervals import arb_description
+from ctrlcheck.verify.bounds.results import ConstantBound
+from ctrlcheck.verify.chain_lambda_min import lambda_min_lower_bound
 
 #: Random configurations evaluated per constant.
 SAMPLES = 400
+#: Boxes of the arb branch and bound for λmin{M} of chains without rotor inertia.
+BB_BOXES = 500
 
 
 def chain_domains(plant: Plant) -> list[tuple[float, float]]:
@@ -82,7 +87,7 @@ def rotor_lower_bound(plant: Plant) -> float:
     if np.any(ch.masses < 0) or any(np.linalg.eigvalsh(0.5 * (I + I.T)).min() < 0
                                     for I in ch.inertias):
         return -math.inf  # M_rb ⪰ 0 is not guaranteed for non-physical bodies
-    J = np.asarray(ch.rotor_inertia, dtype=float) + plant._actuator_inertia()
+    J = np.asarray(ch.rotor_inertia, dtype=float) + plant.actuator_inertia()
     lo = float(J.min(initial=math.inf))
     return lo if lo > 0 else -math.inf
 
@@ -176,7 +181,7 @@ def geometric_bounds(plant: Plant) -> dict[str, float]:
         return inf
     D, paths = res
     rev = [k == "revolute" for k in ch.kinds]
-    J = np.asarray(ch.rotor_inertia, dtype=float) + plant._actuator_inertia()
+    J = np.asarray(ch.rotor_inertia, dtype=float) + plant.actuator_inertia()
     lam = float(J.max(initial=0.0))
     for b in range(n):
         Ic = 0.5 * (ch.inertias[b] + ch.inertias[b].T)
@@ -211,9 +216,26 @@ def geometric_bounds(plant: Plant) -> dict[str, float]:
 
 def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, str],
                        *, seed: int = 0, gap: float = 1e-3) -> dict[str, Any]:
-    """Search values of the constants ``names`` (see the module docstring)."""
-    from ctrlcheck.verify.bounds import ConstantBound
+    """Search values of the constants ``names`` (see the module docstring).
 
+    Parameters
+    ----------
+    plant
+        A chain plant (``plant.chain`` set).
+    names
+        The constants wanted (keys of ``constants``).
+    constants
+        Each constant's equation text (`ctrlcheck.verify.bounds.CONSTANTS`).
+    seed
+        Seed of the random configurations.
+    gap
+        Relative gap below which a constant counts as converged.
+
+    Returns
+    -------
+    dict
+        ``{name: ConstantBound}`` for the names this module can search.
+    """
     doms = chain_domains(plant)
     n = plant.n
     lo = np.array([d[0] for d in doms])
@@ -226,70 +248,101 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
     reason = ("no guaranteed bound: this plant is evaluated numerically (Pinocchio) and has no "
               "symbolic model for the interval branch and bound; the value is the extreme "
               f"found over {SAMPLES} random configurations in the joint ranges (seed {seed})")
-    cache: dict[str, tuple[float, np.ndarray]] = {}
-
-    def best(key: str, values: np.ndarray, pts: np.ndarray, *, minimize: bool = False
-             ) -> tuple[float, np.ndarray]:
-        i = int(np.argmin(values) if minimize else np.argmax(values))
-        cache[key] = (float(values[i]), pts[i])
-        return cache[key]
-
+    cache: dict[str, Any] = {}
     out: dict[str, Any] = {}
     upper = geometric_bounds(plant)
     for name in names:
-        kind = "inf" if name == "lambda_min_M" else "sup"
-        if name in ("lambda_min_M", "lambda_max_M", "k_M", "beta"):
-            if "eig" not in cache:
-                Ms = np.array([plant.M(q, with_actuators=True) for q in QM])
-                eig = np.linalg.eigvalsh(Ms)
-                cache["eig"] = (0.0, eig)
-                cache["Ms"] = (0.0, Ms)
-            eig = cache["eig"][1]
-            if name == "lambda_min_M":
-                v, at = best(name, eig[:, 0], QM, minimize=True)
-            elif name == "beta":
-                v, at = best(name, n * np.abs(cache["Ms"][1]).max(axis=(1, 2)), QM)
-            else:
-                v, at = best(name, eig[:, -1], QM)
-        elif name in ("k_g", "k_g_elementwise"):
-            J = np.array([plant.g_full_jacobian(q) for q in Q])
-            vals = (np.linalg.norm(J, ord=2, axis=(1, 2)) if name == "k_g"
-                    else n * np.abs(J).max(axis=(1, 2)))
-            v, at = best(name, vals, Q)
-        elif name == "k_prime":
-            v, at = best(name, np.array([np.linalg.norm(plant.g(q)) for q in Q]), Q)
-        elif name == "k_C1":
-            vals = []
-            dyn = PinocchioDynamics(plant.chain)
-            for q in QM[: max(20, SAMPLES // 10)]:
-                c = _christoffel_tensor(dyn, q)
-                z = rng.normal(size=(16, n))
-                z /= np.linalg.norm(z, axis=1, keepdims=True)
-                A = np.einsum("ijk,sk->sij", c, z)
-                vals.append(float(np.linalg.norm(A, ord=2, axis=(1, 2)).max()))
-            v, at = best(name, np.array(vals), QM[: len(vals)])
-        else:
+        found = _search_value(plant, name, Q, QM, rng, cache)
+        if found is None:
             continue
-        where = {c: float(x) for c, x in zip(plant.coordinates, at, strict=True)}
-        if kind == "inf":
-            cert = rotor_lower_bound(plant)
-            if math.isfinite(cert) and cert <= v:
-                cert = cert * (1 - 1e-9)  # rounding
-                rel = (v - cert) / max(abs(v), abs(cert))
-                out[name] = ConstantBound(name, cert, v, "inf", constants[name] + "; lower "
-                                          "bound: min rotor inertia (Weyl)", rel, rel <= gap,
-                                          SAMPLES, where, None)
-                continue
-            out[name] = ConstantBound(name, -math.inf, v, "inf", constants[name], math.inf,
-                                      False, SAMPLES, where, reason)
-        else:
-            ub = upper.get(name, math.inf)
-            if math.isfinite(ub) and ub >= v:
-                rel = (ub - v) / max(abs(ub), abs(v), 1e-300)
-                out[name] = ConstantBound(name, v, ub, "sup", constants[name] + "; upper "
-                                          "bound: geometric (chain_bounds)", rel, rel <= gap,
-                                          SAMPLES, where, None)
-                continue
-            out[name] = ConstantBound(name, v, math.inf, "sup", constants[name], math.inf,
-                                      False, SAMPLES, where, reason)
+        v, at_q = found
+        where = {c: float(x) for c, x in zip(plant.coordinates, at_q, strict=True)}
+        if name == "lambda_min_M":
+            out[name] = _lambda_min_bound(plant, v, where, constants[name], reason, gap)
+            continue
+        ub = upper.get(name, math.inf)
+        if math.isfinite(ub) and ub >= v:
+            rel = (ub - v) / max(abs(ub), abs(v), 1e-300)
+            out[name] = ConstantBound(name, v, ub, "sup", constants[name] + "; upper "
+                                      "bound: geometric (chain_bounds)", rel, rel <= gap,
+                                      SAMPLES, where, None)
+            continue
+        out[name] = ConstantBound(name, v, math.inf, "sup", constants[name], math.inf,
+                                  False, SAMPLES, where, reason)
     return out
+
+
+def _search_value(plant: Plant, name: str, Q: np.ndarray, QM: np.ndarray,
+                  rng: np.random.Generator, cache: dict[str, Any]
+                  ) -> tuple[float, np.ndarray] | None:
+    """The extreme of constant ``name`` over the sample configurations, and where."""
+    n = plant.n
+
+    def best(values: np.ndarray, pts: np.ndarray, *, minimize: bool = False
+             ) -> tuple[float, np.ndarray]:
+        i = int(np.argmin(values) if minimize else np.argmax(values))
+        return float(values[i]), pts[i]
+
+    if name in ("lambda_min_M", "lambda_max_M", "k_M", "beta"):
+        if "eig" not in cache:
+            Ms = np.array([plant.M(q, with_actuators=True) for q in QM])
+            cache["eig"] = np.linalg.eigvalsh(Ms)
+            cache["Ms"] = Ms
+        eig = cache["eig"]
+        if name == "lambda_min_M":
+            return best(eig[:, 0], QM, minimize=True)
+        if name == "beta":
+            return best(n * np.abs(cache["Ms"]).max(axis=(1, 2)), QM)
+        return best(eig[:, -1], QM)
+    if name in ("k_g", "k_g_elementwise"):
+        J = np.array([plant.g_full_jacobian(q) for q in Q])
+        vals = (np.linalg.norm(J, ord=2, axis=(1, 2)) if name == "k_g"
+                else n * np.abs(J).max(axis=(1, 2)))
+        return best(vals, Q)
+    if name == "k_prime":
+        return best(np.array([np.linalg.norm(plant.g(q)) for q in Q]), Q)
+    if name == "k_C1":
+        vals = []
+        dyn = PinocchioDynamics(plant.chain)
+        for q in QM[: max(20, SAMPLES // 10)]:
+            c = _christoffel_tensor(dyn, q)
+            z = rng.normal(size=(16, n))
+            z /= np.linalg.norm(z, axis=1, keepdims=True)
+            A = np.einsum("ijk,sk->sij", c, z)
+            vals.append(float(np.linalg.norm(A, ord=2, axis=(1, 2)).max()))
+        return best(np.array(vals), QM[: len(vals)])
+    return None
+
+
+def _lambda_min_bound(plant: Plant, v: float, where: dict[str, float], equation: str,
+                      reason: str, gap: float) -> Any:
+    """λmin{M}: searched value ``v``; lower bound from the rotor inertia or the arb search.
+
+    The rotor bound (Weyl, module docstring) is used when it exists; otherwise the arb
+    branch and bound of `ctrlcheck.verify.chain_lambda_min` runs on a budget of boxes and
+    its bound is used when positive; when it is not, the result stays unbounded and says
+    how far the refinement got.
+    """
+    cert = rotor_lower_bound(plant)
+    if math.isfinite(cert) and cert <= v:
+        cert = cert * (1 - 1e-9)  # rounding
+        rel = (v - cert) / max(abs(v), abs(cert))
+        return ConstantBound("lambda_min_M", cert, v, "inf", equation + "; lower "
+                             "bound: min rotor inertia (Weyl)", rel, rel <= gap,
+                             SAMPLES, where, None)
+    bb = lambda_min_lower_bound(plant, chain_domains(plant), gap=gap, max_boxes=BB_BOXES)
+    up = min(v, bb.upper)
+    if bb.lower > 0:
+        rel = (up - bb.lower) / max(abs(up), abs(bb.lower))
+        at = where if v <= bb.upper else dict(zip(plant.coordinates, bb.at.tolist(),
+                                                   strict=True))
+        return ConstantBound("lambda_min_M", bb.lower, up, "inf", equation + "; lower "
+                             f"bound: arb branch and bound over q ({bb.boxes} boxes, widest "
+                             f"half-width left {bb.width:.3g})", rel, bb.converged,
+                             SAMPLES + bb.boxes, at, None,
+                             arb_description())
+    why = (f"{reason}; the arb branch and bound over q (chain_lambda_min) reached only "
+           f"{bb.lower:.6g} after {bb.boxes} boxes (widest box half-width left "
+           f"{bb.width:.3g}), not a positive bound")
+    return ConstantBound("lambda_min_M", -math.inf, v, "inf", equation, math.inf,
+                         False, SAMPLES, where, why)

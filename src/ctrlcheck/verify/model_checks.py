@@ -16,6 +16,8 @@ from ctrlcheck.verify.result import CheckResult
 #: Relative tolerance of the exact identities, evaluated in float64.
 IDENTITY_TOL = 1e-9
 
+Base = dict[str, int]
+
 
 def _where(plant: Plant, q: np.ndarray, qd: np.ndarray | None = None) -> dict[str, float]:
     d = {c: float(v) for c, v in zip(plant.coordinates, q, strict=True)}
@@ -64,8 +66,14 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
                 (("model.M_symmetric", "M = Mᵀ"),
                  ("model.M_positive_definite", "Pérez Méndez 2022 property (2.19)"))]
     rng = np.random.default_rng(seed + 1)
-    results = []
+    return (_symmetric(plant, pts, base) + _positive_definite(plant, pts, base)
+            + _skew_symmetry(plant, pts, base, rng) + _gravity_gradient(plant, pts, base)
+            + _christoffel(plant, pts, base, rng))
 
+
+def _symmetric(plant: Plant, pts: list[np.ndarray], base: Base) -> list[CheckResult]:
+    """``model.M_symmetric``: M(q) = M(q)ᵀ on the samples."""
+    out: list[CheckResult] = []
     # M symmetric
     worst, at = 0.0, pts[0]
     for q in pts:
@@ -73,11 +81,17 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
         r = float(np.abs(M - M.T).max() / max(1.0, np.abs(M).max()))
         if r > worst:
             worst, at = r, q
-    results.append(CheckResult.from_bound(
+    out.append(CheckResult.from_bound(
         "model.M_symmetric", measured=worst, bound=IDENTITY_TOL, sense="<=",
         equation="M(q) = M(q)ᵀ (Pérez Méndez 2022 property 2.1)",
         details={**base, "metric": "max |M − Mᵀ| / max(1, max |M|)", "at": _where(plant, at)}))
 
+    return out
+
+
+def _positive_definite(plant: Plant, pts: list[np.ndarray], base: Base) -> list[CheckResult]:
+    """``model.M_positive_definite``: λmin{M(q)} > 0 on the samples."""
+    out: list[CheckResult] = []
     # M positive definite (sampled: the certified bound is `ctrlcheck bounds`)
     lam_min, lam_max, at = np.inf, 0.0, pts[0]
     for q in pts:
@@ -88,13 +102,20 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             lam_min, at = float(eig[0]), q
     # strict: λmin must exceed float64 accuracy of M (a singular M is never a pass)
     tol = IDENTITY_TOL * max(1.0, lam_max)
-    results.append(CheckResult.from_bound(
+    out.append(CheckResult.from_bound(
         "model.M_positive_definite", measured=lam_min, bound=0.0, sense=">=",
         equation="λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))", tolerance=tol,
         details={**base, "metric": "smallest eigenvalue of M over the samples",
                  "at": _where(plant, at),
                  "note": "sampled, not certified over the whole space"}))
 
+    return out
+
+
+def _skew_symmetry(plant: Plant, pts: list[np.ndarray], base: Base,
+                   rng: np.random.Generator) -> list[CheckResult]:
+    """``model.skew_symmetry``: Ṁ − 2C skew-symmetric on the samples."""
+    out: list[CheckResult] = []
     # Ṁ − 2C skew-symmetric
     worst, at, atd = 0.0, pts[0], np.zeros(plant.n)
     for q in pts:
@@ -104,12 +125,18 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
         r = float(np.abs(N + N.T).max() / scale)
         if r > worst:
             worst, at, atd = r, q, qd
-    results.append(CheckResult.from_bound(
+    out.append(CheckResult.from_bound(
         "model.skew_symmetry", measured=worst, bound=IDENTITY_TOL, sense="<=",
         equation="Ṁ − 2C skew-symmetric (Pérez Méndez 2022 property 2.7)",
         details={**base, "metric": "max |N + Nᵀ| / max(1, max |Ṁ|), N = Ṁ − 2C",
                  "at": _where(plant, at, atd)}))
 
+    return out
+
+
+def _gravity_gradient(plant: Plant, pts: list[np.ndarray], base: Base) -> list[CheckResult]:
+    """``model.gravity_gradient``: g = ∂U/∂q (or ∂g/∂q symmetric)."""
+    out: list[CheckResult] = []
     # g = ∂U/∂q
     if plant.gravity_from_potential(pts[0]) is not None:
         worst, at = 0.0, pts[0]
@@ -119,7 +146,7 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             r = float(np.abs(g - gu).max() / max(1.0, np.abs(gu).max()))
             if r > worst:
                 worst, at = r, q
-        results.append(CheckResult.from_bound(
+        out.append(CheckResult.from_bound(
             "model.gravity_gradient", measured=worst, bound=IDENTITY_TOL, sense="<=",
             equation="g(q) = ∂U(q)/∂q (Pérez Méndez 2022, eq. (2.16))",
             details={**base, "metric": "max |g − ∂U/∂q| / max(1, |∂U/∂q|)",
@@ -132,12 +159,19 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             r = float(np.abs(Jg - Jg.T).max() / max(1.0, np.abs(Jg).max()))
             if r > worst:
                 worst, at = r, q
-        results.append(CheckResult.from_bound(
+        out.append(CheckResult.from_bound(
             "model.gravity_gradient", measured=worst, bound=IDENTITY_TOL, sense="<=",
             equation="g = ∂U/∂q for some U ⇔ ∂g/∂q symmetric (Pérez Méndez 2022, eq. (2.16))",
             details={**base, "metric": "max |∂g/∂q − (∂g/∂q)ᵀ| (no potential given: "
                      "integrability test)", "at": _where(plant, at)}))
 
+    return out
+
+
+def _christoffel(plant: Plant, pts: list[np.ndarray], base: Base,
+                   rng: np.random.Generator) -> list[CheckResult]:
+    """``model.christoffel``, ``model.coriolis_vector`` of ``matrices`` specs."""
+    out: list[CheckResult] = []
     if plant.kind == "matrices" and not plant.symbolic.C_is_christoffel:
         worst_m, worst_v, at, atd = 0.0, 0.0, pts[0], np.zeros(plant.n)
         for q in pts:
@@ -149,16 +183,16 @@ def check_model(plant: Plant, *, samples: int = 64, seed: int = 0) -> list[Check
             if rv > worst_v:
                 at, atd = q, qd
             worst_m, worst_v = max(worst_m, rm), max(worst_v, rv)
-        results.append(CheckResult.from_bound(
+        out.append(CheckResult.from_bound(
             "model.christoffel", measured=worst_m, bound=IDENTITY_TOL, sense="<=",
             equation="C from Christoffel symbols of the printed M (Pérez Méndez 2022, eq. (2.17))",
             details={**base, "metric": "max |C − C_christoffel| / max(1, |C_christoffel|)"}))
-        results.append(CheckResult.from_bound(
+        out.append(CheckResult.from_bound(
             "model.coriolis_vector", measured=worst_v, bound=IDENTITY_TOL, sense="<=",
             equation="C(q, q̇) q̇ equals the Christoffel C q̇ (Pérez Méndez 2022, eq. (2.16))",
             details={**base, "metric": "max |(C − C_christoffel) q̇| / max(1, |C_christoffel q̇|)",
                      "at": _where(plant, at, atd)}))
-    return results
+    return out
 
 
 def _mechanical(spec: object) -> bool:

@@ -157,7 +157,7 @@ class PIDDesign:
 
     @property
     def smallest_margin(self) -> float:
-        """min of the condition margins (the objective)."""
+        """Min of the condition margins (the objective)."""
         return min(self.margins.values()) if self.margins else math.nan
 
     @property
@@ -300,7 +300,10 @@ def _torque(p: PIDProblem, kp: Array, kv: Array) -> tuple[Array, Array]:
 
 def margins(p: PIDProblem, kp: Array, kv: Array, ki: Array | None
             ) -> tuple[dict[str, float], float | None]:
-    """Normalized margins (<= 1, > 0 when the condition holds) and the α of the task margin."""
+    """Return the normalized margins.
+
+    (<= 1, > 0 when the condition holds) and the α of the task margin.
+    """
     kg = p.kg
     lkp = float(kp.min())
     out = {"kp": 1.0 - kg / lkp if lkp > 0 else -math.inf}
@@ -494,7 +497,10 @@ def _unpack(p: PIDProblem, r: GainRule, free: list[str], x: Array
 
 def _objective(p: PIDProblem, design_p: PIDProblem, r: GainRule, free: list[str],
                need: list[str], lb: list[float], ub: list[float]) -> Callable[[Array], float]:
-    """The minimized function: −(smallest margin + tie-breaks), or a penalty when infeasible."""
+    """Return the minimized function.
+
+    −(smallest margin + tie-breaks), or a penalty when infeasible.
+    """
 
     def objective(x: Array) -> float:
         fr, co = _unpack(p, r, free, np.clip(x, lb, ub))

@@ -22,7 +22,10 @@ Array = NDArray[np.float64]
 
 
 def design_coordinates(c: StateFeedback, ss: StateSpace) -> StateSpace:
-    """The model the design is made on (output coordinates when ``design.coordinates`` says)."""
+    """Return the model the design is made on.
+
+    (output coordinates when ``design.coordinates`` says).
+    """
     d = c.design
     assert d is not None
     if d.coordinates == "outputs" or (d.coordinates == "auto" and ss.T is not None):

@@ -275,7 +275,7 @@ def searched_constants(plant: Plant, names: Sequence[str], constants: dict[str, 
 def _search_value(plant: Plant, name: str, Q: np.ndarray, QM: np.ndarray,
                   rng: np.random.Generator, cache: dict[str, Any]
                   ) -> tuple[float, np.ndarray] | None:
-    """The extreme of constant ``name`` over the sample configurations, and where."""
+    """Return the extreme of constant ``name`` over the sample configurations, and where."""
     n = plant.n
 
     def best(values: np.ndarray, pts: np.ndarray, *, minimize: bool = False

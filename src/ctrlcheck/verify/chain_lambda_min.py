@@ -249,7 +249,7 @@ def inertia_enclosure(chain: ChainData, diagonal: Array, q: Sequence[Ball]) -> M
 
 
 def certified_lambda_min(M: Mat) -> float:
-    """A float <= λmin of every symmetric matrix whose entries lie in the balls ``M``.
+    """Return a float <= λmin of every symmetric matrix whose entries lie in the balls ``M``.
 
     Parameters
     ----------

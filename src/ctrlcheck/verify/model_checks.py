@@ -27,7 +27,10 @@ def _where(plant: Plant, q: np.ndarray, qd: np.ndarray | None = None) -> dict[st
 
 
 def _points(plant: Plant, samples: int, seed: int) -> tuple[list[np.ndarray], int]:
-    """Sampled configurations that the model can be evaluated at (singular ones skipped)."""
+    """Return the sampled configurations that the model can be evaluated at.
+
+    (singular ones skipped).
+    """
     ok, skipped = [], 0
     for q in plant.sample_configurations(samples, seed=seed):
         try:

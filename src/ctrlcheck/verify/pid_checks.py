@@ -64,8 +64,11 @@ class _Side:
 
 def _decide(check_id: str, pess: _Side, opt: _Side, *, sense: Literal["<=", ">="],
             equation: str, details: Mapping[str, Any], tolerance: float = 0.0) -> CheckResult:
-    """PASS when it holds with the unfavourable constants, FAIL when it fails with the
-    favourable ones, else INCONCLUSIVE (the true constants lie between)."""
+    """Decide a condition evaluated on both sides of the model constants.
+
+    PASS when it holds with the unfavourable constants, FAIL when it fails with the
+    favourable ones, else INCONCLUSIVE (the true constants lie between).
+    """
     d = dict(details)
     d["measured_optimistic"] = opt.measured
     d["bound_optimistic"] = opt.bound
@@ -101,7 +104,27 @@ _REASON_TANH = (
 
 
 def hyperbolic_conditions(plant: Plant, gains: Gains, task: StepTask | None, pre: str
-                ) -> list[CheckResult]:
+                          ) -> list[CheckResult]:
+    """Return the conditions of a hyperbolic PID (Pérez Méndez 2022, §3.5): α > 0, the rest.
+
+    The rest is INCONCLUSIVE: §3.5.2 proves no checkable condition (`_REASON_TANH`).
+
+    Parameters
+    ----------
+    plant
+        The plant (unused; for the call site's symmetry).
+    gains
+        The hyperbolic PID's gains.
+    task
+        The step (unused).
+    pre
+        The id prefix ``pid.<controller>.``.
+
+    Returns
+    -------
+    list of CheckResult
+        ``hyperbolic_alpha``, then the inconclusive conditions.
+    """
     out = []
     a = float(gains.alpha if gains.alpha is not None else math.nan)
     out.append(CheckResult.from_bound(
@@ -134,7 +157,7 @@ class _Frame:
 
 def linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: StepTask | None,
                        pre: str, B: Array) -> list[CheckResult]:
-    """The conditions of a PD or linear PID, in report order (one function per check id)."""
+    """Return the conditions of a PD or linear PID, in report order (one function per check id)."""
     gc = gains.gravity_compensation
     need_constants = gains.kind == "pid" or not gc
     if need_constants and not consts.available:
@@ -472,7 +495,27 @@ def task_in_region_check(f: _Frame) -> CheckResult:
                                     measured=v0, bound=cs_p, sense="<=", details=d)
 
 
-def common_checks(plant: Plant, gains: Gains, task: StepTask | None, pre: str) -> list[CheckResult]:
+def common_checks(plant: Plant, gains: Gains, task: StepTask | None, pre: str
+                  ) -> list[CheckResult]:
+    """Return the checks of every kind: torque at t = 0, friction model, linearization at q_d.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    task
+        The step, or None.
+    pre
+        The id prefix ``pid.<controller>.``.
+
+    Returns
+    -------
+    list of CheckResult
+        ``initial_torque`` (with a task and effort limits), ``friction_model``,
+        ``local_linearization``.
+    """
     out: list[CheckResult] = []
     n = plant.n
     # --- torque at t = 0 against the effort limits --------------------------------------
@@ -544,7 +587,7 @@ def _linearization(plant: Plant, gains: Gains, task: StepTask | None, pre: str) 
 
 
 def home_configuration(plant: Plant) -> Array:
-    """The spec's home configuration, or zeros (serial_dh specs have no ``home:``)."""
+    """Return the spec's home configuration, or zeros (serial_dh specs have no ``home:``)."""
     h = plant.home()
     return h[: plant.n] if h.size >= plant.n else np.zeros(plant.n)
 

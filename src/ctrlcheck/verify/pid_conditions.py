@@ -173,7 +173,7 @@ def controller_gains(spec: Spec, name: str, n: int) -> Gains:
 
 
 def step_task(spec: Spec, coordinates: Sequence[str]) -> StepTask | None:
-    """The spec's ``task:`` as a step, or None (no task, or a time-varying target).
+    """Return the spec's ``task:`` as a step, or None (no task, or a time-varying target).
 
     Coordinates missing from ``initial`` / ``initial_velocity`` / ``target`` are 0.
     """
@@ -267,7 +267,7 @@ def _gap_option(entries: Sequence[Mapping[str, Any]]) -> float:
 
 
 def model_constants(plant: Plant, *, gap: float = 1e-3) -> Constants:
-    """The four constants the conditions need (or why they are unavailable)."""
+    """Return the four constants the conditions need (or why they are unavailable)."""
     try:
         b = certified_bounds(plant, gap=gap, names=["lambda_min_M", "lambda_max_M", "k_C1",
                                                      "k_g"])
@@ -307,6 +307,7 @@ def _needs_constants(spec: Spec, names: Sequence[str]) -> bool:
 
 
 def actuation_problem(plant: Plant) -> str | None:
+    """Return why the PID conditions do not apply to ``plant`` (None when they do)."""
     if plant.constrained:
         return "the plant is reduced through constraints; the PID analysis needs q ∈ Rⁿ free"
     if plant.m != plant.n:
@@ -326,8 +327,19 @@ from ctrlcheck.verify.registry import CheckContext, register  # noqa: E402
 
 @register("pid", applies=_applies, order=40)
 def pid_family(ctx: CheckContext) -> list[CheckResult]:
-    """Lyapunov tuning conditions of PD / PID / hyperbolic PID controllers (Pérez Méndez 2022,
-    §3.4).
+    """Check the Lyapunov tuning conditions of PD / PID / hyperbolic PID (Pérez Méndez 2022).
+
+    Pérez Méndez 2022, §3.4; one result per condition and controller.
+
+    Parameters
+    ----------
+    ctx
+        The check context (spec, model, entries).
+
+    Returns
+    -------
+    list of CheckResult
+        Ids ``pid.<controller>.<check>``.
     """
     plant = ctx.model
     if not isinstance(plant, Plant):

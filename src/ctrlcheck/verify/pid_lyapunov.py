@@ -54,8 +54,9 @@ def hyperbolic_s(x: Any) -> Any:
 
 
 def hyperbolic_potential(x: Any, alpha: float) -> Any:
-    """∫₀ˣ s(α y) dy = (2/α) ln cosh(α x / 2), the potential of Kp s(α q̃) (cf. Pérez Méndez
-    2022, eq. (3.61)).
+    """∫₀ˣ s(α y) dy = (2/α) ln cosh(α x / 2), the potential of Kp s(α q̃) (cf. (3.61)).
+
+    Equation (3.61) of Pérez Méndez 2022, corrected.
 
     Pérez Méndez 2022, eq. (3.61) prints ln(cosh(α q̃) + 1 − ln 2) without the factor 1/α (and
     with the ``− ln 2`` inside the logarithm); ln(1 + cosh αx) − ln 2 =
@@ -131,7 +132,7 @@ class Constants:
 
     @classmethod
     def unavailable(cls, reason: str) -> Constants:
-        """Placeholder when the bounds cannot be computed."""
+        """Return the placeholder when the bounds cannot be computed."""
         nan = (math.nan, math.nan)
         return cls(nan, nan, nan, nan, reason)
 
@@ -196,14 +197,47 @@ def lambda_max(K: Array) -> float:
 
 
 def xi_star(plant: Plant, gains: Gains, q_d: Array) -> Array:
+    """Return ξ* = Ki⁻¹ g(q_d), the integral's equilibrium (0 with gravity compensation).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    q_d
+        The constant target.
+
+    Returns
+    -------
+    numpy.ndarray
+        ξ*.
+    """
     if gains.gravity_compensation or gains.Ki is None:
         return np.zeros(plant.n)
     return np.linalg.solve(gains.Ki, plant.g(q_d))
 
 
 def pid_torque(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
-    """τ of the controller at state x = (ξ, q, q̇) (Pérez Méndez 2022, eq. (3.43), (3.57),
-    sec. 4.1).
+    """τ of the controller at state x = (ξ, q, q̇) (Pérez Méndez 2022, eq. (3.43), (3.57)).
+
+    PD: sec. 4.1 of Pérez Méndez 2022.
+
+    Parameters
+    ----------
+    plant
+        The plant (for g(q) with gravity compensation).
+    gains
+        The controller's gains.
+    x
+        The state (ξ, q, q̇).
+    q_d
+        The constant target.
+
+    Returns
+    -------
+    numpy.ndarray
+        The joint torques.
     """
     n = plant.n
     xi, q, qd = x[:n], x[n:2 * n], x[2 * n:]
@@ -406,8 +440,25 @@ def alpha_region(gains: Gains, c: Mapping[str, float], B: Array) -> tuple[float,
 
 
 def choose_alpha(gains: Gains, c: Mapping[str, float], B: Array) -> float:
-    """α of (3.20) from the interval (3.21): the spec's ``lyapunov_alpha``, else the
-    geometric mean of the interval's ends (the middle in log scale)."""
+    """Choose α of (3.20) from the interval (3.21) of Pérez Méndez 2022.
+
+    The spec's ``lyapunov_alpha``, else the geometric mean of the interval's ends
+    (the middle in log scale).
+
+    Parameters
+    ----------
+    gains
+        A PID's gains.
+    c
+        One side of the model constants (`Constants.side`).
+    B
+        The viscous friction matrix.
+
+    Returns
+    -------
+    float
+        α.
+    """
     if gains.lyapunov_alpha is not None:
         return gains.lyapunov_alpha
     lo, hi = alpha_interval(gains, c, B)
@@ -418,7 +469,7 @@ def choose_alpha(gains: Gains, c: Mapping[str, float], B: Array) -> float:
 
 def level_set_alpha(plant: Plant, gains: Gains, c: Mapping[str, float], B: Array,
                     task: StepTask, kg_upper: float, *, points: int = 241) -> float | None:
-    """The α that certifies the step best: max (c* − V(x0))/c* over `alpha_region`.
+    """Return the α that certifies the step best: max (c* − V(x0))/c* over `alpha_region`.
 
     The spec's ``lyapunov_alpha`` is used as given. None when the region is empty.
     """

@@ -21,7 +21,7 @@ Array = NDArray[np.float64]
 
 
 def _arb_programs(t: Target) -> tuple[Any, Any, Any]:
-    """arb programs of F, ∂F and the Hessian entries of a target (built once per target)."""
+    """Arb programs of F, ∂F and the Hessian entries of a target (built once per target)."""
     progs = getattr(t, "_arb", None)
     if progs is None:
         from ctrlcheck.verify._intervals import Program
@@ -34,7 +34,10 @@ def _arb_programs(t: Target) -> tuple[Any, Any, Any]:
 
 
 def _arb_lam_max(A: list[list[Any]], guess: float) -> float | None:
-    """A float μ >= λmax of every symmetric matrix in the ball matrix A (arb LDLᵀ of μI − A)."""
+    """Return a float μ >= λmax of every symmetric matrix in the ball matrix A.
+
+    (arb LDLᵀ of μI − A).
+    """
     from flint import arb
 
     from ctrlcheck.verify._intervals import arb_negative_definite
@@ -53,7 +56,7 @@ def _arb_lam_max(A: list[list[Any]], guess: float) -> float | None:
 
 
 def _arb_phi(kind: str, vals: list[Any], n: int, guess: float) -> float | None:
-    """A float upper bound of Φ over the ball vector ``vals`` (flattened F)."""
+    """Return a float upper bound of Φ over the ball vector ``vals`` (flattened F)."""
     from ctrlcheck.verify._intervals import upper
 
     if kind in ("lam_max", "neg_lam_min"):
@@ -77,7 +80,7 @@ def _arb_phi(kind: str, vals: list[Any], n: int, guess: float) -> float | None:
 
 def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: float
               ) -> tuple[float, str] | None:
-    """The guaranteed end re-proved in arb on the boxes left by the branch and bound.
+    """Return the guaranteed end re-proved in arb on the boxes left by the branch and bound.
 
     On each box c ± r: F(c), ∂F(c) and the Hessian enclosure over the box in ball
     arithmetic; the remainder R = ½ Σ |H_ab| r_a r_b (+ the split-off slack); Φ at the
@@ -133,7 +136,7 @@ def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: 
 
 def _arb_box_upper(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], kind: str,
                    n: int, c: Array, r: Array) -> float | None:
-    """A float upper bound of Φ(F) over the box c ± r, proved in arb (None if not finite)."""
+    """Return a float upper bound of Φ(F) over the box c ± r, proved in arb (None if not finite)."""
     from flint import arb
 
     from ctrlcheck.verify._intervals import arb_interval, upper

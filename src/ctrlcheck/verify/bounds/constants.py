@@ -176,7 +176,7 @@ def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
 
 
 def _chain_gravity_sup(plant: Plant) -> list[ConstantBound]:
-    """Searched sup |g_i| of a chain plant (no guaranteed bound; see `chain_bounds`)."""
+    """Return the searched sup |g_i| of a chain plant (no guaranteed bound; see `chain_bounds`)."""
     from ctrlcheck.verify.chain_bounds import SAMPLES, chain_domains
 
     doms = chain_domains(plant)

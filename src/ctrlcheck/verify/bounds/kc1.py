@@ -38,7 +38,7 @@ def _face_frames(n: int) -> list[tuple[int, list[int]]]:
 
 def _cell_directions(tc: Array, tr: Array, face: Array, faces: list[tuple[int, list[int]]],
                      tcorners: Array, n: int) -> tuple[Array, Array]:
-    """Unit corner directions (B, K, n) and 1/(ĉ·d) factors (B, K) of z-cells."""
+    """Return the unit corner directions (B, K, n) and 1/(ĉ·d) factors (B, K) of z-cells."""
     B = len(tc)
     K = len(tcorners)
     U = np.zeros((B, K, n))
@@ -60,7 +60,7 @@ def _cell_directions(tc: Array, tr: Array, face: Array, faces: list[tuple[int, l
 
 def _initial_cells(cq0: Array, rq0: Array, nfaces: int, dt: int
                    ) -> tuple[list[list[float]], list[list[float]], list[int]]:
-    """The first boxes of (q, z-cell): every q box times 2^dt cells on every cube face."""
+    """Return the first boxes of (q, z-cell): every q box times 2^dt cells on every cube face."""
     tsplit = 2
     tb = [(-1 + (k + 0.5) * (2 / tsplit), 1 / tsplit) for k in range(tsplit)]
     cells = list(product(tb, repeat=dt))

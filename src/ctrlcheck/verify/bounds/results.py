@@ -107,6 +107,7 @@ class ModelBounds:
     domain: Mapping[str, tuple[float, float] | str]
 
     def __getitem__(self, name: str) -> ConstantBound:
+        """Return the constant ``name``."""
         return self.constants[name]
 
     def to_dict(self) -> dict[str, dict[str, float | None]]:
@@ -134,7 +135,7 @@ ROUNDED_FLOATS = "float Taylor models, guaranteed end inflated by a relative 1e-
 
 
 def unbounded_bound(plant: Plant, name: str, kind: str, missing: list[str]) -> ConstantBound:
-    """The result for a constant that depends on coordinates without a bounded domain.
+    """Return the result for a constant that depends on coordinates without a bounded domain.
 
     Parameters
     ----------

@@ -24,6 +24,8 @@ Array = NDArray[np.float64]
 
 @dataclass
 class SearchResult:
+    """Outcome of `branch_and_bound`: best value found, guaranteed bound, final boxes."""
+
     lower: float  # best value found (of the maximized function)
     upper: float  # guaranteed
     nodes: int
@@ -35,6 +37,7 @@ class SearchResult:
 
 
 def relative_gap(lo: float, hi: float) -> float:
+    """Return (hi − lo) / max(|lo|, |hi|) (0 when equal, inf when both are 0 apart)."""
     if hi == lo:
         return 0.0
     scale = max(abs(lo), abs(hi))
@@ -112,7 +115,7 @@ def branch_and_bound(
 # ==== domains =============================================================================
 
 def _periodic_in(e: sp.Expr, s: sp.Symbol) -> bool:
-    """True when ``e`` is 2π-periodic in ``s`` because s enters only as sin/cos(k s + ...)."""
+    """Return True when ``e`` is 2π-periodic in ``s`` because s enters only as sin/cos(k s + ...)."""
     if s not in e.free_symbols:
         return True
     if isinstance(e, sp.sin | sp.cos):
@@ -151,6 +154,7 @@ def domains(plant: Plant, prep: Prepared) -> list[tuple[float, float, bool] | No
 
 
 def initial_boxes(doms: list[tuple[float, float, bool]], splits: int) -> tuple[Array, Array]:
+    """Return centres and half-widths of ``splits`` boxes per coordinate (a grid)."""
     d = len(doms)
     if d == 0:
         return np.zeros((1, 0)), np.zeros((1, 0))

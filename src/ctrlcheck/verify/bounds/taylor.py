@@ -172,6 +172,7 @@ class IntervalProgram:
 
 
 def magnitude(iv: Interval) -> Array:
+    """Return max(|lo|, |hi|) of an interval (inf where not finite)."""
     m = np.maximum(np.abs(np.asarray(iv[0], float)), np.abs(np.asarray(iv[1], float)))
     return np.where(np.isfinite(m), m, INF)
 
@@ -204,6 +205,7 @@ def _stack(values: Sequence[Any], batch: int) -> Array:
 
 
 def entry_target(prep: Prepared, tname: str, entry: int) -> Target:
+    """Return the target of one entry ``entry`` of target ``tname`` (built once)."""
     key = f"{tname}[{entry}]"
     if key not in prep._targets:
         full = prep.target(tname)
@@ -234,6 +236,7 @@ class Prepared:
         self._slack: dict[str, Array] = {}
 
     def matrices(self) -> dict[str, sp.Matrix]:
+        """Return M, g, ∂g/∂q and the Christoffel symbols in canonical form (cached)."""
         if self._mats is not None:
             return self._mats
         sym = self.sym
@@ -269,6 +272,7 @@ class Prepared:
         return self._mats
 
     def target(self, name: str) -> Target:
+        """Return the `Target` of matrix ``name`` (built once)."""
         if name not in self._targets:
             mats = self.matrices()
             exprs = list(mats[name])
@@ -293,7 +297,7 @@ def _rational(e: sp.Expr) -> sp.Expr:
 
 
 def _canonical(e: sp.Expr, q: Sequence[sp.Symbol]) -> sp.Expr:
-    """Normal form of a trigonometric polynomial modulo sin²qᵢ + cos²qᵢ = 1.
+    """Return the normal form of a trigonometric polynomial modulo sin²qᵢ + cos²qᵢ = 1.
 
     sin/cos of sums are expanded, every cos²qᵢ is replaced by 1 − sin²qᵢ, so
     each monomial has cos-degree <= 1 in each coordinate. The normal form is
@@ -335,7 +339,10 @@ _TINY = 1e-13
 
 
 def _coeff(t: sp.Expr) -> tuple[float | None, sp.Expr]:
-    """A term as (numeric factor, rest); the numeric factor collects every symbol-free factor."""
+    """Return a term as (numeric factor, rest).
+
+    The numeric factor collects every symbol-free factor.
+    """
     num, rest = [], []
     for f in sp.Mul.make_args(t):
         (rest if f.free_symbols else num).append(f)
@@ -367,7 +374,10 @@ def _split_tiny(Mx: sp.Matrix, q: Sequence[sp.Symbol]) -> tuple[sp.Matrix, sp.Ma
 
 
 def _pure_trig(e: sp.Expr, qs: set[sp.Symbol]) -> bool:
-    """A product of nonnegative integer powers of sin/cos of single coordinates (|e| <= 1)."""
+    """Return a product of nonnegative integer powers of sin/cos of single coordinates.
+
+    (|e| <= 1).
+    """
     for f in sp.Mul.make_args(e):
         if f == 1:
             continue
@@ -399,6 +409,7 @@ _PREPARED: dict[int, Prepared] = {}
 
 
 def prepared(plant: Plant) -> Prepared:
+    """Return the `Prepared` pieces of ``plant``'s symbolic model (cached per model)."""
     sym = plant.symbolic
     p = _PREPARED.get(id(sym))
     if p is None or p.sym is not sym:
@@ -443,7 +454,7 @@ def taylor_model(t: Target, p: Array, c: Array, r: Array) -> Taylor:
 
 
 def vertices(d: int) -> Array:
-    """The 2^d sign patterns (a single empty one for d = 0)."""
+    """Return the 2^d sign patterns (a single empty one for d = 0)."""
     if d == 0:
         return np.zeros((1, 0))
     return np.array(list(product((-1.0, 1.0), repeat=d)), dtype=float)
@@ -470,7 +481,7 @@ def phi(kind: str, A: Array, n: int) -> Array:
 
 
 def phi_remainder(kind: str, R: Array, n: int) -> Array:
-    """A bound on Φ(A + E) − Φ(A) for |E| <= R entrywise."""
+    """Return a bound on Φ(A + E) − Φ(A) for |E| <= R entrywise."""
     if kind in ("lam_max", "neg_lam_min", "spec_norm"):
         S = R.reshape(R.shape[:-1] + (n, n))
         if not np.all(np.isfinite(S)):

@@ -283,7 +283,7 @@ def apply_rule(rule: GainRule, p: PIDProblem, free: Mapping[str, Array],
     for (k, _), fn in zip(rule.assignments, rule.fns, strict=True):
         vals = [g.get("kp", np.full(p.n, np.nan)), g.get("kv", np.full(p.n, np.nan)),
                 g.get("ki", np.full(p.n, np.nan)), p.tau_max, p.e0]
-        vals += [coeffs[c] for c in rule.coefficients]
+        vals += [np.asarray(coeffs[c], dtype=float) for c in rule.coefficients]
         g[k] = np.broadcast_to(np.asarray(fn(*vals), dtype=float), (p.n,)).copy()
     return g
 
@@ -348,7 +348,8 @@ def _v0_affine(p: PIDProblem, kp: Array, kvp: Array, ki: Array, a: Array) -> Arr
     a0 = np.sum(z0 * ki * e) + 0.5 * p.qd0 @ p.M0 @ p.qd0 + 0.5 * np.sum(kp * e**2)
     if not p.gravity_compensation:
         a0 += p.u_bracket
-    return a1 * a + a0  # type: ignore[no-any-return]
+    v0: Array = a1 * a + a0
+    return v0
 
 
 def evaluate_gains(p: PIDProblem, kp: Array, kv: Array, ki: Array | None, *,

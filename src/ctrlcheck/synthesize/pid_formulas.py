@@ -163,7 +163,8 @@ def level_gamma(alpha: ArrayLike, lambda_min_Kv: float, lambda_max_M: float,
         γ per α.
     """
     a = np.asarray(alpha, dtype=float)
-    return a * (lambda_min_Kv - a * lambda_max_M) + np.asarray(lambda_min_Kp_Ki) - k_g
+    out: Array = a * (lambda_min_Kv - a * lambda_max_M) + np.asarray(lambda_min_Kp_Ki) - k_g
+    return out
 
 
 def level_bound(eta: ArrayLike, gamma: ArrayLike) -> Array:

@@ -78,7 +78,9 @@ def _christoffel_tensor(dyn: PinocchioDynamics, q: np.ndarray) -> np.ndarray:
     """c[i, j, k] with (C(q, x) y)_k = Σ_ij c_ijk x_i y_j (Pérez Méndez 2022, eq. (2.17))."""
     D = dyn.dM(q)  # D[i, k, j] = ∂M_kj/∂q_i
     # c_ijk = ½(∂M_kj/∂q_i + ∂M_ki/∂q_j − ∂M_ij/∂q_k)
-    return 0.5 * (np.einsum("ikj->ijk", D) + np.einsum("jki->ijk", D) - np.einsum("kij->ijk", D))
+    c: np.ndarray = 0.5 * (np.einsum("ikj->ijk", D) + np.einsum("jki->ijk", D)
+                           - np.einsum("kij->ijk", D))
+    return c
 
 
 def rotor_lower_bound(plant: Plant) -> float:

@@ -104,10 +104,10 @@ class _Dual:
         return _Dual(-self.v, [-a for a in self.d])
 
     def __sub__(self, o: Any) -> _Dual:
-        return self + (-o)
+        return self.__add__(-o)
 
     def __rsub__(self, o: Any) -> _Dual:
-        return (-self) + o
+        return (-self).__add__(o)
 
     def __mul__(self, o: Any) -> _Dual:
         if isinstance(o, _Dual):

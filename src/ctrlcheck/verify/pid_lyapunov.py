@@ -215,7 +215,8 @@ def xi_star(plant: Plant, gains: Gains, q_d: Array) -> Array:
     """
     if gains.gravity_compensation or gains.Ki is None:
         return np.zeros(plant.n)
-    return np.linalg.solve(gains.Ki, plant.g(q_d))
+    xi: Array = np.asarray(np.linalg.solve(gains.Ki, plant.g(q_d)), dtype=float)
+    return xi
 
 
 def pid_torque(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
@@ -375,7 +376,7 @@ def _v0(plant: Plant, gains: Gains, task: StepTask, alpha: float, kg_upper: floa
     w = alpha * (0 - xi_star(plant, gains, task.q_d)) + e
     assert gains.Ki is not None
     base = lyapunov_function(plant, g2, x0, task.q_d, alpha)
-    base += (w @ gains.Ki @ w - e @ gains.Ki @ e) / (2 * alpha)
+    base += float(w @ gains.Ki @ w - e @ gains.Ki @ e) / (2 * alpha)
     return float(base + 0.5 * kg_upper * e @ e)
 
 

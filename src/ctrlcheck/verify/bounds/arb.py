@@ -30,7 +30,7 @@ def _arb_programs(t: Target) -> tuple[Any, Any, Any]:
         hess = [sp.diff(e, t.qsyms[a], t.qsyms[b]) for e in t.exprs for a, b in t.pairs]
         progs = (Program(t.exprs), Program(grads), Program(hess))
         t._arb = progs  # type: ignore[attr-defined]
-    return progs  # type: ignore[no-any-return]
+    return progs
 
 
 def _arb_lam_max(A: list[list[Any]], guess: float) -> float | None:

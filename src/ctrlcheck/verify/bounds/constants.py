@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -62,7 +62,7 @@ def domain_description(plant: Plant) -> dict[str, tuple[float, float] | str]:
 
 # ==== the constants ======================================================================
 
-_PHI = {
+_PHI: dict[str, tuple[str, str, Literal["sup", "inf"]]] = {
     "lambda_min_M": ("M", "neg_lam_min", "inf"),
     "lambda_max_M": ("M", "lam_max", "sup"),
     "beta": ("M", "max_abs", "sup"),

@@ -134,7 +134,8 @@ def finite_or_none(x: float) -> float | None:
 ROUNDED_FLOATS = "float Taylor models, guaranteed end inflated by a relative 1e-9 (not in arb)"
 
 
-def unbounded_bound(plant: Plant, name: str, kind: str, missing: list[str]) -> ConstantBound:
+def unbounded_bound(plant: Plant, name: str, kind: Literal["sup", "inf"], missing: list[str]
+                    ) -> ConstantBound:
     """Return the result for a constant that depends on coordinates without a bounded domain.
 
     Parameters

@@ -115,7 +115,7 @@ def branch_and_bound(
 # ==== domains =============================================================================
 
 def _periodic_in(e: sp.Expr, s: sp.Symbol) -> bool:
-    """Return True when ``e`` is 2π-periodic in ``s`` because s enters only as sin/cos(k s + ...)."""
+    """Return True when ``e`` is 2π-periodic in ``s`` (s only in sin/cos(k s + ...))."""
     if s not in e.free_symbols:
         return True
     if isinstance(e, sp.sin | sp.cos):

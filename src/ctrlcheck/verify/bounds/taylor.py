@@ -343,7 +343,8 @@ def _coeff(t: sp.Expr) -> tuple[float | None, sp.Expr]:
 
     The numeric factor collects every symbol-free factor.
     """
-    num, rest = [], []
+    num: list[sp.Expr] = []
+    rest: list[sp.Expr] = []
     for f in sp.Mul.make_args(t):
         (rest if f.free_symbols else num).append(f)
     try:
@@ -466,10 +467,14 @@ def phi(kind: str, A: Array, n: int) -> Array:
     """Φ(F) on the last axis of A (flattened F)."""
     if kind == "lam_max":
         S = A.reshape(A.shape[:-1] + (n, n))
-        return np.linalg.eigvalsh(0.5 * (S + np.swapaxes(S, -1, -2)))[..., -1]  # type: ignore[no-any-return]
+        top: Array = np.asarray(np.linalg.eigvalsh(0.5 * (S + np.swapaxes(S, -1, -2)))[..., -1],
+                                dtype=float)
+        return top
     if kind == "neg_lam_min":
         S = A.reshape(A.shape[:-1] + (n, n))
-        return -np.linalg.eigvalsh(0.5 * (S + np.swapaxes(S, -1, -2)))[..., 0]  # type: ignore[no-any-return]
+        low: Array = -np.asarray(np.linalg.eigvalsh(0.5 * (S + np.swapaxes(S, -1, -2)))[..., 0],
+                                 dtype=float)
+        return low
     if kind == "spec_norm":
         S = A.reshape(A.shape[:-1] + (n, n))
         return np.linalg.norm(S, ord=2, axis=(-2, -1))  # type: ignore[no-any-return]

@@ -16,7 +16,13 @@ constants is inconclusive rather than a false pass.
 The lower side of λmin{M}: with drive-train (rotor) inertia, M(q) = M_rb(q) + diag(J)
 with M_rb ⪰ 0 (kinetic energy of bodies with m ≥ 0 and inertia tensors ⪰ 0), so
 λmin{M(q)} ≥ λmin{M_rb(q)} + min_i J_i ≥ min_i J_i for every q (Weyl's inequality);
-when min_i J_i > 0 that is the guaranteed lower bound of ``lambda_min_M``.
+when min_i J_i > 0 that is the guaranteed lower bound of ``lambda_min_M``. Without rotor
+inertia, `ctrlcheck.verify.chain_lambda_min` encloses M(q) on boxes of configurations in
+arb ball arithmetic and runs a branch and bound over q (the base joints' coordinates
+fixed, a budget of `BB_BOXES` boxes); its bound is used when it is positive, otherwise
+the constant stays unbounded and the reason says the bound reached and how wide the
+boxes still are (for the 6- and 7-joint arms the boxes would have to shrink to about
+0.01 rad in every searched coordinate, far beyond any budget).
 
 Upper bounds of ``lambda_max_M`` (``k_M``, ``beta``), ``k_g`` (``k_g_elementwise``)
 ``k_prime`` and ``k_C1`` are certified from the geometry alone (`geometric_bounds`), crude but
@@ -57,7 +63,7 @@ from ctrlcheck.verify.chain_lambda_min import lambda_min_lower_bound
 #: Random configurations evaluated per constant.
 SAMPLES = 400
 #: Boxes of the arb branch and bound for λmin{M} of chains without rotor inertia.
-BB_BOXES = 500
+BB_BOXES = 1000
 
 
 def chain_domains(plant: Plant) -> list[tuple[float, float]]:

@@ -282,12 +282,55 @@ def certified_lambda_min(M: Mat) -> float:
     return -math.inf
 
 
+def eigenbasis_lambda_min(M: Mat, V: Array) -> float:
+    """Return a float <= λmin of every symmetric matrix in the balls ``M``, via Vᵀ M V.
+
+    A = Vᵀ M V in ball arithmetic (V ≈ the eigenvectors of the midpoint matrix, so A is
+    nearly diagonal); Gershgorin on A gives λmin{A} >= min_i (A_ii − Σ_{j≠i} |A_ij|), and
+    λmin{M} >= λmin{A}/σ²max(V) when positive, σ²max(V) <= 1 + max_i Σ_j |(VᵀV − I)_ij|
+    (λmin{A}/σ²min(V), σ²min(V) >= 1 − that, when negative).
+
+    Parameters
+    ----------
+    M
+        A symmetric ball matrix.
+    V
+        A float matrix, nearly orthogonal.
+
+    Returns
+    -------
+    float
+        The bound (``-inf`` when a ball is not finite or V is far from orthogonal).
+    """
+    from flint import arb
+
+    from ctrlcheck.verify._intervals import lower, upper
+
+    n = len(M)
+    Vb = [[arb(float(V[i, j])) for j in range(n)] for i in range(n)]
+    MV = [[sum((M[i][k] * Vb[k][j] for k in range(n)), arb(0)) for j in range(n)]
+          for i in range(n)]
+    A = [[sum((Vb[k][i] * MV[k][j] for k in range(n)), arb(0)) for j in range(n)]
+         for i in range(n)]
+    lam = min(lower(A[i][i] - sum((abs(A[i][j]) for j in range(n) if j != i), arb(0)))
+              for i in range(n))
+    G = [[sum((Vb[k][i] * Vb[k][j] for k in range(n)), arb(0)) - (1 if i == j else 0)
+          for j in range(n)] for i in range(n)]
+    eps = max(upper(sum((abs(x) for x in row), arb(0))) for row in G)
+    if not (math.isfinite(lam) and eps < 0.5):
+        return -math.inf
+    if lam > 0:
+        return lower(arb(lam) / (1 + arb(eps)))
+    return lower(arb(lam) / (1 - arb(eps)))
+
+
 def _box_lower(chain: ChainData, diagonal: Array, c: Array, r: Array) -> float:
-    """Certified lower bound of λmin{M} on the box c ± r, by the mean-value form.
+    """Return a certified lower bound of λmin{M} on the box c ± r (mean-value form).
 
     M(q) ∈ M(c) + Σ_i ∂M/∂q_i(box) [−r_i, r_i], with M(c) a tight ball evaluation and the
     derivative enclosed over the whole box by forward-mode differentiation in arb; the
-    bound is the best of that and of the direct enclosure (`certified_lambda_min`).
+    bound is the best of `certified_lambda_min` on that and on the direct enclosure, and
+    of `eigenbasis_lambda_min` on the mean-value enclosure.
     """
     from flint import arb
 
@@ -297,8 +340,10 @@ def _box_lower(chain: ChainData, diagonal: Array, c: Array, r: Array) -> float:
     free = [i for i in range(n) if r[i] > 0]
     qc = [arb(float(c[i])) for i in range(n)]
     Mc = inertia_enclosure(chain, diagonal, qc)
+    mid = np.array([[float(x.mid()) for x in row] for row in Mc])
+    V = np.linalg.eigh(0.5 * (mid + mid.T))[1]
     if not free:
-        return certified_lambda_min(Mc)
+        return max(certified_lambda_min(Mc), eigenbasis_lambda_min(Mc, V))
     zero = [arb(0)] * len(free)
     qd: list[Any] = []
     for i in range(n):
@@ -312,7 +357,7 @@ def _box_lower(chain: ChainData, diagonal: Array, c: Array, r: Array) -> float:
     widths = [arb_interval(-float(r[i]), float(r[i])) for i in free]
     mv = [[Mc[i][j] + sum((Md[i][j].d[k] * widths[k] for k in range(len(free))), arb(0))
            if isinstance(Md[i][j], _Dual) else Mc[i][j] for j in range(n)] for i in range(n)]
-    return max(direct, certified_lambda_min(mv))
+    return max(direct, certified_lambda_min(mv), eigenbasis_lambda_min(mv, V))
 
 
 def lambda_min_lower_bound(plant: Plant, domains: Sequence[tuple[float, float]], *,
@@ -340,6 +385,9 @@ def lambda_min_lower_bound(plant: Plant, domains: Sequence[tuple[float, float]],
     diagonal = np.asarray(chain.rotor_inertia, dtype=float) + plant.actuator_inertia()
     lo = np.array([d[0] for d in domains], dtype=float)
     hi = np.array([d[1] for d in domains], dtype=float)
+    # M is 2π-periodic in a revolute coordinate: one period covers a wider range
+    per = np.array([k == REVOLUTE for k in chain.kinds]) & (hi - lo >= 2 * math.pi)
+    lo, hi = np.where(per, -math.pi, lo), np.where(per, math.pi, hi)
     roots = [i for i, p in enumerate(chain.parents) if p < 0]
     c0 = 0.5 * (lo + hi)
     r0 = 0.5 * (hi - lo)
@@ -377,5 +425,5 @@ def lambda_min_lower_bound(plant: Plant, domains: Sequence[tuple[float, float]],
     return LambdaMinBound(min(heap[0][0], best_up), best_up, best_at, boxes, converged, width)
 
 
-__all__ = ["MAX_BOXES", "LambdaMinBound", "certified_lambda_min", "inertia_enclosure",
-           "lambda_min_lower_bound"]
+__all__ = ["MAX_BOXES", "LambdaMinBound", "certified_lambda_min", "eigenbasis_lambda_min",
+           "inertia_enclosure", "lambda_min_lower_bound"]

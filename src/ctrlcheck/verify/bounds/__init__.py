@@ -25,7 +25,7 @@ range). For each constant two numbers are reported:
   The search runs in floats; the guaranteed end is then re-proved in ``arb`` ball
   arithmetic (python-flint, outward rounding) on the boxes left at the end: F(c),
   ∂F(c) and the Hessian enclosure in balls, λmax bounded by an arb LDLᵀ of μI − A
-  (`_arb_upper`). A box is dropped during the search only when its float bound is
+  (`arb.arb_upper`). A box is dropped during the search only when its float bound is
   below the best value found by a relative 1e-9 (`DROP_MARGIN`), far beyond the
   rounding of the float evaluation. ``k_C1`` is not re-proved in arb yet: its
   float bound is inflated by a relative 1e-9, and its ``details.arithmetic`` says so.

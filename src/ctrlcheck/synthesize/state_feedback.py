@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import scipy.linalg
@@ -127,7 +127,9 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
     if eig.size and eig.real.max() >= 0:
         raise SynthesisError(f"LQR returned a gain whose closed loop is not Hurwitz (max Re λ = "
                              f"{eig.real.max():.3g}); the pair is probably not stabilizable")
-    return StateFeedbackDesign("lqr", K, ss.states, ss.inputs, eig, None,
+    # eigvals is real-typed when every eigenvalue is real; the value is kept as numpy gives it
+    return StateFeedbackDesign("lqr", K, ss.states, ss.inputs,
+                               cast(NDArray[np.complex128], eig), None,
                                tuple(blocks) if len(blocks) > 1 else (),
                                {"Q": Qf, "R": Rf, "riccati_residual": residual})
 
@@ -170,7 +172,8 @@ def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = N
         raise SynthesisError("discrete LQR returned a gain with spectral radius "
                              f"{np.abs(eig_d).max():.6g} >= 1")
     eig_c = np.linalg.eigvals(ss.A - ss.B @ K)
-    return StateFeedbackDesign("dlqr", K, ss.states, ss.inputs, eig_c, sample_time,
+    return StateFeedbackDesign("dlqr", K, ss.states, ss.inputs,
+                               cast(NDArray[np.complex128], eig_c), sample_time,
                                tuple(blocks) if len(blocks) > 1 else (),
                                {"Q": Qf, "R": Rf, "riccati_residual": residual,
                                 "discrete_eigenvalues": eig_d})

@@ -184,12 +184,35 @@ class GainRule:
 
 
 def default_rule(kind: str) -> str:
-    """Pérez Méndez 2022, Tabla 4.2's structure: kv = c*kp, ki = 0.02*kv (kv = c*kp for a PD)."""
+    """Pérez Méndez 2022, Tabla 4.2's structure: kv = c*kp, ki = 0.02*kv (kv = c*kp for a PD).
+
+    Parameters
+    ----------
+    kind
+        ``pd`` or ``pid``.
+
+    Returns
+    -------
+    str
+        The rule text.
+    """
     return "kv=c*kp" if kind == "pd" else f"kv=c*kp, ki={TABLE_4_2_KI}*kv"
 
 
 def parse_rule(text: str, *, kind: str) -> GainRule:
     """Parse ``'kv=c*kp, ki=0.02*kv'`` (right sides through `parse_expr`, never eval).
+
+    Parameters
+    ----------
+    text
+        The rule, e.g. ``'kv=c*kp, ki=0.02*kv'``.
+    kind
+        ``pd`` or ``pid``.
+
+    Returns
+    -------
+    GainRule
+        The assignments in evaluation order and the free coefficients.
 
     Raises
     ------
@@ -278,7 +301,24 @@ def _dependencies(rule: GainRule, gain: str) -> set[str]:
 
 def apply_rule(rule: GainRule, p: PIDProblem, free: Mapping[str, Array],
                coeffs: Mapping[str, float]) -> dict[str, Array]:
-    """Gains per joint from the free gains and the coefficients."""
+    """Gains per joint from the free gains and the coefficients.
+
+    Parameters
+    ----------
+    rule
+        The parsed rule.
+    p
+        The problem (model constants, step, effort limits).
+    free
+        The free gains per joint.
+    coeffs
+        The rule's coefficients.
+
+    Returns
+    -------
+    dict
+        ``kp``, ``kv`` (and ``ki``) per joint.
+    """
     g: dict[str, Array] = {k: np.asarray(v, float) for k, v in free.items()}
     for (k, _), fn in zip(rule.assignments, rule.fns, strict=True):
         vals = [g.get("kp", np.full(p.n, np.nan)), g.get("kv", np.full(p.n, np.nan)),
@@ -300,9 +340,25 @@ def _torque(p: PIDProblem, kp: Array, kv: Array) -> tuple[Array, Array]:
 
 def margins(p: PIDProblem, kp: Array, kv: Array, ki: Array | None
             ) -> tuple[dict[str, float], float | None]:
-    """Return the normalized margins.
+    """Return the normalized margins and the α of the task margin.
 
-    (<= 1, > 0 when the condition holds) and the α of the task margin.
+    Each margin is <= 1, and > 0 when its condition holds.
+
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+    kp
+        Proportional gains per joint.
+    kv
+        Derivative gains per joint.
+    ki
+        Integral gains per joint (None for a PD).
+
+    Returns
+    -------
+    tuple
+        The margins by name, and the α of the task margin (None for a PD).
     """
     kg = p.kg
     lkp = float(kp.min())
@@ -355,7 +411,28 @@ def _v0_affine(p: PIDProblem, kp: Array, kvp: Array, ki: Array, a: Array) -> Arr
 def evaluate_gains(p: PIDProblem, kp: Array, kv: Array, ki: Array | None, *,
                    rule: str = "", coefficients: Mapping[str, float] | None = None
                    ) -> PIDDesign:
-    """Margins and torque estimate of given diagonal gains."""
+    """Margins and torque estimate of given diagonal gains.
+
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+    kp
+        Proportional gains per joint.
+    kv
+        Derivative gains per joint.
+    ki
+        Integral gains per joint (None for a PD).
+    rule
+        The rule text (recorded).
+    coefficients
+        The rule's coefficients (recorded).
+
+    Returns
+    -------
+    PIDDesign
+        The gains with their margins and torque estimate.
+    """
     kp, kv = np.asarray(kp, float), np.asarray(kv, float)
     ki = np.asarray(ki, float) if ki is not None else None
     m, alpha = margins(p, kp, kv, ki)
@@ -368,6 +445,16 @@ def table_4_2_gains(p: PIDProblem) -> tuple[Array, Array, Array | None]:
 
     c = (0.76, 0.4, 0.31) for three joints (base, shoulder, elbow); for other
     robots every joint gets the shoulder's 0.4. Needs every effort limit.
+
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+
+    Returns
+    -------
+    tuple
+        (kp, kv, ki); ki is None for a PD.
     """
     if not np.all(np.isfinite(p.tau_max)):
         raise SynthesisError("the Tabla 4.2 rule sets kp = the effort limit; some joint has "
@@ -498,9 +585,9 @@ def _unpack(p: PIDProblem, r: GainRule, free: list[str], x: Array
 
 def _objective(p: PIDProblem, design_p: PIDProblem, r: GainRule, free: list[str],
                need: list[str], lb: list[float], ub: list[float]) -> Callable[[Array], float]:
-    """Return the minimized function.
+    """Return the minimized function of the log-gains.
 
-    −(smallest margin + tie-breaks), or a penalty when infeasible.
+    It is −(smallest margin + tie-breaks), or a penalty when infeasible.
     """
 
     def objective(x: Array) -> float:

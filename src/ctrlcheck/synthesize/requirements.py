@@ -75,6 +75,18 @@ def natural_frequency(damping: float, bandwidth: float) -> float:
 
     ω_b = ω_n √(1 − 2ζ² + √(4ζ⁴ − 4ζ² + 2)) for T(s) = ω_n² / (s² + 2ζω_n s + ω_n²).
 
+    Parameters
+    ----------
+    damping
+        Damping ratio ζ.
+    bandwidth
+        Closed-loop bandwidth in rad/s.
+
+    Returns
+    -------
+    float
+        ω_n in rad/s.
+
     References
     ----------
     .. [1] K. Ogata, *Modern Control Engineering*, 5th ed., Prentice Hall, 2010, sec. 8-2
@@ -93,6 +105,22 @@ def poles_from_requirements(n: int, *, damping: float, bandwidth: float,
     −ω_k (ζ ± √(ζ² − 1)). An odd n adds the real pole −ω_n (1 + spread k). The pairs
     are kept apart (distinct poles can be placed with any number of inputs); the slowest
     pair sets the bandwidth.
+
+    Parameters
+    ----------
+    n
+        Number of poles.
+    damping
+        Damping ratio ζ.
+    bandwidth
+        Closed-loop bandwidth in rad/s.
+    spread
+        Relative spacing of the extra real poles.
+
+    Returns
+    -------
+    list of complex
+        The poles.
 
     References
     ----------

@@ -24,7 +24,19 @@ Array = NDArray[np.float64]
 def design_coordinates(c: StateFeedback, ss: StateSpace) -> StateSpace:
     """Return the model the design is made on.
 
-    (output coordinates when ``design.coordinates`` says).
+    The output coordinates when ``design.coordinates`` says so, else ``ss``.
+
+    Parameters
+    ----------
+    c
+        The state-feedback controller.
+    ss
+        The (linearized) state space.
+
+    Returns
+    -------
+    StateSpace
+        ``ss`` or its output-coordinate form.
     """
     d = c.design
     assert d is not None
@@ -35,7 +47,24 @@ def design_coordinates(c: StateFeedback, ss: StateSpace) -> StateSpace:
 
 def design_weights(spec: Spec, name: str, ss: StateSpace, *,
                    input_limits: Any = None) -> tuple[Any, Any]:
-    """(Q, R) of controller ``name``'s design: ``Q``/``R`` as written or Bryson's rule."""
+    """(Q, R) of controller ``name``'s design: ``Q``/``R`` as written or Bryson's rule.
+
+    Parameters
+    ----------
+    spec
+        The loaded spec.
+    name
+        The controller's name in the spec.
+    ss
+        The (linearized) state space.
+    input_limits
+        Effort limits per input (Bryson's rule), or None.
+
+    Returns
+    -------
+    tuple
+        (Q, R), each None when not given.
+    """
     c = spec.model.controllers[name]
     assert isinstance(c, StateFeedback) and c.design is not None
     d = c.design
@@ -66,7 +95,22 @@ def design_weights(spec: Spec, name: str, ss: StateSpace, *,
 
 
 def design_poles(spec: Spec, name: str, ss: StateSpace) -> list[complex]:
-    """Poles of a ``place`` design: ``poles:`` as written, or from ``place:`` requirements."""
+    """Poles of a ``place`` design: ``poles:`` as written, or from ``place:`` requirements.
+
+    Parameters
+    ----------
+    spec
+        The loaded spec.
+    name
+        The controller's name in the spec.
+    ss
+        The (linearized) state space.
+
+    Returns
+    -------
+    list of complex
+        The poles.
+    """
     c = spec.model.controllers[name]
     assert isinstance(c, StateFeedback) and c.design is not None
     d = c.design
@@ -96,6 +140,11 @@ def design_from_spec(spec: Spec, name: str, ss: StateSpace, *, sample_time: floa
         For dlqr (the controller's ``sample_time``).
     input_limits
         Effort limits in ``ss.inputs`` order, Bryson's default ``max_input``.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The designed gain.
     """
     c = spec.model.controllers[name]
     assert isinstance(c, StateFeedback) and c.design is not None

@@ -47,7 +47,22 @@ class StateFeedbackDesign:
 
 
 def zoh(A: Array, B: Array, h: float) -> tuple[Array, Array]:
-    """Zero-order-hold discretization: [Ad Bd; 0 I] = expm([A B; 0 0] h)."""
+    """Zero-order-hold discretization: [Ad Bd; 0 I] = expm([A B; 0 0] h).
+
+    Parameters
+    ----------
+    A
+        Continuous state matrix.
+    B
+        Continuous input matrix.
+    h
+        Sample time in s.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (Ad, Bd) of the zero-order-hold discretization.
+    """
     n, m = B.shape
     blk = np.zeros((n + m, n + m))
     blk[:n, :n], blk[:n, n:] = A, B
@@ -98,6 +113,22 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
 
     Checks what `control.lqr` returns: the Riccati residual
     AᵀS + SA − SBR⁻¹BᵀS + Q (relative), S ⪰ 0, and A − BK Hurwitz.
+
+    Parameters
+    ----------
+    ss
+        The (linearized) state space.
+    Q
+        State weight (matrix, diagonal list or None for identity).
+    R
+        Input weight (idem).
+    per_block
+        Design each decoupled block separately.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The gain K with the closed-loop eigenvalues and the Riccati residual.
     """
     import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
 
@@ -140,6 +171,24 @@ def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = N
 
     Checks the discrete Riccati residual AdᵀSAd − S − AdᵀSBd(R + BdᵀSBd)⁻¹BdᵀSAd + Q
     and that the spectral radius of Ad − Bd K is below 1.
+
+    Parameters
+    ----------
+    ss
+        The (linearized) state space.
+    sample_time
+        Sample time in s (zero-order hold).
+    Q
+        State weight (matrix, diagonal list or None for identity).
+    R
+        Input weight (idem).
+    per_block
+        Design each decoupled block separately.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The gain K with the continuous closed-loop eigenvalues and the residual.
     """
     import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
 
@@ -180,7 +229,20 @@ def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = N
 
 
 def place_poles(ss: StateSpace, poles: Sequence[complex]) -> StateFeedbackDesign:
-    """Pole placement by `control.place` (Tits-Yang [2]_); poles recomputed and compared."""
+    """Pole placement by `control.place` (Tits-Yang [2]_); poles recomputed and compared.
+
+    Parameters
+    ----------
+    ss
+        The (linearized) state space.
+    poles
+        The requested closed-loop poles.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The gain K and the poles achieved.
+    """
     import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
 
     p = np.asarray(poles, dtype=complex)

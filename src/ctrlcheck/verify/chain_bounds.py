@@ -67,7 +67,18 @@ BB_BOXES = 1000
 
 
 def chain_domains(plant: Plant) -> list[tuple[float, float]]:
-    """Per coordinate: its declared position range, else [−π, π] (revolute) / ±1 m."""
+    """Per coordinate: its declared position range, else [−π, π] (revolute) / ±1 m.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    list of tuple
+        ``(lo, hi)`` per coordinate.
+    """
     out = []
     for typ, lim in zip(plant.symbolic.joint_types, plant.symbolic.position_limits,
                         strict=True):
@@ -90,7 +101,18 @@ def _christoffel_tensor(dyn: PinocchioDynamics, q: np.ndarray) -> np.ndarray:
 
 
 def rotor_lower_bound(plant: Plant) -> float:
-    """min_i J_i, a certified lower bound of λmin{M(q)} (module docstring), or -inf if unusable."""
+    """min_i J_i, a certified lower bound of λmin{M(q)} (module docstring), or -inf if unusable.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    float
+        min_i J_i, or -inf.
+    """
     ch = plant.chain
     if np.any(ch.masses < 0) or any(np.linalg.eigvalsh(0.5 * (I + I.T)).min() < 0
                                     for I in ch.inertias):
@@ -132,7 +154,18 @@ def _distances(plant: Plant) -> tuple[np.ndarray, list[list[int]]] | None:
 
 
 def dM_bound(plant: Plant) -> np.ndarray | None:
-    """T[a, b, i] ≥ |∂M_ab/∂q_i| for every q (module docstring), or None when unbounded."""
+    """T[a, b, i] ≥ |∂M_ab/∂q_i| for every q (module docstring), or None when unbounded.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        T (n × n × n), or None.
+    """
     ch = plant.chain
     n = ch.n
     res = _distances(plant)
@@ -167,7 +200,18 @@ def dM_bound(plant: Plant) -> np.ndarray | None:
 
 
 def kc1_bound(plant: Plant) -> float:
-    """Certified k_C1 ≤ ‖c‖_F with |c_ijk| ≤ ½(T_kji + T_kij + T_ijk) (module docstring)."""
+    """Certified k_C1 ≤ ‖c‖_F with |c_ijk| ≤ ½(T_kji + T_kij + T_ijk) (module docstring).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    float
+        The bound (inf when the distances are unbounded).
+    """
     T = dM_bound(plant)
     if T is None:
         return math.inf
@@ -177,7 +221,18 @@ def kc1_bound(plant: Plant) -> float:
 
 
 def geometric_bounds(plant: Plant) -> dict[str, float]:
-    """Certified upper bounds of λmax{M}, β, k_g, n·max|∂g_i/∂q_j| and k' (module docstring)."""
+    """Certified upper bounds of λmax{M}, β, k_g, n·max|∂g_i/∂q_j| and k' (module docstring).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    dict
+        Upper bound per constant (inf where none).
+    """
     ch = plant.chain
     n = ch.n
     inf = {k: math.inf for k in ("lambda_max_M", "k_M", "beta", "k_g", "k_g_elementwise",

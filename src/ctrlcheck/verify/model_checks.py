@@ -29,7 +29,7 @@ def _where(plant: Plant, q: np.ndarray, qd: np.ndarray | None = None) -> dict[st
 def _points(plant: Plant, samples: int, seed: int) -> tuple[list[np.ndarray], int]:
     """Return the sampled configurations that the model can be evaluated at.
 
-    (singular ones skipped).
+    Singular ones are skipped and counted.
     """
     ok, skipped = [], 0
     for q in plant.sample_configurations(samples, seed=seed):
@@ -210,7 +210,18 @@ from ctrlcheck.verify.registry import CheckContext, register  # noqa: E402
 
 @register("model", applies=_mechanical, order=10)
 def model_family(ctx: CheckContext) -> list[CheckResult]:
-    """Model properties: M symmetric PD, Ṁ − 2C skew-symmetric, g = ∂U/∂q."""
+    """Model properties: M symmetric PD, Ṁ − 2C skew-symmetric, g = ∂U/∂q.
+
+    Parameters
+    ----------
+    ctx
+        The check context (spec, model, options).
+
+    Returns
+    -------
+    list of CheckResult
+        The ``model.*`` results (`check_model`).
+    """
     plant = ctx.model
     assert isinstance(plant, Plant)
     return check_model(plant)

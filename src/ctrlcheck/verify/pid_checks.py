@@ -157,7 +157,28 @@ class _Frame:
 
 def linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: StepTask | None,
                        pre: str, B: Array) -> list[CheckResult]:
-    """Return the conditions of a PD or linear PID, in report order (one function per check id)."""
+    """Return the conditions of a PD or linear PID, in report order (one function per check id).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    consts
+        The certified model constants.
+    task
+        The step (`step_task`), or None.
+    pre
+        The id prefix ``pid.<controller>.``.
+    B
+        The viscous friction matrix (K'v = Kv + B).
+
+    Returns
+    -------
+    list of CheckResult
+        The conditions in report order.
+    """
     gc = gains.gravity_compensation
     need_constants = gains.kind == "pid" or not gc
     if need_constants and not consts.available:
@@ -587,7 +608,18 @@ def _linearization(plant: Plant, gains: Gains, task: StepTask | None, pre: str) 
 
 
 def home_configuration(plant: Plant) -> Array:
-    """Return the spec's home configuration, or zeros (serial_dh specs have no ``home:``)."""
+    """Return the spec's home configuration, or zeros (serial_dh specs have no ``home:``).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    numpy.ndarray
+        The first n entries of ``home``, or zeros.
+    """
     h = plant.home()
     return h[: plant.n] if h.size >= plant.n else np.zeros(plant.n)
 

@@ -155,7 +155,22 @@ def _gain_matrix(spec: Spec, path: tuple[Any, ...], value: Any, n: int) -> Array
 
 
 def controller_gains(spec: Spec, name: str, n: int) -> Gains:
-    """Read controller ``name`` of ``spec`` (kind pd, pid or pid_tanh) as `Gains`."""
+    """Read controller ``name`` of ``spec`` (kind pd, pid or pid_tanh) as `Gains`.
+
+    Parameters
+    ----------
+    spec
+        The loaded spec.
+    name
+        The controller's name in the spec.
+    n
+        Number of coordinates.
+
+    Returns
+    -------
+    Gains
+        Kp, Kv (and Ki) as n × n matrices, α, and the variant.
+    """
     c = spec.model.controllers.get(name)
     base: tuple[Any, ...] = ("controllers", name)
     if not isinstance(c, PD | PID | PIDTanh):
@@ -176,6 +191,18 @@ def step_task(spec: Spec, coordinates: Sequence[str]) -> StepTask | None:
     """Return the spec's ``task:`` as a step, or None (no task, or a time-varying target).
 
     Coordinates missing from ``initial`` / ``initial_velocity`` / ``target`` are 0.
+
+    Parameters
+    ----------
+    spec
+        The loaded spec.
+    coordinates
+        The plant's coordinates, in order.
+
+    Returns
+    -------
+    StepTask or None
+        q0, q̇0 and q_d, or None.
     """
     task = spec.model.task
     if task is None:
@@ -267,7 +294,20 @@ def _gap_option(entries: Sequence[Mapping[str, Any]]) -> float:
 
 
 def model_constants(plant: Plant, *, gap: float = 1e-3) -> Constants:
-    """Return the four constants the conditions need (or why they are unavailable)."""
+    """Return the four constants the conditions need (or why they are unavailable).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gap
+        Requested relative gap between the search value and the guaranteed bound.
+
+    Returns
+    -------
+    Constants
+        λmin{M}, λmax{M}, k_C1, k_g as intervals, or the reason they are unavailable.
+    """
     try:
         b = certified_bounds(plant, gap=gap, names=["lambda_min_M", "lambda_max_M", "k_C1",
                                                      "k_g"])
@@ -278,7 +318,24 @@ def model_constants(plant: Plant, *, gap: float = 1e-3) -> Constants:
 
 def check_spec_controllers(spec: Spec, plant: Plant, constants: Constants | None = None, *,
                            gap: float = 1e-3) -> list[CheckResult]:
-    """`check_pid` for every pd / pid / pid_tanh controller of ``spec``."""
+    """`check_pid` for every pd / pid / pid_tanh controller of ``spec``.
+
+    Parameters
+    ----------
+    spec
+        The loaded spec.
+    plant
+        The plant.
+    constants
+        Precomputed model constants, or None to compute them when needed.
+    gap
+        Requested relative gap between the search value and the guaranteed bound.
+
+    Returns
+    -------
+    list of CheckResult
+        Ids ``pid.<controller>.<check>``.
+    """
     names = [n for n, c in spec.model.controllers.items() if c.kind in _PID_KINDS]
     if not names:
         return []
@@ -307,7 +364,18 @@ def _needs_constants(spec: Spec, names: Sequence[str]) -> bool:
 
 
 def actuation_problem(plant: Plant) -> str | None:
-    """Return why the PID conditions do not apply to ``plant`` (None when they do)."""
+    """Return why the PID conditions do not apply to ``plant`` (None when they do).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    str or None
+        The reason, or None.
+    """
     if plant.constrained:
         return "the plant is reduced through constraints; the PID analysis needs q ∈ Rⁿ free"
     if plant.m != plant.n:

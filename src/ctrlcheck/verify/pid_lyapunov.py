@@ -49,6 +49,16 @@ def hyperbolic_s(x: Any) -> Any:
     The two are the same function (half-angle identity: tanh(x/2) = sinh x / (1 +
     cosh x)); sinh and cosh overflow for |x| > 710 and their ratio is then NaN,
     whereas tanh(x/2) is bounded by 1 and exact to rounding for every x.
+
+    Parameters
+    ----------
+    x
+        A number or an array.
+
+    Returns
+    -------
+    numpy.ndarray
+        tanh(x/2), elementwise.
     """
     return np.tanh(np.asarray(x, dtype=float) / 2.0)
 
@@ -62,6 +72,18 @@ def hyperbolic_potential(x: Any, alpha: float) -> Any:
     with the ``− ln 2`` inside the logarithm); ln(1 + cosh αx) − ln 2 =
     2 ln cosh(αx/2), so the correct potential is (1/α)(ln(1 + cosh αx) − ln 2).
     Evaluated without overflow as (2/α)(|y| + log1p(e^{−2|y|}) − ln 2), y = αx/2.
+
+    Parameters
+    ----------
+    x
+        A number or an array.
+    alpha
+        The hyperbolic gain α > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The potential, elementwise.
     """
     y = np.abs(alpha * np.asarray(x, dtype=float) / 2.0)
     return (2.0 / alpha) * (y + np.log1p(np.exp(-2.0 * y)) - math.log(2.0))
@@ -121,7 +143,18 @@ class Constants:
 
     @classmethod
     def from_bounds(cls, b: ModelBounds) -> Constants:
-        """Take the four constants from `certified_bounds` output."""
+        """Take the four constants from `certified_bounds` output.
+
+        Parameters
+        ----------
+        b
+            Output of `ctrlcheck.verify.bounds.certified_bounds`.
+
+        Returns
+        -------
+        Constants
+            The four intervals, with a reason when one is unbounded or λmin{M} <= 0.
+        """
         vals = {k: (b[k].lower, b[k].upper) for k in ("lambda_min_M", "lambda_max_M",
                                                        "k_C1", "k_g")}
         bad = [b[k].unbounded for k in vals if b[k].unbounded]
@@ -132,13 +165,37 @@ class Constants:
 
     @classmethod
     def unavailable(cls, reason: str) -> Constants:
-        """Return the placeholder when the bounds cannot be computed."""
+        """Return the placeholder when the bounds cannot be computed.
+
+        Parameters
+        ----------
+        reason
+            Why the bounds are missing.
+
+        Returns
+        -------
+        Constants
+            NaN intervals with the reason.
+        """
         nan = (math.nan, math.nan)
         return cls(nan, nan, nan, nan, reason)
 
     def side(self, which: Literal["pessimistic", "optimistic"], *, gravity_compensation: bool
              ) -> dict[str, float]:
-        """One value per constant: the unfavourable ends, or the favourable ones."""
+        """One value per constant: the unfavourable ends, or the favourable ones.
+
+        Parameters
+        ----------
+        which
+            ``pessimistic`` (unfavourable ends) or ``optimistic``.
+        gravity_compensation
+            Whether k_g := 0.
+
+        Returns
+        -------
+        dict
+            One value per constant.
+        """
         p = which == "pessimistic"
         return {"lambda_min_M": self.lambda_min_M[0] if p else self.lambda_min_M[1],
                 "lambda_max_M": self.lambda_max_M[1] if p else self.lambda_max_M[0],
@@ -260,6 +317,22 @@ def closed_loop(plant: Plant, gains: Gains, x: Array, q_d: Array) -> Array:
 
     Pérez Méndez 2022, eq. (3.46) prints ρ̇ = Ki ρ; the integral state obeys ρ̇ = q̃ (its own
     definition ρ = ∫ q̃ two lines above).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    x
+        The state (ξ, q, q̇).
+    q_d
+        The constant target.
+
+    Returns
+    -------
+    numpy.ndarray
+        ẋ.
     """
     n = plant.n
     q, qd = x[n:2 * n], x[2 * n:]
@@ -276,6 +349,24 @@ def lyapunov_function(plant: Plant, gains: Gains, x: Array, q_d: Array, alpha: f
     V = (1/2α) wᵀKi w + (α/2) q̃ᵀ(Kv + B) q̃ − α q̃ᵀ M q̇ + ½ q̇ᵀ M q̇ + ½ q̃ᵀ(Kp − Ki/α) q̃
     + [U(q) − U(q_d) + q̃ᵀ g(q_d)] (the bracket only without gravity compensation),
     w = α (ξ − ξ*) + q̃, M including actuator inertia.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    x
+        The state (ξ, q, q̇).
+    q_d
+        The constant target.
+    alpha
+        α of the Lyapunov function (3.20).
+
+    Returns
+    -------
+    float
+        V(x).
     """
     n = plant.n
     assert gains.Ki is not None
@@ -298,6 +389,24 @@ def lyapunov_derivative(plant: Plant, gains: Gains, x: Array, q_d: Array, alpha:
     V̇ = −q̇ᵀ[Kv + B − αM] q̇ − q̃ᵀ[αKp − Ki] q̃ − α q̃ᵀ Cᵀ(q, q̇) q̇ − α q̃ᵀ[g(q_d) − g(q)],
     the last term only without gravity compensation. Pérez Méndez 2022 prints the first
     two quadratic forms as q̇ᵀ[·]q̃ (see the module docstring).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    x
+        The state (ξ, q, q̇).
+    q_d
+        The constant target.
+    alpha
+        α of the Lyapunov function (3.20).
+
+    Returns
+    -------
+    float
+        V̇(x).
     """
     n = plant.n
     assert gains.Ki is not None
@@ -473,6 +582,28 @@ def level_set_alpha(plant: Plant, gains: Gains, c: Mapping[str, float], B: Array
     """Return the α that certifies the step best: max (c* − V(x0))/c* over `alpha_region`.
 
     The spec's ``lyapunov_alpha`` is used as given. None when the region is empty.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gains
+        The controller's gains.
+    c
+        One side of the model constants (`Constants.side`).
+    B
+        The viscous friction matrix (K'v = Kv + B).
+    task
+        The step.
+    kg_upper
+        Upper bound of k_g (bounds the potential when U is unknown).
+    points
+        Grid points in log α.
+
+    Returns
+    -------
+    float or None
+        α, or None when the region is empty.
     """
     if gains.lyapunov_alpha is not None:
         return gains.lyapunov_alpha

@@ -36,7 +36,7 @@ def _arb_programs(t: Target) -> tuple[Any, Any, Any]:
 def _arb_lam_max(A: list[list[Any]], guess: float) -> float | None:
     """Return a float μ >= λmax of every symmetric matrix in the ball matrix A.
 
-    (arb LDLᵀ of μI − A).
+    Proved by an arb LDLᵀ of μI − A.
     """
     from flint import arb
 

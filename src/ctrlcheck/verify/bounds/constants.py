@@ -45,7 +45,18 @@ Array = np.ndarray
 
 
 def domain_description(plant: Plant) -> dict[str, tuple[float, float] | str]:
-    """How each coordinate is searched: its interval, or why it is unbounded."""
+    """How each coordinate is searched: its interval, or why it is unbounded.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    dict
+        Per coordinate: its ``(lo, hi)`` interval or why it is unbounded.
+    """
     if plant.chain is not None:
         from ctrlcheck.verify.chain_bounds import chain_domains
 
@@ -160,6 +171,22 @@ def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
 
     Same certified branch and bound as `certified_bounds` (a bound on each entry
     of the vector whose norm is k' of (2.33)). Names are ``g_max_<coordinate>``.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    gap
+        Requested relative gap between the search value and the guaranteed bound.
+    max_nodes
+        Budget of boxes per coordinate.
+    time_limit
+        Optional budget in seconds (makes the result load-dependent).
+
+    Returns
+    -------
+    list of ConstantBound
+        ``g_max_<coordinate>`` per coordinate.
     """
     if plant.constrained:
         raise ModelError(f"{plant.name}: certified bounds need an unconstrained model")

@@ -79,7 +79,30 @@ def _initial_cells(cq0: Array, rq0: Array, nfaces: int, dt: int
 def bound_kc1(plant: Plant, prep: Prepared, doms: list[Any], *, gap: float, max_nodes: int,
                time_limit: float | None, report: Callable[[float, float], None] | None
                ) -> ConstantBound:
-    """k_C1 (2.24) = sup over q and unit z of ‖Σ_k z_k A_k(q)‖₂, A_k(q)_ij = c_ijk(q)."""
+    """k_C1 (2.24) = sup over q and unit z of ‖Σ_k z_k A_k(q)‖₂, A_k(q)_ij = c_ijk(q).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    prep
+        The symbolic pieces of the model (`prepared`).
+    doms
+        The search domain of each coordinate (`domains`).
+    gap
+        Requested relative gap between the search value and the guaranteed bound.
+    max_nodes
+        Budget of boxes.
+    time_limit
+        Optional budget in seconds (makes the result load-dependent).
+    report
+        Called as ``report(lower, upper)`` while refining, or None.
+
+    Returns
+    -------
+    ConstantBound
+        ``k_C1`` with its search value, guaranteed bound and where it was found.
+    """
     t = prep.target("Gamma")
     n = prep.n
     p = plant.parameter_vector

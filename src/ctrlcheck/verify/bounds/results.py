@@ -86,11 +86,23 @@ class ConstantBound:
         return self.upper if self.kind == "sup" else self.lower
 
     def to_dict(self) -> dict[str, float | None]:
-        """``{"lower": x, "upper": y}`` (infinite values become None)."""
+        """``{"lower": x, "upper": y}`` (infinite values become None).
+
+        Returns
+        -------
+        dict
+            ``{"lower": x, "upper": y}``, infinite values as None.
+        """
         return {"lower": finite_or_none(self.lower), "upper": finite_or_none(self.upper)}
 
     def details(self) -> dict[str, Any]:
-        """Everything else, JSON-ready."""
+        """Everything else, JSON-ready.
+
+        Returns
+        -------
+        dict
+            Kind, equation, gap, convergence, nodes, point, reason and arithmetic.
+        """
         return {"kind": self.kind, "equation": self.equation,
                 "gap": finite_or_none(self.gap), "converged": self.converged,
                 "nodes": self.nodes, "at": dict(self.at), "unbounded": self.unbounded,
@@ -111,7 +123,13 @@ class ModelBounds:
         return self.constants[name]
 
     def to_dict(self) -> dict[str, dict[str, float | None]]:
-        """``{name: {"lower": x, "upper": y}}`` for every constant computed."""
+        """``{name: {"lower": x, "upper": y}}`` for every constant computed.
+
+        Returns
+        -------
+        dict
+            ``{name: {"lower": x, "upper": y}}``.
+        """
         return {k: v.to_dict() for k, v in self.constants.items()}
 
 

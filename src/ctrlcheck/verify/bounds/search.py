@@ -37,7 +37,20 @@ class SearchResult:
 
 
 def relative_gap(lo: float, hi: float) -> float:
-    """Return (hi − lo) / max(|lo|, |hi|) (0 when equal, inf when both are 0 apart)."""
+    """Return (hi − lo) / max(|lo|, |hi|) (0 when equal).
+
+    Parameters
+    ----------
+    lo
+        Lower end.
+    hi
+        Upper end.
+
+    Returns
+    -------
+    float
+        (hi − lo) / max(|lo|, |hi|); 0 when equal, inf when both are 0 but differ.
+    """
     if hi == lo:
         return 0.0
     scale = max(abs(lo), abs(hi))
@@ -61,6 +74,32 @@ def branch_and_bound(
     Best-first: the boxes with the largest upper bound are split in half along
     their widest (scaled) side until the gap is reached or the budget is spent.
     Boxes whose upper bound is below the best value found are dropped.
+
+    Parameters
+    ----------
+    evaluate
+        ``evaluate(c, r, tags) -> (upper, lower, lower_point)`` on a batch of boxes.
+    centers
+        Centres of the initial boxes, (B, d).
+    halfwidths
+        Their half-widths, (B, d).
+    tags
+        An integer per box passed back to ``evaluate`` (e.g. a sphere face).
+    scales
+        Weights making the widths of the coordinates comparable.
+    gap
+        Requested relative gap between the search value and the guaranteed bound.
+    max_nodes
+        Budget of boxes evaluated.
+    time_limit
+        Optional budget in seconds (makes the result load-dependent).
+    report
+        Called as ``report(lower, upper)`` while refining, or None.
+
+    Returns
+    -------
+    SearchResult
+        The best value found, the guaranteed bound and the boxes left.
     """
     t0 = time.monotonic()
     ub, lb, pts = evaluate(centers, halfwidths, tags)
@@ -128,7 +167,20 @@ def _periodic_in(e: sp.Expr, s: sp.Symbol) -> bool:
 
 
 def domains(plant: Plant, prep: Prepared) -> list[tuple[float, float, bool] | None]:
-    """Per coordinate: (lo, hi, periodic) or None when it has no bounded domain."""
+    """Per coordinate: (lo, hi, periodic) or None when it has no bounded domain.
+
+    Parameters
+    ----------
+    plant
+        The plant.
+    prep
+        The symbolic pieces of the model (`ctrlcheck.verify.bounds.taylor.prepared`).
+
+    Returns
+    -------
+    list
+        ``(lo, hi, periodic)`` per coordinate, or None when it has no bounded domain.
+    """
     sym = plant.symbolic
     subs = dict(zip(sym.params, plant.parameter_vector, strict=True))
     mats = prep.matrices()
@@ -154,7 +206,20 @@ def domains(plant: Plant, prep: Prepared) -> list[tuple[float, float, bool] | No
 
 
 def initial_boxes(doms: list[tuple[float, float, bool]], splits: int) -> tuple[Array, Array]:
-    """Return centres and half-widths of ``splits`` boxes per coordinate (a grid)."""
+    """Return centres and half-widths of ``splits`` boxes per coordinate (a grid).
+
+    Parameters
+    ----------
+    doms
+        The search domain of each coordinate (`domains`).
+    splits
+        Boxes per coordinate.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Centres and half-widths, one row per box.
+    """
     d = len(doms)
     if d == 0:
         return np.zeros((1, 0)), np.zeros((1, 0))
@@ -170,6 +235,17 @@ def initial_boxes(doms: list[tuple[float, float, bool]], splits: int) -> tuple[A
 
 
 def box_scales(doms: list[tuple[float, float, bool]]) -> Array:
-    """Weights making widths comparable: radians for periodic, range → 2π for ranged."""
+    """Weights making widths comparable: radians for periodic, range → 2π for ranged.
+
+    Parameters
+    ----------
+    doms
+        The search domain of each coordinate (`domains`).
+
+    Returns
+    -------
+    numpy.ndarray
+        Per coordinate: 1 for a periodic one, 2π / range for a ranged one.
+    """
     return np.array([1.0 if per else TWO_PI / max(hi - lo, 1e-300) for lo, hi, per in doms])
 

@@ -172,7 +172,18 @@ class IntervalProgram:
 
 
 def magnitude(iv: Interval) -> Array:
-    """Return max(|lo|, |hi|) of an interval (inf where not finite)."""
+    """Return max(|lo|, |hi|) of an interval (inf where not finite).
+
+    Parameters
+    ----------
+    iv
+        An interval ``(lo, hi)`` (floats or arrays).
+
+    Returns
+    -------
+    numpy.ndarray
+        max(|lo|, |hi|), inf where not finite.
+    """
     m = np.maximum(np.abs(np.asarray(iv[0], float)), np.abs(np.asarray(iv[1], float)))
     return np.where(np.isfinite(m), m, INF)
 
@@ -205,7 +216,22 @@ def _stack(values: Sequence[Any], batch: int) -> Array:
 
 
 def entry_target(prep: Prepared, tname: str, entry: int) -> Target:
-    """Return the target of one entry ``entry`` of target ``tname`` (built once)."""
+    """Return the target of one entry ``entry`` of target ``tname`` (built once).
+
+    Parameters
+    ----------
+    prep
+        The symbolic pieces of the model (`prepared`).
+    tname
+        The matrix (``M``, ``g``, ``dg``, ``Gamma``).
+    entry
+        Index into its flattened entries.
+
+    Returns
+    -------
+    Target
+        The target of that entry alone.
+    """
     key = f"{tname}[{entry}]"
     if key not in prep._targets:
         full = prep.target(tname)
@@ -236,7 +262,13 @@ class Prepared:
         self._slack: dict[str, Array] = {}
 
     def matrices(self) -> dict[str, sp.Matrix]:
-        """Return M, g, ∂g/∂q and the Christoffel symbols in canonical form (cached)."""
+        """Return M, g, ∂g/∂q and the Christoffel symbols in canonical form (cached).
+
+        Returns
+        -------
+        dict
+            ``{"M", "g", "dg", "Gamma"}`` as sympy matrices.
+        """
         if self._mats is not None:
             return self._mats
         sym = self.sym
@@ -272,7 +304,18 @@ class Prepared:
         return self._mats
 
     def target(self, name: str) -> Target:
-        """Return the `Target` of matrix ``name`` (built once)."""
+        """Return the `Target` of matrix ``name`` (built once).
+
+        Parameters
+        ----------
+        name
+            The matrix (``M``, ``g``, ``dg``, ``Gamma``).
+
+        Returns
+        -------
+        Target
+            Its flattened entries with derivatives and enclosures.
+        """
         if name not in self._targets:
             mats = self.matrices()
             exprs = list(mats[name])
@@ -375,9 +418,9 @@ def _split_tiny(Mx: sp.Matrix, q: Sequence[sp.Symbol]) -> tuple[sp.Matrix, sp.Ma
 
 
 def _pure_trig(e: sp.Expr, qs: set[sp.Symbol]) -> bool:
-    """Return a product of nonnegative integer powers of sin/cos of single coordinates.
+    """Return True when ``e`` is a product of nonnegative powers of sin/cos of coordinates.
 
-    (|e| <= 1).
+    Then |e| <= 1.
     """
     for f in sp.Mul.make_args(e):
         if f == 1:
@@ -410,7 +453,18 @@ _PREPARED: dict[int, Prepared] = {}
 
 
 def prepared(plant: Plant) -> Prepared:
-    """Return the `Prepared` pieces of ``plant``'s symbolic model (cached per model)."""
+    """Return the `Prepared` pieces of ``plant``'s symbolic model (cached per model).
+
+    Parameters
+    ----------
+    plant
+        The plant.
+
+    Returns
+    -------
+    Prepared
+        Shared by every plant with the same symbolic model.
+    """
     sym = plant.symbolic
     p = _PREPARED.get(id(sym))
     if p is None or p.sym is not sym:
@@ -429,7 +483,24 @@ class Taylor:
 
 
 def taylor_model(t: Target, p: Array, c: Array, r: Array) -> Taylor:
-    """Second-order Taylor model of target ``t`` on boxes ``c ± r`` (only t.dims columns)."""
+    """Second-order Taylor model of target ``t`` on boxes ``c ± r`` (only t.dims columns).
+
+    Parameters
+    ----------
+    t
+        The target.
+    p
+        The plant's parameter vector.
+    c
+        Box centres, (B, d) (only the target's coordinates).
+    r
+        Box half-widths, (B, d).
+
+    Returns
+    -------
+    Taylor
+        F(c), J(c) and the remainder enclosure R per box.
+    """
     B, d = c.shape
     m = len(t.exprs)
     cols = [c[:, a] for a in range(d)]
@@ -455,7 +526,18 @@ def taylor_model(t: Target, p: Array, c: Array, r: Array) -> Taylor:
 
 
 def vertices(d: int) -> Array:
-    """Return the 2^d sign patterns (a single empty one for d = 0)."""
+    """Return the 2^d sign patterns (a single empty one for d = 0).
+
+    Parameters
+    ----------
+    d
+        Dimension.
+
+    Returns
+    -------
+    numpy.ndarray
+        (2^d, d) array of ±1.
+    """
     if d == 0:
         return np.zeros((1, 0))
     return np.array(list(product((-1.0, 1.0), repeat=d)), dtype=float)
@@ -464,7 +546,22 @@ def vertices(d: int) -> Array:
 # ==== Φ: convex functions of F ============================================================
 
 def phi(kind: str, A: Array, n: int) -> Array:
-    """Φ(F) on the last axis of A (flattened F)."""
+    """Φ(F) on the last axis of A (flattened F).
+
+    Parameters
+    ----------
+    kind
+        ``lam_max``, ``neg_lam_min``, ``spec_norm``, ``norm2`` or ``max_abs``.
+    A
+        Flattened F on the last axis.
+    n
+        Matrix size (n × n).
+
+    Returns
+    -------
+    numpy.ndarray
+        Φ per leading index.
+    """
     if kind == "lam_max":
         S = A.reshape(A.shape[:-1] + (n, n))
         top: Array = np.asarray(np.linalg.eigvalsh(0.5 * (S + np.swapaxes(S, -1, -2)))[..., -1],
@@ -486,7 +583,22 @@ def phi(kind: str, A: Array, n: int) -> Array:
 
 
 def phi_remainder(kind: str, R: Array, n: int) -> Array:
-    """Return a bound on Φ(A + E) − Φ(A) for |E| <= R entrywise."""
+    """Return a bound on Φ(A + E) − Φ(A) for |E| <= R entrywise.
+
+    Parameters
+    ----------
+    kind
+        As in `phi`.
+    R
+        Entrywise bounds |E| <= R, flattened on the last axis.
+    n
+        Matrix size (n × n).
+
+    Returns
+    -------
+    numpy.ndarray
+        The bound per leading index.
+    """
     if kind in ("lam_max", "neg_lam_min", "spec_norm"):
         S = R.reshape(R.shape[:-1] + (n, n))
         if not np.all(np.isfinite(S)):

@@ -364,7 +364,13 @@ class Plant:
         return _arr(self._fn.dg(np.asarray(rho, float), self._p), (N, N))
 
     def actuator_inertia(self) -> Array:
-        """Reflected actuator (rotor) inertia added to the diagonal of M, per coordinate of ρ."""
+        """Reflected actuator inertia r² Jm per coordinate (added to M's diagonal).
+
+        Returns
+        -------
+        numpy.ndarray
+            One value per coordinate (0 where no actuator declares an inertia).
+        """
         N = len(self.all_coordinates)
         J = np.zeros(N)
         inertia = self._consts()[1]

@@ -58,6 +58,14 @@ from scipy.optimize import differential_evolution, minimize
 
 from ctrlcheck.errors import ExprError, SynthesisError, UsageError
 from ctrlcheck.spec.expr import CONSTANTS, FUNCTIONS, parse_expr
+from ctrlcheck.synthesize.pid_formulas import (
+    alpha_lower,
+    alpha_upper_region,
+    eta_alpha,
+    kv_lower_bound,
+    level_bound,
+    level_gamma,
+)
 
 Array = NDArray[np.float64]
 
@@ -149,7 +157,7 @@ class PIDDesign:
 
     @property
     def smallest_margin(self) -> float:
-        """min of the condition margins (the objective)."""
+        """Min of the condition margins (the objective)."""
         return min(self.margins.values()) if self.margins else math.nan
 
     @property
@@ -176,12 +184,35 @@ class GainRule:
 
 
 def default_rule(kind: str) -> str:
-    """Pérez Méndez 2022, Tabla 4.2's structure: kv = c*kp, ki = 0.02*kv (kv = c*kp for a PD)."""
+    """Pérez Méndez 2022, Tabla 4.2's structure: kv = c*kp, ki = 0.02*kv (kv = c*kp for a PD).
+
+    Parameters
+    ----------
+    kind
+        ``pd`` or ``pid``.
+
+    Returns
+    -------
+    str
+        The rule text.
+    """
     return "kv=c*kp" if kind == "pd" else f"kv=c*kp, ki={TABLE_4_2_KI}*kv"
 
 
 def parse_rule(text: str, *, kind: str) -> GainRule:
     """Parse ``'kv=c*kp, ki=0.02*kv'`` (right sides through `parse_expr`, never eval).
+
+    Parameters
+    ----------
+    text
+        The rule, e.g. ``'kv=c*kp, ki=0.02*kv'``.
+    kind
+        ``pd`` or ``pid``.
+
+    Returns
+    -------
+    GainRule
+        The assignments in evaluation order and the free coefficients.
 
     Raises
     ------
@@ -270,12 +301,29 @@ def _dependencies(rule: GainRule, gain: str) -> set[str]:
 
 def apply_rule(rule: GainRule, p: PIDProblem, free: Mapping[str, Array],
                coeffs: Mapping[str, float]) -> dict[str, Array]:
-    """Gains per joint from the free gains and the coefficients."""
+    """Gains per joint from the free gains and the coefficients.
+
+    Parameters
+    ----------
+    rule
+        The parsed rule.
+    p
+        The problem (model constants, step, effort limits).
+    free
+        The free gains per joint.
+    coeffs
+        The rule's coefficients.
+
+    Returns
+    -------
+    dict
+        ``kp``, ``kv`` (and ``ki``) per joint.
+    """
     g: dict[str, Array] = {k: np.asarray(v, float) for k, v in free.items()}
     for (k, _), fn in zip(rule.assignments, rule.fns, strict=True):
         vals = [g.get("kp", np.full(p.n, np.nan)), g.get("kv", np.full(p.n, np.nan)),
                 g.get("ki", np.full(p.n, np.nan)), p.tau_max, p.e0]
-        vals += [coeffs[c] for c in rule.coefficients]
+        vals += [np.asarray(coeffs[c], dtype=float) for c in rule.coefficients]
         g[k] = np.broadcast_to(np.asarray(fn(*vals), dtype=float), (p.n,)).copy()
     return g
 
@@ -292,7 +340,26 @@ def _torque(p: PIDProblem, kp: Array, kv: Array) -> tuple[Array, Array]:
 
 def margins(p: PIDProblem, kp: Array, kv: Array, ki: Array | None
             ) -> tuple[dict[str, float], float | None]:
-    """Normalized margins (<= 1, > 0 when the condition holds) and the α of the task margin."""
+    """Return the normalized margins and the α of the task margin.
+
+    Each margin is <= 1, and > 0 when its condition holds.
+
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+    kp
+        Proportional gains per joint.
+    kv
+        Derivative gains per joint.
+    ki
+        Integral gains per joint (None for a PD).
+
+    Returns
+    -------
+    tuple
+        The margins by name, and the α of the task margin (None for a PD).
+    """
     kg = p.kg
     lkp = float(kp.min())
     out = {"kp": 1.0 - kg / lkp if lkp > 0 else -math.inf}
@@ -306,26 +373,18 @@ def margins(p: PIDProblem, kp: Array, kv: Array, ki: Array | None
         out["kv"] = -math.inf
         out["task"] = -math.inf
         return out, None
-    bound = lki / den * p.lambda_max_M**2 / p.lambda_min_M
-    out["kv"] = 1.0 - bound / lkv
-    lo, hi = lki / den, lkv / p.lambda_max_M
+    out["kv"] = 1.0 - kv_lower_bound(lkp, lki, kg, p.lambda_min_M, p.lambda_max_M) / lkv
+    lo, hi = alpha_lower(lkp, lki, kg), alpha_upper_region(lkv, p.lambda_max_M)
     if not hi > lo:
         out["task"] = -(lo / hi - 1.0)
         return out, None
     a = np.exp(np.linspace(math.log(lo), math.log(hi), _ALPHA_POINTS + 2)[1:-1])
-    e = p.q_d - p.q0
-    z0 = np.zeros(p.n) if p.gravity_compensation else -p.g_qd / ki
-    # V(x0) is affine in α (the Ki/α terms cancel): V0 = a1 α + a0
-    a1 = 0.5 * np.sum(ki * z0**2) + 0.5 * np.sum(kvp * e**2) - e @ p.M0 @ p.qd0
-    a0 = np.sum(z0 * ki * e) + 0.5 * p.qd0 @ p.M0 @ p.qd0 + 0.5 * np.sum(kp * e**2)
-    if not p.gravity_compensation:
-        a0 += p.u_bracket
-    v0 = a1 * a + a0
-    eta = (lkv / a - p.lambda_max_M) / p.k_C1 if p.k_C1 > 0 else np.full_like(a, np.inf)
-    gam = a * (lkv - a * p.lambda_max_M) + (kp[None, :] - ki[None, :] / a[:, None]).min(
-        axis=1) - kg
+    v0 = _v0_affine(p, kp, kvp, ki, a)
+    eta = eta_alpha(lkv, a, p.lambda_max_M, p.k_C1)
+    gam = level_gamma(a, lkv, p.lambda_max_M,
+                      (kp[None, :] - ki[None, :] / a[:, None]).min(axis=1), kg)
+    cstar = level_bound(eta, gam)
     with np.errstate(invalid="ignore", over="ignore"):
-        cstar = np.where(np.isinf(eta), np.inf, 0.5 * eta**2 * gam)
         score = np.where(np.isinf(cstar), 1.0, 1.0 - v0 / np.where(cstar > 0, cstar, np.nan))
     score = np.where(np.isnan(score), -math.inf, score)
     j = int(np.argmax(score))
@@ -333,10 +392,47 @@ def margins(p: PIDProblem, kp: Array, kv: Array, ki: Array | None
     return out, float(a[j])
 
 
+def _v0_affine(p: PIDProblem, kp: Array, kvp: Array, ki: Array, a: Array) -> Array:
+    """V(x0) of Pérez Méndez 2022, eq. (3.20) (corrected) for diagonal gains, per α in ``a``.
+
+    V(x0) is affine in α (the Ki/α terms cancel): V0 = a1 α + a0, with ξ(0) = 0 and
+    z0 = −ξ* = −Ki⁻¹ g(q_d) without gravity compensation (`pid_conditions`).
+    """
+    e = p.q_d - p.q0
+    z0 = np.zeros(p.n) if p.gravity_compensation else -p.g_qd / ki
+    a1 = 0.5 * np.sum(ki * z0**2) + 0.5 * np.sum(kvp * e**2) - e @ p.M0 @ p.qd0
+    a0 = np.sum(z0 * ki * e) + 0.5 * p.qd0 @ p.M0 @ p.qd0 + 0.5 * np.sum(kp * e**2)
+    if not p.gravity_compensation:
+        a0 += p.u_bracket
+    v0: Array = a1 * a + a0
+    return v0
+
+
 def evaluate_gains(p: PIDProblem, kp: Array, kv: Array, ki: Array | None, *,
                    rule: str = "", coefficients: Mapping[str, float] | None = None
                    ) -> PIDDesign:
-    """Margins and torque estimate of given diagonal gains."""
+    """Margins and torque estimate of given diagonal gains.
+
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+    kp
+        Proportional gains per joint.
+    kv
+        Derivative gains per joint.
+    ki
+        Integral gains per joint (None for a PD).
+    rule
+        The rule text (recorded).
+    coefficients
+        The rule's coefficients (recorded).
+
+    Returns
+    -------
+    PIDDesign
+        The gains with their margins and torque estimate.
+    """
     kp, kv = np.asarray(kp, float), np.asarray(kv, float)
     ki = np.asarray(ki, float) if ki is not None else None
     m, alpha = margins(p, kp, kv, ki)
@@ -349,6 +445,16 @@ def table_4_2_gains(p: PIDProblem) -> tuple[Array, Array, Array | None]:
 
     c = (0.76, 0.4, 0.31) for three joints (base, shoulder, elbow); for other
     robots every joint gets the shoulder's 0.4. Needs every effort limit.
+
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+
+    Returns
+    -------
+    tuple
+        (kp, kv, ki); ki is None for a PD.
     """
     if not np.all(np.isfinite(p.tau_max)):
         raise SynthesisError("the Tabla 4.2 rule sets kp = the effort limit; some joint has "
@@ -369,16 +475,58 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
     then a Nelder-Mead polish. Infeasible designs (a torque estimate above
     its limit less the headroom) rank below every feasible one.
 
+    Parameters
+    ----------
+    p
+        The problem (model constants, step, effort limits).
+    rule
+        A gain rule such as ``'kv=c*kp, ki=0.02*kv'`` (default: `default_rule`).
+    seed
+        Seed of the differential evolution.
+    maxiter
+        Generations of the differential evolution.
+
+    Returns
+    -------
+    PIDDesign
+        The gains found, with their margins (viscous friction left out).
+
     Raises
     ------
     SynthesisError
         When no gains satisfy the effort limits (e.g. a limit below the gravity
         torque the joint must hold).
+    UsageError
+        When the rule leaves the problem degenerate (see the module docstring).
     """
     text = rule or default_rule(p.kind)
     r = parse_rule(text, kind=p.kind)
     need = ["kp", "kv"] + (["ki"] if p.kind == "pid" else [])
     free = [g for g in need if g not in r.defined]
+    _check_problem(p, r, free)
+    lb, ub = _log_bounds(p, r, free)
+    design_p = replace(p, b=np.zeros(p.n))  # design margins without viscous friction
+    objective = _objective(p, design_p, r, free, need, lb, ub)
+    bounds = list(zip(lb, ub, strict=True))
+    res = differential_evolution(objective, bounds, seed=seed, maxiter=maxiter, popsize=15,
+                                 tol=1e-10, polish=False, init="sobol")
+    best = res.x
+    loc = minimize(objective, best, method="Nelder-Mead",
+                   options={"maxiter": 2000, "xatol": 1e-6, "fatol": 1e-10})
+    if loc.fun < res.fun:
+        best = np.clip(loc.x, lb, ub)
+    fr, co = _unpack(p, r, free, best)
+    g = apply_rule(r, p, fr, co)
+    design = evaluate_gains(design_p, g["kp"], g["kv"], g.get("ki"), rule=text,
+                            coefficients=co)
+    if np.any(design.torque_margins < 0):
+        raise SynthesisError("no gains found that keep the torque estimate within the effort "
+                             "limits for this step")
+    return design
+
+
+def _check_problem(p: PIDProblem, r: GainRule, free: list[str]) -> None:
+    """Raise when no gains can respect a limit, or when the rule makes the problem degenerate."""
     cap = (1.0 - p.headroom) * p.tau_max
     hopeless = np.isfinite(cap) & (cap <= p.g_max)
     if np.any(hopeless):
@@ -394,7 +542,11 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
         if "kv" in free and "kv" not in ki_deps:
             raise UsageError("--rule: with kv free, ki must depend on kv (e.g. 'ki=0.02*kv'); "
                              "otherwise the margins grow without bound as kv → ∞")
-    design_p = replace(p, b=np.zeros(p.n))  # design margins without viscous friction
+
+
+def _log_bounds(p: PIDProblem, r: GainRule, free: list[str]) -> tuple[list[float], list[float]]:
+    """Search box in log10 of the free gains (per joint) and of the rule's coefficients."""
+    cap = (1.0 - p.headroom) * p.tau_max
     lb: list[float] = []
     ub: list[float] = []
     for g in free:
@@ -416,18 +568,30 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
         ub.append(math.log10(COEFF_RANGE[1]))
     if not lb:
         raise UsageError("--rule defines every gain; nothing is left to tune")
+    return lb, ub
 
-    def unpack(x: Array) -> tuple[dict[str, Array], dict[str, float]]:
-        fr: dict[str, Array] = {}
-        k = 0
-        for g in free:
-            fr[g] = 10.0 ** x[k:k + p.n]
-            k += p.n
-        co = {c: float(10.0 ** x[k + j]) for j, c in enumerate(r.coefficients)}
-        return fr, co
+
+def _unpack(p: PIDProblem, r: GainRule, free: list[str], x: Array
+            ) -> tuple[dict[str, Array], dict[str, float]]:
+    """Free gains per joint and the rule's coefficients from a point of the log search box."""
+    fr: dict[str, Array] = {}
+    k = 0
+    for g in free:
+        fr[g] = 10.0 ** x[k:k + p.n]
+        k += p.n
+    co = {c: float(10.0 ** x[k + j]) for j, c in enumerate(r.coefficients)}
+    return fr, co
+
+
+def _objective(p: PIDProblem, design_p: PIDProblem, r: GainRule, free: list[str],
+               need: list[str], lb: list[float], ub: list[float]) -> Callable[[Array], float]:
+    """Return the minimized function of the log-gains.
+
+    It is −(smallest margin + tie-breaks), or a penalty when infeasible.
+    """
 
     def objective(x: Array) -> float:
-        fr, co = unpack(np.clip(x, lb, ub))
+        fr, co = _unpack(p, r, free, np.clip(x, lb, ub))
         g = apply_rule(r, p, fr, co)
         if any(not np.all(np.isfinite(g[k]) & (g[k] > 0)) for k in need):
             return 1e3
@@ -447,22 +611,7 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
         damping = float(np.mean(np.log(zeta) ** 2))
         return -(smallest + 1e-3 * usage - 1e-3 * min(damping, 10.0))
 
-    bounds = list(zip(lb, ub, strict=True))
-    res = differential_evolution(objective, bounds, seed=seed, maxiter=maxiter, popsize=15,
-                                 tol=1e-10, polish=False, init="sobol")
-    best = res.x
-    loc = minimize(objective, best, method="Nelder-Mead",
-                   options={"maxiter": 2000, "xatol": 1e-6, "fatol": 1e-10})
-    if loc.fun < res.fun:
-        best = np.clip(loc.x, lb, ub)
-    fr, co = unpack(best)
-    g = apply_rule(r, p, fr, co)
-    design = evaluate_gains(design_p, g["kp"], g["kv"], g.get("ki"), rule=text,
-                            coefficients=co)
-    if np.any(design.torque_margins < 0):
-        raise SynthesisError("no gains found that keep the torque estimate within the effort "
-                             "limits for this step")
-    return design
+    return objective
 
 
 __all__ = ["GainRule", "PIDDesign", "PIDProblem", "apply_rule", "default_rule",

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import scipy.linalg
@@ -47,7 +47,22 @@ class StateFeedbackDesign:
 
 
 def zoh(A: Array, B: Array, h: float) -> tuple[Array, Array]:
-    """Zero-order-hold discretization: [Ad Bd; 0 I] = expm([A B; 0 0] h)."""
+    """Zero-order-hold discretization: [Ad Bd; 0 I] = expm([A B; 0 0] h).
+
+    Parameters
+    ----------
+    A
+        Continuous state matrix.
+    B
+        Continuous input matrix.
+    h
+        Sample time in s.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (Ad, Bd) of the zero-order-hold discretization.
+    """
     n, m = B.shape
     blk = np.zeros((n + m, n + m))
     blk[:n, :n], blk[:n, n:] = A, B
@@ -98,6 +113,22 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
 
     Checks what `control.lqr` returns: the Riccati residual
     AᵀS + SA − SBR⁻¹BᵀS + Q (relative), S ⪰ 0, and A − BK Hurwitz.
+
+    Parameters
+    ----------
+    ss
+        The (linearized) state space.
+    Q
+        State weight (matrix, diagonal list or None for identity).
+    R
+        Input weight (idem).
+    per_block
+        Design each decoupled block separately.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The gain K with the closed-loop eigenvalues and the Riccati residual.
     """
     import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
 
@@ -127,7 +158,9 @@ def design_lqr(ss: StateSpace, *, Q: Any = None, R: Any = None, per_block: bool 
     if eig.size and eig.real.max() >= 0:
         raise SynthesisError(f"LQR returned a gain whose closed loop is not Hurwitz (max Re λ = "
                              f"{eig.real.max():.3g}); the pair is probably not stabilizable")
-    return StateFeedbackDesign("lqr", K, ss.states, ss.inputs, eig, None,
+    # eigvals is real-typed when every eigenvalue is real; the value is kept as numpy gives it
+    return StateFeedbackDesign("lqr", K, ss.states, ss.inputs,
+                               cast(NDArray[np.complex128], eig), None,
                                tuple(blocks) if len(blocks) > 1 else (),
                                {"Q": Qf, "R": Rf, "riccati_residual": residual})
 
@@ -138,6 +171,24 @@ def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = N
 
     Checks the discrete Riccati residual AdᵀSAd − S − AdᵀSBd(R + BdᵀSBd)⁻¹BdᵀSAd + Q
     and that the spectral radius of Ad − Bd K is below 1.
+
+    Parameters
+    ----------
+    ss
+        The (linearized) state space.
+    sample_time
+        Sample time in s (zero-order hold).
+    Q
+        State weight (matrix, diagonal list or None for identity).
+    R
+        Input weight (idem).
+    per_block
+        Design each decoupled block separately.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The gain K with the continuous closed-loop eigenvalues and the residual.
     """
     import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
 
@@ -170,14 +221,28 @@ def design_dlqr(ss: StateSpace, *, sample_time: float, Q: Any = None, R: Any = N
         raise SynthesisError("discrete LQR returned a gain with spectral radius "
                              f"{np.abs(eig_d).max():.6g} >= 1")
     eig_c = np.linalg.eigvals(ss.A - ss.B @ K)
-    return StateFeedbackDesign("dlqr", K, ss.states, ss.inputs, eig_c, sample_time,
+    return StateFeedbackDesign("dlqr", K, ss.states, ss.inputs,
+                               cast(NDArray[np.complex128], eig_c), sample_time,
                                tuple(blocks) if len(blocks) > 1 else (),
                                {"Q": Qf, "R": Rf, "riccati_residual": residual,
                                 "discrete_eigenvalues": eig_d})
 
 
 def place_poles(ss: StateSpace, poles: Sequence[complex]) -> StateFeedbackDesign:
-    """Pole placement by `control.place` (Tits-Yang [2]_); poles recomputed and compared."""
+    """Pole placement by `control.place` (Tits-Yang [2]_); poles recomputed and compared.
+
+    Parameters
+    ----------
+    ss
+        The (linearized) state space.
+    poles
+        The requested closed-loop poles.
+
+    Returns
+    -------
+    StateFeedbackDesign
+        The gain K and the poles achieved.
+    """
     import control  # lazily: python-control costs 2 s of start-up (scipy.signal)
 
     p = np.asarray(poles, dtype=complex)

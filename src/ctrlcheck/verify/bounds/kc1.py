@@ -76,6 +76,16 @@ def _initial_cells(cq0: Array, rq0: Array, nfaces: int, dt: int
     return C, R, T
 
 
+def _remainder_norm(Rt: Array, Z: Array) -> Array:
+    """‖Σ_k |z_k| R_k‖₂ per box and direction cell (+inf where the remainder is not finite)."""
+    Rz = np.einsum("bijk,bck->bcij", Rt, np.abs(Z))
+    ok = np.all(np.isfinite(Rz), axis=(-2, -1))
+    rem = np.full(Rz.shape[:2], INF)
+    if np.any(ok):
+        rem[ok] = np.linalg.norm(Rz[ok], ord=2, axis=(-2, -1))
+    return rem
+
+
 def bound_kc1(plant: Plant, prep: Prepared, doms: list[Any], *, gap: float, max_nodes: int,
                time_limit: float | None, report: Callable[[float, float], None] | None
                ) -> ConstantBound:
@@ -135,12 +145,7 @@ def bound_kc1(plant: Plant, prep: Prepared, doms: list[Any], *, gap: float, max_
             top = np.abs(np.linalg.eigvalsh(aff)).max(axis=-1).max(axis=-1)  # (B, K)
         else:
             top = lbv
-        Rt = tay.R.reshape(B, n, n, n)
-        Rz = np.einsum("bijk,bck->bcij", Rt, np.abs(Z))
-        ok = np.all(np.isfinite(Rz), axis=(-2, -1))
-        rem = np.full(Rz.shape[:2], INF)
-        if np.any(ok):
-            rem[ok] = np.linalg.norm(Rz[ok], ord=2, axis=(-2, -1))
+        rem = _remainder_norm(tay.R.reshape(B, n, n, n), Z)
         ub = ((top + rem) * sec).max(axis=1)
         pts = np.concatenate([cq, Z[np.arange(B), best]], axis=1)
         return np.maximum(ub, lb), lb, pts

@@ -57,6 +57,28 @@ def relative_gap(lo: float, hi: float) -> float:
     return (hi - lo) / scale if scale > 0 else math.inf
 
 
+def _split_top(C: Array, R: Array, T: Array, U: Array,
+               scales: Array) -> tuple[Array, Array, Array, Array]:
+    """Halve the boxes of largest upper bound along their widest scaled side.
+
+    Returns the indices of the boxes split and the centres, half-widths and tags of
+    their two halves each.
+    """
+    k = min(len(U), max(32, len(U) // 16))
+    idx = np.argpartition(-U, k - 1)[:k] if k < len(U) else np.arange(len(U))
+    sc, sr, st = C[idx], R[idx], T[idx]
+    dim = np.argmax(sr * scales[None, :], axis=1)
+    rows = np.arange(k)
+    half = sr[rows, dim] / 2
+    r_new = sr.copy()
+    r_new[rows, dim] = half
+    c1, c2 = sc.copy(), sc.copy()
+    c1[rows, dim] -= half
+    c2[rows, dim] += half
+    return (idx, np.concatenate([c1, c2]), np.concatenate([r_new, r_new]),
+            np.concatenate([st, st]))
+
+
 def branch_and_bound(
     evaluate: Callable[[Array, Array, Array], tuple[Array, Array, Array]],
     centers: Array,
@@ -123,20 +145,7 @@ def branch_and_bound(
             break
         if nodes >= max_nodes or (time_limit is not None and time.monotonic() - t0 > time_limit):
             break
-        k = min(len(U), max(32, len(U) // 16))
-        idx = np.argpartition(-U, k - 1)[:k] if k < len(U) else np.arange(len(U))
-        sc, sr, st = C[idx], R[idx], T[idx]
-        dim = np.argmax(sr * scales[None, :], axis=1)
-        rows = np.arange(k)
-        half = sr[rows, dim] / 2
-        r_new = sr.copy()
-        r_new[rows, dim] = half
-        c1, c2 = sc.copy(), sc.copy()
-        c1[rows, dim] -= half
-        c2[rows, dim] += half
-        cc = np.concatenate([c1, c2])
-        rr = np.concatenate([r_new, r_new])
-        tt = np.concatenate([st, st])
+        idx, cc, rr, tt = _split_top(C, R, T, U, scales)
         nub, nlb, npts = evaluate(cc, rr, tt)
         nodes += len(nub)
         j = int(np.argmax(nlb))

@@ -10,14 +10,12 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
-from hypothesis import strategies as st
 from scipy.linalg import expm
 
 from ctrlcheck.simulate import Measurement, simulate, simulate_batch
 from ctrlcheck.simulate.core import _butterworth
 from ctrlcheck.spec import load_spec_text
-from ctrlcheck.spec.schema import PD, PID
+from ctrlcheck.spec.schema import PD, PID, PIDTanh
 
 LINEAR_SPEC = """
 name: linear-two-mass
@@ -199,13 +197,28 @@ def test_velocity_filter_is_a_butterworth_low_pass() -> None:
         np.testing.assert_allclose(abs(H), gain, rtol=1e-12)
 
 
-@given(x=st.floats(-30, 30))
-def test_hyperbolic_saturation_is_tanh_of_half_the_argument(x: float) -> None:
-    """Pérez Méndez 2022, eq. (3.57) writes s(x) = sinh x / (1 + cosh x); the kernel uses
-    tanh(x/2).
-    """
-    np.testing.assert_allclose(math.sinh(x) / (1 + math.cosh(x)), math.tanh(x / 2),
-                               rtol=1e-12, atol=1e-15)
+def test_hyperbolic_saturation_is_tanh_of_half_the_argument(linear) -> None:
+    """Pérez Méndez 2022, eq. (3.57): τ = Kp s(α q̃) + Ki ∫s(α q̃) − Kv s(α q̇) with
+    s(x) = sinh x / (1 + cosh x). The compiled law (which evaluates tanh(α x / 2)) is
+    compared sample by sample with that closed form, the integral summed by forward
+    Euler at the sample rate; α q̃ reaches 2.4, far outside the linear range of s."""
+    spec, plant, _, _ = linear
+    h, alpha = 0.002, 2.0
+    Kp, Kv, Ki = np.diag([20.0, 15.0]), np.diag([3.0, 2.0]), np.diag([10.0, 8.0])
+    ctrl = PIDTanh(kind="pid_tanh", Kp=[20, 15], Kv=[3, 2], Ki=[10, 8], alpha=alpha,
+                   gravity_compensation=False, sample_time=h)
+    tr = simulate(plant, spec, ctrl, initial={"q1": 0.0, "q2": -0.2},
+                  target={"q1": 1.2, "q2": 0.6}, duration=1.0)
+
+    def s(x: np.ndarray) -> np.ndarray:
+        return np.sinh(x) / (1.0 + np.cosh(x))
+
+    se, sv = s(alpha * (tr.q_ref - tr.q)), s(alpha * tr.qd)
+    z = h * np.vstack([np.zeros(2), np.cumsum(se, axis=0)[:-1]])
+    expected = se @ Kp.T - sv @ Kv.T + z @ Ki.T
+    assert np.abs(tr.u_cmd).max() < 50.0  # no input saturates, so no anti-windup acts
+    assert np.abs(alpha * (tr.q_ref - tr.q)).max() > 2.0
+    np.testing.assert_allclose(tr.u_cmd, expected, rtol=1e-12, atol=1e-12)
 
 
 def test_anti_windup_reduces_the_overshoot_of_a_saturated_pid(linear) -> None:

@@ -10,9 +10,11 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -49,11 +51,51 @@ def test_json_csv_and_plot(tmp_path: Path) -> None:
     assert svg.read_text().lstrip().startswith("<?xml")
 
 
-def test_table_output() -> None:
+def _table_rows(text: str, first: str) -> list[list[str]]:
+    """Cells of the rich table rows whose first cell starts with ``first``."""
+    return [[c.strip() for c in ln.strip("│").split("│")] for ln in text.splitlines()
+            if ln.startswith(f"│ {first}")]
+
+
+def test_table_output(tmp_path: Path) -> None:
+    """The table's numbers against closed forms and the trajectory written alongside.
+
+    At t = 0 the arm hangs at rest (g(0) = 0), so the PD command is Kp q̃(0) =
+    [15 π/4, 50 π/4, 4 π/2] N m; the elbow's 2π N m saturates at its 4 N m limit (Tabla 4.1),
+    so the peaks are [15 π/4, 50 π/4, 4]. The steady-state error is q_d − q at T, and
+    L2 = √((1/T) ∫ ‖q̃‖² dt) (Pérez Méndez 2022, eq. (4.2)) by the trapezoidal rule on the CSV.
+    """
+    csv = tmp_path / "run.csv"
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--duration",
-                                 "1"])
+                                 "1", "--csv", str(csv)])
     assert r.exit_code == 0, r.output
-    assert "L2 (Pérez Méndez 2022, eq. (4.2))" in r.stdout and "tau_q3" in r.stdout
+    head, *rows = csv.read_text().splitlines()
+    cols = head.split(",")
+    data = np.array([[float(v) for v in row.split(",")] for row in rows])
+    col = {c: data[:, i] for i, c in enumerate(cols)}
+    np.testing.assert_allclose([col[f"tau_q{i}_cmd"][0] for i in (1, 2, 3)],
+                               [15 * math.pi / 4, 50 * math.pi / 4, 4 * math.pi / 2], rtol=1e-9)
+    inputs = _table_rows(r.stdout, "tau_q")
+    assert [row[0] for row in inputs] == ["tau_q1", "tau_q2", "tau_q3"]
+    peak = [float(row[1]) for row in inputs]
+    np.testing.assert_allclose(peak, [15 * math.pi / 4, 50 * math.pi / 4, 4.0], rtol=5e-4)
+    assert [float(row[4]) for row in inputs] == [15.0, 50.0, 4.0]  # limits, Tabla 4.1
+    rms = [math.sqrt(np.mean(col[f"tau_q{i}"] ** 2)) for i in (1, 2, 3)]
+    np.testing.assert_allclose([float(row[2]) for row in inputs], rms, rtol=2e-2)
+    assert float(inputs[0][3]) == 0.0 and float(inputs[1][3]) == 0.0
+    saturated = np.count_nonzero(np.abs(col["tau_q3_cmd"]) > 4.0) * 0.0025
+    assert float(inputs[2][3]) == pytest.approx(saturated, abs=2 * 0.0025)
+    coords = _table_rows(r.stdout, "q")
+    assert [row[0] for row in coords] == ["q1", "q2", "q3"]
+    err = [abs(col[f"q{i}_ref"][-1] - col[f"q{i}"][-1]) for i in (1, 2, 3)]
+    np.testing.assert_allclose([float(row[3]) for row in coords], np.degrees(err), rtol=5e-4)
+    e2 = sum((col[f"q{i}_ref"] - col[f"q{i}"]) ** 2 for i in (1, 2, 3))
+    l2 = math.sqrt(np.trapezoid(e2, col["t"]) / 1.0)
+    m = re.search(r"L2 \(Pérez Méndez 2022, eq\. \(4\.2\)\) = ([\d.]+) rad = ([\d.]+) deg "
+                  r"over T = 1 s", r.stdout)
+    assert m, r.stdout
+    assert float(m.group(1)) == pytest.approx(l2, rel=1e-2)
+    assert float(m.group(2)) == pytest.approx(math.degrees(float(m.group(1))), rel=1e-4)
 
 
 def test_unknown_controller_is_a_usage_error() -> None:

@@ -43,16 +43,90 @@ def test_unknown_coordinate_in_at_is_usage_error():
     assert r.exit_code == 2 and "q1" in r.stderr
 
 
+def _oracle_mass_matrix(name: str):
+    """M(q) of a bundled robot from a library independent of ctrlcheck's model stage."""
+    if name == "puma560":  # standard DH with drive trains: roboticstoolbox adds G² Jm
+        rtb = pytest.importorskip("roboticstoolbox")
+        robot = rtb.models.DH.Puma560()
+        return [f"q{i}" for i in range(1, 7)], robot.inertia
+    urdf = {"ur5": "ur5_robot.urdf", "panda": "panda.urdf"}[name]
+    model = pin.buildModelFromUrdf(str(ROBOTS / "urdf" / urdf))
+    if name == "panda":  # the spec locks both fingers at 0
+        fingers = [model.getJointId(f"panda_finger_joint{i}") for i in (1, 2)]
+        model = pin.buildReducedModel(model, fingers, pin.neutral(model))
+    data = model.createData()
+
+    def mass(q):
+        M = pin.crba(model, data, np.asarray(q, dtype=float))
+        return np.triu(M) + np.triu(M, 1).T
+
+    return [model.names[i] for i in range(1, model.njoints)], mass
+
+
 @pytest.mark.parametrize("name", ["ur5", "panda", "puma560"])
 def test_bundled_robot_specs_pass_check_spec(name):
-    r = CliRunner().invoke(app, ["check-spec", str(ROBOTS / f"{name}.yaml"), "--samples", "16"])
+    """Every model property check passes, and the smallest eigenvalue of M the sampler
+    reports is the one Pinocchio (URDF) or roboticstoolbox (Puma 560) computes at the
+    configuration the check names."""
+    r = CliRunner().invoke(app, ["check-spec", str(ROBOTS / f"{name}.yaml"), "--samples", "16",
+                                 "--json"])
     assert r.exit_code == 0, (r.stdout, r.stderr)
+    spec = json.loads(r.stdout)["specs"][0]
+    res = {x["check_id"]: x for x in spec["results"]}
+    assert {"model.M_symmetric", "model.M_positive_definite", "model.skew_symmetry",
+            "model.gravity_gradient"} <= set(res)
+    assert all(x["verdict"] == "pass" and x["status"] == "ok" for x in res.values())
+    pd = res["model.M_positive_definite"]
+    assert pd["details"]["samples"] == 16
+    names, mass = _oracle_mass_matrix(name)
+    at = pd["details"]["at"]
+    assert list(at) == names
+    lam = np.linalg.eigvalsh(mass([at[n] for n in names])).min()
+    assert pd["measured"] == pytest.approx(lam, rel=1e-8)
+    assert pd["measured"] > 0 and pd["margin"] == pd["measured"] - pd["bound"]
 
 
 def test_linearize_panda_ready_is_controllable():
-    r = CliRunner().invoke(app, ["linearize", str(ROBOTS / "panda.yaml"), "--point", "ready"])
+    """A and B at Franka's "ready" pose against Pinocchio's forward dynamics built here.
+
+    At rest with u* = g(q*) the linearization is A = [[0, I], [−M⁻¹ ∂g/∂q, −M⁻¹ D]],
+    B = [[0], [M⁻¹]] (the Coriolis terms and ∂M⁻¹/∂q (u* − g) vanish there); ∂g/∂q is taken
+    by central differences of `pin.computeGeneralizedGravity` on the model with the fingers
+    locked (`pin.buildReducedModel`), D is the URDF's joint damping. B's lower block is
+    invertible, so the pair is controllable (rank 14).
+    """
+    r = CliRunner().invoke(app, ["linearize", str(ROBOTS / "panda.yaml"), "--point", "ready",
+                                 "--json"])
     assert r.exit_code == 0, r.stderr
-    assert "linear.controllable" in r.stdout
+    out = json.loads(r.stdout)
+    full = pin.buildModelFromUrdf(str(ROBOTS / "urdf" / "panda.urdf"))
+    fingers = [full.getJointId(f"panda_finger_joint{i}") for i in (1, 2)]
+    model = pin.buildReducedModel(full, fingers, pin.neutral(full))
+    data = model.createData()
+    names = [model.names[i] for i in range(1, model.njoints)]
+    n = len(names)
+    assert out["states"] == names + [f"{c}_dot" for c in names]
+    q = np.array(out["x0"][:n])
+    np.testing.assert_allclose(q, [0, -0.785, 0, -2.356, 0, 1.571, 0.785])  # the spec's pose
+    np.testing.assert_allclose(out["u0"], pin.computeGeneralizedGravity(model, data, q),
+                               rtol=1e-9, atol=1e-9)
+    M = pin.crba(model, data, q)
+    Minv = np.linalg.inv(np.triu(M) + np.triu(M, 1).T)
+    eps = 1e-6
+    dg = np.column_stack([
+        (pin.computeGeneralizedGravity(model, data, q + eps * e)
+         - pin.computeGeneralizedGravity(model, data, q - eps * e)) / (2 * eps)
+        for e in np.eye(n)])
+    D = np.diag(np.asarray(model.damping, dtype=float))
+    assert np.all(np.diag(D) == 0.003)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ dg, -Minv @ D]])
+    B = np.vstack([np.zeros((n, n)), Minv])
+    np.testing.assert_allclose(out["A"], A, rtol=1e-6, atol=1e-6 * np.abs(A).max())
+    np.testing.assert_allclose(out["B"], B, rtol=1e-9, atol=1e-9 * np.abs(B).max())
+    assert out["controllable"] is True and out["controllability"]["rank"] == 2 * n
+    ctrb = np.hstack([np.linalg.matrix_power(A, k) @ B for k in range(2)])
+    assert np.linalg.matrix_rank(ctrb) == 2 * n
+    assert {x["check_id"]: x["verdict"] for x in out["results"]}["linear.controllable"] == "pass"
 
 
 @pytest.mark.slow

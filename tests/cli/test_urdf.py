@@ -143,8 +143,35 @@ def test_tune_pid_on_a_numeric_plant_never_claims_certified_conditions():
 
 
 def test_bounds_on_a_7_joint_urdf_reports_searched_values_only():
+    """Searched values are Pinocchio's numbers at the configurations reported; the geometric
+    upper bounds dominate M(q) at random configurations of the URDF's joint ranges."""
     r = CliRunner().invoke(app, ["bounds", str(ROBOTS / "panda.yaml"), "--json"])
     assert r.exit_code in (0, 3), r.stderr
     data = json.loads(r.stdout)
     text = json.dumps(data)
     assert "no guaranteed bound" in text
+    names, mass = _oracle_mass_matrix("panda")
+    full = pin.buildModelFromUrdf(str(ROBOTS / "urdf" / "panda.urdf"))
+    lo = {n: full.lowerPositionLimit[full.idx_qs[full.getJointId(n)]] for n in names}
+    hi = {n: full.upperPositionLimit[full.idx_qs[full.getJointId(n)]] for n in names}
+    assert data["domain"] == {n: [pytest.approx(lo[n]), pytest.approx(hi[n])] for n in names}
+    det = data["details"]
+
+    def M_at(key):
+        at = det[key]["at"]
+        assert all(lo[n] <= at[n] <= hi[n] for n in names), key
+        return mass([at[n] for n in names])
+
+    assert data["lambda_min_M"]["lower"] is None  # searched: no guaranteed lower bound
+    lam_min = np.linalg.eigvalsh(M_at("lambda_min_M")).min()
+    assert data["lambda_min_M"]["upper"] == pytest.approx(lam_min, rel=1e-8)
+    lam_max = np.linalg.eigvalsh(M_at("lambda_max_M")).max()
+    assert data["lambda_max_M"]["lower"] == pytest.approx(lam_max, rel=1e-8)
+    assert data["k_M"] == data["lambda_max_M"]  # ‖M‖₂ = λmax{M} for M = Mᵀ > 0
+    beta = len(names) * np.abs(M_at("beta")).max()  # eq. (2.21)
+    assert data["beta"]["lower"] == pytest.approx(beta, rel=1e-8)
+    rng = np.random.default_rng(5)
+    for _ in range(50):
+        Mq = mass([rng.uniform(lo[n], hi[n]) for n in names])
+        assert np.linalg.eigvalsh(Mq).max() <= data["lambda_max_M"]["upper"]
+        assert len(names) * np.abs(Mq).max() <= data["beta"]["upper"]

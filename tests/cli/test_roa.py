@@ -49,6 +49,9 @@ def test_roa_json_contract_pendulum_pd() -> None:
 def test_roa_unknown_controller_is_usage_error() -> None:
     r = _run("roa", SPECS / "pendulum-1dof.yaml", "--controller", "nope")
     assert r.exit_code == 2
+    # the spec's controllers, in the spec's order
+    assert "has no controller 'nope'; it has ['pd', 'pid', 'pid_no_gravity']" in r.stderr
+    assert r.stdout == ""
 
 
 @pytest.mark.slow

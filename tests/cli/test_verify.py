@@ -6,6 +6,7 @@ import json
 import textwrap
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from ctrlcheck.cli.app import app
@@ -104,14 +105,34 @@ def test_json_round_trips_results(runner, tmp_path):
 
 
 def test_only_filters_checks(runner, tmp_path):
+    """Only the linear.* checks run, with the numbers of the double integrator: the PBH test
+    at its one eigenvalue λ = 0 is σmin([A − λI, B]) = σmin([[0, 1, 0], [0, 0, 1]]) = 1."""
     spec = _write(tmp_path, k1=1.0, k2=2.0)
     res = runner.invoke(app, ["verify", str(spec), "--only", "linear.*", "--json", "-"])
-    ids = [r["check_id"] for r in json.loads(res.stdout)["specs"][0]["results"]]
-    assert ids and all(i.startswith("linear.") for i in ids)
+    assert res.exit_code == 0, res.stdout + res.stderr
+    results = json.loads(res.stdout)["specs"][0]["results"]
+    ids = [r["check_id"] for r in results]
+    assert ids == ["linear.controllable", "linear.stabilizable"]
+    sigma = np.linalg.svd(np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]), compute_uv=False).min()
+    for r in results:
+        assert r["verdict"] == "pass"
+        assert r["measured"] == pytest.approx(sigma, rel=1e-12)
+    full = runner.invoke(app, ["verify", str(spec), "--json", "-"])
+    every = [r["check_id"] for r in json.loads(full.stdout)["specs"][0]["results"]]
+    assert [i for i in every if i.startswith("linear.")] == ids and len(every) > len(ids)
 
 
 def test_inconclusive_exits_3(runner, tmp_path):
-    # a = 0, K = [0, 0]: closed loop has eigenvalues exactly 0 -> |margin| <= tolerance
+    # a = 0, K = [0, 0]: A − B K = [[0, 1], [0, 0]] has the double eigenvalue 0 exactly, so
+    # the margin 0 is within tolerance: not a proof of stability, not of instability
     spec = _write(tmp_path, k1=0.0, k2=0.0)
-    res = runner.invoke(app, ["verify", str(spec), "--only", "closed_loop.*"])
+    res = runner.invoke(app, ["verify", str(spec), "--only", "closed_loop.*", "--json", "-"])
     assert res.exit_code == 3
+    doc = json.loads(res.stdout)
+    assert doc["exit_code"] == 3
+    (r,) = doc["specs"][0]["results"]
+    assert r["check_id"] == "closed_loop.k.stable" and r["verdict"] == "inconclusive"
+    assert r["measured"] == 0.0 and r["margin"] == 0.0
+    assert r["details"]["eigenvalues"] == [[0.0, 0.0], [0.0, 0.0]]
+    assert doc["specs"][0]["counts"]["inconclusive"] == 1
+    assert "INCONCLUSIVE closed_loop.k.stable: measured 0 <= bound 0" in res.stderr

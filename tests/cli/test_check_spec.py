@@ -8,9 +8,11 @@ claims the spec is valid.
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -91,6 +93,22 @@ def test_printed_2_128_fails_a_check_exit_1(tmp_path):
 
 
 def test_rnea_fixture_exits_0():
+    """Every property check of the full-inertia 3-DOF fixture passes, and the smallest
+    eigenvalue of M reported is that of the numeric recursive Newton-Euler oracle
+    (tests/regression/test_rnea_3dof.py: M's column j is RNEA(q, 0, e_j)) at the
+    configuration the check names."""
+    from tests.regression.test_rnea_3dof import _links_from_yaml, rnea_M
+
     spec = ROOT / "tests" / "data" / "specs" / "good" / "anthropomorphic-3dof-test.yaml"
-    result = CliRunner().invoke(app, ["check-spec", str(spec)])
+    result = CliRunner().invoke(app, ["check-spec", str(spec), "--json"])
     assert result.exit_code == 0, (result.stdout, result.stderr)
+    res = {r["check_id"]: r for r in json.loads(result.stdout)["specs"][0]["results"]}
+    assert {"model.M_symmetric", "model.M_positive_definite", "model.skew_symmetry",
+            "model.gravity_gradient"} <= set(res)
+    assert all(r["verdict"] == "pass" for r in res.values())
+    pd = res["model.M_positive_definite"]
+    at = pd["details"]["at"]
+    assert list(at) == ["q1", "q2", "q3"]
+    links, _ = _links_from_yaml(spec)
+    M = rnea_M(links, np.array([at["q1"], at["q2"], at["q3"]]))
+    assert pd["measured"] == pytest.approx(np.linalg.eigvalsh((M + M.T) / 2).min(), rel=1e-9)

@@ -70,11 +70,24 @@ def test_bounds_gap_option_on_the_arm():
 
 
 def test_bounds_table_output():
+    """The Cartesian robot of Pérez Méndez 2022, §2.7.2 in closed form: the joints do not
+    rotate, so M = diag(m1 + m2 + m3, m2 + m3, m3) = diag(6, 3, 1) kg is constant, C = 0 and
+    g = [(m1 + m2 + m3) g0, 0, 0] (eq. (2.79)); hence λmin = 1, λmax = k_M = 6, β = 3 · 6,
+    k_C1 = k_g = 0 and k' = 6 g0."""
     r = _run("bounds", SPECS / "cartesian-3dof.yaml")
     assert r.exit_code == 0, r.stderr
     assert "certified model constants" in r.stdout
-    assert "lambda_max_M" in r.stdout and "k_C1" in r.stdout
-    assert "d1 ∈ [0, 0.5]" in r.stdout
+    rows = {c[0]: c for c in ([x.strip() for x in ln.strip("│").split("│")]
+                              for ln in r.stdout.splitlines() if ln.startswith("│ "))}
+    expected = {"lambda_min_M": 1.0, "lambda_max_M": 6.0, "beta": 18.0, "k_M": 6.0,
+                "k_C1": 0.0, "k_g": 0.0, "k_g_elementwise": 0.0, "k_prime": 6 * 9.81}
+    assert set(rows) == set(expected)
+    for name, value in expected.items():
+        lower, upper, gap = (float(x) for x in rows[name][1:4])
+        assert lower == pytest.approx(value, rel=1e-4, abs=1e-12), name
+        assert upper == pytest.approx(value, rel=1e-4, abs=1e-12), name
+        assert gap <= 1e-3, name  # the requested gap
+    assert "d1 ∈ [0, 0.5], d2 ∈ [0, 0.5], d3 ∈ [0, 0.5]" in r.stdout  # the spec's travel
 
 
 def test_bounds_of_a_linear_spec_is_a_usage_error():

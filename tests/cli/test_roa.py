@@ -54,10 +54,42 @@ def test_roa_unknown_controller_is_usage_error() -> None:
     assert r.stdout == ""
 
 
+def _pendulum_pd_loop(x: np.ndarray, q_d: float) -> np.ndarray:
+    """(ė, q̈) of the PD + g pendulum of Pérez Méndez 2022, §2.7.1 with the 15 N m limit:
+    M q̈ + m g lc sin q + b q̇ = sat(Kp e − Kv q̇ + m g lc sin q), e = q_d − q."""
+    m, lc, ir, b, g0 = 1.2, 0.2, 0.012, 0.05, 9.81
+    e, v = x
+    g = m * g0 * lc * np.sin(q_d - e)
+    tau = np.clip(9.0 * e - 1.5 * v + g, -15.0, 15.0)
+    return np.array([-v, (tau - g - b * v) / (m * lc**2 + ir)])
+
+
 @pytest.mark.slow
 def test_verify_runs_roa_when_asked() -> None:
+    """The certified level set {V ≤ ρ} around the 90° target: V̇ < 0 at random points of it
+    (numpy dynamics above), V̇ ≥ 0 at the counterexample that refutes the next level, the
+    extent along the e axis is √(ρ / P₁₁), and no simulated start inside diverges."""
     r = _run("verify", GOOD / "roa-pendulum.yaml", "--only", "roa.*", "--json", "-")
     assert r.exit_code == 0, r.stdout + r.stderr
-    data = json.loads(r.stdout)
-    text = json.dumps(data)
-    assert "roa.pd.certified" in text and "roa.pd.simulated" in text
+    res = {x["check_id"]: x for x in json.loads(r.stdout)["specs"][0]["results"]}
+    assert set(res) == {"roa.pd.certified", "roa.pd.simulated"}
+    cert = res["roa.pd.certified"]
+    d = cert["details"]
+    assert cert["verdict"] == "pass" and d["states"] == ["e_q1", "q1_dot"]
+    P, rho = np.array(d["P"]), d["level"]
+    extent = np.sqrt(rho / P[0, 0])  # along the e axis (q̇ = 0) of the ellipse
+    assert d["certified_extent"]["e_q1"] == pytest.approx(extent, rel=1e-12)
+    assert extent >= d["min_extent"]["e_q1"] == pytest.approx(np.pi / 2, rel=1e-7)
+    q_d = np.pi / 2  # the task's target
+    rng = np.random.default_rng(3)
+    for _ in range(2000):
+        y = rng.normal(size=2)
+        y *= np.sqrt(rho / (y @ P @ y)) * np.sqrt(rng.uniform(1e-4, 1.0))
+        assert 2 * y @ P @ _pendulum_pd_loop(y, q_d) < 0, y
+    cex = np.array([d["counterexample"]["e_q1"], d["counterexample"]["q1_dot"]])
+    assert cex @ P @ cex == pytest.approx(d["level_refuted"], rel=1e-9)
+    assert d["level_refuted"] > rho
+    assert 2 * cex @ P @ _pendulum_pd_loop(cex, q_d) >= 0
+    sim = res["roa.pd.simulated"]
+    assert sim["verdict"] == "pass" and sim["measured"] == 0.0
+    assert sim["details"]["inside_diverged"] == 0 and sim["details"]["inside"] > 0

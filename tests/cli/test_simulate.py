@@ -12,6 +12,7 @@ import math
 import os
 import re
 import tempfile
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -49,6 +50,17 @@ def test_json_csv_and_plot(tmp_path: Path) -> None:
     last = [float(v) for v in rows[-1].split(",")]
     assert last[1:4] == pytest.approx(data["final_state"][:3], rel=1e-9)
     assert svg.read_text().lstrip().startswith("<?xml")
+    ET.parse(svg)  # well-formed XML
+    # glyphs are drawn as paths; matplotlib keeps each text as a comment before them
+    texts = set(re.findall(r"<!-- (.*?) -->", svg.read_text()))
+    for label in ("t [s]", "q̃ = q_d − q [deg]", "q̇ [deg/s]", "q1", "q2", "q3", "tau_q3"):
+        assert label in texts, label
+    assert f"anthropomorphic-3dof: pid (L2 = {m['l2_deg']:.4g}°, h = 2.5 ms, ok)" in texts
+    # at rest at t = 0 with the integral still 0 (and g(0) = 0): u = Kp q̃(0)
+    first = [float(v) for v in rows[1].split(",")]
+    cols = rows[0].split(",")
+    np.testing.assert_allclose([first[cols.index(f"tau_q{i}_cmd")] for i in (1, 2, 3)],
+                               [15 * math.pi / 4, 50 * math.pi / 4, 4 * math.pi / 2], rtol=1e-9)
 
 
 def _table_rows(text: str, first: str) -> list[list[str]]:

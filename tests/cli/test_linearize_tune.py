@@ -226,6 +226,7 @@ def test_tune_unstabilizable_exits_2():
     assert "stabilizable" in result.stderr
 
 
+@pytest.mark.slow
 def test_tune_write_keeps_comments_and_reloads_the_same_gain(tmp_path):
     src = SPECS / "cart-pole.yaml"
     path = tmp_path / "cart-pole.yaml"

@@ -28,6 +28,7 @@ def _chromium(args: list[str], user_dir: Path) -> subprocess.CompletedProcess[st
                           capture_output=True, text=True, timeout=120, check=False)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(BROWSER is None and not os.environ.get("CI"),
                     reason="chromium not installed (CI installs it)")
 def test_html_report_renders_in_chromium(runner, tmp_path):

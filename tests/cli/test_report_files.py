@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import textwrap
 
+import pytest
+
 from ctrlcheck.cli.app import app
 
 SPEC = """
@@ -46,6 +48,7 @@ def test_two_specs_writing_the_same_report_are_exit_2(runner, tmp_path):
         assert not out.exists()  # refused before anything ran or was written
 
 
+@pytest.mark.slow
 def test_verify_report_writes_an_index(runner, tmp_path):
     good = _spec(tmp_path / "specs" / "good.yaml", name="good", k=1)
     bad = _spec(tmp_path / "specs" / "bad.yaml", name="bad", k=-1)  # A − B K unstable

@@ -83,6 +83,7 @@ controllers:
 """
 
 
+@pytest.mark.slow
 def test_sigkill_during_spec_writes_never_leaves_a_corrupt_spec(tmp_path):
     """50 seeded rounds: a forked writer replaces the spec again and again with `tune
     --write`'s write function (validate, atomic write); it is SIGKILLed at a random moment.

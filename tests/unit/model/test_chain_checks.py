@@ -81,6 +81,7 @@ def test_chain_without_rotor_inertia_has_no_certified_lambda_min():
     assert c.lower == -math.inf and c.unbounded and c.upper > 0
 
 
+@pytest.mark.slow
 def test_sympy_bounds_use_revolute_position_limits():
     """A declared revolute range replaces the periodic [−π, π] search (symbolic route)."""
     from ctrlcheck.verify.bounds import domain_description

@@ -126,6 +126,7 @@ def test_motor_inertia_on_the_diagonal_only():
                                np.diag([1600 * 1.5e-4, 625 * 1.0e-4]), rtol=0, atol=1e-14)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", [GOOD / "anthropomorphic-3dof-test.yaml",
                                   ROOT / "specs" / "cartesian-3dof.yaml"],
                          ids=["revolute", "prismatic"])

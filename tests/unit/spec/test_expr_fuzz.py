@@ -140,6 +140,7 @@ TOKENS = [
 ]
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.text(max_size=200))
 def test_random_text_only_raises_expr_error(text):
@@ -285,6 +286,7 @@ def _to_float(expr: sp.Expr) -> float:
     return float(sp.N(expr.xreplace(subs), 30))
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(EXPRS)
 def test_valid_arithmetic_matches_reference_evaluator(text):

@@ -373,6 +373,7 @@ def ch4():
     return spec, plant, {r.check_id: r for r in check_spec_controllers(spec, plant)}
 
 
+@pytest.mark.slow
 def test_table_4_2_gains_violate_the_corrected_kv_condition(ch4):
     _spec, plant, res = ch4
     grid = np.linspace(-np.pi, np.pi, 61)

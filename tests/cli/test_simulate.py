@@ -50,9 +50,11 @@ def test_json_csv_and_plot(tmp_path: Path) -> None:
     last = [float(v) for v in rows[-1].split(",")]
     assert last[1:4] == pytest.approx(data["final_state"][:3], rel=1e-9)
     assert svg.read_text().lstrip().startswith("<?xml")
-    ET.parse(svg)  # well-formed XML
-    # glyphs are drawn as paths; matplotlib keeps each text as a comment before them
-    texts = set(re.findall(r"<!-- (.*?) -->", svg.read_text()))
+    root = ET.parse(svg).getroot()  # well-formed XML
+    # text is kept as <text> (svg.fonttype "none", which importing ctrlcheck.report.plots sets
+    # process-wide) or drawn as glyph paths, each preceded by a comment holding the text
+    texts = {t.text for t in root.iter("{http://www.w3.org/2000/svg}text")}
+    texts |= set(re.findall(r"<!-- (.*?) -->", svg.read_text()))
     for label in ("t [s]", "q̃ = q_d − q [deg]", "q̇ [deg/s]", "q1", "q2", "q3", "tau_q3"):
         assert label in texts, label
     assert f"anthropomorphic-3dof: pid (L2 = {m['l2_deg']:.4g}°, h = 2.5 ms, ok)" in texts

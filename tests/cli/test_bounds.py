@@ -49,6 +49,7 @@ def test_bounds_json_pendulum_closed_forms():
     assert data["k_C1"] == {"lower": 0.0, "upper": 0.0}
 
 
+@pytest.mark.slow
 def test_bounds_gap_option_on_the_arm():
     r = _run("bounds", SPECS / "planar-2dof-arm.yaml", "--gap", "1e-4", "--json")
     assert r.exit_code == 0, r.stderr
@@ -102,6 +103,7 @@ def test_bounds_rejects_a_nonpositive_gap():
     assert r.exit_code == 2 and "--gap must be > 0" in r.stderr
 
 
+@pytest.mark.slow
 def test_tune_pid_pendulum_satisfies_the_conditions():
     r = _run("tune", SPECS / "pendulum-1dof.yaml", "--method", "pid", "--objective", "margins",
              "--json")
@@ -119,6 +121,7 @@ def test_tune_pid_pendulum_satisfies_the_conditions():
     assert init["verdict"] == "fail" and init["measured"] == pytest.approx(math.pi / 2)
 
 
+@pytest.mark.slow
 def test_tune_pid_rule_option_and_write(tmp_path):
     spec = tmp_path / "pendulum.yaml"
     shutil.copy(SPECS / "pendulum-1dof.yaml", spec)

@@ -43,7 +43,12 @@ def test_bad_specs_exist():
     assert len(BAD) >= 5
 
 
-@pytest.mark.parametrize("path", BAD, ids=[p.name for p in BAD])
+#: bad specs whose check takes 0.3 s or more (CPU): left out of `make test-fast`
+SLOW_BAD = {"yaml-deep-nesting.yaml", "singular-home.yaml"}
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.name in SLOW_BAD
+                                  else p for p in BAD], ids=[p.name for p in BAD])
 def test_bad_spec_exit_2_with_location(path: Path):
     exp = _expectation(path)
     result = CliRunner().invoke(app, ["check-spec", str(path)])
@@ -92,6 +97,7 @@ def test_printed_2_128_fails_a_check_exit_1(tmp_path):
     assert "XFAIL" in documented.stdout
 
 
+@pytest.mark.slow
 def test_rnea_fixture_exits_0():
     """Every property check of the full-inertia 3-DOF fixture passes, and the smallest
     eigenvalue of M reported is that of the numeric recursive Newton-Euler oracle

@@ -6,6 +6,7 @@ import json
 import shutil
 
 import numpy as np
+import pytest
 import scipy.io
 
 from ctrlcheck.cli.app import app
@@ -62,6 +63,7 @@ def test_schema_command_prints_the_schema(runner):
     assert res.stdout == schema_text()
 
 
+@pytest.mark.slow
 def test_bundled_specs_point_editors_at_the_schema():
     for f in sorted(SPECS.glob("*.yaml")):
         assert f.read_text().startswith(SCHEMA_LINE), f.name

@@ -107,6 +107,7 @@ def test_linearize_exit_code_is_1_when_a_check_fails():
     assert json.loads(result.stdout)["controllable"] is False
 
 
+@pytest.mark.slow
 def test_linearize_spherical_pendulum_reports_two_blocks():
     data = _linearize_json(SPHERICAL)
     assert set(data["states"]) == {"x", "y", "delta", "eps", "x_dot", "y_dot", "delta_dot",
@@ -135,6 +136,7 @@ def test_linearize_bad_coordinates_option_exits_2():
 # --------------------------------------------------------------------------- tune
 
 
+@pytest.mark.slow
 def test_tune_lqr_json_closed_loop_is_hurwitz():
     lin = _linearize_json(SPHERICAL)
     data = _json(_run("tune", SPHERICAL, "--method", "lqr", "--json"))
@@ -183,6 +185,7 @@ def test_tune_place_places_the_poles(tmp_path):
     np.testing.assert_allclose(poles, [-3.0, -2.0], rtol=1e-9)
 
 
+@pytest.mark.slow
 def test_tune_place_complex_poles_on_spherical_pendulum():
     lin = _linearize_json(SPHERICAL)
     want = [-2, -3, -4, -5, -6 + 1j, -6 - 1j, -7 + 2j, -7 - 2j]

@@ -31,6 +31,7 @@ def _sim_cache() -> None:
         Path(tempfile.gettempdir()) / f"ctrlcheck-sim-test-{os.getuid()}"))
 
 
+@pytest.mark.slow
 def test_json_csv_and_plot(tmp_path: Path) -> None:
     csv, svg = tmp_path / "out.csv", tmp_path / "out.svg"
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pid", "--duration",
@@ -124,6 +125,7 @@ def test_controller_is_required_when_the_spec_has_several() -> None:
     assert "choose a controller with --controller" in r.stderr
 
 
+@pytest.mark.slow
 def test_bad_option_values() -> None:
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--friction",
                                  "sticky"])

@@ -5,6 +5,7 @@ from __future__ import annotations
 import shutil
 
 import numpy as np
+import pytest
 import scipy.linalg
 
 from ctrlcheck.cli.app import app
@@ -12,6 +13,7 @@ from ctrlcheck.spec import load_spec
 from tests.conftest import SPECS
 
 
+@pytest.mark.slow
 def test_write_changes_only_the_controller_block(runner, tmp_path):
     src = SPECS / "spherical-pendulum.yaml"
     dst = tmp_path / "spherical-pendulum.yaml"

@@ -15,6 +15,7 @@ import shutil
 from pathlib import Path
 
 import numpy as np
+import pytest
 from typer.testing import CliRunner
 
 from ctrlcheck.cli.app import app
@@ -88,6 +89,7 @@ def test_write_records_provenance_and_verify_passes(tmp_path: Path) -> None:
     assert ids == {"design.bryson.gain_current": "pass", "design.placed.gain_current": "pass"}
 
 
+@pytest.mark.slow
 def test_stale_gain_fails_with_the_difference(tmp_path: Path) -> None:
     spec = tmp_path / SPEC.name
     shutil.copy(SPEC, spec)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -149,6 +150,7 @@ def test_uncontrollable_by_construction_is_reported_with_its_mode(case):
 # --------------------------------------------------------------------------- LQR
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(decomposed_pairs(stable_uncontrollable=True))
 def test_lqr_on_stabilizable_pairs_is_hurwitz(case):
@@ -164,6 +166,7 @@ def test_lqr_on_stabilizable_pairs_is_hurwitz(case):
         assert np.abs(eig - mu).min() < 1e-6 * max(1.0, abs(mu))
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(controllable_pairs())
 def test_lqr_on_controllable_pairs_is_hurwitz(pair):

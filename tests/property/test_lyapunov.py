@@ -82,6 +82,7 @@ def test_perturbed_P_is_caught(A, delta, shrink):
     assert not L.recheck_decay(A, P, 1.001 * r.details["best_rate"] + 1e-9)["ok"]
 
 
+@pytest.mark.slow
 @pytest.mark.solver
 @SDP
 @given(square(max_n=4), st.floats(0.05, 2.0))

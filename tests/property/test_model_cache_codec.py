@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -36,6 +37,7 @@ def _extend(children: st.SearchStrategy[sp.Expr]) -> st.SearchStrategy[sp.Expr]:
 exprs = st.recursive(leaves, _extend, max_leaves=25)
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None)
 @given(exprs)
 def test_round_trip_is_exact(e):
@@ -50,6 +52,7 @@ def test_round_trip_is_exact(e):
     assert back == e
 
 
+@pytest.mark.slow
 @settings(max_examples=100, deadline=None)
 @given(exprs, st.data())
 def test_reference_to_a_later_node_is_refused(e, data):

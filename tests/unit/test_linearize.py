@@ -141,6 +141,7 @@ def test_actuated_pendulum_any_angle_is_an_equilibrium_with_the_holding_torque()
 # --------------------------------------------------------------------------- cart-pole
 
 
+@pytest.mark.slow
 def test_cart_pole_closed_form():
     """Cart-pole about the upright, derived by hand.
 

@@ -34,6 +34,7 @@ plant:
 """
 
 
+@pytest.mark.slow
 def test_second_derivation_comes_from_the_cache(tmp_path, monkeypatch):
     monkeypatch.setenv("CTRLCHECK_CACHE_DIR", str(tmp_path))
     spec = load_spec_text(SPEC, path="cached-pendulum.yaml")

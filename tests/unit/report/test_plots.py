@@ -58,6 +58,7 @@ def test_pole_map_without_series_has_no_legend() -> None:
     assert not [t for t in texts if t in ("lqr", "place")]
 
 
+@pytest.mark.slow
 def test_long_titles_are_cut_with_an_ellipsis() -> None:
     title = "x" * (plots.TITLE_MAX + 10)
     texts = _texts(plots.pole_map({"k": [[-1.0, 0.0]]}, title=title))
@@ -126,6 +127,7 @@ def test_roa_slice_plots_inner_runs_only() -> None:
     assert "diverges" not in _texts(only_good)
 
 
+@pytest.mark.slow
 def test_figures_are_deterministic_and_undated() -> None:
     a = _trajectory(inputs=True, limits=[1.0, 1.0])
     b = _trajectory(inputs=True, limits=[1.0, 1.0])
@@ -134,6 +136,7 @@ def test_figures_are_deterministic_and_undated() -> None:
     assert a.startswith("<svg")  # no XML prolog: the figure is inlined as is
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("make", [
     lambda: plots.pole_map({"k": [[-1.0, 0.0]]}),
     lambda: _trajectory(inputs=True, limits=[1.0, 1.0]),

@@ -137,6 +137,7 @@ def test_index_has_one_row_per_spec(runs):
     assert "| [Cart-pole" in md and "(cart-pole.md)" in md
 
 
+@pytest.mark.slow
 def test_trajectory_plot_has_units_limits_and_targets():
     t = np.linspace(0, 1, 11)
     q = np.column_stack([t, 2 * t])

@@ -36,6 +36,10 @@ from ctrlcheck.pipeline import RunOptions, run
 from ctrlcheck.report.documents import json_document
 from tests.conftest import ROOT
 
+#: four runs, each twice, about 5 s of CPU: not in `make test-fast` (tests/unit/report/test_plots.py
+#: covers the figures there)
+pytestmark = pytest.mark.slow
+
 SVG = "{http://www.w3.org/2000/svg}"
 VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
         "track", "wbr"}

@@ -168,6 +168,7 @@ def test_known_escapes_raise_only_expr_error(text):
     _parse_trapped(text)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.lists(st.sampled_from(TOKENS), max_size=40).map("".join))
 def test_token_soup_only_raises_expr_error(text):
@@ -323,6 +324,7 @@ _BLOWUPS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("text", _BLOWUPS)
 def test_small_input_parses_in_bounded_time(text):
     """A 30-character expression must be rejected (or parsed) within seconds, not hang."""

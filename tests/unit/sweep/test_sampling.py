@@ -32,6 +32,7 @@ def _check(x: np.ndarray, mean: float, var: float) -> None:
     assert abs(x.var() - var) < 6 * var * math.sqrt(2 / len(x))
 
 
+@pytest.mark.slow
 def test_uniform_moments():
     d = Draw("m", "uniform", 0.9, 1.1)
     x = draw((d,), 0, 0, N)[:, 0]
@@ -39,6 +40,7 @@ def test_uniform_moments():
     _check(x, 1.0, 0.2 ** 2 / 12)
 
 
+@pytest.mark.slow
 def test_truncated_normal_moments():
     # Johnson, Kotz & Balakrishnan (1994), eq. (13.134): mean m + s (φ(α) − φ(β)) / Z,
     # variance s² [1 + (α φ(α) − β φ(β)) / Z − ((φ(α) − φ(β)) / Z)²], Z = Φ(β) − Φ(α)
@@ -53,6 +55,7 @@ def test_truncated_normal_moments():
     _check(x, mean, var)
 
 
+@pytest.mark.slow
 def test_truncated_lognormal_moments():
     # E[X^k | a < ln X < b] = exp(k mu + k² s²/2) (Φ(β − k s) − Φ(α − k s)) / (Φ(β) − Φ(α))
     mu, s, lo, hi = math.log(0.5), 0.15, 0.4, 0.7

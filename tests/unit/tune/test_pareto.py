@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -20,6 +21,7 @@ def test_non_dominated_matches_brute_force(p: list[tuple[float, float]]) -> None
     assert set(non_dominated(p)) == want
 
 
+@pytest.mark.slow
 def test_svg_is_deterministic() -> None:
     front = ParetoFront("settling", "effort",
                         [{"settling": 0.5, "effort": 0.9}, {"settling": 1.2, "effort": 0.4}],

@@ -134,6 +134,7 @@ def test_arm_kc1_from_christoffel_symbols(arm):
     assert res["k_C1"].gap <= 1e-4
 
 
+@pytest.mark.slow
 def test_gravity_constants_of_the_arm(arm):
     # ∂g/∂q at q = (π, 0) (arm pointing up) and sup |g_1| = g0 (lc1 m1 + m2 l1 + m2 lc2)
     res = certified_bounds(arm, gap=1e-4, names=["k_g", "k_prime", "k_g_elementwise"])
@@ -146,6 +147,7 @@ def test_gravity_constants_of_the_arm(arm):
     _contains(gs[1], b)
 
 
+@pytest.mark.slow
 @settings(max_examples=12, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(l1=st.floats(0.1, 1.0), l2=st.floats(0.1, 1.0), lc1=st.floats(0.01, 0.6),

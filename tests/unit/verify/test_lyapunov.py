@@ -219,6 +219,7 @@ def _fd_jacobian(f, x, h=1e-6):
     return J
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["pid", "pid_nogc", "pid_tanh"])
 def test_pid_linearization_matches_finite_differences(tmp_path, kind):
     ctrl = {"pid": "  c:\n    kind: pid\n    Kp: [30, 30]\n    Kv: [7, 3]\n    Ki: [70, 100]\n",
@@ -257,6 +258,7 @@ def test_pid_linearization_matches_finite_differences(tmp_path, kind):
     np.testing.assert_allclose(cl.A_cl, J, atol=1e-5 * np.abs(J).max())
 
 
+@pytest.mark.slow
 def test_pd_without_gravity_compensation_has_an_offset(tmp_path):
     spec = load_spec(_frictionless_arm(
         tmp_path, "  c:\n    kind: pd\n    Kp: [30, 30]\n    Kv: [7, 3]\n"
@@ -328,6 +330,7 @@ def test_cli_json_certificate_rechecks_with_numpy(tmp_path, runner):
     assert math.degrees(1 / math.sqrt(P[theta, theta])) >= sat["measured"] - 1e-9
 
 
+@pytest.mark.slow
 def test_simulation_fallback_on_the_nonlinear_plant(monkeypatch):
     """With the simulator unavailable the check integrates the plant itself, and says so."""
     import ctrlcheck.simulate as sim

@@ -387,6 +387,7 @@ def test_table_4_2_gains_violate_the_corrected_kv_condition(ch4):
     assert res["pid.pid.kp_condition"].verdict is Verdict.PASS
 
 
+@pytest.mark.slow
 def test_table_4_2_elbow_torque_at_t0_exceeds_its_limit(ch4):
     _spec, _plant, res = ch4
     r = res["pid.pd.initial_torque"]
@@ -398,6 +399,7 @@ def test_table_4_2_elbow_torque_at_t0_exceeds_its_limit(ch4):
     assert res["pid.pid_tanh.initial_torque"].verdict is Verdict.PASS
 
 
+@pytest.mark.slow
 def test_assumed_masses_reproduce_the_measured_steady_state_torques(ch4):
     _spec, plant, _ = ch4
     # Pérez Méndez 2022, sec. 4.2: τ_ss = [0, 12.5301, 0.7267] N m with the PD at q_d =
@@ -406,6 +408,7 @@ def test_assumed_masses_reproduce_the_measured_steady_state_torques(ch4):
                                rtol=1e-3, atol=1e-12)
 
 
+@pytest.mark.slow
 def test_table_4_2_pid_step_certified_and_v_decreases(ch4):
     spec, plant, res = ch4
     r = res["pid.pid.task_in_region"]

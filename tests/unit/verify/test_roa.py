@@ -13,6 +13,7 @@ from pathlib import Path
 
 import mpmath
 import numpy as np
+import pytest
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -89,6 +90,7 @@ _EXPRS = [sp.sin(_x) * sp.cos(_y) ** 2 + _x * _y / (2 + sp.cos(_x)),
           (3 * _x**2 - _y) / (5 + sp.sin(_y) ** 2), sp.Rational(1, 3) * _x**3 - 0.1 * _y]
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None)
 @given(cx=st.floats(-3, 3), cy=st.floats(-3, 3), rx=st.floats(0, 1), ry=st.floats(0, 1),
        tx=st.floats(0, 1), ty=st.floats(0, 1))
@@ -142,6 +144,7 @@ def test_json_contract_fields() -> None:
     np.testing.assert_allclose(np.array(d["P"]), np.array(d["P"]).T)
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None)
 @given(u=st.lists(st.floats(-1, 1), min_size=4, max_size=4),
        t=st.lists(st.floats(0, 1), min_size=4, max_size=4), r=st.floats(0.0, 0.3))

@@ -72,6 +72,7 @@ def _table_rows(text: str, first: str) -> list[list[str]]:
             if ln.startswith(f"│ {first}")]
 
 
+@pytest.mark.slow
 def test_table_output(tmp_path: Path) -> None:
     """The table's numbers against closed forms and the trajectory written alongside.
 
@@ -137,6 +138,7 @@ def test_bad_option_values() -> None:
     assert "--initial: 'q9' is not one of ['q1', 'q2', 'q3']" in r.stderr
 
 
+@pytest.mark.slow
 def test_a_run_outside_its_tolerance_exits_3() -> None:
     # no run can be accurate to 1e-16 rad (double rounding): "inaccurate", never ok, exit 3
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--duration",

@@ -34,6 +34,9 @@ import yaml
 from ctrlcheck.model import derive_plant
 from ctrlcheck.spec import load_spec
 
+#: deriving the module's plant takes about 2 s of CPU: the module is left out of make test-fast
+pytestmark = pytest.mark.slow
+
 SPEC = Path(__file__).parents[1] / "data" / "specs" / "good" / "anthropomorphic-3dof-test.yaml"
 RTOL = 1e-9
 N_POINTS = 20

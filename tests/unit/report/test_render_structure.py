@@ -36,10 +36,6 @@ from ctrlcheck.pipeline import RunOptions, run
 from ctrlcheck.report.documents import json_document
 from tests.conftest import ROOT
 
-#: four runs, each twice, about 5 s of CPU: not in `make test-fast` (tests/unit/report/test_plots.py
-#: covers the figures there)
-pytestmark = pytest.mark.slow
-
 SVG = "{http://www.w3.org/2000/svg}"
 VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
         "track", "wbr"}
@@ -65,18 +61,19 @@ _STAMP = re.compile(r"\b(19|20)\d\d-[01]\d-[0-3]\d\b|\b[0-2]\d:[0-5]\d:[0-5]\d\b
 _ABS = re.compile(r"(?<![\w.~-])(/(tmp|home|work|usr|root|var|Users|private)/|[A-Za-z]:\\)")
 
 
-def _render_all(work: Path, out: Path) -> dict[str, object]:
-    """Run every spec of `RUNS` from ``work`` and write the reports and the index to ``out``."""
+def _render_all(work: Path, out: Path, runs: dict[str, tuple[str, tuple[str, ...]]] = RUNS
+                ) -> dict[str, object]:
+    """Run every spec of ``runs`` from ``work`` and write the reports and the index to ``out``."""
     (work / "failing.yaml").write_text(FAILING)
     (work / "specs").mkdir(exist_ok=True)
-    for rel, _ in RUNS.values():
+    for rel, _ in runs.values():
         if rel.startswith("specs/"):
             (work / rel).write_bytes((ROOT / rel).read_bytes())
     cwd = Path.cwd()
     os.chdir(work)
     try:
         records = {}
-        for stem, (rel, only) in RUNS.items():
+        for stem, (rel, only) in runs.items():
             rec = run(Path(rel), RunOptions(only=only, command=f"ctrlcheck report {rel}"))
             write_reports(rec, out, formats=("html", "md"))
             records[stem] = rec
@@ -86,6 +83,8 @@ def _render_all(work: Path, out: Path) -> dict[str, object]:
     return records
 
 
+#: four runs, each twice, about 5 s of CPU: the tests using it are marked slow, and
+#: `test_small_report_structure` (below) keeps a one-spec version in `make test-fast`
 @pytest.fixture(scope="module")
 def rendered(tmp_path_factory: pytest.TempPathFactory):
     """(records, output folder, folder of a second run from scratch)."""
@@ -162,6 +161,7 @@ def _files(out: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(out.iterdir())}
 
 
+@pytest.mark.slow
 def test_every_report_and_figure_file_is_written(rendered) -> None:
     records, out, _ = rendered
     names = set(_files(out))
@@ -174,6 +174,7 @@ def test_every_report_and_figure_file_is_written(rendered) -> None:
     assert records["failing"].exit_code == 1
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("stem", list(RUNS))
 def test_html_is_well_formed_and_ids_are_unique(rendered, stem: str) -> None:
     _, out, _ = rendered
@@ -192,6 +193,7 @@ def test_html_is_well_formed_and_ids_are_unique(rendered, stem: str) -> None:
     assert "<script" not in html and "http://" not in html.split("<body>", 1)[0]
 
 
+@pytest.mark.slow
 def test_standalone_svg_files_are_well_formed(rendered) -> None:
     _, out, _ = rendered
     svgs = sorted(out.glob("*.svg"))
@@ -201,6 +203,7 @@ def test_standalone_svg_files_are_well_formed(rendered) -> None:
         assert texts, f.name  # text kept as text (svg.fonttype none): labels are searchable
 
 
+@pytest.mark.slow
 def test_axis_labels_carry_the_units_of_the_spec(rendered) -> None:
     _, out, _ = rendered
     poles = _svg_texts((out / "acrobot-poles.svg").read_text(encoding="utf-8"))
@@ -216,6 +219,7 @@ def test_axis_labels_carry_the_units_of_the_spec(rendered) -> None:
     assert len(labelled) >= 2, ell  # both axes of the slice name a state and its unit
 
 
+@pytest.mark.slow
 def test_inline_figures_are_the_markdown_figures(rendered) -> None:
     """The HTML inlines the same figures the Markdown links, ids prefixed per figure."""
     _, out, _ = rendered
@@ -237,6 +241,7 @@ def _banner_counts(html: str) -> dict[str, int]:
             for w, key in words.items()}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("stem", list(RUNS))
 def test_banner_counts_equal_the_json_counts(rendered, stem: str) -> None:
     records, out, _ = rendered
@@ -254,6 +259,7 @@ def test_banner_counts_equal_the_json_counts(rendered, stem: str) -> None:
             "failures)") in md
 
 
+@pytest.mark.slow
 def test_the_failing_loop_is_flagged_first(rendered) -> None:
     """max Re eig(A − B K) = √2 − 1 > 0: the direct test fails and so must every Lyapunov
     decay certificate (none exists for an unstable loop); [B, AB] has rank 2, so the
@@ -279,6 +285,7 @@ def test_the_failing_loop_is_flagged_first(rendered) -> None:
     assert f"{math.sqrt(2) - 1:.6f}" in table  # the measured abscissa, 6 digits
 
 
+@pytest.mark.slow
 def test_links_resolve_to_files_that_exist(rendered) -> None:
     _, out, _ = rendered
     for f in sorted(out.glob("*.md")):
@@ -296,6 +303,7 @@ def test_links_resolve_to_files_that_exist(rendered) -> None:
     assert {f"{s}.html" for s in RUNS} <= {t.split("#", 1)[0] for t in index}
 
 
+@pytest.mark.slow
 def test_no_absolute_path_and_no_timestamp(rendered) -> None:
     _, out, _ = rendered
     for name, data in _files(out).items():
@@ -306,9 +314,45 @@ def test_no_absolute_path_and_no_timestamp(rendered) -> None:
         assert not _STAMP.search(text), (name, _STAMP.search(text))
 
 
+@pytest.mark.slow
 def test_a_second_run_writes_the_same_bytes(rendered) -> None:
     _, out, out2 = rendered
     first, second = _files(out), _files(out2)
     assert sorted(first) == sorted(second)
     differ = [n for n in first if first[n] != second[n]]
     assert differ == []
+
+
+def test_small_report_structure(tmp_path: Path) -> None:
+    """The failing double integrator alone (linear and closed-loop checks, one pole map),
+    rendered twice: the structural checks above on a run cheap enough for make test-fast."""
+    small = {"failing": ("failing.yaml", ("linear.*", "closed_loop.*"))}
+    (tmp_path / "w1").mkdir()
+    (tmp_path / "w2").mkdir()
+    records = _render_all(tmp_path / "w1", tmp_path / "o1", small)
+    _render_all(tmp_path / "w2", tmp_path / "o2", small)
+    out = tmp_path / "o1"
+    first, second = _files(out), _files(tmp_path / "o2")
+    assert sorted(first) == ["failing-poles.svg", "failing.html", "failing.md", "index.html",
+                             "index.md"]
+    assert first == second  # a second run writes the same bytes
+    html = first["failing.html"].decode("utf-8")
+    p = _parse_html(html)
+    assert p.errors == [] and p.stack == [], (p.errors, p.stack)
+    assert len(p.ids) == len(set(p.ids))
+    assert {r[1:] for r in p.refs} <= set(p.ids)
+    (svg,) = _inline_svgs(html)
+    assert {"Re λ (1/s)", "Im λ (rad/s)"} <= set(_svg_texts(svg))
+    assert sorted(_svg_texts(svg)) == sorted(_svg_texts(first["failing-poles.svg"].decode()))
+    doc = json_document([records["failing"]], command="test")
+    recount = {k: sum(r["status"] == k for r in doc["specs"][0]["results"])
+               for k in ("ok", "failed", "xpass", "inconclusive", "xfail")}
+    assert _banner_counts(html) == recount and recount["failed"] == 1
+    assert "closed_loop.k.stable" in html and f"{math.sqrt(2) - 1:.6f}" in html
+    for name, data in first.items():
+        text = data.decode("utf-8")
+        assert str(tmp_path) not in text and not _ABS.search(text), name
+        assert not _STAMP.search(text), name
+    md = first["failing.md"].decode("utf-8")
+    for target in re.findall(r"\]\(([^)\s#]+)\)", md):
+        assert (out / target).is_file(), target

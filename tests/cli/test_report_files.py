@@ -27,7 +27,6 @@ def _spec(path, name, k=1):
     return path
 
 
-@pytest.mark.slow
 def test_report_is_named_after_the_spec_file(runner, tmp_path):
     spec = _spec(tmp_path / "specs" / "arm.yaml", name="something-else")
     out = tmp_path / "reports"

@@ -8,9 +8,11 @@ claims the spec is valid.
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -41,7 +43,12 @@ def test_bad_specs_exist():
     assert len(BAD) >= 5
 
 
-@pytest.mark.parametrize("path", BAD, ids=[p.name for p in BAD])
+#: bad specs whose check takes 0.3 s or more (CPU): left out of `make test-fast`
+SLOW_BAD = {"yaml-deep-nesting.yaml", "singular-home.yaml"}
+
+
+@pytest.mark.parametrize("path", [pytest.param(p, marks=pytest.mark.slow) if p.name in SLOW_BAD
+                                  else p for p in BAD], ids=[p.name for p in BAD])
 def test_bad_spec_exit_2_with_location(path: Path):
     exp = _expectation(path)
     result = CliRunner().invoke(app, ["check-spec", str(path)])
@@ -90,7 +97,24 @@ def test_printed_2_128_fails_a_check_exit_1(tmp_path):
     assert "XFAIL" in documented.stdout
 
 
+@pytest.mark.slow
 def test_rnea_fixture_exits_0():
+    """Every property check of the full-inertia 3-DOF fixture passes, and the smallest
+    eigenvalue of M reported is that of the numeric recursive Newton-Euler oracle
+    (tests/regression/test_rnea_3dof.py: M's column j is RNEA(q, 0, e_j)) at the
+    configuration the check names."""
+    from tests.regression.test_rnea_3dof import _links_from_yaml, rnea_M
+
     spec = ROOT / "tests" / "data" / "specs" / "good" / "anthropomorphic-3dof-test.yaml"
-    result = CliRunner().invoke(app, ["check-spec", str(spec)])
+    result = CliRunner().invoke(app, ["check-spec", str(spec), "--json"])
     assert result.exit_code == 0, (result.stdout, result.stderr)
+    res = {r["check_id"]: r for r in json.loads(result.stdout)["specs"][0]["results"]}
+    assert {"model.M_symmetric", "model.M_positive_definite", "model.skew_symmetry",
+            "model.gravity_gradient"} <= set(res)
+    assert all(r["verdict"] == "pass" for r in res.values())
+    pd = res["model.M_positive_definite"]
+    at = pd["details"]["at"]
+    assert list(at) == ["q1", "q2", "q3"]
+    links, _ = _links_from_yaml(spec)
+    M = rnea_M(links, np.array([at["q1"], at["q2"], at["q3"]]))
+    assert pd["measured"] == pytest.approx(np.linalg.eigvalsh((M + M.T) / 2).min(), rel=1e-9)

@@ -10,9 +10,12 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import tempfile
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -28,6 +31,7 @@ def _sim_cache() -> None:
         Path(tempfile.gettempdir()) / f"ctrlcheck-sim-test-{os.getuid()}"))
 
 
+@pytest.mark.slow
 def test_json_csv_and_plot(tmp_path: Path) -> None:
     csv, svg = tmp_path / "out.csv", tmp_path / "out.svg"
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pid", "--duration",
@@ -47,13 +51,67 @@ def test_json_csv_and_plot(tmp_path: Path) -> None:
     last = [float(v) for v in rows[-1].split(",")]
     assert last[1:4] == pytest.approx(data["final_state"][:3], rel=1e-9)
     assert svg.read_text().lstrip().startswith("<?xml")
+    root = ET.parse(svg).getroot()  # well-formed XML
+    # text is kept as <text> (svg.fonttype "none", which importing ctrlcheck.report.plots sets
+    # process-wide) or drawn as glyph paths, each preceded by a comment holding the text
+    texts = {t.text for t in root.iter("{http://www.w3.org/2000/svg}text")}
+    texts |= set(re.findall(r"<!-- (.*?) -->", svg.read_text()))
+    for label in ("t [s]", "q̃ = q_d − q [deg]", "q̇ [deg/s]", "q1", "q2", "q3", "tau_q3"):
+        assert label in texts, label
+    assert f"anthropomorphic-3dof: pid (L2 = {m['l2_deg']:.4g}°, h = 2.5 ms, ok)" in texts
+    # at rest at t = 0 with the integral still 0 (and g(0) = 0): u = Kp q̃(0)
+    first = [float(v) for v in rows[1].split(",")]
+    cols = rows[0].split(",")
+    np.testing.assert_allclose([first[cols.index(f"tau_q{i}_cmd")] for i in (1, 2, 3)],
+                               [15 * math.pi / 4, 50 * math.pi / 4, 4 * math.pi / 2], rtol=1e-9)
 
 
-def test_table_output() -> None:
+def _table_rows(text: str, first: str) -> list[list[str]]:
+    """Cells of the rich table rows whose first cell starts with ``first``."""
+    return [[c.strip() for c in ln.strip("│").split("│")] for ln in text.splitlines()
+            if ln.startswith(f"│ {first}")]
+
+
+@pytest.mark.slow
+def test_table_output(tmp_path: Path) -> None:
+    """The table's numbers against closed forms and the trajectory written alongside.
+
+    At t = 0 the arm hangs at rest (g(0) = 0), so the PD command is Kp q̃(0) =
+    [15 π/4, 50 π/4, 4 π/2] N m; the elbow's 2π N m saturates at its 4 N m limit (Tabla 4.1),
+    so the peaks are [15 π/4, 50 π/4, 4]. The steady-state error is q_d − q at T, and
+    L2 = √((1/T) ∫ ‖q̃‖² dt) (Pérez Méndez 2022, eq. (4.2)) by the trapezoidal rule on the CSV.
+    """
+    csv = tmp_path / "run.csv"
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--duration",
-                                 "1"])
+                                 "1", "--csv", str(csv)])
     assert r.exit_code == 0, r.output
-    assert "L2 (Pérez Méndez 2022, eq. (4.2))" in r.stdout and "tau_q3" in r.stdout
+    head, *rows = csv.read_text().splitlines()
+    cols = head.split(",")
+    data = np.array([[float(v) for v in row.split(",")] for row in rows])
+    col = {c: data[:, i] for i, c in enumerate(cols)}
+    np.testing.assert_allclose([col[f"tau_q{i}_cmd"][0] for i in (1, 2, 3)],
+                               [15 * math.pi / 4, 50 * math.pi / 4, 4 * math.pi / 2], rtol=1e-9)
+    inputs = _table_rows(r.stdout, "tau_q")
+    assert [row[0] for row in inputs] == ["tau_q1", "tau_q2", "tau_q3"]
+    peak = [float(row[1]) for row in inputs]
+    np.testing.assert_allclose(peak, [15 * math.pi / 4, 50 * math.pi / 4, 4.0], rtol=5e-4)
+    assert [float(row[4]) for row in inputs] == [15.0, 50.0, 4.0]  # limits, Tabla 4.1
+    rms = [math.sqrt(np.mean(col[f"tau_q{i}"] ** 2)) for i in (1, 2, 3)]
+    np.testing.assert_allclose([float(row[2]) for row in inputs], rms, rtol=2e-2)
+    assert float(inputs[0][3]) == 0.0 and float(inputs[1][3]) == 0.0
+    saturated = np.count_nonzero(np.abs(col["tau_q3_cmd"]) > 4.0) * 0.0025
+    assert float(inputs[2][3]) == pytest.approx(saturated, abs=2 * 0.0025)
+    coords = _table_rows(r.stdout, "q")
+    assert [row[0] for row in coords] == ["q1", "q2", "q3"]
+    err = [abs(col[f"q{i}_ref"][-1] - col[f"q{i}"][-1]) for i in (1, 2, 3)]
+    np.testing.assert_allclose([float(row[3]) for row in coords], np.degrees(err), rtol=5e-4)
+    e2 = sum((col[f"q{i}_ref"] - col[f"q{i}"]) ** 2 for i in (1, 2, 3))
+    l2 = math.sqrt(np.trapezoid(e2, col["t"]) / 1.0)
+    m = re.search(r"L2 \(Pérez Méndez 2022, eq\. \(4\.2\)\) = ([\d.]+) rad = ([\d.]+) deg "
+                  r"over T = 1 s", r.stdout)
+    assert m, r.stdout
+    assert float(m.group(1)) == pytest.approx(l2, rel=1e-2)
+    assert float(m.group(2)) == pytest.approx(math.degrees(float(m.group(1))), rel=1e-4)
 
 
 def test_unknown_controller_is_a_usage_error() -> None:
@@ -68,6 +126,7 @@ def test_controller_is_required_when_the_spec_has_several() -> None:
     assert "choose a controller with --controller" in r.stderr
 
 
+@pytest.mark.slow
 def test_bad_option_values() -> None:
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--friction",
                                  "sticky"])
@@ -79,6 +138,7 @@ def test_bad_option_values() -> None:
     assert "--initial: 'q9' is not one of ['q1', 'q2', 'q3']" in r.stderr
 
 
+@pytest.mark.slow
 def test_a_run_outside_its_tolerance_exits_3() -> None:
     # no run can be accurate to 1e-16 rad (double rounding): "inaccurate", never ok, exit 3
     r = CliRunner().invoke(app, ["simulate", str(ARM3), "--controller", "pd", "--duration",

@@ -140,6 +140,7 @@ TOKENS = [
 ]
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.text(max_size=200))
 def test_random_text_only_raises_expr_error(text):
@@ -167,6 +168,7 @@ def test_known_escapes_raise_only_expr_error(text):
     _parse_trapped(text)
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.lists(st.sampled_from(TOKENS), max_size=40).map("".join))
 def test_token_soup_only_raises_expr_error(text):
@@ -285,6 +287,7 @@ def _to_float(expr: sp.Expr) -> float:
     return float(sp.N(expr.xreplace(subs), 30))
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(EXPRS)
 def test_valid_arithmetic_matches_reference_evaluator(text):
@@ -321,6 +324,7 @@ _BLOWUPS = [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("text", _BLOWUPS)
 def test_small_input_parses_in_bounded_time(text):
     """A 30-character expression must be rejected (or parsed) within seconds, not hang."""

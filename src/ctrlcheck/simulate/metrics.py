@@ -99,7 +99,7 @@ def compute_metrics(t: Array, q: Array, q_ref: Array, u: Array, *,
                     u_cmd: Array | None = None, limits: Array | None = None,
                     unactuated: Array | None = None, revolute: Array | None = None
                     ) -> Metrics:
-    """Indices of a trajectory sampled at a constant step (any source, e.g. another tool).
+    """Compute the indices of a trajectory sampled at a constant step (from any source).
 
     Parameters
     ----------

@@ -53,7 +53,7 @@ def audit_linear(derived: StateSpace, printed: StateSpace, *, rtol: float = 0.01
 
 
 def printed_entries(paper: object) -> dict[str, list[list[str]]]:
-    """The A and B entries of a ``linear`` spec as written (for naming printed symbols)."""
+    """Return the A and B entries of a ``linear`` spec as written (for naming printed symbols)."""
     from ctrlcheck.spec import Spec
     from ctrlcheck.spec.schema import LinearPlant
 

@@ -90,7 +90,7 @@ def analyze(A: Array, B: Array, names: tuple[str, ...]) -> ControllabilityReport
         blocks.append(Pk)
         Pk = As @ Pk
     Wc = np.hstack(blocks) if B.size else np.zeros((n, 0))
-    sv = np.linalg.svd(Wc, compute_uv=False) if Wc.size else np.zeros(n)
+    sv = np.asarray(np.linalg.svd(Wc, compute_uv=False) if Wc.size else np.zeros(n), dtype=float)
     sv = np.concatenate([sv, np.zeros(max(0, n - sv.size))])
     tol = max(Wc.shape) * np.finfo(float).eps * (sv[0] if sv.size else 0.0) * 1e3
     rank = int(np.sum(sv > tol))
@@ -149,14 +149,14 @@ from ctrlcheck.verify.registry import CheckContext, register  # noqa: E402
 
 
 def _points(ctx: CheckContext) -> list[str]:
-    pts = {e.get("point") for e in ctx.entries if e.get("point")}
+    pts = {str(e["point"]) for e in ctx.entries if e.get("point")}
     ops = ctx.spec.model.operating_points
     return sorted(pts) if pts else (["home"] if "home" in ops or not ops else sorted(ops)[:1])
 
 
 @register("linear", order=20)
 def linear_family(ctx: CheckContext) -> list[CheckResult]:
-    """Controllability, stabilizability (and observability) of the linearization."""
+    """Check controllability, stabilizability (and observability) of the linearization."""
     out: list[CheckResult] = []
     for point in _points(ctx):
         res, _ = check_controllability(ctx.linearization(point))

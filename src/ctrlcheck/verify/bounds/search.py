@@ -58,7 +58,7 @@ def relative_gap(lo: float, hi: float) -> float:
 
 
 def _split_top(C: Array, R: Array, T: Array, U: Array,
-               scales: Array) -> tuple[Array, Array, Array, Array]:
+               scales: Array) -> tuple[NDArray[np.intp], Array, Array, Array]:
     """Halve the boxes of largest upper bound along their widest scaled side.
 
     Returns the indices of the boxes split and the centres, half-widths and tags of

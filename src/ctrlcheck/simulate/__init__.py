@@ -10,8 +10,9 @@ and `simulate_batch` runs a thousand parameter samples in a second or two.
 """
 
 from ctrlcheck.simulate.batch import BatchResult, GainBatchResult, simulate_batch, simulate_gains
-from ctrlcheck.simulate.core import Measurement, Status, Trajectory, prepare, simulate
+from ctrlcheck.simulate.core import Setup, prepare, simulate
+from ctrlcheck.simulate.trajectory import Measurement, Status, Trajectory
 from ctrlcheck.simulate.metrics import Metrics, compute_metrics
 
-__all__ = ["BatchResult", "GainBatchResult", "Measurement", "Metrics", "Status", "Trajectory",
+__all__ = ["BatchResult", "GainBatchResult", "Measurement", "Metrics", "Setup", "Status", "Trajectory",
            "compute_metrics", "prepare", "simulate", "simulate_batch", "simulate_gains"]

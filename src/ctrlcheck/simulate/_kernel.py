@@ -61,8 +61,14 @@ constraint curvature term −D_d⁻¹ (ρ̇ᵀ ∂²γ ρ̇) on the dependent ro
 
 # --- prelude ---
 from ctrlcheck.simulate._stub import (
+    AW_BACK_CALCULATION,
+    AW_CLAMP,
     DEP,
     IND,
+    LAW_OPEN_LOOP,
+    LAW_PID,
+    LAW_PID_TANH,
+    LAW_STATE_FEEDBACK,
     N_ALL,
     N_DEP,
     N_Q,
@@ -88,6 +94,17 @@ from ctrlcheck.simulate._stub import (
     R_VISC,
     R_VN,
     S_ROWS,
+    ST_BREAKAWAYS,
+    ST_RESIDUAL,
+    ST_REST_EVENTS,
+    ST_SAMPLES,
+    ST_STATUS,
+    ST_STOP_CONTACTS,
+    STATUS_DIVERGED,
+    STATUS_OK,
+    STATUS_SINGULAR,
+    VEL_DIFFERENCE,
+    VEL_TRUE,
     W_EXTRA,
     bias_full,
     gamma,
@@ -122,23 +139,6 @@ V_STICK = 1e-6
 #: A state beyond this (rad or m, per second for velocities) counts as diverged.
 DIVERGED = 1e6
 
-LAW_OPEN_LOOP = 0
-LAW_STATE_FEEDBACK = 1
-LAW_PD = 2
-LAW_PID = 3
-LAW_PID_TANH = 4
-
-AW_NONE = 0
-AW_CLAMP = 1
-AW_BACK_CALCULATION = 2
-
-VEL_TRUE = 0
-VEL_DIFFERENCE = 1
-VEL_FILTERED = 2
-
-STATUS_OK = 0
-STATUS_SINGULAR = 1
-STATUS_DIVERGED = 2
 
 
 @njit_inline
@@ -582,7 +582,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
     keep = -1
     while True:
         if trial:
-            stats[4] += stick_update(S, u, p, fr, W, WP, F)
+            stats[ST_BREAKAWAYS] += stick_update(S, u, p, fr, W, WP, F)
             step = rem
         r = rk4(S, step, u, p, fr, W, WP, F)
         if not r >= 0.0:
@@ -609,7 +609,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
             for i in range(N_Q):
                 S[R_Q, i] = S[R_QN, i]
                 S[R_QD, i] = 0.0 if _crossed(S, i) else S[R_VN, i]
-            stats[3] += 1.0
+            stats[ST_REST_EVENTS] += 1.0
             return res
         if trial:
             step = theta * rem  # redo up to the secant estimate of the rest instant
@@ -619,7 +619,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
         for i in range(N_Q):
             S[R_Q, i] = S[R_QN, i]
             S[R_QD, i] = 0.0 if (_crossed(S, i) or i == keep) else S[R_VN, i]
-        stats[3] += 1.0
+        stats[ST_REST_EVENTS] += 1.0
         events += 1
         rem -= step
         trial = True
@@ -627,205 +627,315 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
             return res
 
 
-@njit
-def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar, alpha, gcomp,
-        aw, Tt, sfout, Binv, Ec, enc, vmode, filt, delay, visc, coul, stat, lim, rho0,
-        stops, out_q, out_qd, out_u, out_ucmd, stats, F):
-    """Simulate the sampled closed loop from (q0, q̇0) for nsamp samples of length h.
+# Rows of the controller's state array (run's ``cs``, width N_Q): measured q and its
+# previous value, measured q̇, the velocity filter's past inputs and outputs, the integral,
+# the error, its shaped form s(e) and s(q̇), the commanded and saturated joint torques, and
+# the gravity compensation.
+C_QM = 0
+C_QM_PREV = 1
+C_VM = 2
+C_X1 = 3
+C_X2 = 4
+C_Y1 = 5
+C_Y2 = 6
+C_ZINT = 7
+C_E = 8
+C_SE = 9
+C_SV = 10
+C_TAU = 11
+C_TAU_SAT = 12
+C_GQ = 13
+C_ROWS = 14
+# Rows of the input array (``us``, width max(N_U, 1)): commanded, saturated, applied and
+# previous saturated input.
+U_CMD = 0
+U_SAT = 1
+U_APP = 2
+U_PREV = 3
+U_ROWS = 4
 
-    Records q, q̇, the applied input and the commanded (unsaturated) input at every
-    sample instant (rows 0..nsamp; the last row repeats the last input). ``stats``:
-    [0] max constraint residual, [1] samples done, [2] status, [3] rest events,
-    [4] breakaways, [5] joint-stop contacts. Returns the status (0 ok, 1 singular
-    configuration, 2 diverged).
 
-    Joint stops (``stops[0]``, ``stops[1]``: lower and upper position limit per coordinate,
-    NaN for none) are rigid and perfectly inelastic: after every substep a coordinate past
-    its stop is put back on it and its velocity into the stop is removed (q̇_i = 0), so a
-    joint driven into its stop stays there, like a joint held by the stop's reaction. The
-    contact instant is not located inside the substep (the error is at most one substep's
-    travel, and the step-halving estimate sees it).
+@njit_inline
+def _quantize(x, step):
+    """x rounded to the encoder resolution step (exact when step is 0)."""
+    return round(x / step) * step if step > 0.0 else x
+
+
+@njit_inline
+def setup_plant(S, W, Wc, fr, task, plant):
+    """Initial state into S and ρ₀ into the work arrays; friction into fr and S.
+
+    Returns the number of joints with Coulomb friction or stiction (they can stick).
     """
-    S = np.zeros((S_ROWS, N_Q))
-    q = S[R_Q]
-    qd = S[R_QD]
     for i in range(N_Q):
-        q[i] = q0[i]
-        qd[i] = qd0[i]
-    W, WP = make_work()
-    Wc, WPc = make_work()
+        S[R_Q, i] = task.q0[i]
+        S[R_QD, i] = task.qd0[i]
     for a in range(N_ALL):
-        W[O_RHO + a] = rho0[a]
-        Wc[O_RHO + a] = rho0[a]
-    fr = np.zeros((2, N_ALL))  # viscous, Coulomb of every coordinate
-    Eq = np.zeros((N_ALL, max(N_U, 1)))
-    inputmap_full(p, Eq, F)
+        W[O_RHO + a] = task.rho0[a]
+        Wc[O_RHO + a] = task.rho0[a]
     for a in range(N_ALL):
-        fr[0, a] = visc[a]
-        fr[1, a] = coul[a]
+        fr[0, a] = plant.visc[a]
+        fr[1, a] = plant.coul[a]
     ncap = 0
     for i in range(N_Q):
         a = IND[i]
-        S[R_VISC, i] = visc[a]
-        S[R_COUL, i] = coul[a]
-        s = stat[a] if stat[a] == stat[a] else 0.0
-        S[R_FS, i] = max(s, coul[a])
+        S[R_VISC, i] = plant.visc[a]
+        S[R_COUL, i] = plant.coul[a]
+        s = plant.stat[a] if plant.stat[a] == plant.stat[a] else 0.0
+        S[R_FS, i] = max(s, plant.coul[a])
         if S[R_FS, i] > 0.0:
             S[R_CAP, i] = 1.0
             ncap += 1
         else:
             S[R_FS, i] = 1.0
-    # controller state
-    qm = np.zeros(N_Q)
-    qm_prev = np.zeros(N_Q)
-    vm = np.zeros(N_Q)
-    fx1 = np.zeros(N_Q)
-    fx2 = np.zeros(N_Q)
-    fy1 = np.zeros(N_Q)
-    fy2 = np.zeros(N_Q)
-    zint = np.zeros(N_Q)
-    e = np.zeros(N_Q)
-    se = np.zeros(N_Q)
-    sv = np.zeros(N_Q)
-    tau = np.zeros(N_Q)
-    tau_sat = np.zeros(N_Q)
-    gq = np.zeros(N_Q)
-    ucmd = np.zeros(max(N_U, 1))
-    usat = np.zeros(max(N_U, 1))
-    uapp = np.zeros(max(N_U, 1))
-    uprev = np.zeros(max(N_U, 1))
-    nzs = max(N_Z, 1)
-    zz = np.zeros(nzs)
-    zzd = np.zeros(nzs)
-    Hz = np.zeros((nzs, N_ALL))
-    dx = np.zeros(Kx.shape[1])
+    return ncap
+
+
+@njit_inline
+def measure(k, S, h, meas, cs):
+    """The controller's q (quantized) and q̇ (true, difference or filtered) at sample k."""
+    enc = meas.enc
+    filt = meas.filt
     for i in range(N_Q):
-        qm_prev[i] = round(q[i] / enc[i]) * enc[i] if enc[i] > 0.0 else q[i]
-        fx1[i] = qd[i]
-        fx2[i] = qd[i]
-        fy1[i] = qd[i]
-        fy2[i] = qd[i]
-    has_cap = ncap > 0
+        qm = _quantize(S[R_Q, i], enc[i])
+        cs[C_QM, i] = qm
+        if meas.vmode == VEL_TRUE:
+            cs[C_VM, i] = S[R_QD, i]
+        else:
+            raw = (qm - cs[C_QM_PREV, i]) / h if k > 0 else S[R_QD, i]
+            if meas.vmode == VEL_DIFFERENCE:
+                cs[C_VM, i] = raw
+            else:
+                y = (filt[0] * raw + filt[1] * cs[C_X1, i] + filt[2] * cs[C_X2, i]
+                     - filt[3] * cs[C_Y1, i] - filt[4] * cs[C_Y2, i])
+                cs[C_X2, i] = cs[C_X1, i]
+                cs[C_X1, i] = raw
+                cs[C_Y2, i] = cs[C_Y1, i]
+                cs[C_Y1, i] = y
+                cs[C_VM, i] = y
+        cs[C_QM_PREV, i] = qm
+
+
+@njit_inline
+def state_feedback(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F):
+    """u = u* − Kx (x − x_ref), x = (q, q̇) or the output coordinates (z, ż).
+
+    ``zs`` rows: z, ż and the state error dx. Returns False at a singular configuration.
+    """
+    dx = zs[2]
+    if law.sfout:
+        r = output_state(cs[C_QM], cs[C_VM], plant.pc, zs[0], zs[1], Hz, Wc, WPc, F)
+        if not r >= 0.0:
+            return False
+        for r_ in range(N_Z):
+            dx[r_] = zs[0, r_] - law.zstar[r_]
+            dx[N_Z + r_] = zs[1, r_] - law.zstar[N_Z + r_]
+    else:
+        for i in range(N_Q):
+            dx[i] = cs[C_QM, i] - task.qref[k, i]
+            dx[N_Q + i] = cs[C_VM, i]
+    Kx = law.Kx
+    for j in range(N_U):
+        s = law.ustar[j]
+        for c in range(Kx.shape[1]):
+            s -= Kx[j, c] * dx[c]
+        us[U_CMD, j] = s
+    return True
+
+
+@njit_inline
+def joint_law(k, task, plant, law, cs, us, Wc, WPc, F):
+    """PD / PID / hyperbolic PID torque τ and u = E⁻¹ τ. False at a singular configuration."""
+    for i in range(N_Q):
+        e = task.qref[k, i] - cs[C_QM, i]
+        cs[C_E, i] = e
+        if law.law == LAW_PID_TANH:
+            # Pérez Méndez 2022, eq. (3.57): sinh(x) / (1 + cosh(x)) = tanh(x / 2)
+            cs[C_SE, i] = math.tanh(0.5 * law.alpha * e)
+            cs[C_SV, i] = math.tanh(0.5 * law.alpha * cs[C_VM, i])
+        else:
+            cs[C_SE, i] = e
+            cs[C_SV, i] = cs[C_VM, i]
+    if law.gcomp:
+        r = reduced_gravity(cs[C_QM], plant.pc, cs[C_GQ], Wc, WPc, F)
+        if not r >= 0.0:
+            return False
+    Kp, Kv, Ki = law.Kp, law.Kv, law.Ki
+    for i in range(N_Q):
+        s = cs[C_GQ, i] if law.gcomp else 0.0
+        for j in range(N_Q):
+            # Ki = 0 and the integral stays 0 for a PD
+            s += Kp[i, j] * cs[C_SE, j] - Kv[i, j] * cs[C_SV, j] + Ki[i, j] * cs[C_ZINT, j]
+        cs[C_TAU, i] = s
+    for j in range(N_U):
+        s = 0.0
+        for i in range(N_Q):
+            s += law.Binv[j, i] * cs[C_TAU, i]
+        us[U_CMD, j] = s
+    return True
+
+
+@njit_inline
+def control_law(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F):
+    """The commanded input at sample k into us[U_CMD]; False at a singular configuration."""
+    if law.law == LAW_OPEN_LOOP:
+        for j in range(N_U):
+            us[U_CMD, j] = law.ustar[j]
+        return True
+    if law.law == LAW_STATE_FEEDBACK:
+        return state_feedback(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F)
+    return joint_law(k, task, plant, law, cs, us, Wc, WPc, F)
+
+
+@njit_inline
+def saturate(lim, us):
+    """us[U_SAT] = the command clipped at ±lim (NaN: no limit)."""
+    for j in range(N_U):
+        v = us[U_CMD, j]
+        if lim[j] == lim[j]:
+            if v > lim[j]:
+                v = lim[j]
+            elif v < -lim[j]:
+                v = -lim[j]
+        us[U_SAT, j] = v
+
+
+@njit_inline
+def integral_update(h, law, cs, us):
+    """PID integral by forward Euler at the sample rate, with anti-windup (see `laws`)."""
+    if not (law.law == LAW_PID or law.law == LAW_PID_TANH):
+        return
+    for i in range(N_Q):
+        s = 0.0
+        for j in range(N_U):
+            s += law.Ec[i, j] * us[U_SAT, j]
+        cs[C_TAU_SAT, i] = s
+    for i in range(N_Q):
+        se = cs[C_SE, i]
+        tau = cs[C_TAU, i]
+        tau_sat = cs[C_TAU_SAT, i]
+        inc = se
+        saturated = abs(tau_sat - tau) > 1e-12 * (1.0 + abs(tau))
+        if law.aw == AW_CLAMP:
+            # conditional integration: hold while saturated and the error pushes
+            # further into the limit
+            if saturated and se * tau > 0.0:
+                inc = 0.0
+        elif law.aw == AW_BACK_CALCULATION and saturated and law.Ki[i, i] > 0.0:
+            inc += (tau_sat - tau) / (law.Ki[i, i] * law.Tt[i])
+        cs[C_ZINT, i] += h * inc
+
+
+@njit_inline
+def hold(k, delay, us):
+    """Zero-order hold: the input applied until the next sample (one sample late if delay)."""
+    for j in range(N_U):
+        if delay and k > 0:
+            us[U_APP, j] = us[U_PREV, j]
+        else:
+            us[U_APP, j] = us[U_SAT, j]
+        us[U_PREV, j] = us[U_SAT, j]
+
+
+@njit_inline
+def record(k, S, us, out):
+    """Row k of the outputs: q, q̇, the applied and the commanded input."""
+    for i in range(N_Q):
+        out.q[k, i] = S[R_Q, i]
+        out.qd[k, i] = S[R_QD, i]
+    for j in range(N_U):
+        out.u[k, j] = us[U_APP, j]
+        out.u_cmd[k, j] = us[U_CMD, j]
+
+
+@njit_inline
+def joint_stops(S, stops):
+    """Put coordinates past a stop back on it, removing their velocity into it.
+
+    Returns the number of contacts (velocities removed).
+    """
+    contacts = 0
+    for i in range(N_Q):
+        if S[R_Q, i] < stops[0, i]:  # False for NaN: no stop
+            S[R_Q, i] = stops[0, i]
+            if S[R_QD, i] < 0.0:
+                S[R_QD, i] = 0.0
+                contacts += 1
+        elif S[R_Q, i] > stops[1, i]:
+            S[R_Q, i] = stops[1, i]
+            if S[R_QD, i] > 0.0:
+                S[R_QD, i] = 0.0
+                contacts += 1
+    return contacts
+
+
+@njit
+def run(task, plant, law, meas, out, F):
+    """Simulate the sampled closed loop from (q0, q̇0) for nsamp samples of length h.
+
+    The records are those of `ctrlcheck.simulate.codes` (``task``: `TaskRecord`,
+    ``plant``: `PlantRecord`, ``law``: `LawRecord`, ``meas``: `MeasureRecord`,
+    ``out``: `OutputRecord`). Records q, q̇, the applied input and the commanded
+    (unsaturated) input at every sample instant (rows 0..nsamp; the last row repeats
+    the last input); ``out.stats`` gets the slots of `Stat`. Returns the status
+    (STATUS_OK, STATUS_SINGULAR configuration, STATUS_DIVERGED).
+
+    Each sample: `measure`, `control_law`, `saturate`, `integral_update`, `hold`,
+    `record`, then the plant over the period (``nsub`` calls of `advance`).
+
+    Joint stops (``plant.stops[0]``, ``[1]``: lower and upper position limit per
+    coordinate, NaN for none) are rigid and perfectly inelastic: after every substep a
+    coordinate past its stop is put back on it and its velocity into the stop is removed
+    (q̇_i = 0), so a joint driven into its stop stays there, like a joint held by the
+    stop's reaction. The contact instant is not located inside the substep (the error is
+    at most one substep's travel, and the step-halving estimate sees it).
+
+    Kept as one loop over the samples (the steps above are inlined into it): the sample
+    loop carries the plant and controller state from one period to the next.
+    """
+    S = np.zeros((S_ROWS, N_Q))
+    W, WP = make_work()
+    Wc, WPc = make_work()
+    fr = np.zeros((2, N_ALL))  # viscous, Coulomb of every coordinate
+    has_cap = setup_plant(S, W, Wc, fr, task, plant) > 0
+    Eq = np.zeros((N_ALL, max(N_U, 1)))
+    inputmap_full(plant.p, Eq, F)
+    cs = np.zeros((C_ROWS, N_Q))
+    us = np.zeros((U_ROWS, max(N_U, 1)))
+    nzs = max(N_Z, 1)
+    zs = np.zeros((3, max(nzs, law.Kx.shape[1])))  # z, ż, dx
+    Hz = np.zeros((nzs, N_ALL))
+    for i in range(N_Q):
+        cs[C_QM_PREV, i] = _quantize(S[R_Q, i], meas.enc[i])
+        for r_ in range(C_X1, C_Y2 + 1):
+            cs[r_, i] = S[R_QD, i]
+    stops = plant.stops
     has_stops = False
     for i in range(N_Q):
         if stops[0, i] == stops[0, i] or stops[1, i] == stops[1, i]:
             has_stops = True
-    nstop = 0
+    h = task.h
+    nsamp = task.nsamp
+    nsub = task.nsub
     dt = h / nsub
+    nstop = 0
     status = STATUS_OK
     res_max = 0.0
     done = 0
     for k in range(nsamp + 1):
-        # ---- measurement
-        for i in range(N_Q):
-            qm[i] = round(q[i] / enc[i]) * enc[i] if enc[i] > 0.0 else q[i]
-            if vmode == VEL_TRUE:
-                vm[i] = qd[i]
-            else:
-                raw = (qm[i] - qm_prev[i]) / h if k > 0 else qd[i]
-                if vmode == VEL_DIFFERENCE:
-                    vm[i] = raw
-                else:
-                    y = (filt[0] * raw + filt[1] * fx1[i] + filt[2] * fx2[i]
-                         - filt[3] * fy1[i] - filt[4] * fy2[i])
-                    fx2[i] = fx1[i]
-                    fx1[i] = raw
-                    fy2[i] = fy1[i]
-                    fy1[i] = y
-                    vm[i] = y
-            qm_prev[i] = qm[i]
-        # ---- control law
-        if law == LAW_OPEN_LOOP:
-            for j in range(N_U):
-                ucmd[j] = ustar[j]
-        elif law == LAW_STATE_FEEDBACK:
-            if sfout:
-                r = output_state(qm, vm, pc, zz, zzd, Hz, Wc, WPc, F)
-                if not r >= 0.0:
-                    status = STATUS_SINGULAR
-                    break
-                for r_ in range(N_Z):
-                    dx[r_] = zz[r_] - zstar[r_]
-                    dx[N_Z + r_] = zzd[r_] - zstar[N_Z + r_]
-            else:
-                for i in range(N_Q):
-                    dx[i] = qm[i] - qref[k, i]
-                    dx[N_Q + i] = vm[i]
-            for j in range(N_U):
-                s = ustar[j]
-                for c in range(dx.shape[0]):
-                    s -= Kx[j, c] * dx[c]
-                ucmd[j] = s
-        else:
-            for i in range(N_Q):
-                e[i] = qref[k, i] - qm[i]
-                if law == LAW_PID_TANH:
-                    # Pérez Méndez 2022, eq. (3.57): sinh(x) / (1 + cosh(x)) = tanh(x / 2)
-                    se[i] = math.tanh(0.5 * alpha * e[i])
-                    sv[i] = math.tanh(0.5 * alpha * vm[i])
-                else:
-                    se[i] = e[i]
-                    sv[i] = vm[i]
-            if gcomp:
-                r = reduced_gravity(qm, pc, gq, Wc, WPc, F)
-                if not r >= 0.0:
-                    status = STATUS_SINGULAR
-                    break
-            for i in range(N_Q):
-                s = gq[i] if gcomp else 0.0
-                for j in range(N_Q):
-                    # Ki = 0 and the integral stays 0 for a PD
-                    s += Kp[i, j] * se[j] - Kv[i, j] * sv[j] + Ki[i, j] * zint[j]
-                tau[i] = s
-            for j in range(N_U):
-                s = 0.0
-                for i in range(N_Q):
-                    s += Binv[j, i] * tau[i]
-                ucmd[j] = s
-        # ---- saturation
-        for j in range(N_U):
-            v = ucmd[j]
-            if lim[j] == lim[j]:
-                if v > lim[j]:
-                    v = lim[j]
-                elif v < -lim[j]:
-                    v = -lim[j]
-            usat[j] = v
-        # ---- integral update (forward Euler at the sample rate) with anti-windup
-        if law == LAW_PID or law == LAW_PID_TANH:
-            for i in range(N_Q):
-                s = 0.0
-                for j in range(N_U):
-                    s += Ec[i, j] * usat[j]
-                tau_sat[i] = s
-            for i in range(N_Q):
-                inc = se[i]
-                saturated = abs(tau_sat[i] - tau[i]) > 1e-12 * (1.0 + abs(tau[i]))
-                if aw == AW_CLAMP:
-                    # conditional integration: hold while saturated and the error pushes
-                    # further into the limit
-                    if saturated and se[i] * tau[i] > 0.0:
-                        inc = 0.0
-                elif aw == AW_BACK_CALCULATION and saturated and Ki[i, i] > 0.0:
-                    inc += (tau_sat[i] - tau[i]) / (Ki[i, i] * Tt[i])
-                zint[i] += h * inc
-        # ---- zero-order hold, optional one-sample delay
-        for j in range(N_U):
-            if delay and k > 0:
-                uapp[j] = uprev[j]
-            else:
-                uapp[j] = usat[j]
-            uprev[j] = usat[j]
-        for i in range(N_Q):
-            out_q[k, i] = q[i]
-            out_qd[k, i] = qd[i]
-        for j in range(N_U):
-            out_u[k, j] = uapp[j]
-            out_ucmd[k, j] = ucmd[j]
+        measure(k, S, h, meas, cs)
+        if not control_law(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F):
+            status = STATUS_SINGULAR
+            break
+        saturate(plant.lim, us)
+        integral_update(h, law, cs, us)
+        hold(k, meas.delay, us)
+        record(k, S, us, out)
         done = k
         if k == nsamp:
             break
         # ---- plant between samples (E u is constant there for unconstrained plants)
+        uapp = us[U_APP]
         if N_DEP == 0:
             for i in range(N_Q):
                 s = 0.0
@@ -833,34 +943,23 @@ def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar,
                     s += Eq[i, j] * uapp[j]
                 S[R_FU, i] = s
         for _s in range(nsub):
-            r = advance(S, uapp, dt, p, fr, W, WP, has_cap, stats, F)
+            r = advance(S, uapp, dt, plant.p, fr, W, WP, has_cap, out.stats, F)
             if not r >= 0.0:
                 status = STATUS_SINGULAR
                 break
             if r > res_max:
                 res_max = r
             if has_stops:
-                for i in range(N_Q):
-                    if q[i] < stops[0, i]:  # False for NaN: no stop
-                        q[i] = stops[0, i]
-                        if qd[i] < 0.0:
-                            qd[i] = 0.0
-                            nstop += 1
-                    elif q[i] > stops[1, i]:
-                        q[i] = stops[1, i]
-                        if qd[i] > 0.0:
-                            qd[i] = 0.0
-                            nstop += 1
+                nstop += joint_stops(S, stops)
         if status != STATUS_OK:
             break
         for i in range(N_Q):
-            if not (abs(q[i]) < DIVERGED and abs(qd[i]) < DIVERGED):
+            if not (abs(S[R_Q, i]) < DIVERGED and abs(S[R_QD, i]) < DIVERGED):
                 status = STATUS_DIVERGED
         if status != STATUS_OK:
             break
-    stats[0] = res_max
-    stats[1] = done
-    stats[2] = status
-    stats[5] = nstop
+    out.stats[ST_RESIDUAL] = res_max
+    out.stats[ST_SAMPLES] = done
+    out.stats[ST_STATUS] = status
+    out.stats[ST_STOP_CONTACTS] = nstop
     return status
-

@@ -14,6 +14,8 @@ from typing import Any
 
 import numpy as np
 
+from ctrlcheck.simulate.codes import AntiWindup, KernelStatus, LawId, Stat, VelocityMode
+
 N_Q = 0  # independent coordinates
 N_U = 0  # inputs
 N_ALL = 0  # all coordinates (independent + dependent)
@@ -25,6 +27,18 @@ DEP = np.zeros(0, dtype=np.int64)  # positions of the dependent coordinates in r
 R_ACC, R_VEL, R_SQ, R_SV, R_DIR, R_HELD, R_VISC, R_COUL = 0, 4, 8, 9, 10, 11, 12, 13
 R_FS, R_FU, R_F, R_QN, R_VN, R_QDD, R_CAP, R_Q, R_QD = 14, 15, 16, 17, 18, 19, 20, 21, 22
 R_M = R_L = S_ROWS = 23
+# the integer codes (codegen writes `codes.kernel_constants()` into the kernel module)
+LAW_OPEN_LOOP, LAW_STATE_FEEDBACK = int(LawId.OPEN_LOOP), int(LawId.STATE_FEEDBACK)
+LAW_PD, LAW_PID, LAW_PID_TANH = int(LawId.PD), int(LawId.PID), int(LawId.PID_TANH)
+AW_NONE, AW_CLAMP = int(AntiWindup.NONE), int(AntiWindup.CLAMP)
+AW_BACK_CALCULATION = int(AntiWindup.BACK_CALCULATION)
+VEL_TRUE, VEL_DIFFERENCE = int(VelocityMode.TRUE), int(VelocityMode.DIFFERENCE)
+VEL_FILTERED = int(VelocityMode.FILTERED)
+STATUS_OK, STATUS_SINGULAR = int(KernelStatus.OK), int(KernelStatus.SINGULAR)
+STATUS_DIVERGED = int(KernelStatus.DIVERGED)
+ST_RESIDUAL, ST_SAMPLES, ST_STATUS = int(Stat.RESIDUAL), int(Stat.SAMPLES), int(Stat.STATUS)
+ST_REST_EVENTS, ST_BREAKAWAYS = int(Stat.REST_EVENTS), int(Stat.BREAKAWAYS)
+ST_STOP_CONTACTS = int(Stat.STOP_CONTACTS)
 W_EXTRA = 0  # the plant functions' scratch in the kernel's work array W (chain route)
 O_RB = 0  # its offset in W
 # layout of the chain route's packed array (see _rigid)

@@ -14,27 +14,28 @@ import os
 import time
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SimulationError
 from ctrlcheck.model import Plant
+from ctrlcheck.simulate.codes import LawRecord, Stat
 from ctrlcheck.simulate.core import (
-    _STATUS,
     DEFAULT_MAX_STEP,
     DEFAULT_TOL,
     FrictionMode,
-    Measurement,
-    Status,
-    _friction,
-    _integrate,
+    Setup,
+    friction_arrays,
+    integrate,
     prepare,
+    run_kernel,
 )
-from ctrlcheck.simulate.laws import AnyController
+from ctrlcheck.simulate.laws import AnyController, Law
 from ctrlcheck.simulate.metrics import FALLEN_TILT, RAD2DEG
+from ctrlcheck.simulate.trajectory import Measurement, Status, status_of
 from ctrlcheck.spec import Spec
 
 Array = NDArray[np.float64]
@@ -42,7 +43,31 @@ Array = NDArray[np.float64]
 
 @dataclass(frozen=True)
 class BatchResult:
-    """Indices of every sampled run (rows follow ``samples``)."""
+    """Indices of every sampled run (rows follow ``samples``).
+
+    Attributes
+    ----------
+    parameters, samples
+        The sampled parameters' names and values (runs × parameters).
+    coordinates, inputs
+        Names of the columns of the per-coordinate and per-input indices.
+    l2_rad, settling_time, overshoot, steady_state_error
+        Tracking indices per run (see `ctrlcheck.simulate.Metrics`).
+    peak_effort, rms_effort, time_in_saturation
+        Effort indices per run and input.
+    peak_tilt_deg
+        Largest tilt of the unactuated coordinates (None if fully actuated).
+    final_state
+        (q(T), q̇(T)) per run.
+    status
+        How each run ended.
+    constraint_residual
+        Largest |γ(ρ)| per run.
+    sample_time, substeps
+        Controller period (s) and RK4 substeps per period of every run.
+    simulate_s
+        Wall time of all runs (s).
+    """
 
     parameters: tuple[str, ...]
     samples: Array
@@ -115,21 +140,194 @@ def _base_parameters(plant: Plant) -> set[str]:
 def sample_parameters(plant: Plant, spec: Spec, *, count: int, seed: int = 0,
                       ranges: Mapping[str, tuple[float, float]] | None = None
                       ) -> tuple[tuple[str, ...], Array]:
-    """Uniform samples of the base parameters over their ranges (the spec's by default)."""
+    """Uniform samples of the base parameters over their ranges (the spec's by default).
+
+    Parameters
+    ----------
+    plant, spec
+        The plant and its spec.
+    count, seed
+        Number of samples and the seed of the random generator.
+    ranges
+        (low, high) per parameter name; default: the spec's ranges of base parameters.
+
+    Returns
+    -------
+    tuple
+        The parameter names (sorted) and the (count × parameters) samples.
+
+    Raises
+    ------
+    SimulationError
+        No ranges, or names that are not base parameters of the plant.
+    """
     base = _base_parameters(plant)
     rng_map = dict(ranges) if ranges is not None else {k: v for k, v in spec.ranges.items()
                                                         if k in base}
     if not rng_map:
-        raise UsageError(f"{spec.path}: no parameter ranges to sample; declare some as "
+        raise SimulationError(f"{spec.path}: no parameter ranges to sample; declare some as "
                          "`name: {value: ..., range: [lo, hi]}` or pass ranges=")
     unknown = set(rng_map) - base
     if unknown:
-        raise UsageError(f"not base parameters of {plant.name}: {sorted(unknown)}")
+        raise SimulationError(f"not base parameters of {plant.name}: {sorted(unknown)}")
     names = tuple(sorted(rng_map))
     rng = np.random.default_rng(seed)
     lo = np.array([rng_map[k][0] for k in names], float)
     hi = np.array([rng_map[k][1] for k in names], float)
     return names, lo + (hi - lo) * rng.random((count, len(names)))
+
+
+_KEYS_N = ("ts", "os", "sse")
+_KEYS_U = ("peak", "rms", "sat", "cmd")
+
+
+def _new_outputs(B: int, n: int, mu: int) -> dict[str, Array]:
+    """Per-run index arrays of B runs (filled by `_run_all`)."""
+    out = {k: np.zeros((B, n)) for k in _KEYS_N}
+    out.update({k: np.zeros((B, mu)) for k in _KEYS_U})
+    out.update({"l2": np.zeros((B, 1)), "tilt": np.zeros((B, 2)), "itae": np.zeros(B),
+                "status": np.zeros(B, dtype=np.int64), "final": np.zeros((B, 2 * n)),
+                "stats": np.zeros((B, 6))})
+    return out
+
+
+def _parameter_rows(plant: Plant, setup: Setup, psets: Sequence[Mapping[str, float]]
+                    ) -> Array:
+    """The kernel's parameter array of each parameter set (nominal values elsewhere)."""
+    if setup.mod.route == "chain":
+        # a rigid-body tree: each parameter set is its plant packed (`rigidbody.pack_plant`)
+        from ctrlcheck.simulate.rigidbody import pack_plant
+
+        return np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in ps.items()}))
+                         for ps in psets]).reshape(len(psets), -1)
+    order = [str(s) for s in plant.symbolic.params]
+    P = np.tile(setup.p, (len(psets), 1))
+    for r, ps in enumerate(psets):
+        for k, v in ps.items():
+            if k not in order:
+                raise SimulationError(f"params: {k!r} is not a base parameter of {plant.name}")
+            P[r, order.index(k)] = float(v)
+    return P
+
+
+@dataclass(frozen=True)
+class _Runs:
+    """What varies between the runs of a batch: row ``g * S + s`` is law g on plant s."""
+
+    laws: list[LawRecord]
+    P: Array
+    frictions: list[tuple[Array, Array, Array]]
+    limits: list[Array]
+    #: optional (runs × 2n) initial states, one per run
+    x0: Array | None = None
+
+
+def _runs(plant: Plant, setup: Setup, laws: list[LawRecord],
+          psets: Sequence[Mapping[str, float]], fscale: Sequence[float] | None = None,
+          x0: Array | None = None) -> _Runs:
+    """Parameter rows, friction (scaled Coulomb and static friction) and effort limits."""
+    P = _parameter_rows(plant, setup, psets)
+    n_all, mu = len(plant.all_coordinates), max(plant.m, 1)
+    frictions, limits = [], []
+    for s in range(len(P)):
+        p = np.ascontiguousarray(P[s])
+        visc, coul, stat = friction_arrays(setup.mod, p, n_all, setup.fmode)
+        if fscale is not None:
+            coul, stat = coul * fscale[s], stat * fscale[s]
+        frictions.append((visc, coul, stat))
+        lim = np.zeros(mu)
+        setup.mod.limits_all(p, lim)
+        limits.append(lim)
+    return _Runs(laws, P, frictions, limits, x0)
+
+
+def _run_all(setup: Setup, runs: _Runs, substeps: int, out: dict[str, Array], *,
+             threads: int | None, commands: bool = False) -> float:
+    """Every run of ``runs`` (the one inner loop of the batches); returns the wall time.
+
+    Each run's trajectory lives only until its indices are in ``out``; ``commands`` adds
+    the peak command and the ITAE (`simulate_gains`).
+    """
+    mod, n, h = setup.mod, len(setup.q0), setup.h
+    S = len(runs.P)
+    B = len(runs.laws) * S
+    base = setup.records(substeps)
+    t = np.arange(setup.nsamp + 1) * h
+
+    def one(b: int) -> None:
+        g, s = divmod(b, S)
+        p = np.ascontiguousarray(runs.P[s])
+        visc, coul, stat = runs.frictions[s]
+        lim = runs.limits[s]
+        task = base.task
+        if runs.x0 is not None:
+            q0 = np.ascontiguousarray(runs.x0[b, :n])
+            task = task._replace(q0=q0, qd0=np.ascontiguousarray(runs.x0[b, n:]), rho0=q0)
+        res, _ = run_kernel(mod, base._replace(
+            task=task, law=runs.laws[g], plant=base.plant._replace(
+                p=p, visc=visc, coul=coul, stat=stat, lim=lim)))
+        stats = res.stats
+        k = int(stats[Stat.SAMPLES]) + 1
+        e = np.zeros((k, n))
+        mod.errors(res.q, setup.qref, k, e)
+        if k >= 2:
+            mod.indices(h, e, res.u, res.u_cmd, lim, setup.unactuated, k, out["l2"][b],
+                        out["ts"][b], out["os"][b], out["sse"][b], out["peak"][b],
+                        out["rms"][b], out["sat"][b], out["tilt"][b])
+            if commands:
+                out["cmd"][b] = np.abs(res.u_cmd[:k - 1]).max(axis=0)
+                w = t[:k, None] * np.abs(e)
+                out["itae"][b] = float(np.sum(0.5 * h * (w[1:] + w[:-1])))
+        else:
+            out["l2"][b] = math.nan
+            out["itae"][b] = math.nan
+        out["status"][b] = int(stats[Stat.STATUS])
+        out["final"][b, :n] = res.q[k - 1]
+        out["final"][b, n:] = res.qd[k - 1]
+        out["stats"][b] = stats
+
+    t0 = time.perf_counter()
+    # the compiled run releases the GIL (nogil), so threads run samples in parallel
+    workers = max(1, min(B, os.cpu_count() or 1)) if threads is None else threads
+    if workers == 1 or B == 1:
+        for b in range(B):
+            one(b)
+    else:
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            list(pool.map(one, range(B)))
+    return time.perf_counter() - t0
+
+
+def _sampled_values(plant: Plant, spec: Spec, samples: Mapping[str, Sequence[float]] | None,
+                    count: int, seed: int, ranges: Mapping[str, tuple[float, float]] | None
+                    ) -> tuple[tuple[str, ...], Array]:
+    """Names and values (runs × parameters) of the batch's parameter samples."""
+    if samples is None:
+        return sample_parameters(plant, spec, count=count, seed=seed, ranges=ranges)
+    names = tuple(samples)
+    unknown = set(names) - _base_parameters(plant)
+    if unknown:
+        raise SimulationError(f"samples: not base parameters of {plant.name}: "
+                              f"{sorted(unknown)}")
+    cols = [np.asarray(samples[k], float) for k in names]
+    if len({len(c) for c in cols}) != 1:
+        raise SimulationError("samples: every parameter needs the same number of values")
+    return names, np.column_stack(cols)
+
+
+def _initial_states(plant: Plant, initial_states: Array | None, B: int) -> Array | None:
+    """The per-run (q(0), q̇(0)) array, checked."""
+    if initial_states is None:
+        return None
+    x0 = np.asarray(initial_states, float)
+    n = plant.n
+    if x0.shape != (B, 2 * n):
+        raise SimulationError(f"initial_states: expected shape {(B, 2 * n)}, found "
+                              f"{x0.shape}")
+    if plant.constrained:
+        raise SimulationError(f"{plant.name}: per-run initial states need an unconstrained "
+                              "plant (a constrained one solves its dependent coordinates first)")
+    return x0
 
 
 def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | None, *,
@@ -146,105 +344,46 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
 
     Parameters
     ----------
+    plant, spec, controller
+        As in `ctrlcheck.simulate.simulate`.
+    count, seed, ranges
+        ``count`` uniform samples over ``ranges`` (default: the spec's parameter ranges)
+        drawn with ``seed``, unless ``samples`` is given.
     samples
-        Explicit values per parameter name (equal lengths); otherwise ``count``
-        uniform samples over ``ranges`` (default: the spec's parameter ranges).
+        Explicit values per parameter name (equal lengths).
+    duration, initial, target, sample_time, friction, measurement
+        As in `ctrlcheck.simulate.simulate`.
+    substeps, tol
+        RK4 substeps per period (default: the step-halving search on the nominal plant,
+        to ``tol``).
     threads
         Worker threads (default: one per CPU); the compiled runs release the GIL.
     initial_states
         Optional (samples × 2n) array of (q(0), q̇(0)) per run, in the order of
         ``plant.coordinates`` (unconstrained plants only); default: the task's.
-    Other parameters
-        As in `ctrlcheck.simulate.simulate`.
+
+    Returns
+    -------
+    BatchResult
+        The indices of every run.
+
+    Raises
+    ------
+    SimulationError
+        Unknown parameters, unequal sample lengths or badly shaped initial states.
     """
-    if samples is not None:
-        names = tuple(samples)
-        unknown = set(names) - _base_parameters(plant)
-        if unknown:
-            raise UsageError(f"samples: not base parameters of {plant.name}: {sorted(unknown)}")
-        cols = [np.asarray(samples[k], float) for k in names]
-        if len({len(c) for c in cols}) != 1:
-            raise UsageError("samples: every parameter needs the same number of values")
-        values = np.column_stack(cols)
-    else:
-        names, values = sample_parameters(plant, spec, count=count, seed=seed, ranges=ranges)
+    names, values = _sampled_values(plant, spec, samples, count, seed, ranges)
     setup = prepare(plant, spec, controller, duration=duration, initial=initial, target=target,
                     sample_time=sample_time, friction=friction, measurement=measurement)
     if substeps is None:
-        _, substeps, _, _ = _integrate(setup, substeps=None, max_step=DEFAULT_MAX_STEP, tol=tol,
-                                       estimate_error=False)
-    if setup.mod.route == "chain":
-        # a rigid-body tree: each sample is its plant packed (`rigidbody.pack_plant`)
-        from ctrlcheck.simulate.rigidbody import pack_plant
-
-        P = np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in
-                                                      zip(names, row, strict=True)}))
-                      for row in values]).reshape(len(values), -1)
-    else:
-        order = [str(s) for s in plant.symbolic.params]
-        P = np.tile(setup.p, (len(values), 1))
-        for j, k in enumerate(names):
-            P[:, order.index(k)] = values[:, j]
+        _, substeps, _, _ = integrate(setup, substeps=None, max_step=DEFAULT_MAX_STEP, tol=tol,
+                                      estimate_error=False)
     B, n, m = len(values), plant.n, plant.m
-    if initial_states is not None:
-        initial_states = np.asarray(initial_states, float)
-        if initial_states.shape != (B, 2 * n):
-            raise UsageError(f"initial_states: expected shape {(B, 2 * n)}, found "
-                             f"{initial_states.shape}")
-        if plant.constrained:
-            raise UsageError(f"{plant.name}: per-run initial states need an unconstrained "
-                             "plant (a constrained one solves its dependent coordinates first)")
-    mu = max(m, 1)
-    out = {"l2": np.zeros((B, 1)), "ts": np.zeros((B, n)), "os": np.zeros((B, n)),
-           "sse": np.zeros((B, n)), "peak": np.zeros((B, mu)), "rms": np.zeros((B, mu)),
-           "sat": np.zeros((B, mu)), "tilt": np.zeros((B, 2)),
-           "status": np.zeros(B, dtype=np.int64), "final": np.zeros((B, 2 * n)),
-           "stats": np.zeros((B, 6))}
-    args = setup.args(substeps)
-    mod = setup.mod
-    n_all = len(plant.all_coordinates)
-
-    def one(b: int) -> None:
-        p = np.ascontiguousarray(P[b])
-        visc, coul, stat = _friction(mod, p, n_all, setup.fmode)
-        lim = np.zeros(mu)
-        mod.limits_all(p, lim)
-        rows = setup.nsamp + 1
-        tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
-        tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
-        stats = np.zeros(6)
-        if initial_states is None:
-            x0, rho0 = args[:2], setup.rho0
-        else:
-            q0 = np.ascontiguousarray(initial_states[b, :n])
-            x0, rho0 = (q0, np.ascontiguousarray(initial_states[b, n:])), q0
-        st = mod.run(*x0, p, *args[3:], visc, coul, stat, lim, rho0, setup.stops,
-                     tq, tqd, tu,
-                     tuc, stats)
-        k = int(stats[1]) + 1
-        e = np.zeros((k, n))
-        mod.errors(tq, setup.qref, k, e)
-        if k >= 2:
-            mod.indices(setup.h, e, tu, tuc, lim, setup.unactuated, k, out["l2"][b],
-                        out["ts"][b], out["os"][b], out["sse"][b], out["peak"][b],
-                        out["rms"][b], out["sat"][b], out["tilt"][b])
-        else:
-            out["l2"][b] = math.nan
-        out["status"][b] = st
-        out["final"][b, :n] = tq[k - 1]
-        out["final"][b, n:] = tqd[k - 1]
-        out["stats"][b] = stats
-
-    t0 = time.perf_counter()
-    # the compiled run releases the GIL (nogil), so threads run samples in parallel
-    workers = max(1, min(len(values), os.cpu_count() or 1)) if threads is None else threads
-    if workers == 1:
-        for b in range(B):
-            one(b)
-    else:
-        with ThreadPoolExecutor(max_workers=workers) as pool:
-            list(pool.map(one, range(B)))
-    wall = time.perf_counter() - t0
+    x0 = _initial_states(plant, initial_states, B)
+    psets = [{k: float(v) for k, v in zip(names, row, strict=True)} for row in values]
+    runs = _runs(plant, setup, [setup.law.record()], psets, x0=x0)
+    out = _new_outputs(B, n, max(m, 1))
+    wall = _run_all(setup, runs, substeps, out, threads=threads)
     under = bool(np.any(setup.unactuated))
     return BatchResult(
         parameters=names, samples=values, coordinates=plant.coordinates, inputs=plant.inputs,
@@ -252,7 +391,7 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         steady_state_error=out["sse"], peak_effort=out["peak"][:, :m],
         rms_effort=out["rms"][:, :m], time_in_saturation=out["sat"][:, :m],
         peak_tilt_deg=out["tilt"][:, 0] * RAD2DEG if under else None,
-        final_state=out["final"], status=tuple(_STATUS[int(s)] for s in out["status"]),
+        final_state=out["final"], status=tuple(status_of(s) for s in out["status"]),
         constraint_residual=out["stats"][:, 0], sample_time=setup.h, substeps=substeps,
         simulate_s=wall)
 
@@ -262,6 +401,27 @@ class GainBatchResult:
     """Indices of runs of one task for many controller gains (and plant parameter values).
 
     Row ``g * len(params) + s`` is gain set ``g`` on parameter set ``s``.
+
+    Attributes
+    ----------
+    coordinates, inputs
+        Names of the columns of the per-coordinate and per-input indices.
+    gain_count, param_count
+        Numbers of gain sets and of parameter sets (with friction factors).
+    l2_rad, settling_time, overshoot, steady_state_error, peak_effort
+        Indices per run (see `ctrlcheck.simulate.Metrics`).
+    peak_command
+        max_k |u_cmd,k| per run and input (before saturation).
+    itae
+        Σ_i ∫ t |q̃_i| dt per run.
+    status
+        How each run ended.
+    limits
+        Effort limits per parameter set and input.
+    duration, sample_time, substeps
+        Task duration and controller period (s), RK4 substeps per period.
+    simulate_s
+        Wall time of all runs (s).
     """
 
     coordinates: tuple[str, ...]
@@ -283,6 +443,16 @@ class GainBatchResult:
     simulate_s: float
 
 
+def _gain_law(law0: Law, g: Mapping[str, Any], n: int) -> Law:
+    """``law0`` with the gains of one run (Kp, Kv, optional Ki and alpha)."""
+    Kp = np.asarray(g["Kp"], float)
+    Kv = np.asarray(g["Kv"], float)
+    Ki = np.asarray(g.get("Ki", np.zeros((n, n))), float)
+    ki, kv = np.diag(Ki), np.diag(Kv)
+    Tt = np.where(ki > 0, np.sqrt(np.where(ki > 0, kv / np.where(ki > 0, ki, 1.0), 1.0)), 1.0)
+    return replace(law0, Kp=Kp, Kv=Kv, Ki=Ki, Tt=Tt, alpha=float(g.get("alpha", law0.alpha)))
+
+
 def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
                    gains: Sequence[Mapping[str, Any]], *,
                    params: Sequence[Mapping[str, float]] | None = None,
@@ -290,11 +460,14 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
                    substeps: int | None = None, tol: float = DEFAULT_TOL,
                    max_step: float = DEFAULT_MAX_STEP,
                    friction: FrictionMode = "full", measurement: Measurement | None = None,
-                   threads: int | None = None, prepared: Any = None) -> GainBatchResult:
+                   threads: int | None = None, prepared: Setup | None = None
+                   ) -> GainBatchResult:
     """Simulate the spec's task with many gain sets of one PD / PID / hyperbolic-PID law.
 
     Parameters
     ----------
+    plant, spec
+        The plant and its spec.
     controller
         The law whose structure is kept (kind, gravity compensation, anti-windup,
         sample time): a controller name of the spec or a schema object.
@@ -311,124 +484,53 @@ def simulate_gains(plant: Plant, spec: Spec, controller: str | AnyController,
     substeps
         RK4 substeps per period (default: chosen by step halving for the first gain
         set on the nominal plant).
+    tol, max_step
+        Tolerance and first step of that search.
+    friction, measurement, threads
+        As in `simulate_batch`.
     prepared
         The output of `prepare` for this plant, spec and controller, to reuse
         between calls (preparing looks up the compiled module, which costs more
         than a run).
-    Other parameters
-        As in `ctrlcheck.simulate.simulate`.
 
     Returns
     -------
     GainBatchResult
         Per run: the indices of `ctrlcheck.simulate.Metrics`, the peak command
         max_k |u_cmd,k| per input (before saturation) and ITAE = Σ_i ∫ t |q̃_i| dt.
-    """
-    from dataclasses import replace
 
+    Raises
+    ------
+    SimulationError
+        The law is not a PD / PID / hyperbolic PID, or a parameter is unknown.
+    """
     setup = prepared if prepared is not None else prepare(
         plant, spec, controller, friction=friction, measurement=measurement)
     law0 = setup.law
     if law0.kind not in {"pd", "pid", "pid_tanh"}:
-        raise UsageError(f"simulate_gains needs a pd, pid or pid_tanh law; found {law0.kind}")
+        raise SimulationError(f"simulate_gains needs a pd, pid or pid_tanh law; found "
+                              f"{law0.kind}")
     n, m = plant.n, plant.m
-    mu = max(m, 1)
-
-    def law_of(g: Mapping[str, Any]) -> Any:
-        Kp = np.asarray(g["Kp"], float)
-        Kv = np.asarray(g["Kv"], float)
-        Ki = np.asarray(g.get("Ki", np.zeros((n, n))), float)
-        ki, kv = np.diag(Ki), np.diag(Kv)
-        Tt = np.where(ki > 0, np.sqrt(np.where(ki > 0, kv / np.where(ki > 0, ki, 1.0), 1.0)),
-                      1.0)
-        return replace(law0, Kp=Kp, Kv=Kv, Ki=Ki, Tt=Tt,
-                       alpha=float(g.get("alpha", law0.alpha)))
-
-    laws = [law_of(g) for g in gains]
+    laws = [_gain_law(law0, g, n) for g in gains]
     psets0 = list(params) if params else [{}]
     scales = [float(f) for f in friction_scale] if friction_scale else [1.0]
     psets = [ps for ps in psets0 for _ in scales]
     fscale = [f for _ in psets0 for f in scales]
-    if setup.mod.route == "chain":
-        # a rigid-body tree: each parameter set is its plant packed (`rigidbody.pack_plant`)
-        from ctrlcheck.simulate.rigidbody import pack_plant
-
-        P = np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in ps.items()}))
-                      for ps in psets]).reshape(len(psets), -1)
-    else:
-        order = [str(s) for s in plant.symbolic.params]
-        P = np.tile(setup.p, (len(psets), 1))
-        for r, ps in enumerate(psets):
-            for k, v in ps.items():
-                if k not in order:
-                    raise UsageError(f"params: {k!r} is not a base parameter of {plant.name}")
-                P[r, order.index(k)] = float(v)
+    runs = _runs(plant, setup, [law.record() for law in laws], psets, fscale)
     if substeps is None:
-        _, substeps, _, _ = _integrate(replace(setup, law=laws[0]) if laws else setup,
-                                       substeps=None, max_step=max_step, tol=tol,
-                                       estimate_error=False)
+        _, substeps, _, _ = integrate(replace(setup, law=laws[0]) if laws else setup,
+                                      substeps=None, max_step=max_step, tol=tol,
+                                      estimate_error=False)
     G, S = len(laws), len(psets)
-    B = G * S
-    out = {"l2": np.zeros((B, 1)), "ts": np.zeros((B, n)), "os": np.zeros((B, n)),
-           "sse": np.zeros((B, n)), "peak": np.zeros((B, mu)), "cmd": np.zeros((B, mu)),
-           "rms": np.zeros((B, mu)), "sat": np.zeros((B, mu)), "tilt": np.zeros((B, 2)),
-           "itae": np.zeros(B), "status": np.zeros(B, dtype=np.int64)}
-    mod = setup.mod
-    n_all = len(plant.all_coordinates)
-    frictions = []
-    for s in range(S):
-        visc, coul, stat = _friction(mod, np.ascontiguousarray(P[s]), n_all, setup.fmode)
-        frictions.append((visc, coul * fscale[s], stat * fscale[s]))
-    limits = []
-    for s in range(S):
-        lim = np.zeros(mu)
-        mod.limits_all(np.ascontiguousarray(P[s]), lim)
-        limits.append(lim)
-    t = np.arange(setup.nsamp + 1) * setup.h
-
-    def one(b: int) -> None:
-        g, s = divmod(b, S)
-        args = replace(setup, law=laws[g]).args(substeps)
-        p = np.ascontiguousarray(P[s])
-        visc, coul, stat = frictions[s]
-        lim = limits[s]
-        rows = setup.nsamp + 1
-        tq, tqd = np.zeros((rows, n)), np.zeros((rows, n))
-        tu, tuc = np.zeros((rows, mu)), np.zeros((rows, mu))
-        stats = np.zeros(6)
-        st = mod.run(*args[:2], p, *args[3:], visc, coul, stat, lim, setup.rho0, setup.stops,
-                     tq, tqd, tu, tuc, stats)
-        k = int(stats[1]) + 1
-        e = np.zeros((k, n))
-        mod.errors(tq, setup.qref, k, e)
-        if k >= 2:
-            mod.indices(setup.h, e, tu, tuc, lim, setup.unactuated, k, out["l2"][b],
-                        out["ts"][b], out["os"][b], out["sse"][b], out["peak"][b],
-                        out["rms"][b], out["sat"][b], out["tilt"][b])
-            out["cmd"][b] = np.abs(tuc[:k - 1]).max(axis=0)
-            w = t[:k, None] * np.abs(e)
-            out["itae"][b] = float(np.sum(0.5 * setup.h * (w[1:] + w[:-1])))
-        else:
-            out["l2"][b] = math.nan
-            out["itae"][b] = math.nan
-        out["status"][b] = st
-
-    t0 = time.perf_counter()
-    workers = max(1, min(B, os.cpu_count() or 1)) if threads is None else threads
-    if workers == 1 or B == 1:
-        for b in range(B):
-            one(b)
-    else:
-        with ThreadPoolExecutor(max_workers=workers) as pool:
-            list(pool.map(one, range(B)))
-    wall = time.perf_counter() - t0
+    out = _new_outputs(G * S, n, max(m, 1))
+    wall = _run_all(setup, runs, substeps, out, threads=threads, commands=True)
     return GainBatchResult(
         coordinates=plant.coordinates, inputs=plant.inputs, gain_count=G, param_count=S,
         l2_rad=out["l2"][:, 0], settling_time=out["ts"], overshoot=out["os"],
         steady_state_error=out["sse"], peak_effort=out["peak"][:, :m],
         peak_command=out["cmd"][:, :m], itae=out["itae"],
-        status=tuple(_STATUS[int(x)] for x in out["status"]),
-        limits=np.array(limits)[:, :m], duration=setup.nsamp * setup.h,
+        status=tuple(status_of(x) for x in out["status"]),
+        limits=np.array(runs.limits)[:, :m], duration=setup.nsamp * setup.h,
         sample_time=setup.h, substeps=int(substeps), simulate_s=wall)
 
 

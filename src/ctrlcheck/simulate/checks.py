@@ -29,7 +29,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from ctrlcheck.errors import ModelError, SpecError, UsageError
+from ctrlcheck.errors import ModelError, SimulationError, SpecError
 from ctrlcheck.model import LinearModel, Plant
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import PD, PID, PIDTanh, StateFeedback
@@ -85,7 +85,8 @@ def _options(ctx: CheckContext, name: str) -> dict[str, Any]:
 
 def run_task(ctx: CheckContext, name: str, options: dict[str, Any]) -> Any:
     """The trajectory of controller ``name`` on the spec's task (memoized in ``ctx``)."""
-    from ctrlcheck.simulate.core import Measurement, simulate
+    from ctrlcheck.simulate.core import simulate
+    from ctrlcheck.simulate.trajectory import Measurement
 
     meas = Measurement(
         encoder_counts=(tuple(options["encoder_counts"]) if isinstance(
@@ -94,7 +95,7 @@ def run_task(ctx: CheckContext, name: str, options: dict[str, Any]) -> Any:
         velocity=options.get("velocity", "true"), cutoff_hz=float(options.get("cutoff_hz", 50)),
         delay=bool(options.get("delay", False)))
     if meas.velocity not in ("true", "difference", "filtered"):
-        raise UsageError(f"option velocity must be true, difference or filtered; found "
+        raise SimulationError(f"option velocity must be true, difference or filtered; found "
                          f"{meas.velocity!r}")
     key = ("simulate", name, tuple(sorted((k, repr(v)) for k, v in options.items())))
     model = ctx.model

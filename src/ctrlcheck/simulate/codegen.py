@@ -48,6 +48,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from ctrlcheck.model import Plant, cachedir
 from ctrlcheck.model import cache as model_cache
+from ctrlcheck.simulate import codes
 from ctrlcheck.spec.expr import as_expr
 
 #: Bump when the generated code changes meaning.
@@ -79,7 +80,8 @@ def _template_body(name: str) -> str:
 
 @lru_cache(maxsize=1)
 def _templates() -> tuple[str, str]:
-    return _template_body("_metrics.py"), _template_body("_kernel.py")
+    # the kernel's integer codes lead its text, so every hash of the template covers them
+    return _template_body("_metrics.py"), codes.kernel_constants() + _template_body("_kernel.py")
 
 
 def _function(name: str, args: str, outputs: list[tuple[str, sp.Expr]],

@@ -17,182 +17,59 @@ import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from enum import StrEnum
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 import numpy as np
 import sympy as sp
 from numpy.typing import NDArray
 
-from ctrlcheck.errors import ModelError, UsageError
+from ctrlcheck.errors import ModelError, SimulationError
 from ctrlcheck.model import LinearModel, Plant
 from ctrlcheck.simulate import codegen
+from ctrlcheck.simulate.codes import (
+    FRICTION_IDS,
+    VELOCITY_IDS,
+    FrictionId,
+    LawRecord,
+    MeasureRecord,
+    OutputRecord,
+    PlantRecord,
+    Stat,
+    TaskRecord,
+    VelocityMode,
+    new_output,
+)
 from ctrlcheck.simulate.laws import AnyController, Law, resolve_controller
-from ctrlcheck.simulate.metrics import Metrics, from_arrays
+from ctrlcheck.simulate.linear import simulate_linear
+from ctrlcheck.simulate.metrics import from_arrays
 from ctrlcheck.simulate.rigidbody import pack_plant, plant_chain
-from ctrlcheck.spec import Spec, dot
+from ctrlcheck.simulate.trajectory import (
+    DEFAULT_CUTOFF_HZ,
+    DEFAULT_DURATION,
+    DEFAULT_SAMPLE_TIME,
+    Measurement,
+    Status,
+    Trajectory,
+    status_of,
+)
+from ctrlcheck.spec import Spec
 from ctrlcheck.spec.expr import as_expr, parse_expr
 
 Array = NDArray[np.float64]
-#: controller period when the controller gives no sample_time (s)
-DEFAULT_SAMPLE_TIME = 1e-3
 #: largest RK4 step to start the step-halving search from (s)
 DEFAULT_MAX_STEP = 1e-3
+#: default tolerance of the step-halving search (rad or m)
 DEFAULT_TOL = 1e-6
-DEFAULT_DURATION = 10.0
-DEFAULT_CUTOFF_HZ = 50.0
+#: the step-halving search stops at this many substeps per period
 MAX_SUBSTEPS = 256
 FrictionMode = Literal["full", "viscous", "none"]
-_FRICTION_IDS = {"none": 0, "viscous": 1, "full": 2}
-_VELOCITY_IDS = {"true": 0, "difference": 1, "filtered": 2}
-
-
-class Status(StrEnum):
-    """How a simulation ended."""
-
-    OK = "ok"
-    #: the model cannot be evaluated: the constraint Jacobian ∂γ/∂ρ_dependent is singular
-    #: (a five-bar whose links align) or the inertia matrix is not positive definite
-    #: (the (δ, ε) angles of a pendulum fallen to 90°)
-    SINGULAR = "singular"
-    DIVERGED = "diverged"  # a state left ±1e6
-    #: ran to the end, but the step-halving error estimate exceeds the tolerance (e.g. an
-    #: unstable or very stiff loop at the sample rate): the trajectory is not trustworthy
-    INACCURATE = "inaccurate"
-
-
-_STATUS = {0: Status.OK, 1: Status.SINGULAR, 2: Status.DIVERGED}
-
-
-@dataclass(frozen=True)
-class Measurement:
-    """How the controller sees the plant.
-
-    Attributes
-    ----------
-    encoder_counts
-        Counts per revolution per coordinate (per metre for prismatic ones); None or 0:
-        exact. Positions are rounded to the nearest count (Pérez Méndez 2022, Table 4.1:
-        1 024 000, 1 024 000, 655 360).
-    velocity
-        ``true`` (the exact q̇), ``difference`` ((q_k − q_{k−1}) / h of the measured
-        positions) or ``filtered`` (that difference through a second-order Butterworth
-        low-pass at ``cutoff_hz``, discretized by the bilinear transform with
-        pre-warping; Alvarado, Campa & Ollervides, sec. V filters its differentiated encoders with
-        second-order low-pass filters, cutoff not stated).
-    cutoff_hz
-        Cutoff of the velocity filter.
-    delay
-        Apply each command one sample late (computation delay).
-    """
-
-    encoder_counts: tuple[float, ...] | None = None
-    velocity: Literal["true", "difference", "filtered"] = "true"
-    cutoff_hz: float = DEFAULT_CUTOFF_HZ
-    delay: bool = False
-
-
-@dataclass(frozen=True)
-class Trajectory:
-    """A simulated run, sampled at the controller instants t_k = k h.
-
-    ``u`` is the input applied on [t_k, t_{k+1}) (after saturation and delay),
-    ``u_cmd`` what the law commanded at t_k before saturation.
-    """
-
-    spec_name: str
-    controller: str
-    coordinates: tuple[str, ...]
-    inputs: tuple[str, ...]
-    t: Array
-    q: Array
-    qd: Array
-    u: Array
-    u_cmd: Array
-    q_ref: Array
-    metrics: Metrics
-    status: Status
-    sample_time: float
-    substeps: int
-    error_estimate: float
-    tolerance: float
-    constraint_residual: float
-    rest_events: int
-    breakaways: int
-    simulate_s: float
-    method: str
-    law: str
-    notes: tuple[str, ...] = ()
-    limits: Array = field(default_factory=lambda: np.zeros(0))
-    #: velocity limit per coordinate (NaN: none), checked by ``simulate.<c>.peak_velocity``
-    velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
-    #: times a joint hit one of its stops (velocity into the stop removed)
-    stop_contacts: int = 0
-
-    @property
-    def final_state(self) -> Array:
-        """(q(T), q̇(T))."""
-        return np.concatenate([self.q[-1], self.qd[-1]])
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready summary: metrics, timing, final state, integration details."""
-        def num(x: float) -> float | None:
-            return float(x) if math.isfinite(x) else None
-
-        return {
-            "spec": self.spec_name, "controller": self.controller, "law": self.law,
-            "status": self.status.value,
-            "coordinates": list(self.coordinates), "inputs": list(self.inputs),
-            "metrics": self.metrics.to_dict(),
-            "timing": {"simulate_s": self.simulate_s},
-            "final_state": [num(v) for v in self.final_state],
-            "integration": {"method": self.method, "sample_time": self.sample_time,
-                            "substeps": self.substeps, "step": self.sample_time / self.substeps,
-                            "error_estimate": num(self.error_estimate),
-                            "tolerance": self.tolerance,
-                            "constraint_residual": num(self.constraint_residual),
-                            "rest_events": self.rest_events, "breakaways": self.breakaways},
-            "notes": list(self.notes),
-        }
-
-    def to_pandas(self) -> Any:
-        """The samples as a pandas ``DataFrame`` indexed by t (the columns of `to_csv`).
-
-        Returns
-        -------
-        pandas.DataFrame
-
-        Raises
-        ------
-        ImportError
-            pandas is not installed (it is not a dependency of ctrlcheck).
-        """
-        try:
-            import pandas as pd
-        except ImportError:
-            raise ImportError("Trajectory.to_pandas() needs pandas: pip install pandas") from None
-        cols = (list(self.coordinates) + [dot(c) for c in self.coordinates]
-                + [f"{c}_ref" for c in self.coordinates] + list(self.inputs)
-                + [f"{u}_cmd" for u in self.inputs])
-        data = np.column_stack([self.q, self.qd, self.q_ref, self.u, self.u_cmd])
-        return pd.DataFrame(data, columns=cols, index=pd.Index(self.t, name="t"))
-
-    def to_csv(self) -> str:
-        """Columns t, q, q̇, q_d, u, u_cmd (SI units, radians)."""
-        cols = (["t"] + list(self.coordinates) + [dot(c) for c in self.coordinates]
-                + [f"{c}_ref" for c in self.coordinates] + list(self.inputs)
-                + [f"{u}_cmd" for u in self.inputs])
-        data = np.column_stack([self.t, self.q, self.qd, self.q_ref, self.u, self.u_cmd])
-        lines = [",".join(cols)]
-        lines += [",".join(f"{v:.10g}" for v in row) for row in data]
-        return "\n".join(lines) + "\n"
 
 
 def _butterworth(cutoff_hz: float, h: float) -> Array:
     """Biquad (b0, b1, b2, a1, a2) of a 2nd-order Butterworth low-pass (bilinear, pre-warped)."""
     if not 0 < cutoff_hz < 0.5 / h:
-        raise UsageError(f"the velocity filter cutoff must be in (0, {0.5 / h:g}) Hz (below "
-                         f"the Nyquist frequency of the {h:g} s sampling); found {cutoff_hz:g}")
+        raise SimulationError(f"the velocity filter cutoff must be in (0, {0.5 / h:g}) Hz (below "
+                              f"the Nyquist frequency of the {h:g} s sampling); found {cutoff_hz:g}")
     K = math.tan(math.pi * cutoff_hz * h)
     r2 = math.sqrt(2.0)
     norm = 1.0 / (1.0 + r2 * K + K * K)
@@ -205,7 +82,7 @@ def _coordinate_values(spec: Spec, plant: Plant, values: Mapping[str, Any] | Non
     out = default.copy()
     for c, v in (values or {}).items():
         if c not in plant.coordinates:
-            raise UsageError(f"{c!r} is not an independent coordinate of {plant.name}; expected "
+            raise SimulationError(f"{c!r} is not an independent coordinate of {plant.name}; expected "
                              f"one of {list(plant.coordinates)}")
         i = plant.coordinates.index(c)
         out[i] = spec.value(path + (c,), v) if isinstance(v, str) else float(v)
@@ -219,7 +96,7 @@ def _targets(spec: Spec, plant: Plant, target: Mapping[str, Any] | None, t: Arra
     tsym = sp.Symbol("t", real=True)
     for c, v in (target or {}).items():
         if c not in plant.coordinates:
-            raise UsageError(f"target: {c!r} is not an independent coordinate; expected one of "
+            raise SimulationError(f"target: {c!r} is not an independent coordinate; expected one of "
                              f"{list(plant.coordinates)}")
         i = plant.coordinates.index(c)
         if isinstance(v, str):
@@ -237,8 +114,41 @@ def _targets(spec: Spec, plant: Plant, target: Mapping[str, Any] | None, t: Arra
 
 
 @dataclass(frozen=True)
-class _Setup:
-    """Everything `run` needs, packed once (reused by the step-halving search and batches)."""
+class Setup:
+    """Everything the kernel needs for one task, resolved once by `prepare`.
+
+    Reused by the step-halving search and by the batches (which replace the plant's
+    numbers or the law per run, see `Setup.records`).
+
+    Attributes
+    ----------
+    mod
+        The compiled simulation (`ctrlcheck.simulate.codegen.SimModule`).
+    law
+        The control law's gain arrays.
+    q0, qd0, rho0
+        Initial independent coordinates and velocities, and all coordinates.
+    p, pc
+        Parameters of the simulated plant and of the controller's model.
+    h, nsamp
+        Controller period (s) and number of periods.
+    qref
+        Target per sample ((nsamp + 1, n)).
+    enc, vmode, filt, delay
+        Measurement (see `ctrlcheck.simulate.codes.MeasureRecord`).
+    fmode
+        A `ctrlcheck.simulate.codes.FrictionId`.
+    visc, coul, stat, lim
+        Friction of every coordinate and effort limit per input.
+    unactuated, revolute
+        Per independent coordinate.
+    notes
+        What the set-up assumed or rounded.
+    stops
+        (2, n) lower and upper joint stops (NaN: none).
+    velocity_limits
+        Velocity limit per coordinate (NaN: none), checked on the trajectory.
+    """
 
     mod: Any
     law: Law
@@ -262,39 +172,188 @@ class _Setup:
     unactuated: Array
     revolute: Array
     notes: tuple[str, ...]
-    #: (2, n) lower and upper joint stops (NaN: none), see `_kernel.run`
     stops: Array = field(default_factory=lambda: np.zeros((2, 0)))
-    #: velocity limit per coordinate (NaN: none), checked on the trajectory
     velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
 
-    def args(self, nsub: int) -> tuple[Any, ...]:
-        L = self.law
-        return (self.q0, self.qd0, self.p, self.pc, self.h, self.nsamp, nsub, L.law, L.Kp, L.Kv,
-                L.Ki, L.Kx, self.qref, L.ustar, L.zstar, L.alpha, L.gravity_compensation,
-                L.anti_windup, L.Tt, L.output_coordinates, L.Binv, L.Ec, self.enc, self.vmode,
-                self.filt, self.delay)
+    def records(self, nsub: int) -> KernelArgs:
+        """The kernel's input records for ``nsub`` RK4 substeps per period.
 
-    def run(self, nsub: int) -> tuple[dict[str, Array], float]:
-        n, mu = len(self.q0), max(len(self.law.ustar), 1)
-        out = {"q": np.zeros((self.nsamp + 1, n)), "qd": np.zeros((self.nsamp + 1, n)),
-               "u": np.zeros((self.nsamp + 1, mu)), "u_cmd": np.zeros((self.nsamp + 1, mu)),
-               "stats": np.zeros(6)}
-        t0 = time.perf_counter()
-        self.mod.run(*self.args(nsub), self.visc, self.coul, self.stat, self.lim, self.rho0,
-                     self.stops,
-                     out["q"], out["qd"], out["u"], out["u_cmd"], out["stats"])
-        return out, time.perf_counter() - t0
+        Parameters
+        ----------
+        nsub
+            RK4 substeps per controller period.
+
+        Returns
+        -------
+        KernelArgs
+            Task, plant, law and measurement records (replace fields with ``_replace``).
+        """
+        return KernelArgs(
+            TaskRecord(self.q0, self.qd0, self.rho0, self.qref, self.h, self.nsamp, int(nsub)),
+            PlantRecord(self.p, self.pc, self.visc, self.coul, self.stat, self.lim, self.stops),
+            self.law.record(),
+            MeasureRecord(self.enc, int(self.vmode), self.filt, bool(self.delay)))
+
+    def run(self, nsub: int) -> tuple[OutputRecord, float]:
+        """One kernel run with ``nsub`` substeps per period.
+
+        Parameters
+        ----------
+        nsub
+            RK4 substeps per controller period.
+
+        Returns
+        -------
+        tuple
+            The filled `OutputRecord` and the wall time of the kernel call (s).
+        """
+        return run_kernel(self.mod, self.records(nsub))
 
 
-def _friction(mod: Any, p: Array, n_all: int, fmode: int) -> tuple[Array, Array, Array]:
+class KernelArgs(NamedTuple):
+    """The records one kernel run takes (see `ctrlcheck.simulate.codes`).
+
+    Attributes
+    ----------
+    task, plant, law, meas
+        The task, plant, control-law and measurement records.
+    """
+
+    task: TaskRecord
+    plant: PlantRecord
+    law: LawRecord
+    meas: MeasureRecord
+
+
+def run_kernel(mod: Any, args: KernelArgs) -> tuple[OutputRecord, float]:
+    """Run the compiled kernel once on ``args``.
+
+    Parameters
+    ----------
+    mod
+        The compiled simulation (`ctrlcheck.simulate.codegen.SimModule`).
+    args
+        Its input records.
+
+    Returns
+    -------
+    tuple
+        The filled `OutputRecord` and the wall time of the call (s).
+    """
+    out = new_output(args.task.nsamp, len(args.task.q0), len(args.law.ustar))
+    t0 = time.perf_counter()
+    mod.run(*args, out)
+    return out, time.perf_counter() - t0
+
+
+def friction_arrays(mod: Any, p: Array, n_all: int, fmode: int) -> tuple[Array, Array, Array]:
+    """Viscous, Coulomb and static friction of every coordinate under a friction mode.
+
+    Parameters
+    ----------
+    mod
+        The compiled simulation.
+    p
+        Parameters of the simulated plant.
+    n_all
+        Number of coordinates (independent and dependent).
+    fmode
+        A `FrictionId`: ``VISCOUS`` drops Coulomb friction and stiction, ``NONE`` all.
+
+    Returns
+    -------
+    tuple
+        ``visc``, ``coul``, ``stat`` (stat NaN where none).
+    """
     visc, coul, stat = np.zeros(n_all), np.zeros(n_all), np.zeros(n_all)
     mod.friction_all(p, visc, coul, stat)
-    if fmode < 2:
+    if fmode != FrictionId.FULL:
         coul[:] = 0.0
         stat[:] = np.nan
-    if fmode < 1:
+    if fmode == FrictionId.NONE:
         visc[:] = 0.0
     return visc, coul, stat
+
+
+def _sampling(spec: Spec, law: Law, sample_time: float | None, duration: float | None,
+              notes: list[str]) -> tuple[float, int]:
+    """Controller period h and number of periods of the task."""
+    h = sample_time if sample_time is not None else law.sample_time
+    if h is None:
+        h = DEFAULT_SAMPLE_TIME
+        if law.kind != "open_loop":
+            notes.append(f"controller {law.name!r} has no sample_time: {h * 1e3:g} ms assumed")
+    if not h > 0:
+        raise SimulationError(f"the sample time must be > 0; found {h}")
+    task = spec.model.task
+    T = duration if duration is not None else (
+        spec.value(("task", "duration"), task.duration) if task is not None
+        else DEFAULT_DURATION)
+    if not T > 0:
+        raise SimulationError(f"the duration must be > 0; found {T}")
+    _check_cost(T, h)
+    nsamp = max(1, round(T / h))
+    if abs(nsamp * h - T) > 1e-9 * max(1.0, T):
+        notes.append(f"duration rounded to {nsamp * h:g} s (a whole number of samples)")
+    return float(h), nsamp
+
+
+def _initial_task(plant: Plant, spec: Spec, law: Law, h: float, nsamp: int,
+                  initial: Mapping[str, Any] | None,
+                  initial_velocity: Mapping[str, Any] | None,
+                  target: Mapping[str, Any] | None,
+                  notes: list[str]) -> tuple[Array, Array, Array]:
+    """q(0), q̇(0) and the target per sample, from the arguments or the spec's task."""
+    task = spec.model.task
+    if getattr(plant, "constrained", False):
+        home = plant.home()[[plant.all_coordinates.index(c) for c in plant.coordinates]]
+    else:
+        home = np.zeros(plant.n)
+    q_star = law.q_star if law.q_star is not None else home
+    q0 = _coordinate_values(spec, plant, initial if initial is not None else
+                            (task.initial if task is not None else None),
+                            () if initial is not None else ("task", "initial"), q_star.copy())
+    qd0 = _coordinate_values(spec, plant, initial_velocity if initial_velocity is not None else
+                             (task.initial_velocity if task is not None else None),
+                             () if initial_velocity is not None else ("task", "initial_velocity"),
+                             np.zeros(plant.n))
+    t = np.arange(nsamp + 1) * h
+    tgt = target if target is not None else (task.target if task is not None else None)
+    default_ref = q_star if law.kind == "state_feedback" else q0
+    qref = _targets(spec, plant, tgt, t, default_ref, () if target is not None
+                    else ("task", "target"))
+    if law.kind in {"pd", "pid", "pid_tanh"} and tgt is None:
+        notes.append("no target given: the initial configuration is held")
+    return q0, qd0, np.ascontiguousarray(qref)
+
+
+def _encoders(plant: Plant, meas: Measurement) -> Array:
+    """Encoder resolution per coordinate (rad or m per count; 0: exact)."""
+    n = plant.n
+    enc = np.zeros(n)
+    if meas.encoder_counts is not None:
+        counts = np.broadcast_to(np.asarray(meas.encoder_counts, float), (n,))
+        for i, (c, typ) in enumerate(zip(counts, _joint_types(plant) or ("revolute",) * n,
+                                         strict=False)):
+            if c and c > 0:
+                enc[i] = (2 * math.pi / c) if typ == "revolute" else 1.0 / c
+    return enc
+
+
+def _joint_kinds(plant: Plant, mod: Any) -> tuple[Array, Array]:
+    """(unactuated, revolute) per independent coordinate."""
+    n = plant.n
+    ind_names = plant.coordinates
+    if mod.route == "chain":
+        E = np.asarray(plant.input_map_full(), float).reshape(n, -1)
+        actuated = {c for c, row in zip(ind_names, E, strict=True) if np.any(row != 0)}
+    else:
+        actuated = {a.coordinate for a in plant.symbolic.actuators}
+    unact = np.array([c not in actuated for c in ind_names], dtype=bool)
+    types = _joint_types(plant) or ("revolute",) * len(plant.all_coordinates)
+    type_of = dict(zip(plant.all_coordinates, types, strict=False))
+    revolute = np.array([type_of.get(c, "revolute") == "revolute" for c in ind_names])
+    return unact, revolute
 
 
 def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = None, *,
@@ -304,10 +363,30 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
             friction: FrictionMode = "full", measurement: Measurement | None = None,
             params: Mapping[str, float] | None = None,
             controller_params: Mapping[str, float] | None = None,
-            open_loop_input: Sequence[float] | None = None) -> _Setup:
-    """Resolve the controller, task and options into the kernel's arrays (see `simulate`)."""
+            open_loop_input: Sequence[float] | None = None) -> Setup:
+    """Resolve the controller, task and options into the kernel's arrays.
+
+    Parameters
+    ----------
+    plant, spec, controller
+        As in `simulate`.
+    duration, initial, initial_velocity, target, sample_time, friction, measurement
+        As in `simulate`.
+    params, controller_params, open_loop_input
+        As in `simulate`.
+
+    Returns
+    -------
+    Setup
+        What `Setup.run` and the batches pass to the compiled kernel.
+
+    Raises
+    ------
+    SimulationError
+        The plant has no inputs to control, or the task or options are out of range.
+    """
     if plant.m == 0 and controller is not None:
-        raise UsageError(f"{plant.name} has no inputs to control")
+        raise SimulationError(f"{plant.name} has no inputs to control")
     meas = measurement or Measurement()
     mod = codegen.module_for(plant)
     true_plant = plant.with_params(**params) if params else plant
@@ -323,81 +402,29 @@ def prepare(plant: Plant, spec: Spec, controller: str | AnyController | None = N
                              open_loop_input=None if open_loop_input is None
                              else np.asarray(open_loop_input, float))
     notes: list[str] = []
-    h = sample_time if sample_time is not None else law.sample_time
-    if h is None:
-        h = DEFAULT_SAMPLE_TIME
-        if law.kind != "open_loop":
-            notes.append(f"controller {law.name!r} has no sample_time: {h * 1e3:g} ms assumed")
-    if not h > 0:
-        raise UsageError(f"the sample time must be > 0; found {h}")
-    task = spec.model.task
-    T = duration if duration is not None else (
-        spec.value(("task", "duration"), task.duration) if task is not None
-        else DEFAULT_DURATION)
-    if not T > 0:
-        raise UsageError(f"the duration must be > 0; found {T}")
-    _check_cost(T, h)
-    nsamp = max(1, round(T / h))
-    if abs(nsamp * h - T) > 1e-9 * max(1.0, T):
-        notes.append(f"duration rounded to {nsamp * h:g} s (a whole number of samples)")
-    n = plant.n
-    constrained = bool(getattr(plant, "constrained", False))
-    if constrained:
-        home = plant.home()[list(plant._indep_idx)]
-    else:
-        home = np.zeros(n)
-    q_star = law.q_star if law.q_star is not None else home
-    q0 = _coordinate_values(spec, plant, initial if initial is not None else
-                            (task.initial if task is not None else None),
-                            () if initial is not None else ("task", "initial"), q_star.copy())
-    qd0 = _coordinate_values(spec, plant, initial_velocity if initial_velocity is not None else
-                             (task.initial_velocity if task is not None else None),
-                             () if initial_velocity is not None else ("task", "initial_velocity"),
-                             np.zeros(n))
-    t = np.arange(nsamp + 1) * h
-    tgt = target if target is not None else (task.target if task is not None else None)
-    default_ref = q_star if law.kind == "state_feedback" else q0
-    qref = _targets(spec, plant, tgt, t, default_ref, () if target is not None
-                    else ("task", "target"))
-    if law.kind in {"pd", "pid", "pid_tanh"} and tgt is None:
-        notes.append("no target given: the initial configuration is held")
-    enc = np.zeros(n)
-    if meas.encoder_counts is not None:
-        counts = np.broadcast_to(np.asarray(meas.encoder_counts, float), (n,))
-        for i, (c, typ) in enumerate(zip(counts, _joint_types(plant) or ("revolute",) * n,
-                                         strict=False)):
-            if c and c > 0:
-                enc[i] = (2 * math.pi / c) if typ == "revolute" else 1.0 / c
-    vmode = _VELOCITY_IDS[meas.velocity]
-    filt = _butterworth(meas.cutoff_hz, h) if vmode == 2 else np.zeros(5)
-    fmode = _FRICTION_IDS[friction]
-    n_all = len(plant.all_coordinates)
-    visc, coul, stat = _friction(mod, p, n_all, fmode)
+    h, nsamp = _sampling(spec, law, sample_time, duration, notes)
+    q0, qd0, qref = _initial_task(plant, spec, law, h, nsamp, initial, initial_velocity,
+                                  target, notes)
+    vmode = VELOCITY_IDS[meas.velocity]
+    filt = _butterworth(meas.cutoff_hz, h) if vmode == VelocityMode.FILTERED else np.zeros(5)
+    fmode = FRICTION_IDS[friction]
+    visc, coul, stat = friction_arrays(mod, p, len(plant.all_coordinates), fmode)
     lim = np.zeros(max(plant.m, 1))
     mod.limits_all(p, lim)
     if plant.m == 0:
         lim[:] = np.nan
-    if constrained:
+    if getattr(plant, "constrained", False):
         try:
             rho0 = true_plant.solve_configuration(q0)
         except ModelError as exc:
             raise ModelError(f"initial configuration: {exc}") from None
     else:
         rho0 = q0.copy()
-    ind_names = plant.coordinates
-    if mod.route == "chain":
-        E = np.asarray(plant.input_map_full(), float).reshape(n, -1)
-        actuated = {c for c, row in zip(ind_names, E, strict=True) if np.any(row != 0)}
-    else:
-        actuated = {a.coordinate for a in plant.symbolic.actuators}
-    unact = np.array([c not in actuated for c in ind_names], dtype=bool)
-    types = _joint_types(plant) or ("revolute",) * n_all
-    type_of = dict(zip(plant.all_coordinates, types, strict=False))
-    revolute = np.array([type_of.get(c, "revolute") == "revolute" for c in ind_names])
+    unact, revolute = _joint_kinds(plant, mod)
     stops, vmax = joint_limits(true_plant, spec)
-    return _Setup(mod, law, q0, qd0, p, pc, float(h), nsamp, np.ascontiguousarray(qref), enc,
-                  vmode, filt, bool(meas.delay), fmode, np.asarray(rho0, float), visc, coul, stat,
-                  lim, unact, revolute, tuple(notes), stops, vmax)
+    return Setup(mod, law, q0, qd0, p, pc, h, nsamp, qref, _encoders(plant, meas), int(vmode),
+                 filt, bool(meas.delay), int(fmode), np.asarray(rho0, float), visc, coul, stat,
+                 lim, unact, revolute, tuple(notes), stops, vmax)
 
 
 def joint_limits(plant: Plant, spec: Spec) -> tuple[Array, Array]:
@@ -449,11 +476,14 @@ def _joint_types(plant: Plant) -> tuple[str, ...]:
     return tuple(plant.symbolic.joint_types)
 
 
-def _difference(a: dict[str, Array], b: dict[str, Array]) -> float:
-    if a["stats"][2] != 0 or b["stats"][2] != 0 or a["stats"][1] != b["stats"][1]:
+def _difference(a: OutputRecord, b: OutputRecord) -> float:
+    """Largest position difference of two runs of one task (inf if either stopped)."""
+    sa, sb = a.stats, b.stats
+    if (sa[Stat.STATUS] != 0 or sb[Stat.STATUS] != 0
+            or sa[Stat.SAMPLES] != sb[Stat.SAMPLES]):
         return math.inf
-    k = int(a["stats"][1]) + 1
-    return float(np.abs(a["q"][:k] - b["q"][:k]).max())
+    k = int(sa[Stat.SAMPLES]) + 1
+    return float(np.abs(a.q[:k] - b.q[:k]).max())
 
 
 def _check_cost(T: float, h: float) -> None:
@@ -461,22 +491,48 @@ def _check_cost(T: float, h: float) -> None:
     from ctrlcheck.spec import limits
 
     if not math.isfinite(T) or T > limits.MAX_DURATION:
-        raise UsageError(f"the duration {T:g} s is longer than {limits.MAX_DURATION:g} s "
-                         f"({limits.named('MAX_DURATION')})")
+        raise SimulationError(f"the duration {T:g} s is longer than {limits.MAX_DURATION:g} s "
+                              f"({limits.named('MAX_DURATION')})")
     if h < limits.MIN_SAMPLE_TIME:
-        raise UsageError(f"the sample time {h:g} s is shorter than {limits.MIN_SAMPLE_TIME:g} s "
-                         f"({limits.named('MIN_SAMPLE_TIME')})")
+        raise SimulationError(f"the sample time {h:g} s is shorter than "
+                              f"{limits.MIN_SAMPLE_TIME:g} s ({limits.named('MIN_SAMPLE_TIME')})")
     if T / h > limits.MAX_SAMPLES:
-        raise UsageError(f"{T:g} s at {h:g} s are {T / h:.3g} samples "
-                         f"({limits.named('MAX_SAMPLES')})")
+        raise SimulationError(f"{T:g} s at {h:g} s are {T / h:.3g} samples "
+                              f"({limits.named('MAX_SAMPLES')})")
 
 
-def _integrate(setup: _Setup, *, substeps: int | None, max_step: float, tol: float,
-               estimate_error: bool) -> tuple[dict[str, Array], int, float, float]:
-    """(output, substeps, error estimate, wall time of that run)."""
+def integrate(setup: Setup, *, substeps: int | None, max_step: float = DEFAULT_MAX_STEP,
+              tol: float = DEFAULT_TOL, estimate_error: bool = True
+              ) -> tuple[OutputRecord, int, float, float]:
+    """Run the task, choosing the RK4 substeps by step halving unless given.
+
+    Parameters
+    ----------
+    setup
+        The task (`prepare`).
+    substeps
+        RK4 substeps per period; None: the search of the module docstring.
+    max_step
+        Largest RK4 step the search starts from (s).
+    tol
+        Tolerance of the search on the position difference (rad or m).
+    estimate_error
+        With ``substeps`` given, also run 2 × substeps for the error estimate.
+
+    Returns
+    -------
+    tuple
+        The kept run's `OutputRecord`, its substeps, its error estimate (NaN when not
+        estimated) and the wall time of that run (s).
+
+    Raises
+    ------
+    SimulationError
+        ``substeps`` < 1.
+    """
     if substeps is not None:
         if substeps < 1:
-            raise UsageError(f"substeps must be >= 1; found {substeps}")
+            raise SimulationError(f"substeps must be >= 1; found {substeps}")
         out, wall = setup.run(substeps)
         err = math.nan
         if estimate_error:
@@ -504,23 +560,36 @@ def _integrate(setup: _Setup, *, substeps: int | None, max_step: float, tol: flo
         coarse, wall = fine, wall_fine
 
 
-def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], nsub: int,
+def _method(setup: Setup, plant: Plant, nsub: int) -> str:
+    """How the run was integrated (the trajectory's ``method``)."""
+    h = setup.h
+    method = (f"RK4, {nsub} substep(s) of {h / nsub:.4g} s per {h:g} s controller period "
+              "(zero-order hold); switching stick-slip friction (Pérez Méndez 2022, eq. "
+              "(2.127)) with located rest events")
+    if getattr(plant, "constrained", False):
+        method += "; dependent coordinates by Newton on γ(ρ) = 0 at every evaluation"
+    if setup.mod.route == "chain":
+        method += "; rigid-body tree: M by the CRBA, C q̇ + g by the RNEA (Featherstone 2008)"
+    return method
+
+
+def _trajectory(setup: Setup, plant: Plant, spec: Spec, out: OutputRecord, nsub: int,
                 err: float, tol: float, wall: float) -> Trajectory:
-    stats = out["stats"]
-    k = int(stats[1]) + 1
+    stats = out.stats
+    k = int(stats[Stat.SAMPLES]) + 1
     h = setup.h
     mod = setup.mod
     n, m = plant.n, plant.m
-    q, qd = out["q"][:k], out["qd"][:k]
-    u, ucmd = out["u"][:k, :m], out["u_cmd"][:k, :m]
+    q, qd = out.q[:k], out.qd[:k]
+    u, ucmd = out.u[:k, :m], out.u_cmd[:k, :m]
     qref = setup.qref[:k]
     e = np.zeros((k, n))
     mod.errors(q, qref, k, e)
     mu = max(m, 1)
     arrs = [np.zeros(1), np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(mu), np.zeros(mu),
             np.zeros(mu), np.zeros(2)]
-    uu = np.ascontiguousarray(out["u"][:k])
-    uc = np.ascontiguousarray(out["u_cmd"][:k])
+    uu = np.ascontiguousarray(out.u[:k])
+    uc = np.ascontiguousarray(out.u_cmd[:k])
     if k >= 2:
         mod.indices(h, e, uu, uc, setup.lim, setup.unactuated, k, *arrs)
     else:
@@ -528,7 +597,7 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
     metrics = from_arrays(h, arrs[0][0], arrs[1], arrs[2], arrs[3], arrs[4][:m], arrs[5][:m],
                           arrs[6][:m], arrs[7], revolute=setup.revolute,
                           unactuated=setup.unactuated, duration=(k - 1) * h)
-    status = _STATUS[int(stats[2])]
+    status = status_of(stats[Stat.STATUS])
     notes = list(setup.notes)
     if status is not Status.OK:
         notes.append(f"stopped at t = {(k - 1) * h:g} s: {status.value}")
@@ -537,24 +606,19 @@ def _trajectory(setup: _Setup, plant: Plant, spec: Spec, out: dict[str, Array], 
         status = Status.INACCURATE
         notes.append(f"error estimate {err:.3g} exceeds the tolerance {tol:g} even with "
                      f"{nsub} substep(s): the trajectory is not accurate to the tolerance")
-    method = (f"RK4, {nsub} substep(s) of {h / nsub:.4g} s per {h:g} s controller period "
-              "(zero-order hold); switching stick-slip friction (Pérez Méndez 2022, eq. (2.127)) with "
-              "located rest events")
-    if getattr(plant, "constrained", False):
-        method += "; dependent coordinates by Newton on γ(ρ) = 0 at every evaluation"
-    if int(stats[5]) > 0:
-        notes.append(f"{int(stats[5])} joint-stop contact(s): rigid, inelastic stops at the "
+    contacts = int(stats[Stat.STOP_CONTACTS])
+    if contacts > 0:
+        notes.append(f"{contacts} joint-stop contact(s): rigid, inelastic stops at the "
                      "declared position limits")
-    if setup.mod.route == "chain":
-        method += "; rigid-body tree: M by the CRBA, C q̇ + g by the RNEA (Featherstone 2008)"
     return Trajectory(
         spec_name=spec.name, controller=setup.law.name, coordinates=plant.coordinates,
         inputs=plant.inputs, t=np.arange(k) * h, q=q.copy(), qd=qd.copy(), u=u.copy(),
         u_cmd=ucmd.copy(), q_ref=qref.copy(), metrics=metrics, status=status, sample_time=h,
-        substeps=nsub, error_estimate=err, tolerance=tol, constraint_residual=float(stats[0]),
-        rest_events=int(stats[3]), breakaways=int(stats[4]), simulate_s=wall, method=method,
+        substeps=nsub, error_estimate=err, tolerance=tol, constraint_residual=float(stats[Stat.RESIDUAL]),
+        rest_events=int(stats[Stat.REST_EVENTS]), breakaways=int(stats[Stat.BREAKAWAYS]),
+        simulate_s=wall, method=_method(setup, plant, nsub),
         law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy(),
-        velocity_limits=setup.velocity_limits.copy(), stop_contacts=int(stats[5]))
+        velocity_limits=setup.velocity_limits.copy(), stop_contacts=contacts)
 
 
 def simulate(plant: Plant | LinearModel, spec: Spec,
@@ -605,8 +669,6 @@ def simulate(plant: Plant | LinearModel, spec: Spec,
         Samples at the controller instants, indices and integration details.
     """
     if isinstance(plant, LinearModel):
-        from ctrlcheck.simulate.linear import simulate_linear
-
         return simulate_linear(plant, spec, controller, duration=duration, initial=initial,
                                sample_time=sample_time, substeps=substeps, max_step=max_step,
                                tol=tol, open_loop_input=open_loop_input)
@@ -614,13 +676,28 @@ def simulate(plant: Plant | LinearModel, spec: Spec,
                     initial_velocity=initial_velocity, target=target, sample_time=sample_time,
                     friction=friction, measurement=measurement, params=params,
                     controller_params=controller_params, open_loop_input=open_loop_input)
-    out, nsub, err, wall = _integrate(setup, substeps=substeps, max_step=max_step, tol=tol,
-                                      estimate_error=estimate_error)
+    out, nsub, err, wall = integrate(setup, substeps=substeps, max_step=max_step, tol=tol,
+                                     estimate_error=estimate_error)
     return _trajectory(setup, plant, spec, out, nsub, err, tol, wall)
 
 
-def time_run(setup: _Setup, nsub: int, repeat: int = 5) -> float:
-    """Best wall time of ``repeat`` runs (benchmarks; the module is compiled first)."""
+def time_run(setup: Setup, nsub: int, repeat: int = 5) -> float:
+    """Best wall time of ``repeat`` runs (benchmarks; the module is compiled first).
+
+    Parameters
+    ----------
+    setup
+        The task (`prepare`).
+    nsub
+        RK4 substeps per period.
+    repeat
+        Number of timed runs.
+
+    Returns
+    -------
+    float
+        The shortest wall time (s).
+    """
     setup.run(nsub)
     return min(setup.run(nsub)[1] for _ in range(repeat))
 

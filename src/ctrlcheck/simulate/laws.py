@@ -45,22 +45,39 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ctrlcheck.errors import LinearizationError
+from ctrlcheck.errors import LinearizationError, SimulationError
 from ctrlcheck.linearize import StateSpace, linearize
 from ctrlcheck.model import Plant
+from ctrlcheck.simulate.codes import ANTI_WINDUP_IDS, LAW_IDS, AntiWindup, LawId, LawRecord
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import PD, PID, PIDTanh, StateFeedback
 
 Array = NDArray[np.float64]
 AnyController = StateFeedback | PD | PID | PIDTanh
 
-LAW_IDS = {"open_loop": 0, "state_feedback": 1, "pd": 2, "pid": 3, "pid_tanh": 4}
-ANTI_WINDUP_IDS = {"none": 0, "clamp": 1, "back_calculation": 2}
 
 
 @dataclass(frozen=True)
 class Law:
-    """Gain arrays of one control law (the kernel's arguments)."""
+    """Gain arrays of one control law (the kernel's `LawRecord`, with names and notes).
+
+    Attributes
+    ----------
+    name, kind
+        The controller's name in the spec and its kind (``pd``, ``pid``, ...).
+    law
+        Its `ctrlcheck.simulate.codes.LawId`.
+    Kp, Kv, Ki, Kx, ustar, zstar, alpha, gravity_compensation, anti_windup, Tt
+        Gains, as in `ctrlcheck.simulate.codes.LawRecord`.
+    output_coordinates, Binv, Ec
+        As ``sfout``, ``Binv`` and ``Ec`` of `ctrlcheck.simulate.codes.LawRecord`.
+    sample_time
+        The controller's period (s), None if it gives none.
+    q_star
+        q of the operating point a state feedback regulates to (None for PD/PID).
+    description, details
+        What the law computes, for reports.
+    """
 
     name: str
     kind: str
@@ -83,6 +100,18 @@ class Law:
     q_star: Array | None = None
     description: str = ""
     details: dict[str, Any] = field(default_factory=dict)
+
+    def record(self) -> LawRecord:
+        """The arrays the kernel takes (ints and bools as plain Python values).
+
+        Returns
+        -------
+        LawRecord
+        """
+        return LawRecord(int(self.law), self.Kp, self.Kv, self.Ki, self.Kx, self.ustar,
+                         self.zstar, float(self.alpha), bool(self.gravity_compensation),
+                         int(self.anti_windup), self.Tt, bool(self.output_coordinates),
+                         self.Binv, self.Ec)
 
 
 def _gain(spec: Spec, path: tuple[str | int, ...], value: Any, n: int) -> Array:
@@ -134,9 +163,7 @@ def resolve_controller(plant: Plant, spec: Spec, name: str | None,
     zeros_n = np.zeros((n, n))
     if controller is None and name is not None:
         if name not in spec.model.controllers:
-            from ctrlcheck.errors import UsageError
-
-            raise UsageError(f"{spec.path}: no controller {name!r}; the spec has "
+            raise SimulationError(f"{spec.path}: no controller {name!r}; the spec has "
                              f"{sorted(spec.model.controllers) or 'none'}")
         controller = spec.model.controllers[name]
     label = name or (controller.kind if controller is not None else "open_loop")
@@ -144,8 +171,9 @@ def resolve_controller(plant: Plant, spec: Spec, name: str | None,
         u0 = np.zeros(m) if open_loop_input is None else np.asarray(open_loop_input, float)
         if u0.shape != (m,):
             raise ValueError(f"open_loop_input needs {m} values {list(plant.inputs)}")
-        return Law(label, "open_loop", 0, zeros_n, zeros_n, zeros_n, one, u0, np.zeros(1), 1.0,
-                   False, 0, np.ones(n), False, np.zeros((max(m, 1), n)), np.zeros((n, max(m, 1))),
+        return Law(label, "open_loop", LawId.OPEN_LOOP, zeros_n, zeros_n, zeros_n, one, u0,
+                   np.zeros(1), 1.0, False, AntiWindup.NONE, np.ones(n), False,
+                   np.zeros((max(m, 1), n)), np.zeros((n, max(m, 1))),
                    None, description="open loop, constant input")
     base: tuple[str | int, ...] = ("controllers", label)
     h = (spec.value(base + ("sample_time",), controller.sample_time)
@@ -159,7 +187,8 @@ def resolve_controller(plant: Plant, spec: Spec, name: str | None,
     Binv, E = _input_inverse(plant, spec, label, pc)
     alpha = (spec.value(base + ("alpha",), controller.alpha)
              if isinstance(controller, PIDTanh) else 1.0)
-    aw = ANTI_WINDUP_IDS[controller.anti_windup] if isinstance(controller, PID) else 0
+    aw = (ANTI_WINDUP_IDS[controller.anti_windup] if isinstance(controller, PID)
+          else AntiWindup.NONE)
     ki, kv = np.diag(Ki), np.diag(Kv)
     Tt = np.where(ki > 0, np.sqrt(np.where(ki > 0, kv / np.where(ki > 0, ki, 1.0), 1.0)), 1.0)
     kind = controller.kind
@@ -204,7 +233,8 @@ def _state_feedback(plant: Plant, spec: Spec, name: str, c: StateFeedback,
         Kz = K @ P
         nz = len(out_states) // 2
         zstar = np.concatenate([plant.outputs(q_star), np.zeros(nz)])
-        return Law(name, "state_feedback", 1, np.zeros((n, n)), np.zeros((n, n)),
+        return Law(name, "state_feedback", LawId.STATE_FEEDBACK, np.zeros((n, n)),
+                   np.zeros((n, n)),
                    np.zeros((n, n)), Kz, np.asarray(ss.u0, float).reshape(-1), zstar, 1.0,
                    False, 0, np.ones(n), True, np.zeros((max(plant.m, 1), n)),
                    np.zeros((n, max(plant.m, 1))), h, q_star=q_star,
@@ -215,7 +245,8 @@ def _state_feedback(plant: Plant, spec: Spec, name: str, c: StateFeedback,
         Kx = ss.gain_in_states(K, names)
     except LinearizationError as exc:
         raise spec.error(base + ("K",), str(exc)) from None
-    return Law(name, "state_feedback", 1, np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)),
+    return Law(name, "state_feedback", LawId.STATE_FEEDBACK, np.zeros((n, n)),
+               np.zeros((n, n)), np.zeros((n, n)),
                Kx, np.asarray(ss.u0, float).reshape(-1), np.zeros(1), 1.0, False, 0, np.ones(n),
                False, np.zeros((max(plant.m, 1), n)), np.zeros((n, max(plant.m, 1))), h,
                q_star=q_star, description=f"u = u* − K (x − x_ref), x = (q, q̇), about {point!r}",

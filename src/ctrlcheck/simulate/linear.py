@@ -18,17 +18,17 @@ from typing import Any
 import numpy as np
 from scipy.linalg import expm
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SimulationError
 from ctrlcheck.linearize import linearize
 from ctrlcheck.model import LinearModel
-from ctrlcheck.simulate.core import (
+from ctrlcheck.simulate.laws import AnyController
+from ctrlcheck.simulate.metrics import from_arrays
+from ctrlcheck.simulate.trajectory import (
     DEFAULT_DURATION,
     DEFAULT_SAMPLE_TIME,
     Status,
     Trajectory,
 )
-from ctrlcheck.simulate.laws import AnyController
-from ctrlcheck.simulate.metrics import from_arrays
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback
 
@@ -38,12 +38,36 @@ def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyControl
                     sample_time: float | None = None,
                     open_loop_input: Sequence[float] | None = None,
                     **_ignored: Any) -> Trajectory:
-    """Simulate x' = A x + B u with u = −K x held over each period (exact discretization)."""
+    """Simulate x' = A x + B u with u = −K x held over each period (exact discretization).
+
+    Parameters
+    ----------
+    model
+        The linear plant.
+    spec
+        Its spec.
+    controller
+        A state-feedback controller of the spec (by name or object), or None (open loop).
+    duration, initial, sample_time, open_loop_input
+        As in `ctrlcheck.simulate.simulate`.
+    **_ignored
+        Options of the mechanical simulation that a linear plant does not have.
+
+    Returns
+    -------
+    Trajectory
+        The states in ``q`` (``qd`` unused).
+
+    Raises
+    ------
+    SimulationError
+        An unknown controller or state, or a controller that is not a state feedback.
+    """
     n, m = len(model.states), len(model.inputs)
     name = controller if isinstance(controller, str) else None
     ctrl = spec.model.controllers.get(name) if name is not None else controller
     if name is not None and ctrl is None:
-        raise UsageError(f"{spec.path}: no controller {name!r}; the spec has "
+        raise SimulationError(f"{spec.path}: no controller {name!r}; the spec has "
                          f"{sorted(spec.model.controllers) or 'none'}")
     K = np.zeros((m, n))
     u0 = np.zeros(m) if open_loop_input is None else np.asarray(open_loop_input, float)
@@ -51,7 +75,7 @@ def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyControl
     label = name or "open_loop"
     if ctrl is not None:
         if not isinstance(ctrl, StateFeedback) or ctrl.K is None:
-            raise UsageError("a linear spec can be simulated with a state_feedback controller "
+            raise SimulationError("a linear spec can be simulated with a state_feedback controller "
                              "that has K")
         base = ("controllers", label)
         Kr = spec.matrix(base + ("K",), ctrl.K)
@@ -64,7 +88,7 @@ def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyControl
     x = np.zeros(n)
     for s, v in (initial or {}).items():
         if s not in model.states:
-            raise UsageError(f"{s!r} is not a state of {model.name}; expected one of "
+            raise SimulationError(f"{s!r} is not a state of {model.name}; expected one of "
                              f"{list(model.states)}")
         x[model.states.index(s)] = float(v)
     big = np.zeros((n + m, n + m))

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from ctrlcheck.simulate.core import Trajectory
+from ctrlcheck.simulate.trajectory import Trajectory
 
 
 def plot_svg(traj: Trajectory, *, title: str | None = None) -> str:

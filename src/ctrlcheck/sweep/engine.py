@@ -180,8 +180,7 @@ def run_chunk(plan: SweepPlan, start: int, stop: int) -> ChunkResult:
     -------
     ChunkResult
     """
-    from ctrlcheck.simulate import prepare, simulate_batch
-    from ctrlcheck.simulate.core import Status
+    from ctrlcheck.simulate import Status, prepare, simulate_batch
 
     spec, plant = _context(plan)
     t0 = time.perf_counter()
@@ -268,7 +267,7 @@ def plan_sweep(spec: Spec, plant: Plant | LinearModel, controller: str, *, sampl
     SweepPlan
     """
     from ctrlcheck.simulate import prepare
-    from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL, _integrate
+    from ctrlcheck.simulate.core import DEFAULT_MAX_STEP, DEFAULT_TOL, integrate
 
     if isinstance(plant, LinearModel):
         raise UsageError(f"{spec.path}: a sweep needs a mechanical plant (the batch "
@@ -291,8 +290,8 @@ def plan_sweep(spec: Spec, plant: Plant | LinearModel, controller: str, *, sampl
                          "task an `initial_range:`")
     setup = prepare(plant, spec, controller, duration=duration)
     T = setup.nsamp * setup.h
-    _, substeps, _, _ = _integrate(setup, substeps=None, max_step=DEFAULT_MAX_STEP,
-                                   tol=DEFAULT_TOL, estimate_error=False)
+    _, substeps, _, _ = integrate(setup, substeps=None, max_step=DEFAULT_MAX_STEP,
+                                  tol=DEFAULT_TOL, estimate_error=False)
     e0 = setup.qref[0] - setup.q0
     varied = {d.name for d in init}
     stepped = tuple(bool(e0[i] != 0.0 or c in varied) for i, c in enumerate(plant.coordinates))

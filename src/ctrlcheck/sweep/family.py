@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from ctrlcheck.errors import UsageError
+from ctrlcheck.errors import SimulationError, UsageError
 from ctrlcheck.spec import Spec
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
@@ -73,7 +73,7 @@ def montecarlo_family(ctx: CheckContext) -> list[CheckResult]:
             try:
                 res = run_sweep(ctx.spec, ctx.model, name, samples=int(samples),
                                 seed=int(seed), scheduler="threads")
-            except UsageError as exc:
+            except (UsageError, SimulationError) as exc:
                 out.append(CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION))
                 continue
             out.append(_result(cid, res.summary(), bound))

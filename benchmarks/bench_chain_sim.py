@@ -55,19 +55,20 @@ def _chain(n: int) -> Any:
 
 
 def _run_args(mod: Any, p: np.ndarray, n: int, nsamp: int) -> tuple[Any, ...]:
-    """Arguments of `_kernel.run` for a PD + gravity compensation step to q_d = 0.5 rad."""
+    """Arguments of the kernel's ``run`` for a PD + gravity compensation step to q_d = 0.5 rad."""
+    from ctrlcheck.simulate import codes
+
     Kp, Kv = np.eye(n) * 50.0, np.eye(n) * 10.0
     z = np.zeros((n, n))
     qref = np.full((nsamp + 1, n), 0.5)
-    one = np.zeros((1, 1))
-    law = (2, Kp, Kv, z, one, qref, np.zeros(n), np.zeros(1), 1.0, True, 0, np.ones(n), False,
-           np.eye(n), np.eye(n))
-    visc = np.full(n, 0.5)
-    return (np.zeros(n), np.zeros(n), p, p, H, nsamp, 1, *law, np.zeros(n), 0, np.zeros(5),
-            False, visc, np.zeros(n), np.full(n, np.nan), np.full(n, np.nan), np.zeros(n),
-            np.full((2, n), np.nan), np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)),
-            np.zeros((nsamp + 1, n)), np.zeros((nsamp + 1, n)), np.zeros(6),
-            np.zeros(1, dtype=np.int64))
+    task = codes.TaskRecord(np.zeros(n), np.zeros(n), np.zeros(n), qref, H, nsamp, 1)
+    plant = codes.PlantRecord(p, p, np.full(n, 0.5), np.zeros(n), np.full(n, np.nan),
+                              np.full(n, np.nan), np.full((2, n), np.nan))
+    law = codes.LawRecord(int(codes.LawId.PD), Kp, Kv, z, np.zeros((1, 1)), np.zeros(n),
+                          np.zeros(1), 1.0, True, int(codes.AntiWindup.NONE), np.ones(n), False,
+                          np.eye(n), np.eye(n))
+    meas = codes.MeasureRecord(np.zeros(n), int(codes.VelocityMode.TRUE), np.zeros(5), False)
+    return (task, plant, law, meas, codes.new_output(nsamp, n, n), np.zeros(1, dtype=np.int64))
 
 
 def _best(fn: Any, repeat: int) -> float:
@@ -103,7 +104,7 @@ def main() -> list[dict[str, Any]]:
     import pinocchio as pin
 
     os.environ["CTRLCHECK_SIM_CACHE_DIR"] = tempfile.mkdtemp(prefix="ctrlcheck-bench-chain-")
-    from ctrlcheck.simulate import codegen, rigidbody
+    from ctrlcheck.simulate import codegen, codes, rigidbody
 
     rows: list[dict[str, Any]] = []
     only = [int(a) for a in os.environ.get("BENCH_CHAIN_N", "2,3,4,5,6,7").split(",")]
@@ -117,7 +118,7 @@ def main() -> list[dict[str, Any]]:
         mod.run(*args)
         compile_s = time.perf_counter() - t0
         t_sim = _best(lambda mod=mod, args=args: mod.run(*args), 5)
-        status = int(args[-2][2])
+        status = int(args[-2].stats[codes.Stat.STATUS])
         # one M, C q̇, g evaluation
         rmod = codegen.rigid_module(n)
         X, Ic, v, a, f, tmp, _zq, _tau = rmod.rb_views(np.zeros(rmod.RB_WORK))

@@ -87,3 +87,13 @@ def test_a_run_outside_its_tolerance_exits_3() -> None:
     data = json.loads(r.stdout)
     assert data["status"] == "inaccurate"
     assert data["integration"]["error_estimate"] > data["integration"]["tolerance"]
+
+
+def test_a_simulation_error_exits_2_with_the_library_message() -> None:
+    # the library raises SimulationError (a PkgError); the CLI prints it once and exits 2
+    spec = str(ROOT / "specs" / "pendulum-1dof.yaml")
+    r = CliRunner().invoke(app, ["simulate", spec, "--controller", "nope"])
+    assert r.exit_code == 2
+    assert r.stderr == (f"error: {spec}: no controller 'nope'; the spec has ['pd', 'pid', "
+                        "'pid_no_gravity']\n")
+    assert r.stdout == ""

@@ -11,8 +11,9 @@ and `simulate_batch` runs a thousand parameter samples in a second or two.
 
 from ctrlcheck.simulate.batch import BatchResult, GainBatchResult, simulate_batch, simulate_gains
 from ctrlcheck.simulate.core import Setup, prepare, simulate
-from ctrlcheck.simulate.trajectory import Measurement, Status, Trajectory
 from ctrlcheck.simulate.metrics import Metrics, compute_metrics
+from ctrlcheck.simulate.trajectory import Measurement, Status, Trajectory
 
-__all__ = ["BatchResult", "GainBatchResult", "Measurement", "Metrics", "Setup", "Status", "Trajectory",
-           "compute_metrics", "prepare", "simulate", "simulate_batch", "simulate_gains"]
+__all__ = ["BatchResult", "GainBatchResult", "Measurement", "Metrics", "Setup", "Status",
+           "Trajectory", "compute_metrics", "prepare", "simulate", "simulate_batch",
+           "simulate_gains"]

@@ -8,8 +8,8 @@ its last argument), and compiles the result as one module with
 ``numba.njit(cache=True)``. Everything below runs without Python objects: one
 call of `run` is one whole simulation.
 
-What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1 describe the hardware
-loop this reproduces):
+What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1
+describe the hardware loop this reproduces):
 
 * The controller runs at the sample instants t_k = k h. It measures q (optionally
   quantized to the encoder resolution) and q̇ (true, backward difference, or a
@@ -58,17 +58,14 @@ constraint curvature term −D_d⁻¹ (ρ̇ᵀ ∂²γ ρ̇) on the dependent ro
 """
 # The prelude block must stay first (codegen replaces it), so imports are not sorted:
 # ruff: noqa: I001
+# A numba template: numba infers every type from the arguments at compile time, so the
+# functions carry no annotations.
+# mypy: allow-untyped-defs
 
 # --- prelude ---
 from ctrlcheck.simulate._stub import (
-    AW_BACK_CALCULATION,
-    AW_CLAMP,
     DEP,
     IND,
-    LAW_OPEN_LOOP,
-    LAW_PID,
-    LAW_PID_TANH,
-    LAW_STATE_FEEDBACK,
     N_ALL,
     N_DEP,
     N_Q,
@@ -80,7 +77,6 @@ from ctrlcheck.simulate._stub import (
     R_DIR,
     R_F,
     R_FS,
-    R_FU,
     R_HELD,
     R_L,
     R_M,
@@ -93,18 +89,8 @@ from ctrlcheck.simulate._stub import (
     R_VEL,
     R_VISC,
     R_VN,
-    S_ROWS,
     ST_BREAKAWAYS,
-    ST_RESIDUAL,
     ST_REST_EVENTS,
-    ST_SAMPLES,
-    ST_STATUS,
-    ST_STOP_CONTACTS,
-    STATUS_DIVERGED,
-    STATUS_OK,
-    STATUS_SINGULAR,
-    VEL_DIFFERENCE,
-    VEL_TRUE,
     W_EXTRA,
     bias_full,
     gamma,
@@ -152,8 +138,10 @@ def _sign(x):
 
 @njit_inline
 def lu_factor(A, n, a, perm):
-    """LU factorization with partial pivoting of A[:n, :n] into a, perm; returns the
-    smallest |pivot| relative to the largest |entry| (0 when singular)."""
+    """Factor A[:n, :n] by LU with partial pivoting into a, perm.
+
+    Returns the smallest |pivot| relative to the largest |entry| (0 when singular).
+    """
     scale = 0.0
     for i in range(n):
         perm[i] = i
@@ -212,7 +200,7 @@ def lu_apply(a, perm, n, b, x):
 
 @njit_inline
 def masked_solve(M, b, held, L, x):
-    """x = M⁻¹ b with the held coordinates fixed (x_i = 0 where held[i] != 0).
+    """Solve x = M⁻¹ b with the held coordinates fixed (x_i = 0 where held[i] != 0).
 
     M is the (reduced) inertia matrix, symmetric positive definite, and so is the
     matrix with the held rows and columns replaced by the identity: a Cholesky
@@ -293,8 +281,11 @@ def _R(W):
 
 @njit
 def configure(q, p, W, perm, F):
-    """Solve the dependent coordinates from γ(ρ) = 0 (Newton from the last solution) and
-    fill R(ρ) (Alvarado, Campa & Ollervides, eq. (6)); returns max |γ|, or NaN at a singular configuration."""
+    """Solve the dependent coordinates from γ(ρ) = 0 and fill R(ρ).
+
+    Newton from the last solution; R(ρ) as in Alvarado, Campa & Ollervides, eq. (6).
+    Returns max |γ|, or NaN at a singular configuration.
+    """
     rho = _rho(W)
     for i in range(N_Q):
         rho[IND[i]] = q[i]
@@ -346,9 +337,11 @@ def configure(q, p, W, perm, F):
 
 @njit
 def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm, F):
-    """Reduced model of a constrained plant: M̄ = Rᵀ M R (with motor inertia) and
-    f = Rᵀ(E u − C ρ̇ − g − f_dep − M c) (Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)); returns the
-    constraint residual (NaN at a singular configuration)."""
+    """Reduce the model of a constrained plant (Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)).
+
+    M̄ = Rᵀ M R (with motor inertia) and f = Rᵀ(E u − C ρ̇ − g − f_dep − M c). Returns the
+    constraint residual (NaN at a singular configuration).
+    """
     res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
@@ -425,7 +418,7 @@ def reduced_gravity(q, p, g, W, perm, F):
 
 @njit_inline
 def output_state(q, qd, p, z, zd, H, W, perm, F):
-    """z = h(ρ(q)) and ż = ∂h/∂ρ R q̇ (state feedback in the spec's output coordinates)."""
+    """Compute z = h(ρ(q)) and ż = ∂h/∂ρ R q̇ (state feedback on output coordinates)."""
     res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
@@ -447,8 +440,11 @@ def output_state(q, qd, p, z, zd, H, W, perm, F):
 
 @njit
 def accel(S, s, u, p, fr, W, WP, F):
-    """q̈ of a constrained plant at the stage in rows R_SQ, R_SV into row s, the held
-    joints fixed (q̈_i = 0); row R_F gets the force minus the sliding friction."""
+    """Compute q̈ of a constrained plant at the stage in rows R_SQ, R_SV into row s.
+
+    The held joints are fixed (q̈_i = 0); row R_F gets the force minus the sliding
+    friction.
+    """
     q = S[R_SQ]
     qd = S[R_SV]
     M = S[R_M:R_M + N_Q]
@@ -526,12 +522,14 @@ def _stage(S, s, c):
 
 @njit_inline
 def rk4_direct(S, dt, u, p, fr, W, WP, F):
-    """One classical Runge-Kutta step of size dt from rows R_Q, R_QD into R_QN, R_VN
-    (held joints and slip directions fixed); returns the constraint residual.
+    """Take one classical Runge-Kutta step of size dt from rows R_Q, R_QD into R_QN, R_VN.
+
+    Held joints and slip directions stay fixed; returns the constraint residual.
 
     The prelude's ``rk4`` calls this, or, for a symbolic plant without constraints, the
     copy of this block compiled into the plant's model module (one call per step through
-    a function pointer instead of one per stage)."""
+    a function pointer instead of one per stage).
+    """
     res = 0.0
     for i in range(N_Q):
         S[R_SQ, i] = S[R_Q, i]
@@ -625,341 +623,3 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
         trial = True
         if rem <= 1e-12 * dt:
             return res
-
-
-# Rows of the controller's state array (run's ``cs``, width N_Q): measured q and its
-# previous value, measured q̇, the velocity filter's past inputs and outputs, the integral,
-# the error, its shaped form s(e) and s(q̇), the commanded and saturated joint torques, and
-# the gravity compensation.
-C_QM = 0
-C_QM_PREV = 1
-C_VM = 2
-C_X1 = 3
-C_X2 = 4
-C_Y1 = 5
-C_Y2 = 6
-C_ZINT = 7
-C_E = 8
-C_SE = 9
-C_SV = 10
-C_TAU = 11
-C_TAU_SAT = 12
-C_GQ = 13
-C_ROWS = 14
-# Rows of the input array (``us``, width max(N_U, 1)): commanded, saturated, applied and
-# previous saturated input.
-U_CMD = 0
-U_SAT = 1
-U_APP = 2
-U_PREV = 3
-U_ROWS = 4
-
-
-@njit_inline
-def _quantize(x, step):
-    """x rounded to the encoder resolution step (exact when step is 0)."""
-    return round(x / step) * step if step > 0.0 else x
-
-
-@njit_inline
-def setup_plant(S, W, Wc, fr, task, plant):
-    """Initial state into S and ρ₀ into the work arrays; friction into fr and S.
-
-    Returns the number of joints with Coulomb friction or stiction (they can stick).
-    """
-    for i in range(N_Q):
-        S[R_Q, i] = task.q0[i]
-        S[R_QD, i] = task.qd0[i]
-    for a in range(N_ALL):
-        W[O_RHO + a] = task.rho0[a]
-        Wc[O_RHO + a] = task.rho0[a]
-    for a in range(N_ALL):
-        fr[0, a] = plant.visc[a]
-        fr[1, a] = plant.coul[a]
-    ncap = 0
-    for i in range(N_Q):
-        a = IND[i]
-        S[R_VISC, i] = plant.visc[a]
-        S[R_COUL, i] = plant.coul[a]
-        s = plant.stat[a] if plant.stat[a] == plant.stat[a] else 0.0
-        S[R_FS, i] = max(s, plant.coul[a])
-        if S[R_FS, i] > 0.0:
-            S[R_CAP, i] = 1.0
-            ncap += 1
-        else:
-            S[R_FS, i] = 1.0
-    return ncap
-
-
-@njit_inline
-def measure(k, S, h, meas, cs):
-    """The controller's q (quantized) and q̇ (true, difference or filtered) at sample k."""
-    enc = meas.enc
-    filt = meas.filt
-    for i in range(N_Q):
-        qm = _quantize(S[R_Q, i], enc[i])
-        cs[C_QM, i] = qm
-        if meas.vmode == VEL_TRUE:
-            cs[C_VM, i] = S[R_QD, i]
-        else:
-            raw = (qm - cs[C_QM_PREV, i]) / h if k > 0 else S[R_QD, i]
-            if meas.vmode == VEL_DIFFERENCE:
-                cs[C_VM, i] = raw
-            else:
-                y = (filt[0] * raw + filt[1] * cs[C_X1, i] + filt[2] * cs[C_X2, i]
-                     - filt[3] * cs[C_Y1, i] - filt[4] * cs[C_Y2, i])
-                cs[C_X2, i] = cs[C_X1, i]
-                cs[C_X1, i] = raw
-                cs[C_Y2, i] = cs[C_Y1, i]
-                cs[C_Y1, i] = y
-                cs[C_VM, i] = y
-        cs[C_QM_PREV, i] = qm
-
-
-@njit_inline
-def state_feedback(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F):
-    """u = u* − Kx (x − x_ref), x = (q, q̇) or the output coordinates (z, ż).
-
-    ``zs`` rows: z, ż and the state error dx. Returns False at a singular configuration.
-    """
-    dx = zs[2]
-    if law.sfout:
-        r = output_state(cs[C_QM], cs[C_VM], plant.pc, zs[0], zs[1], Hz, Wc, WPc, F)
-        if not r >= 0.0:
-            return False
-        for r_ in range(N_Z):
-            dx[r_] = zs[0, r_] - law.zstar[r_]
-            dx[N_Z + r_] = zs[1, r_] - law.zstar[N_Z + r_]
-    else:
-        for i in range(N_Q):
-            dx[i] = cs[C_QM, i] - task.qref[k, i]
-            dx[N_Q + i] = cs[C_VM, i]
-    Kx = law.Kx
-    for j in range(N_U):
-        s = law.ustar[j]
-        for c in range(Kx.shape[1]):
-            s -= Kx[j, c] * dx[c]
-        us[U_CMD, j] = s
-    return True
-
-
-@njit_inline
-def joint_law(k, task, plant, law, cs, us, Wc, WPc, F):
-    """PD / PID / hyperbolic PID torque τ and u = E⁻¹ τ. False at a singular configuration."""
-    for i in range(N_Q):
-        e = task.qref[k, i] - cs[C_QM, i]
-        cs[C_E, i] = e
-        if law.law == LAW_PID_TANH:
-            # Pérez Méndez 2022, eq. (3.57): sinh(x) / (1 + cosh(x)) = tanh(x / 2)
-            cs[C_SE, i] = math.tanh(0.5 * law.alpha * e)
-            cs[C_SV, i] = math.tanh(0.5 * law.alpha * cs[C_VM, i])
-        else:
-            cs[C_SE, i] = e
-            cs[C_SV, i] = cs[C_VM, i]
-    if law.gcomp:
-        r = reduced_gravity(cs[C_QM], plant.pc, cs[C_GQ], Wc, WPc, F)
-        if not r >= 0.0:
-            return False
-    Kp, Kv, Ki = law.Kp, law.Kv, law.Ki
-    for i in range(N_Q):
-        s = cs[C_GQ, i] if law.gcomp else 0.0
-        for j in range(N_Q):
-            # Ki = 0 and the integral stays 0 for a PD
-            s += Kp[i, j] * cs[C_SE, j] - Kv[i, j] * cs[C_SV, j] + Ki[i, j] * cs[C_ZINT, j]
-        cs[C_TAU, i] = s
-    for j in range(N_U):
-        s = 0.0
-        for i in range(N_Q):
-            s += law.Binv[j, i] * cs[C_TAU, i]
-        us[U_CMD, j] = s
-    return True
-
-
-@njit_inline
-def control_law(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F):
-    """The commanded input at sample k into us[U_CMD]; False at a singular configuration."""
-    if law.law == LAW_OPEN_LOOP:
-        for j in range(N_U):
-            us[U_CMD, j] = law.ustar[j]
-        return True
-    if law.law == LAW_STATE_FEEDBACK:
-        return state_feedback(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F)
-    return joint_law(k, task, plant, law, cs, us, Wc, WPc, F)
-
-
-@njit_inline
-def saturate(lim, us):
-    """us[U_SAT] = the command clipped at ±lim (NaN: no limit)."""
-    for j in range(N_U):
-        v = us[U_CMD, j]
-        if lim[j] == lim[j]:
-            if v > lim[j]:
-                v = lim[j]
-            elif v < -lim[j]:
-                v = -lim[j]
-        us[U_SAT, j] = v
-
-
-@njit_inline
-def integral_update(h, law, cs, us):
-    """PID integral by forward Euler at the sample rate, with anti-windup (see `laws`)."""
-    if not (law.law == LAW_PID or law.law == LAW_PID_TANH):
-        return
-    for i in range(N_Q):
-        s = 0.0
-        for j in range(N_U):
-            s += law.Ec[i, j] * us[U_SAT, j]
-        cs[C_TAU_SAT, i] = s
-    for i in range(N_Q):
-        se = cs[C_SE, i]
-        tau = cs[C_TAU, i]
-        tau_sat = cs[C_TAU_SAT, i]
-        inc = se
-        saturated = abs(tau_sat - tau) > 1e-12 * (1.0 + abs(tau))
-        if law.aw == AW_CLAMP:
-            # conditional integration: hold while saturated and the error pushes
-            # further into the limit
-            if saturated and se * tau > 0.0:
-                inc = 0.0
-        elif law.aw == AW_BACK_CALCULATION and saturated and law.Ki[i, i] > 0.0:
-            inc += (tau_sat - tau) / (law.Ki[i, i] * law.Tt[i])
-        cs[C_ZINT, i] += h * inc
-
-
-@njit_inline
-def hold(k, delay, us):
-    """Zero-order hold: the input applied until the next sample (one sample late if delay)."""
-    for j in range(N_U):
-        if delay and k > 0:
-            us[U_APP, j] = us[U_PREV, j]
-        else:
-            us[U_APP, j] = us[U_SAT, j]
-        us[U_PREV, j] = us[U_SAT, j]
-
-
-@njit_inline
-def record(k, S, us, out):
-    """Row k of the outputs: q, q̇, the applied and the commanded input."""
-    for i in range(N_Q):
-        out.q[k, i] = S[R_Q, i]
-        out.qd[k, i] = S[R_QD, i]
-    for j in range(N_U):
-        out.u[k, j] = us[U_APP, j]
-        out.u_cmd[k, j] = us[U_CMD, j]
-
-
-@njit_inline
-def joint_stops(S, stops):
-    """Put coordinates past a stop back on it, removing their velocity into it.
-
-    Returns the number of contacts (velocities removed).
-    """
-    contacts = 0
-    for i in range(N_Q):
-        if S[R_Q, i] < stops[0, i]:  # False for NaN: no stop
-            S[R_Q, i] = stops[0, i]
-            if S[R_QD, i] < 0.0:
-                S[R_QD, i] = 0.0
-                contacts += 1
-        elif S[R_Q, i] > stops[1, i]:
-            S[R_Q, i] = stops[1, i]
-            if S[R_QD, i] > 0.0:
-                S[R_QD, i] = 0.0
-                contacts += 1
-    return contacts
-
-
-@njit
-def run(task, plant, law, meas, out, F):
-    """Simulate the sampled closed loop from (q0, q̇0) for nsamp samples of length h.
-
-    The records are those of `ctrlcheck.simulate.codes` (``task``: `TaskRecord`,
-    ``plant``: `PlantRecord`, ``law``: `LawRecord`, ``meas``: `MeasureRecord`,
-    ``out``: `OutputRecord`). Records q, q̇, the applied input and the commanded
-    (unsaturated) input at every sample instant (rows 0..nsamp; the last row repeats
-    the last input); ``out.stats`` gets the slots of `Stat`. Returns the status
-    (STATUS_OK, STATUS_SINGULAR configuration, STATUS_DIVERGED).
-
-    Each sample: `measure`, `control_law`, `saturate`, `integral_update`, `hold`,
-    `record`, then the plant over the period (``nsub`` calls of `advance`).
-
-    Joint stops (``plant.stops[0]``, ``[1]``: lower and upper position limit per
-    coordinate, NaN for none) are rigid and perfectly inelastic: after every substep a
-    coordinate past its stop is put back on it and its velocity into the stop is removed
-    (q̇_i = 0), so a joint driven into its stop stays there, like a joint held by the
-    stop's reaction. The contact instant is not located inside the substep (the error is
-    at most one substep's travel, and the step-halving estimate sees it).
-
-    Kept as one loop over the samples (the steps above are inlined into it): the sample
-    loop carries the plant and controller state from one period to the next.
-    """
-    S = np.zeros((S_ROWS, N_Q))
-    W, WP = make_work()
-    Wc, WPc = make_work()
-    fr = np.zeros((2, N_ALL))  # viscous, Coulomb of every coordinate
-    has_cap = setup_plant(S, W, Wc, fr, task, plant) > 0
-    Eq = np.zeros((N_ALL, max(N_U, 1)))
-    inputmap_full(plant.p, Eq, F)
-    cs = np.zeros((C_ROWS, N_Q))
-    us = np.zeros((U_ROWS, max(N_U, 1)))
-    nzs = max(N_Z, 1)
-    zs = np.zeros((3, max(nzs, law.Kx.shape[1])))  # z, ż, dx
-    Hz = np.zeros((nzs, N_ALL))
-    for i in range(N_Q):
-        cs[C_QM_PREV, i] = _quantize(S[R_Q, i], meas.enc[i])
-        for r_ in range(C_X1, C_Y2 + 1):
-            cs[r_, i] = S[R_QD, i]
-    stops = plant.stops
-    has_stops = False
-    for i in range(N_Q):
-        if stops[0, i] == stops[0, i] or stops[1, i] == stops[1, i]:
-            has_stops = True
-    h = task.h
-    nsamp = task.nsamp
-    nsub = task.nsub
-    dt = h / nsub
-    nstop = 0
-    status = STATUS_OK
-    res_max = 0.0
-    done = 0
-    for k in range(nsamp + 1):
-        measure(k, S, h, meas, cs)
-        if not control_law(k, task, plant, law, cs, us, zs, Hz, Wc, WPc, F):
-            status = STATUS_SINGULAR
-            break
-        saturate(plant.lim, us)
-        integral_update(h, law, cs, us)
-        hold(k, meas.delay, us)
-        record(k, S, us, out)
-        done = k
-        if k == nsamp:
-            break
-        # ---- plant between samples (E u is constant there for unconstrained plants)
-        uapp = us[U_APP]
-        if N_DEP == 0:
-            for i in range(N_Q):
-                s = 0.0
-                for j in range(N_U):
-                    s += Eq[i, j] * uapp[j]
-                S[R_FU, i] = s
-        for _s in range(nsub):
-            r = advance(S, uapp, dt, plant.p, fr, W, WP, has_cap, out.stats, F)
-            if not r >= 0.0:
-                status = STATUS_SINGULAR
-                break
-            if r > res_max:
-                res_max = r
-            if has_stops:
-                nstop += joint_stops(S, stops)
-        if status != STATUS_OK:
-            break
-        for i in range(N_Q):
-            if not (abs(S[R_Q, i]) < DIVERGED and abs(S[R_QD, i]) < DIVERGED):
-                status = STATUS_DIVERGED
-        if status != STATUS_OK:
-            break
-    out.stats[ST_RESIDUAL] = res_max
-    out.stats[ST_SAMPLES] = done
-    out.stats[ST_STATUS] = status
-    out.stats[ST_STOP_CONTACTS] = nstop
-    return status

@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 
 from ctrlcheck.errors import SimulationError
 from ctrlcheck.model import Plant
-from ctrlcheck.simulate.codes import LawRecord, Stat
+from ctrlcheck.simulate.codes import LawRecord, Stat, run_kernel
 from ctrlcheck.simulate.core import (
     DEFAULT_MAX_STEP,
     DEFAULT_TOL,
@@ -31,7 +31,6 @@ from ctrlcheck.simulate.core import (
     friction_arrays,
     integrate,
     prepare,
-    run_kernel,
 )
 from ctrlcheck.simulate.laws import AnyController, Law
 from ctrlcheck.simulate.metrics import FALLEN_TILT, RAD2DEG
@@ -94,7 +93,7 @@ class BatchResult:
         return len(self.l2_rad)
 
     @property
-    def stayed_up(self) -> Array | None:
+    def stayed_up(self) -> NDArray[np.bool_] | None:
         """Per run: the pendulum's tilt stayed below 90° (None for fully actuated plants)."""
         if self.peak_tilt_deg is None:
             return None
@@ -129,8 +128,11 @@ class BatchResult:
 
 
 def _base_parameters(plant: Plant) -> set[str]:
-    """Names a sample may set: the symbolic model's base parameters, or a rigid-body plant's
-    ``params`` (the model stage rebuilds its chain in ``with_params``)."""
+    """Return the names a sample may set.
+
+    The symbolic model's base parameters, or a rigid-body plant's ``params`` (the model
+    stage rebuilds its chain in ``with_params``).
+    """
     sym = getattr(plant, "symbolic", None)
     if sym is not None:
         return {str(s) for s in sym.params}
@@ -182,8 +184,8 @@ _KEYS_U = ("peak", "rms", "sat", "cmd")
 
 
 def _new_outputs(B: int, n: int, mu: int) -> dict[str, Array]:
-    """Per-run index arrays of B runs (filled by `_run_all`)."""
-    out = {k: np.zeros((B, n)) for k in _KEYS_N}
+    """Allocate the per-run index arrays of B runs (filled by `_run_all`)."""
+    out: dict[str, Array] = {k: np.zeros((B, n)) for k in _KEYS_N}
     out.update({k: np.zeros((B, mu)) for k in _KEYS_U})
     out.update({"l2": np.zeros((B, 1)), "tilt": np.zeros((B, 2)), "itae": np.zeros(B),
                 "status": np.zeros(B, dtype=np.int64), "final": np.zeros((B, 2 * n)),
@@ -193,7 +195,7 @@ def _new_outputs(B: int, n: int, mu: int) -> dict[str, Array]:
 
 def _parameter_rows(plant: Plant, setup: Setup, psets: Sequence[Mapping[str, float]]
                     ) -> Array:
-    """The kernel's parameter array of each parameter set (nominal values elsewhere)."""
+    """Build the kernel's parameter array of each parameter set (nominal values elsewhere)."""
     if setup.mod.route == "chain":
         # a rigid-body tree: each parameter set is its plant packed (`rigidbody.pack_plant`)
         from ctrlcheck.simulate.rigidbody import pack_plant
@@ -225,7 +227,7 @@ class _Runs:
 def _runs(plant: Plant, setup: Setup, laws: list[LawRecord],
           psets: Sequence[Mapping[str, float]], fscale: Sequence[float] | None = None,
           x0: Array | None = None) -> _Runs:
-    """Parameter rows, friction (scaled Coulomb and static friction) and effort limits."""
+    """Collect parameter rows, friction (Coulomb and static scaled) and effort limits."""
     P = _parameter_rows(plant, setup, psets)
     n_all, mu = len(plant.all_coordinates), max(plant.m, 1)
     frictions, limits = [], []
@@ -301,7 +303,7 @@ def _run_all(setup: Setup, runs: _Runs, substeps: int, out: dict[str, Array], *,
 def _sampled_values(plant: Plant, spec: Spec, samples: Mapping[str, Sequence[float]] | None,
                     count: int, seed: int, ranges: Mapping[str, tuple[float, float]] | None
                     ) -> tuple[tuple[str, ...], Array]:
-    """Names and values (runs × parameters) of the batch's parameter samples."""
+    """Return names and values (runs × parameters) of the batch's parameter samples."""
     if samples is None:
         return sample_parameters(plant, spec, count=count, seed=seed, ranges=ranges)
     names = tuple(samples)
@@ -316,7 +318,7 @@ def _sampled_values(plant: Plant, spec: Spec, samples: Mapping[str, Sequence[flo
 
 
 def _initial_states(plant: Plant, initial_states: Array | None, B: int) -> Array | None:
-    """The per-run (q(0), q̇(0)) array, checked."""
+    """Check the per-run (q(0), q̇(0)) array."""
     if initial_states is None:
         return None
     x0 = np.asarray(initial_states, float)
@@ -444,7 +446,7 @@ class GainBatchResult:
 
 
 def _gain_law(law0: Law, g: Mapping[str, Any], n: int) -> Law:
-    """``law0`` with the gains of one run (Kp, Kv, optional Ki and alpha)."""
+    """Return ``law0`` with the gains of one run (Kp, Kv, optional Ki and alpha)."""
     Kp = np.asarray(g["Kp"], float)
     Kv = np.asarray(g["Kv"], float)
     Ki = np.asarray(g.get("Ki", np.zeros((n, n))), float)

@@ -84,7 +84,27 @@ def _options(ctx: CheckContext, name: str) -> dict[str, Any]:
 
 
 def run_task(ctx: CheckContext, name: str, options: dict[str, Any]) -> Any:
-    """The trajectory of controller ``name`` on the spec's task (memoized in ``ctx``)."""
+    """Simulate controller ``name`` on the spec's task (memoized in ``ctx``).
+
+    Parameters
+    ----------
+    ctx
+        The check context (spec, model, memo).
+    name
+        A runnable controller of the spec.
+    options
+        The family's simulation options (`OPTIONS`).
+
+    Returns
+    -------
+    Trajectory
+        The run (`ctrlcheck.simulate.Trajectory`).
+
+    Raises
+    ------
+    SimulationError
+        An unknown velocity mode.
+    """
     from ctrlcheck.simulate.core import simulate
     from ctrlcheck.simulate.trajectory import Measurement
 
@@ -108,9 +128,21 @@ def run_task(ctx: CheckContext, name: str, options: dict[str, Any]) -> Any:
 
 
 def results_for(traj: Any, name: str) -> list[CheckResult]:
-    """CheckResults of one trajectory (see the module docstring for ids and bounds)."""
+    """Compute the CheckResults of one trajectory (ids and bounds in the module docstring).
+
+    Parameters
+    ----------
+    traj
+        The trajectory (`ctrlcheck.simulate.Trajectory`).
+    name
+        The controller's name (the ``<c>`` of the check ids).
+
+    Returns
+    -------
+    list of CheckResult
+        In the order of the module docstring.
+    """
     m = traj.metrics
-    T = m.duration
     base = f"simulate.{name}"
     planned = traj.q_ref.shape[0] - 1
     done = (traj.t[-1] / (traj.sample_time * planned)) if planned else 1.0
@@ -136,13 +168,27 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
     if m.l2_deg is not None:
         out.append(CheckResult.from_bound(
             f"{base}.l2_deg", measured=m.l2_deg, bound=math.degrees(norm0), sense="<=",
-            equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), Pérez Méndez 2022, eq. (4.2) (sec. 4.5), in degrees",
+            equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), Pérez Méndez 2022, eq. (4.2) (sec. 4.5), "
+                     "in degrees",
             details={"l2_rad": m.l2_rad, "T": m.duration}))
     else:
         out.append(CheckResult.from_bound(
             f"{base}.l2_rad", measured=m.l2_rad, bound=norm0, sense="<=",
             equation="L2[q̃] = √((1/T) ∫₀ᵀ ‖q̃‖² dσ), Pérez Méndez 2022, eq. (4.2) (SI units)",
             details={"T": m.duration}))
+    out += _step_checks(traj, base, e0)
+    out += _effort_checks(traj, base)
+    out += _limit_checks(traj, base)
+    if traj.status.value == "inaccurate":
+        out = _inaccurate(traj, base, out)
+    return out
+
+
+def _step_checks(traj: Any, base: str, e0: Any) -> list[CheckResult]:
+    """Check settling time, overshoot and steady-state error of each stepped coordinate."""
+    m = traj.metrics
+    T = m.duration
+    out: list[CheckResult] = []
     h = traj.sample_time
     for i, c in enumerate(traj.coordinates):
         step = float(e0[i])
@@ -153,7 +199,8 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
         out.append(CheckResult.from_bound(
             f"{base}.settling_time.{c}", measured=ts if settled else T + h, bound=T,
             sense="<=", tolerance=0.0,
-            equation="2 % settling time of the simulated step (Pérez Méndez 2022, sec. 4.2, Tabla 4.2)",
+            equation="2 % settling time of the simulated step (Pérez Méndez 2022, sec. 4.2, "
+                     "Tabla 4.2)",
             details={"settled": settled, "step": step, "resolution_s": h}))
         out.append(CheckResult.from_bound(
             f"{base}.overshoot.{c}", measured=m.overshoot[i], bound=OVERSHOOT_MAX, sense="<=",
@@ -162,8 +209,16 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
         out.append(CheckResult.from_bound(
             f"{base}.steady_state_error.{c}", measured=abs(m.steady_state_error[i]),
             bound=0.02 * abs(step), sense="<=",
-            equation="|q̃(T)| within the 2 % settling band (Pérez Méndez 2022, Tablas 4.3, 4.5, 4.8)",
+            equation="|q̃(T)| within the 2 % settling band (Pérez Méndez 2022, Tablas 4.3, 4.5, "
+                     "4.8)",
             details={"signed": m.steady_state_error[i], "step": step}))
+    return out
+
+
+def _effort_checks(traj: Any, base: str) -> list[CheckResult]:
+    """Check peak effort, peak command and time in saturation of each limited input."""
+    m = traj.metrics
+    out: list[CheckResult] = []
     for j, u in enumerate(traj.inputs):
         lim = float(traj.limits[j]) if len(traj.limits) > j else math.nan
         if math.isfinite(lim):
@@ -181,6 +236,13 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
                 bound=m.duration, sense="<=",
                 equation="Σ h over the samples with |u_cmd| > u_max (informative unless the "
                          "spec sets a max)", details={"limit": lim}))
+    return out
+
+
+def _limit_checks(traj: Any, base: str) -> list[CheckResult]:
+    """Check peak velocity, peak tilt and constraint residual where they apply."""
+    m = traj.metrics
+    out: list[CheckResult] = []
     vlim = getattr(traj, "velocity_limits", ())
     for i, c in enumerate(traj.coordinates):
         if i < len(vlim) and math.isfinite(float(vlim[i])):
@@ -199,17 +261,22 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
         out.append(CheckResult.from_bound(
             f"{base}.constraint_residual", measured=traj.constraint_residual,
             bound=RESIDUAL_MAX, sense="<=",
-            equation="max |γ(ρ)| left by Newton on the loop-closure constraints (Alvarado, Campa & Ollervides "
+            equation="max |γ(ρ)| left by Newton on the loop-closure constraints (Alvarado, "
+                     "Campa & Ollervides "
                      "eq. (4)) over the run", details={}))
-    if traj.status.value == "inaccurate":
-        # nothing measured on a trajectory outside its own error tolerance may pass (or
-        # fail) on it; only the integration-error check itself keeps its verdict (FAIL)
-        reason = (f"the simulated trajectory is not accurate to its tolerance (error estimate "
-                  f"{traj.error_estimate:.3g} > {traj.tolerance:g}); a value measured on it "
-                  "decides nothing")
-        out = [r if r.check_id == f"{base}.integration_error" else CheckResult.inconclusive(
-            r.check_id, reason=reason, equation=r.equation, measured=r.measured,
-            bound=r.bound, sense=r.sense, details=dict(r.details)) for r in out]
+    return out
+
+
+def _inaccurate(traj: Any, base: str, out: list[CheckResult]) -> list[CheckResult]:
+    """Make every check of an inaccurate trajectory inconclusive except its integration error."""
+    # nothing measured on a trajectory outside its own error tolerance may pass (or
+    # fail) on it; only the integration-error check itself keeps its verdict (FAIL)
+    reason = (f"the simulated trajectory is not accurate to its tolerance (error estimate "
+              f"{traj.error_estimate:.3g} > {traj.tolerance:g}); a value measured on it "
+              "decides nothing")
+    out = [r if r.check_id == f"{base}.integration_error" else CheckResult.inconclusive(
+        r.check_id, reason=reason, equation=r.equation, measured=r.measured,
+        bound=r.bound, sense=r.sense, details=dict(r.details)) for r in out]
     return out
 
 
@@ -238,7 +305,7 @@ def simulate_family(ctx: CheckContext) -> list[CheckResult]:
 
 
 def _artifact(traj: Any) -> dict[str, Any]:
-    """What a report plots: q̃(t), q̇(t) and u(t), decimated to at most ~1000 samples."""
+    """Collect what a report plots: q̃(t), q̇(t) and u(t), at most ~1000 samples."""
     step = max(1, len(traj.t) // 1000)
     m = traj.metrics
 

@@ -80,8 +80,11 @@ def _template_body(name: str) -> str:
 
 @lru_cache(maxsize=1)
 def _templates() -> tuple[str, str]:
-    # the kernel's integer codes lead its text, so every hash of the template covers them
-    return _template_body("_metrics.py"), codes.kernel_constants() + _template_body("_kernel.py")
+    # the kernel's integer codes lead its text (so every hash of the template covers them),
+    # the sampled controller and its loop over the samples (`_control.run`) follow it
+    kernel = (codes.kernel_constants() + _template_body("_kernel.py")
+              + "\n\n# ---- sampled controller (_control.py)" + _template_body("_control.py"))
+    return _template_body("_metrics.py"), kernel
 
 
 def _function(name: str, args: str, outputs: list[tuple[str, sp.Expr]],

@@ -18,8 +18,9 @@ numba would type differently).
 
 from __future__ import annotations
 
+import time
 from enum import IntEnum
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -273,7 +274,62 @@ def new_output(nsamp: int, n: int, m: int) -> OutputRecord:
                         np.zeros((rows, mu)), np.zeros(N_STATS))
 
 
-__all__ = ["ANTI_WINDUP_IDS", "FRICTION_IDS", "LAW_IDS", "N_STATS", "VELOCITY_IDS",
-           "AntiWindup", "FrictionId", "KernelStatus", "LawId", "LawRecord", "MeasureRecord",
-           "OutputRecord", "PlantRecord", "Stat", "TaskRecord", "VelocityMode",
-           "kernel_constants", "new_output"]
+
+class KernelArgs(NamedTuple):
+    """The records one kernel run takes (see `ctrlcheck.simulate.codes`).
+
+    Attributes
+    ----------
+    task, plant, law, meas
+        The task, plant, control-law and measurement records.
+    """
+
+    task: TaskRecord
+    plant: PlantRecord
+    law: LawRecord
+    meas: MeasureRecord
+
+
+def run_kernel(mod: Any, args: KernelArgs) -> tuple[OutputRecord, float]:
+    """Run the compiled kernel once on ``args``.
+
+    Parameters
+    ----------
+    mod
+        The compiled simulation (`ctrlcheck.simulate.codegen.SimModule`).
+    args
+        Its input records.
+
+    Returns
+    -------
+    tuple
+        The filled `OutputRecord` and the wall time of the call (s).
+    """
+    out = new_output(args.task.nsamp, len(args.task.q0), len(args.law.ustar))
+    t0 = time.perf_counter()
+    mod.run(*args, out)
+    return out, time.perf_counter() - t0
+
+
+__all__ = [
+    "ANTI_WINDUP_IDS",
+    "FRICTION_IDS",
+    "LAW_IDS",
+    "N_STATS",
+    "VELOCITY_IDS",
+    "AntiWindup",
+    "FrictionId",
+    "KernelArgs",
+    "KernelStatus",
+    "LawId",
+    "LawRecord",
+    "MeasureRecord",
+    "OutputRecord",
+    "PlantRecord",
+    "Stat",
+    "TaskRecord",
+    "VelocityMode",
+    "kernel_constants",
+    "new_output",
+    "run_kernel",
+]

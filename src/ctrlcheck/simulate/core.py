@@ -14,10 +14,9 @@ stops the search and its estimate is reported as it is.
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Literal, NamedTuple
+from typing import Any, Literal
 
 import numpy as np
 import sympy as sp
@@ -30,21 +29,20 @@ from ctrlcheck.simulate.codes import (
     FRICTION_IDS,
     VELOCITY_IDS,
     FrictionId,
-    LawRecord,
+    KernelArgs,
     MeasureRecord,
     OutputRecord,
     PlantRecord,
     Stat,
     TaskRecord,
     VelocityMode,
-    new_output,
+    run_kernel,
 )
 from ctrlcheck.simulate.laws import AnyController, Law, resolve_controller
 from ctrlcheck.simulate.linear import simulate_linear
 from ctrlcheck.simulate.metrics import from_arrays
 from ctrlcheck.simulate.rigidbody import pack_plant, plant_chain
 from ctrlcheck.simulate.trajectory import (
-    DEFAULT_CUTOFF_HZ,
     DEFAULT_DURATION,
     DEFAULT_SAMPLE_TIME,
     Measurement,
@@ -68,8 +66,9 @@ FrictionMode = Literal["full", "viscous", "none"]
 def _butterworth(cutoff_hz: float, h: float) -> Array:
     """Biquad (b0, b1, b2, a1, a2) of a 2nd-order Butterworth low-pass (bilinear, pre-warped)."""
     if not 0 < cutoff_hz < 0.5 / h:
-        raise SimulationError(f"the velocity filter cutoff must be in (0, {0.5 / h:g}) Hz (below "
-                              f"the Nyquist frequency of the {h:g} s sampling); found {cutoff_hz:g}")
+        raise SimulationError(f"the velocity filter cutoff must be in (0, {0.5 / h:g}) Hz "
+                              f"(below the Nyquist frequency of the {h:g} s sampling); found "
+                              f"{cutoff_hz:g}")
     K = math.tan(math.pi * cutoff_hz * h)
     r2 = math.sqrt(2.0)
     norm = 1.0 / (1.0 + r2 * K + K * K)
@@ -82,7 +81,8 @@ def _coordinate_values(spec: Spec, plant: Plant, values: Mapping[str, Any] | Non
     out = default.copy()
     for c, v in (values or {}).items():
         if c not in plant.coordinates:
-            raise SimulationError(f"{c!r} is not an independent coordinate of {plant.name}; expected "
+            raise SimulationError(f"{c!r} is not an independent coordinate of {plant.name}; "
+                                  "expected "
                              f"one of {list(plant.coordinates)}")
         i = plant.coordinates.index(c)
         out[i] = spec.value(path + (c,), v) if isinstance(v, str) else float(v)
@@ -96,7 +96,8 @@ def _targets(spec: Spec, plant: Plant, target: Mapping[str, Any] | None, t: Arra
     tsym = sp.Symbol("t", real=True)
     for c, v in (target or {}).items():
         if c not in plant.coordinates:
-            raise SimulationError(f"target: {c!r} is not an independent coordinate; expected one of "
+            raise SimulationError(f"target: {c!r} is not an independent coordinate; expected "
+                                  "one of "
                              f"{list(plant.coordinates)}")
         i = plant.coordinates.index(c)
         if isinstance(v, str):
@@ -176,7 +177,7 @@ class Setup:
     velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
 
     def records(self, nsub: int) -> KernelArgs:
-        """The kernel's input records for ``nsub`` RK4 substeps per period.
+        """Pack the kernel's input records for ``nsub`` RK4 substeps per period.
 
         Parameters
         ----------
@@ -210,42 +211,6 @@ class Setup:
         return run_kernel(self.mod, self.records(nsub))
 
 
-class KernelArgs(NamedTuple):
-    """The records one kernel run takes (see `ctrlcheck.simulate.codes`).
-
-    Attributes
-    ----------
-    task, plant, law, meas
-        The task, plant, control-law and measurement records.
-    """
-
-    task: TaskRecord
-    plant: PlantRecord
-    law: LawRecord
-    meas: MeasureRecord
-
-
-def run_kernel(mod: Any, args: KernelArgs) -> tuple[OutputRecord, float]:
-    """Run the compiled kernel once on ``args``.
-
-    Parameters
-    ----------
-    mod
-        The compiled simulation (`ctrlcheck.simulate.codegen.SimModule`).
-    args
-        Its input records.
-
-    Returns
-    -------
-    tuple
-        The filled `OutputRecord` and the wall time of the call (s).
-    """
-    out = new_output(args.task.nsamp, len(args.task.q0), len(args.law.ustar))
-    t0 = time.perf_counter()
-    mod.run(*args, out)
-    return out, time.perf_counter() - t0
-
-
 def friction_arrays(mod: Any, p: Array, n_all: int, fmode: int) -> tuple[Array, Array, Array]:
     """Viscous, Coulomb and static friction of every coordinate under a friction mode.
 
@@ -277,7 +242,7 @@ def friction_arrays(mod: Any, p: Array, n_all: int, fmode: int) -> tuple[Array, 
 
 def _sampling(spec: Spec, law: Law, sample_time: float | None, duration: float | None,
               notes: list[str]) -> tuple[float, int]:
-    """Controller period h and number of periods of the task."""
+    """Return the controller period h and the number of periods of the task."""
     h = sample_time if sample_time is not None else law.sample_time
     if h is None:
         h = DEFAULT_SAMPLE_TIME
@@ -303,7 +268,7 @@ def _initial_task(plant: Plant, spec: Spec, law: Law, h: float, nsamp: int,
                   initial_velocity: Mapping[str, Any] | None,
                   target: Mapping[str, Any] | None,
                   notes: list[str]) -> tuple[Array, Array, Array]:
-    """q(0), q̇(0) and the target per sample, from the arguments or the spec's task."""
+    """Return q(0), q̇(0) and the target per sample (arguments, else the spec's task)."""
     task = spec.model.task
     if getattr(plant, "constrained", False):
         home = plant.home()[[plant.all_coordinates.index(c) for c in plant.coordinates]]
@@ -317,7 +282,7 @@ def _initial_task(plant: Plant, spec: Spec, law: Law, h: float, nsamp: int,
                              (task.initial_velocity if task is not None else None),
                              () if initial_velocity is not None else ("task", "initial_velocity"),
                              np.zeros(plant.n))
-    t = np.arange(nsamp + 1) * h
+    t = np.asarray(np.arange(nsamp + 1) * h, dtype=np.float64)
     tgt = target if target is not None else (task.target if task is not None else None)
     default_ref = q_star if law.kind == "state_feedback" else q0
     qref = _targets(spec, plant, tgt, t, default_ref, () if target is not None
@@ -328,7 +293,7 @@ def _initial_task(plant: Plant, spec: Spec, law: Law, h: float, nsamp: int,
 
 
 def _encoders(plant: Plant, meas: Measurement) -> Array:
-    """Encoder resolution per coordinate (rad or m per count; 0: exact)."""
+    """Return the encoder resolution per coordinate (rad or m per count; 0: exact)."""
     n = plant.n
     enc = np.zeros(n)
     if meas.encoder_counts is not None:
@@ -341,7 +306,7 @@ def _encoders(plant: Plant, meas: Measurement) -> Array:
 
 
 def _joint_kinds(plant: Plant, mod: Any) -> tuple[Array, Array]:
-    """(unactuated, revolute) per independent coordinate."""
+    """Return (unactuated, revolute) per independent coordinate."""
     n = plant.n
     ind_names = plant.coordinates
     if mod.route == "chain":
@@ -469,7 +434,7 @@ def joint_limits(plant: Plant, spec: Spec) -> tuple[Array, Array]:
 
 
 def _joint_types(plant: Plant) -> tuple[str, ...]:
-    """revolute / prismatic per coordinate (the chain's kinds on the chain route)."""
+    """Return revolute / prismatic per coordinate (the chain's kinds on the chain route)."""
     chain = plant_chain(plant)
     if chain is not None:
         return tuple(chain.kinds)
@@ -477,7 +442,7 @@ def _joint_types(plant: Plant) -> tuple[str, ...]:
 
 
 def _difference(a: OutputRecord, b: OutputRecord) -> float:
-    """Largest position difference of two runs of one task (inf if either stopped)."""
+    """Return the largest position difference of two runs (inf if either stopped)."""
     sa, sb = a.stats, b.stats
     if (sa[Stat.STATUS] != 0 or sb[Stat.STATUS] != 0
             or sa[Stat.SAMPLES] != sb[Stat.SAMPLES]):
@@ -561,7 +526,7 @@ def integrate(setup: Setup, *, substeps: int | None, max_step: float = DEFAULT_M
 
 
 def _method(setup: Setup, plant: Plant, nsub: int) -> str:
-    """How the run was integrated (the trajectory's ``method``)."""
+    """Describe how the run was integrated (the trajectory's ``method``)."""
     h = setup.h
     method = (f"RK4, {nsub} substep(s) of {h / nsub:.4g} s per {h:g} s controller period "
               "(zero-order hold); switching stick-slip friction (Pérez Méndez 2022, eq. "
@@ -612,9 +577,11 @@ def _trajectory(setup: Setup, plant: Plant, spec: Spec, out: OutputRecord, nsub:
                      "declared position limits")
     return Trajectory(
         spec_name=spec.name, controller=setup.law.name, coordinates=plant.coordinates,
-        inputs=plant.inputs, t=np.arange(k) * h, q=q.copy(), qd=qd.copy(), u=u.copy(),
+        inputs=plant.inputs, t=np.asarray(np.arange(k) * h, dtype=np.float64), q=q.copy(),
+        qd=qd.copy(), u=u.copy(),
         u_cmd=ucmd.copy(), q_ref=qref.copy(), metrics=metrics, status=status, sample_time=h,
-        substeps=nsub, error_estimate=err, tolerance=tol, constraint_residual=float(stats[Stat.RESIDUAL]),
+        substeps=nsub, error_estimate=err, tolerance=tol,
+        constraint_residual=float(stats[Stat.RESIDUAL]),
         rest_events=int(stats[Stat.REST_EVENTS]), breakaways=int(stats[Stat.BREAKAWAYS]),
         simulate_s=wall, method=_method(setup, plant, nsub),
         law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy(),

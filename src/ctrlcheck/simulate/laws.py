@@ -4,7 +4,8 @@ Laws (q̃ = q_d − q, all in SI units and radians; measured q and q̇ as the
 hardware has them, see `ctrlcheck.simulate.Measurement`):
 
 * ``state_feedback``: u = u* − K (x − x_ref), x = (q, q̇) with x_ref = (q_d, 0), or, when
-  the gain is written over the spec's output coordinates (Alvarado, Campa & Ollervides: platform x, y and
+  the gain is written over the spec's output coordinates (Alvarado, Campa & Ollervides:
+  platform x, y and
   tilts δ, ε), x = (h(q), ∂h/∂q q̇) computed from the measured q through the nonlinear
   output map and x_ref = (h(q*), 0), which is what the hardware computes from its
   encoders. u* is the operating point's input.
@@ -20,7 +21,8 @@ hardware has them, see `ctrlcheck.simulate.Measurement`):
 The gravity term is present when ``gravity_compensation`` is true and is
 evaluated with the controller's model parameters (nominal unless told
 otherwise), at the measured q. The torques τ become inputs through the
-constant input map: u = E⁻¹ τ (for DC motors E = r Ka / Ra per joint, Alvarado, Campa & Ollervides, eq. (9)), so PD/PID laws need one input per coordinate.
+constant input map: u = E⁻¹ τ (for DC motors E = r Ka / Ra per joint, Alvarado, Campa &
+Ollervides, eq. (9)), so PD/PID laws need one input per coordinate.
 
 The integral is updated at the sample rate by forward Euler, z_{k+1} = z_k + h e_k.
 Anti-windup (``anti_windup``):
@@ -102,7 +104,7 @@ class Law:
     details: dict[str, Any] = field(default_factory=dict)
 
     def record(self) -> LawRecord:
-        """The arrays the kernel takes (ints and bools as plain Python values).
+        """Pack the arrays the kernel takes (ints and bools as plain Python values).
 
         Returns
         -------
@@ -141,7 +143,7 @@ def _input_inverse(plant: Plant, spec: Spec, name: str, pc: Array) -> tuple[Arra
         E = plant.with_params(**_named(plant, pc)).input_map_full()
     if abs(np.linalg.det(E)) < 1e-12 * max(1.0, float(np.abs(E).max())) ** plant.n:
         raise spec.error(base, "the input map E is singular: some coordinate has no actuator")
-    return np.linalg.inv(E), E
+    return np.asarray(np.linalg.inv(E), dtype=np.float64), E
 
 
 def _named(plant: Plant, p: Array) -> dict[str, float]:
@@ -192,7 +194,8 @@ def resolve_controller(plant: Plant, spec: Spec, name: str | None,
     ki, kv = np.diag(Ki), np.diag(Kv)
     Tt = np.where(ki > 0, np.sqrt(np.where(ki > 0, kv / np.where(ki > 0, ki, 1.0), 1.0)), 1.0)
     kind = controller.kind
-    forms = {"pd": "τ = Kp q̃ − Kv q̇", "pid": "τ = Kp q̃ + Ki ∫q̃ − Kv q̇ (Pérez Méndez 2022, eq. (3.43))",
+    forms = {"pd": "τ = Kp q̃ − Kv q̇",
+             "pid": "τ = Kp q̃ + Ki ∫q̃ − Kv q̇ (Pérez Méndez 2022, eq. (3.43))",
              "pid_tanh": "τ = Kp s(αq̃) + Ki ∫s(αq̃) − Kv s(αq̇), s(x) = tanh(x/2) "
                          "(Pérez Méndez 2022, eq. (3.57))"}
     desc = forms[kind] + (" + g(q)" if controller.gravity_compensation else "")

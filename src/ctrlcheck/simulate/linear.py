@@ -16,6 +16,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.linalg import expm
 
 from ctrlcheck.errors import SimulationError
@@ -31,6 +32,31 @@ from ctrlcheck.simulate.trajectory import (
 )
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback
+
+
+def _feedback(model: LinearModel, spec: Spec, controller: str | AnyController | None,
+              sample_time: float | None
+              ) -> tuple[str, AnyController | None, NDArray[np.float64], float | None]:
+    """Return the controller's label, object, gain over the model's states and period."""
+    n, m = len(model.states), len(model.inputs)
+    name = controller if isinstance(controller, str) else None
+    ctrl = spec.model.controllers.get(name) if name is not None else controller
+    if name is not None and ctrl is None:
+        raise SimulationError(f"{spec.path}: no controller {name!r}; the spec has "
+                              f"{sorted(spec.model.controllers) or 'none'}")
+    K = np.zeros((m, n))
+    h = sample_time
+    label = name or "open_loop"
+    if ctrl is not None:
+        if not isinstance(ctrl, StateFeedback) or ctrl.K is None:
+            raise SimulationError("a linear spec can be simulated with a state_feedback "
+                                  "controller that has K")
+        base = ("controllers", label)
+        Kr = spec.matrix(base + ("K",), ctrl.K)
+        K = linearize(model, spec).gain_in_states(Kr, ctrl.states)
+        if h is None and ctrl.sample_time is not None:
+            h = spec.value(base + ("sample_time",), ctrl.sample_time)
+    return label, ctrl, K, h
 
 
 def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyController | None, *,
@@ -64,24 +90,8 @@ def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyControl
         An unknown controller or state, or a controller that is not a state feedback.
     """
     n, m = len(model.states), len(model.inputs)
-    name = controller if isinstance(controller, str) else None
-    ctrl = spec.model.controllers.get(name) if name is not None else controller
-    if name is not None and ctrl is None:
-        raise SimulationError(f"{spec.path}: no controller {name!r}; the spec has "
-                         f"{sorted(spec.model.controllers) or 'none'}")
-    K = np.zeros((m, n))
+    label, ctrl, K, h = _feedback(model, spec, controller, sample_time)
     u0 = np.zeros(m) if open_loop_input is None else np.asarray(open_loop_input, float)
-    h = sample_time
-    label = name or "open_loop"
-    if ctrl is not None:
-        if not isinstance(ctrl, StateFeedback) or ctrl.K is None:
-            raise SimulationError("a linear spec can be simulated with a state_feedback controller "
-                             "that has K")
-        base = ("controllers", label)
-        Kr = spec.matrix(base + ("K",), ctrl.K)
-        K = linearize(model, spec).gain_in_states(Kr, ctrl.states)
-        if h is None and ctrl.sample_time is not None:
-            h = spec.value(base + ("sample_time",), ctrl.sample_time)
     h = DEFAULT_SAMPLE_TIME if h is None else float(h)
     T = DEFAULT_DURATION if duration is None else float(duration)
     nsamp = max(1, round(T / h))
@@ -89,7 +99,7 @@ def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyControl
     for s, v in (initial or {}).items():
         if s not in model.states:
             raise SimulationError(f"{s!r} is not a state of {model.name}; expected one of "
-                             f"{list(model.states)}")
+                                  f"{list(model.states)}")
         x[model.states.index(s)] = float(v)
     big = np.zeros((n + m, n + m))
     big[:n, :n] = model.A * h
@@ -114,10 +124,10 @@ def simulate_linear(model: LinearModel, spec: Spec, controller: str | AnyControl
                           unactuated=nz.astype(bool), duration=nsamp * h)
     return Trajectory(
         spec_name=spec.name, controller=label, coordinates=model.states, inputs=model.inputs,
-        t=np.arange(nsamp + 1) * h, q=X, qd=np.zeros_like(X), u=U, u_cmd=U.copy(),
-        q_ref=np.zeros_like(X), metrics=metrics, status=Status.OK, sample_time=h, substeps=1,
-        error_estimate=0.0, tolerance=0.0, constraint_residual=0.0, rest_events=0,
-        breakaways=0, simulate_s=wall,
+        t=np.asarray(np.arange(nsamp + 1) * h, dtype=np.float64), q=X, qd=np.zeros_like(X), u=U,
+        u_cmd=U.copy(), q_ref=np.zeros_like(X), metrics=metrics, status=Status.OK,
+        sample_time=h, substeps=1, error_estimate=0.0, tolerance=0.0, constraint_residual=0.0,
+        rest_events=0, breakaways=0, simulate_s=wall,
         method="exact zero-order-hold discretization of x' = A x + B u (matrix exponential)",
         law="u = u0 − K x" if ctrl is not None else "open loop",
         notes=("a linear spec: the states are in `q`, `qd` is unused",),

@@ -133,7 +133,7 @@ class Trajectory:
         }
 
     def to_pandas(self) -> Any:
-        """The samples as a pandas ``DataFrame`` indexed by t (the columns of `to_csv`).
+        """Return the samples as a pandas ``DataFrame`` indexed by t (columns of `to_csv`).
 
         Returns
         -------
@@ -170,7 +170,7 @@ _FROM_KERNEL = {KernelStatus.OK: Status.OK, KernelStatus.SINGULAR: Status.SINGUL
 
 
 def status_of(code: float) -> Status:
-    """The `Status` of a kernel status code (slot ``Stat.STATUS`` of its ``stats``).
+    """Name a kernel status code (slot ``Stat.STATUS`` of its ``stats``) as a `Status`.
 
     Parameters
     ----------

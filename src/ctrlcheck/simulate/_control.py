@@ -1,14 +1,14 @@
 """The sampled controller of the simulation kernel and its loop over the samples (`run`).
 
 A template like `_kernel` (which it follows in the compiled module; `codegen` pastes
-both after the generated prelude). At every sample instant t_k = k h the controller
-measures q and q̇ (`measure`), computes the command (`open_loop`, `state_feedback`, or
-`joint_law` for the PD / PID / hyperbolic PID of `ctrlcheck.simulate.laws`), saturates it at the
-actuator limits (`saturate`), updates the PID integral with anti-windup
-(`integral_update`) and holds the input over the period (`hold`, optionally one sample
-late); between samples `plant_period` integrates the plant with `_kernel.advance`.
-The integer codes (``LAW_PID``, ``VEL_TRUE``, ``ST_STATUS``, ...) are those of
-`ctrlcheck.simulate.codes`, written into the module by `codegen`.
+both after the generated prelude). At every sample instant t_k = k h, `run` measures q
+and q̇, computes the command (open loop, state feedback, or the PD / PID / hyperbolic
+PID of `ctrlcheck.simulate.laws`), saturates it at the actuator limits, updates the PID
+integral with anti-windup and holds the input over the period (optionally one sample
+late); between samples it integrates the plant with `_kernel.advance` and applies the
+joint stops (`joint_stops`). The integer codes (``LAW_PID``, ``VEL_TRUE``,
+``ST_STATUS``, ...) are those of `ctrlcheck.simulate.codes`, written into the module by
+`codegen`.
 """
 # The prelude block must stay first (codegen replaces it), so imports are not sorted:
 # ruff: noqa: I001

@@ -5,8 +5,9 @@ defines the sizes `N_Q`, `N_U`, ... and the plant's functions (`mass_full`,
 `bias_full`, ..., `rk4`, in all coordinates ρ, parameters as an array argument,
 each taking the address array ``F`` of a symbolic model's compiled callbacks as
 its last argument), and compiles the result as one module with
-``numba.njit(cache=True)``. Everything below runs without Python objects: one
-call of `run` is one whole simulation.
+``numba.njit(cache=True)``, followed by `_control` (the sampled controller and
+`run`) and preceded by the integer codes of `ctrlcheck.simulate.codes`. Everything
+runs without Python objects: one call of `run` is one whole simulation.
 
 What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1
 describe the hardware loop this reproduces):

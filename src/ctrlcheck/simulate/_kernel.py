@@ -5,11 +5,12 @@ defines the sizes `N_Q`, `N_U`, ... and the plant's functions (`mass_full`,
 `bias_full`, ..., `rk4`, in all coordinates ρ, parameters as an array argument,
 each taking the address array ``F`` of a symbolic model's compiled callbacks as
 its last argument), and compiles the result as one module with
-``numba.njit(cache=True)``. Everything below runs without Python objects: one
-call of `run` is one whole simulation.
+``numba.njit(cache=True)``, followed by `_control` (the sampled controller and
+`run`) and preceded by the integer codes of `ctrlcheck.simulate.codes`. Everything
+runs without Python objects: one call of `run` is one whole simulation.
 
-What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1 describe the hardware
-loop this reproduces):
+What one call does (Alvarado, Campa & Ollervides, sec. V and Pérez Méndez 2022, sec. 4.1
+describe the hardware loop this reproduces):
 
 * The controller runs at the sample instants t_k = k h. It measures q (optionally
   quantized to the encoder resolution) and q̇ (true, backward difference, or a
@@ -58,6 +59,9 @@ constraint curvature term −D_d⁻¹ (ρ̇ᵀ ∂²γ ρ̇) on the dependent ro
 """
 # The prelude block must stay first (codegen replaces it), so imports are not sorted:
 # ruff: noqa: I001
+# A numba template: numba infers every type from the arguments at compile time, so the
+# functions carry no annotations.
+# mypy: allow-untyped-defs
 
 # --- prelude ---
 from ctrlcheck.simulate._stub import (
@@ -74,7 +78,6 @@ from ctrlcheck.simulate._stub import (
     R_DIR,
     R_F,
     R_FS,
-    R_FU,
     R_HELD,
     R_L,
     R_M,
@@ -87,7 +90,8 @@ from ctrlcheck.simulate._stub import (
     R_VEL,
     R_VISC,
     R_VN,
-    S_ROWS,
+    ST_BREAKAWAYS,
+    ST_REST_EVENTS,
     W_EXTRA,
     bias_full,
     gamma,
@@ -122,23 +126,6 @@ V_STICK = 1e-6
 #: A state beyond this (rad or m, per second for velocities) counts as diverged.
 DIVERGED = 1e6
 
-LAW_OPEN_LOOP = 0
-LAW_STATE_FEEDBACK = 1
-LAW_PD = 2
-LAW_PID = 3
-LAW_PID_TANH = 4
-
-AW_NONE = 0
-AW_CLAMP = 1
-AW_BACK_CALCULATION = 2
-
-VEL_TRUE = 0
-VEL_DIFFERENCE = 1
-VEL_FILTERED = 2
-
-STATUS_OK = 0
-STATUS_SINGULAR = 1
-STATUS_DIVERGED = 2
 
 
 @njit_inline
@@ -152,8 +139,10 @@ def _sign(x):
 
 @njit_inline
 def lu_factor(A, n, a, perm):
-    """LU factorization with partial pivoting of A[:n, :n] into a, perm; returns the
-    smallest |pivot| relative to the largest |entry| (0 when singular)."""
+    """Factor A[:n, :n] by LU with partial pivoting into a, perm.
+
+    Returns the smallest |pivot| relative to the largest |entry| (0 when singular).
+    """
     scale = 0.0
     for i in range(n):
         perm[i] = i
@@ -212,7 +201,7 @@ def lu_apply(a, perm, n, b, x):
 
 @njit_inline
 def masked_solve(M, b, held, L, x):
-    """x = M⁻¹ b with the held coordinates fixed (x_i = 0 where held[i] != 0).
+    """Solve x = M⁻¹ b with the held coordinates fixed (x_i = 0 where held[i] != 0).
 
     M is the (reduced) inertia matrix, symmetric positive definite, and so is the
     matrix with the held rows and columns replaced by the identity: a Cholesky
@@ -293,8 +282,11 @@ def _R(W):
 
 @njit
 def configure(q, p, W, perm, F):
-    """Solve the dependent coordinates from γ(ρ) = 0 (Newton from the last solution) and
-    fill R(ρ) (Alvarado, Campa & Ollervides, eq. (6)); returns max |γ|, or NaN at a singular configuration."""
+    """Solve the dependent coordinates from γ(ρ) = 0 and fill R(ρ).
+
+    Newton from the last solution; R(ρ) as in Alvarado, Campa & Ollervides, eq. (6).
+    Returns max |γ|, or NaN at a singular configuration.
+    """
     rho = _rho(W)
     for i in range(N_Q):
         rho[IND[i]] = q[i]
@@ -346,9 +338,11 @@ def configure(q, p, W, perm, F):
 
 @njit
 def constrained_dynamics(q, qd, u, p, fr, M, f, W, perm, F):
-    """Reduced model of a constrained plant: M̄ = Rᵀ M R (with motor inertia) and
-    f = Rᵀ(E u − C ρ̇ − g − f_dep − M c) (Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)); returns the
-    constraint residual (NaN at a singular configuration)."""
+    """Reduce the model of a constrained plant (Alvarado, Campa & Ollervides, eqs. (6)-(7), (13)).
+
+    M̄ = Rᵀ M R (with motor inertia) and f = Rᵀ(E u − C ρ̇ − g − f_dep − M c). Returns the
+    constraint residual (NaN at a singular configuration).
+    """
     res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
@@ -425,7 +419,7 @@ def reduced_gravity(q, p, g, W, perm, F):
 
 @njit_inline
 def output_state(q, qd, p, z, zd, H, W, perm, F):
-    """z = h(ρ(q)) and ż = ∂h/∂ρ R q̇ (state feedback in the spec's output coordinates)."""
+    """Compute z = h(ρ(q)) and ż = ∂h/∂ρ R q̇ (state feedback on output coordinates)."""
     res = configure(q, p, W, perm, F)
     rho = _rho(W)
     R = _R(W)
@@ -447,8 +441,11 @@ def output_state(q, qd, p, z, zd, H, W, perm, F):
 
 @njit
 def accel(S, s, u, p, fr, W, WP, F):
-    """q̈ of a constrained plant at the stage in rows R_SQ, R_SV into row s, the held
-    joints fixed (q̈_i = 0); row R_F gets the force minus the sliding friction."""
+    """Compute q̈ of a constrained plant at the stage in rows R_SQ, R_SV into row s.
+
+    The held joints are fixed (q̈_i = 0); row R_F gets the force minus the sliding
+    friction.
+    """
     q = S[R_SQ]
     qd = S[R_SV]
     M = S[R_M:R_M + N_Q]
@@ -526,12 +523,14 @@ def _stage(S, s, c):
 
 @njit_inline
 def rk4_direct(S, dt, u, p, fr, W, WP, F):
-    """One classical Runge-Kutta step of size dt from rows R_Q, R_QD into R_QN, R_VN
-    (held joints and slip directions fixed); returns the constraint residual.
+    """Take one classical Runge-Kutta step of size dt from rows R_Q, R_QD into R_QN, R_VN.
+
+    Held joints and slip directions stay fixed; returns the constraint residual.
 
     The prelude's ``rk4`` calls this, or, for a symbolic plant without constraints, the
     copy of this block compiled into the plant's model module (one call per step through
-    a function pointer instead of one per stage)."""
+    a function pointer instead of one per stage).
+    """
     res = 0.0
     for i in range(N_Q):
         S[R_SQ, i] = S[R_Q, i]
@@ -582,7 +581,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
     keep = -1
     while True:
         if trial:
-            stats[4] += stick_update(S, u, p, fr, W, WP, F)
+            stats[ST_BREAKAWAYS] += stick_update(S, u, p, fr, W, WP, F)
             step = rem
         r = rk4(S, step, u, p, fr, W, WP, F)
         if not r >= 0.0:
@@ -609,7 +608,7 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
             for i in range(N_Q):
                 S[R_Q, i] = S[R_QN, i]
                 S[R_QD, i] = 0.0 if _crossed(S, i) else S[R_VN, i]
-            stats[3] += 1.0
+            stats[ST_REST_EVENTS] += 1.0
             return res
         if trial:
             step = theta * rem  # redo up to the secant estimate of the rest instant
@@ -619,248 +618,9 @@ def advance(S, u, dt, p, fr, W, WP, has_cap, stats, F):
         for i in range(N_Q):
             S[R_Q, i] = S[R_QN, i]
             S[R_QD, i] = 0.0 if (_crossed(S, i) or i == keep) else S[R_VN, i]
-        stats[3] += 1.0
+        stats[ST_REST_EVENTS] += 1.0
         events += 1
         rem -= step
         trial = True
         if rem <= 1e-12 * dt:
             return res
-
-
-@njit
-def run(q0, qd0, p, pc, h, nsamp, nsub, law, Kp, Kv, Ki, Kx, qref, ustar, zstar, alpha, gcomp,
-        aw, Tt, sfout, Binv, Ec, enc, vmode, filt, delay, visc, coul, stat, lim, rho0,
-        stops, out_q, out_qd, out_u, out_ucmd, stats, F):
-    """Simulate the sampled closed loop from (q0, q̇0) for nsamp samples of length h.
-
-    Records q, q̇, the applied input and the commanded (unsaturated) input at every
-    sample instant (rows 0..nsamp; the last row repeats the last input). ``stats``:
-    [0] max constraint residual, [1] samples done, [2] status, [3] rest events,
-    [4] breakaways, [5] joint-stop contacts. Returns the status (0 ok, 1 singular
-    configuration, 2 diverged).
-
-    Joint stops (``stops[0]``, ``stops[1]``: lower and upper position limit per coordinate,
-    NaN for none) are rigid and perfectly inelastic: after every substep a coordinate past
-    its stop is put back on it and its velocity into the stop is removed (q̇_i = 0), so a
-    joint driven into its stop stays there, like a joint held by the stop's reaction. The
-    contact instant is not located inside the substep (the error is at most one substep's
-    travel, and the step-halving estimate sees it).
-    """
-    S = np.zeros((S_ROWS, N_Q))
-    q = S[R_Q]
-    qd = S[R_QD]
-    for i in range(N_Q):
-        q[i] = q0[i]
-        qd[i] = qd0[i]
-    W, WP = make_work()
-    Wc, WPc = make_work()
-    for a in range(N_ALL):
-        W[O_RHO + a] = rho0[a]
-        Wc[O_RHO + a] = rho0[a]
-    fr = np.zeros((2, N_ALL))  # viscous, Coulomb of every coordinate
-    Eq = np.zeros((N_ALL, max(N_U, 1)))
-    inputmap_full(p, Eq, F)
-    for a in range(N_ALL):
-        fr[0, a] = visc[a]
-        fr[1, a] = coul[a]
-    ncap = 0
-    for i in range(N_Q):
-        a = IND[i]
-        S[R_VISC, i] = visc[a]
-        S[R_COUL, i] = coul[a]
-        s = stat[a] if stat[a] == stat[a] else 0.0
-        S[R_FS, i] = max(s, coul[a])
-        if S[R_FS, i] > 0.0:
-            S[R_CAP, i] = 1.0
-            ncap += 1
-        else:
-            S[R_FS, i] = 1.0
-    # controller state
-    qm = np.zeros(N_Q)
-    qm_prev = np.zeros(N_Q)
-    vm = np.zeros(N_Q)
-    fx1 = np.zeros(N_Q)
-    fx2 = np.zeros(N_Q)
-    fy1 = np.zeros(N_Q)
-    fy2 = np.zeros(N_Q)
-    zint = np.zeros(N_Q)
-    e = np.zeros(N_Q)
-    se = np.zeros(N_Q)
-    sv = np.zeros(N_Q)
-    tau = np.zeros(N_Q)
-    tau_sat = np.zeros(N_Q)
-    gq = np.zeros(N_Q)
-    ucmd = np.zeros(max(N_U, 1))
-    usat = np.zeros(max(N_U, 1))
-    uapp = np.zeros(max(N_U, 1))
-    uprev = np.zeros(max(N_U, 1))
-    nzs = max(N_Z, 1)
-    zz = np.zeros(nzs)
-    zzd = np.zeros(nzs)
-    Hz = np.zeros((nzs, N_ALL))
-    dx = np.zeros(Kx.shape[1])
-    for i in range(N_Q):
-        qm_prev[i] = round(q[i] / enc[i]) * enc[i] if enc[i] > 0.0 else q[i]
-        fx1[i] = qd[i]
-        fx2[i] = qd[i]
-        fy1[i] = qd[i]
-        fy2[i] = qd[i]
-    has_cap = ncap > 0
-    has_stops = False
-    for i in range(N_Q):
-        if stops[0, i] == stops[0, i] or stops[1, i] == stops[1, i]:
-            has_stops = True
-    nstop = 0
-    dt = h / nsub
-    status = STATUS_OK
-    res_max = 0.0
-    done = 0
-    for k in range(nsamp + 1):
-        # ---- measurement
-        for i in range(N_Q):
-            qm[i] = round(q[i] / enc[i]) * enc[i] if enc[i] > 0.0 else q[i]
-            if vmode == VEL_TRUE:
-                vm[i] = qd[i]
-            else:
-                raw = (qm[i] - qm_prev[i]) / h if k > 0 else qd[i]
-                if vmode == VEL_DIFFERENCE:
-                    vm[i] = raw
-                else:
-                    y = (filt[0] * raw + filt[1] * fx1[i] + filt[2] * fx2[i]
-                         - filt[3] * fy1[i] - filt[4] * fy2[i])
-                    fx2[i] = fx1[i]
-                    fx1[i] = raw
-                    fy2[i] = fy1[i]
-                    fy1[i] = y
-                    vm[i] = y
-            qm_prev[i] = qm[i]
-        # ---- control law
-        if law == LAW_OPEN_LOOP:
-            for j in range(N_U):
-                ucmd[j] = ustar[j]
-        elif law == LAW_STATE_FEEDBACK:
-            if sfout:
-                r = output_state(qm, vm, pc, zz, zzd, Hz, Wc, WPc, F)
-                if not r >= 0.0:
-                    status = STATUS_SINGULAR
-                    break
-                for r_ in range(N_Z):
-                    dx[r_] = zz[r_] - zstar[r_]
-                    dx[N_Z + r_] = zzd[r_] - zstar[N_Z + r_]
-            else:
-                for i in range(N_Q):
-                    dx[i] = qm[i] - qref[k, i]
-                    dx[N_Q + i] = vm[i]
-            for j in range(N_U):
-                s = ustar[j]
-                for c in range(dx.shape[0]):
-                    s -= Kx[j, c] * dx[c]
-                ucmd[j] = s
-        else:
-            for i in range(N_Q):
-                e[i] = qref[k, i] - qm[i]
-                if law == LAW_PID_TANH:
-                    # Pérez Méndez 2022, eq. (3.57): sinh(x) / (1 + cosh(x)) = tanh(x / 2)
-                    se[i] = math.tanh(0.5 * alpha * e[i])
-                    sv[i] = math.tanh(0.5 * alpha * vm[i])
-                else:
-                    se[i] = e[i]
-                    sv[i] = vm[i]
-            if gcomp:
-                r = reduced_gravity(qm, pc, gq, Wc, WPc, F)
-                if not r >= 0.0:
-                    status = STATUS_SINGULAR
-                    break
-            for i in range(N_Q):
-                s = gq[i] if gcomp else 0.0
-                for j in range(N_Q):
-                    # Ki = 0 and the integral stays 0 for a PD
-                    s += Kp[i, j] * se[j] - Kv[i, j] * sv[j] + Ki[i, j] * zint[j]
-                tau[i] = s
-            for j in range(N_U):
-                s = 0.0
-                for i in range(N_Q):
-                    s += Binv[j, i] * tau[i]
-                ucmd[j] = s
-        # ---- saturation
-        for j in range(N_U):
-            v = ucmd[j]
-            if lim[j] == lim[j]:
-                if v > lim[j]:
-                    v = lim[j]
-                elif v < -lim[j]:
-                    v = -lim[j]
-            usat[j] = v
-        # ---- integral update (forward Euler at the sample rate) with anti-windup
-        if law == LAW_PID or law == LAW_PID_TANH:
-            for i in range(N_Q):
-                s = 0.0
-                for j in range(N_U):
-                    s += Ec[i, j] * usat[j]
-                tau_sat[i] = s
-            for i in range(N_Q):
-                inc = se[i]
-                saturated = abs(tau_sat[i] - tau[i]) > 1e-12 * (1.0 + abs(tau[i]))
-                if aw == AW_CLAMP:
-                    # conditional integration: hold while saturated and the error pushes
-                    # further into the limit
-                    if saturated and se[i] * tau[i] > 0.0:
-                        inc = 0.0
-                elif aw == AW_BACK_CALCULATION and saturated and Ki[i, i] > 0.0:
-                    inc += (tau_sat[i] - tau[i]) / (Ki[i, i] * Tt[i])
-                zint[i] += h * inc
-        # ---- zero-order hold, optional one-sample delay
-        for j in range(N_U):
-            if delay and k > 0:
-                uapp[j] = uprev[j]
-            else:
-                uapp[j] = usat[j]
-            uprev[j] = usat[j]
-        for i in range(N_Q):
-            out_q[k, i] = q[i]
-            out_qd[k, i] = qd[i]
-        for j in range(N_U):
-            out_u[k, j] = uapp[j]
-            out_ucmd[k, j] = ucmd[j]
-        done = k
-        if k == nsamp:
-            break
-        # ---- plant between samples (E u is constant there for unconstrained plants)
-        if N_DEP == 0:
-            for i in range(N_Q):
-                s = 0.0
-                for j in range(N_U):
-                    s += Eq[i, j] * uapp[j]
-                S[R_FU, i] = s
-        for _s in range(nsub):
-            r = advance(S, uapp, dt, p, fr, W, WP, has_cap, stats, F)
-            if not r >= 0.0:
-                status = STATUS_SINGULAR
-                break
-            if r > res_max:
-                res_max = r
-            if has_stops:
-                for i in range(N_Q):
-                    if q[i] < stops[0, i]:  # False for NaN: no stop
-                        q[i] = stops[0, i]
-                        if qd[i] < 0.0:
-                            qd[i] = 0.0
-                            nstop += 1
-                    elif q[i] > stops[1, i]:
-                        q[i] = stops[1, i]
-                        if qd[i] > 0.0:
-                            qd[i] = 0.0
-                            nstop += 1
-        if status != STATUS_OK:
-            break
-        for i in range(N_Q):
-            if not (abs(q[i]) < DIVERGED and abs(qd[i]) < DIVERGED):
-                status = STATUS_DIVERGED
-        if status != STATUS_OK:
-            break
-    stats[0] = res_max
-    stats[1] = done
-    stats[2] = status
-    stats[5] = nstop
-    return status
-

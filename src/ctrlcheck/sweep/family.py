@@ -19,7 +19,7 @@ import math
 from collections.abc import Iterator
 from typing import Any
 
-from ctrlcheck.errors import SimulationError, SweepError, UsageError
+from ctrlcheck.errors import SimulationError, SweepError
 from ctrlcheck.spec import Spec
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
@@ -77,8 +77,7 @@ def montecarlo_family(ctx: CheckContext) -> Iterator[CheckResult]:
             try:
                 res = run_sweep(ctx.spec, ctx.model, name, samples=int(samples),
                                 seed=int(seed), scheduler="threads")
-            # UsageError: what ctrlcheck.simulate raised before it had SimulationError
-            except (SweepError, SimulationError, UsageError) as exc:
+            except (SweepError, SimulationError) as exc:
                 yield CheckResult.inconclusive(cid, reason=str(exc), equation=EQUATION)
                 continue
             ctx.artifacts.setdefault("figures", []).extend(_figures(res, name))

@@ -27,29 +27,19 @@ MAX_MODULE_LINES = 700
 MAX_FUNCTION_LINES = 80
 
 #: functions allowed over 80 lines: {qualified name: reason}
-ALLOWED_LONG: dict[str, str] = {}
+ALLOWED_LONG: dict[str, str] = {
+    "ctrlcheck.simulate._control.run": (
+        "numba kernel of the sampled loop: per-sample helper calls cost a reference-count "
+        "update per array argument per call, measured 4.4x slower when split"),
+}
 
 #: files being refactored on other branches (issue 12): {path relative to src: branch}
 PENDING: dict[str, str] = {
     "ctrlcheck/verify/lyapunov.py": "lyap",
-    "ctrlcheck/verify/pid_conditions.py": "cond",
-    "ctrlcheck/verify/bounds.py": "cond",
-    "ctrlcheck/verify/chain_bounds.py": "cond",
     "ctrlcheck/verify/_lmi.py": "lyap",
-    "ctrlcheck/verify/roa.py": "roa",
-    "ctrlcheck/verify/_roa_search.py": "roa",
-    "ctrlcheck/verify/model_checks.py": "cond",
-    "ctrlcheck/simulate/_kernel.py": "sim",
-    "ctrlcheck/simulate/codegen.py": "sim",
-    "ctrlcheck/simulate/core.py": "sim",
-    "ctrlcheck/simulate/batch.py": "sim",
-    "ctrlcheck/simulate/checks.py": "sim",
+    "ctrlcheck/simulate/codegen.py": "simperf",
     "ctrlcheck/simulate/_rigid.py": "simperf",
     "ctrlcheck/simulate/_chain_model.py": "simperf",
-    "ctrlcheck/sweep/engine.py": "sim",  # imports simulate.core._integrate (renamed there)
-    "ctrlcheck/cli/commands/tuning.py": "tune",
-    "ctrlcheck/tune/pid.py": "tune",
-    "ctrlcheck/synthesize/pid.py": "tune",
     "ctrlcheck/linearize.py": "lyap",
 }
 

@@ -23,7 +23,7 @@ demo: $(STAMP)
 	$(BIN)/ctrlcheck verify specs/ --report reports/ --json reports/verify.json --no-timing \
 	  --junit reports/junit.xml; rc=$$?; test $$rc -eq 0 -o $$rc -eq 1 -o $$rc -eq 3
 
-test: $(STAMP)
+test: lint
 	$(BIN)/python -m pytest -q
 
 # the edit-test loop: every test not marked slow (tests over ~1.5 s carry @pytest.mark.slow)
@@ -33,8 +33,12 @@ test-fast: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
 
+# ruff (incl. numpydoc D rules on src/), mypy --strict on src/ (config in pyproject.toml), and
+# the import-layer contract; `make test` runs it first
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/mypy src
+	$(BIN)/lint-imports
 
 clean:
 	rm -rf $(VENV) .pytest_cache

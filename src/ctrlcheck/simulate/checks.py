@@ -48,7 +48,7 @@ TILT_MAX_DEG = 90.0
 
 
 def runnable_controllers(spec: Spec) -> list[str]:
-    """The spec's controllers that can be simulated.
+    """List the spec's controllers that can be simulated.
 
     Parameters
     ----------

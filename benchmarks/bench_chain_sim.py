@@ -10,8 +10,13 @@ inertias, seed 0, half of the joints with rotor inertia):
   many, ratio in the same run;
 * sim: a 10 s, 1 kHz PD + gravity compensation run (RK4, 1 substep, viscous friction) by
   the kernel against a scipy ``solve_ivp`` (RK45, rtol 1e-8) loop over ``pin.aba`` once per
-  period with the held torque (measured over 1 s and scaled by 10; roboticstoolbox's
-  ``fdyn`` would integrate the same loop through Python too);
+  period with the held torque (measured over 1 s and scaled by 10);
+* rtb: the same PD + gravity compensation loop on a random standard-DH arm of n revolute
+  joints (seed n), by the kernel (the arm as a ``serial_dh`` spec on the Pinocchio backend,
+  so the chain route) and by roboticstoolbox-python's ``DHRobot.fdyn`` (scipy RK45 with
+  its default tolerances, continuous torque ``Kp (q_d − q) − Kv q̇ + gravload(q) − B q̇``),
+  over 1 s (the transient; scaled by 10 for the ratio, which favours roboticstoolbox: its
+  adaptive steps lengthen once the arm settles, ours do not);
 * forward dynamics as the kernel computes it (CRBA + RNEA + Cholesky) against the ABA
   (``rb_forward``), one call each from Python;
 * the exponent of the sim and eval times fitted by least squares on log t = a + k log n
@@ -41,7 +46,10 @@ REPS = 2000  # evaluations per timing
 
 
 def _chain(n: int) -> Any:
-    """A serial chain of n joints (random axes, placements, inertias; every body massive)."""
+    """Build a serial chain of n joints (random axes, placements, inertias; every body massive).
+
+    A serial chain of n joints (random axes, placements, inertias; every body massive).
+    """
     from test_rigidbody import random_chain
 
     from ctrlcheck.model.chain import ChainData
@@ -98,6 +106,55 @@ def _scipy_pin(chain: Any, duration: float) -> float:
     return time.perf_counter() - t0
 
 
+def _dh_arm(n: int) -> tuple[str, Any]:
+    """Build a random standard-DH arm of n revolute joints: (spec text, roboticstoolbox DHRobot).
+
+    A random standard-DH arm of n revolute joints: (spec text, roboticstoolbox DHRobot).
+    """
+    import roboticstoolbox as rtb
+
+    rng = np.random.default_rng(n)
+    rows, links = [], []
+    for i in range(n):
+        a, d = (float(x) for x in rng.uniform(0.05, 0.4, 2))
+        alpha = float(rng.choice([0.0, np.pi / 2, -np.pi / 2]))
+        m = float(rng.uniform(0.5, 3.0))
+        r = [float(x) for x in rng.uniform(-0.1, 0.1, 3)]
+        inertia = [float(x) for x in rng.uniform(0.025, 0.04, 3)] + [0.0, 0.0, 0.0]
+        rows.append(f"    - {{name: q{i + 1}, type: revolute, dh: {{a: {a!r}, alpha: {alpha!r}, "
+                    f"d: {d!r}, offset: 0}}, mass: {m!r}, com: {r!r}, inertia: {inertia!r}}}")
+        links.append(rtb.RevoluteDH(a=a, alpha=alpha, d=d, m=m, r=r, I=inertia, Jm=0.0, G=1.0))
+    text = (f"name: dh-{n}\nplant:\n  kind: serial_dh\n  backend: pinocchio\n"
+            "  gravity: [0, 0, -9.81]\n  joints:\n" + "\n".join(rows) + "\n")
+    return text, rtb.DHRobot(links)
+
+
+def _rtb_pair(n: int, duration: float) -> tuple[float, float, float]:
+    """(kernel s, roboticstoolbox fdyn s, max |q_kernel − q_rtb| at the end) for `_dh_arm`."""
+    from ctrlcheck.model import derive_plant
+    from ctrlcheck.simulate import codegen, rigidbody
+    from ctrlcheck.spec.load import load_spec_text
+
+    text, robot = _dh_arm(n)
+    plant = derive_plant(load_spec_text(text))
+    p = rigidbody.pack(plant.chain, friction={"viscous": np.full(n, 0.5)})
+    mod = codegen.chain_module(n, n)
+    nsamp = round(duration / H)
+    args = _run_args(mod, p, n, nsamp)
+    mod.run(*args)
+    t_ours = _best(lambda: mod.run(*args), 5)
+    q_ours = args[-6][-1].copy()
+    Kp, Kv, qd_ref = 50.0, 10.0, np.full(n, 0.5)
+
+    def torque(rob: Any, _t: float, q: Any, qd: Any) -> Any:
+        return Kp * (qd_ref - q) - Kv * qd + rob.gravload(q) - 0.5 * qd
+
+    t0 = time.perf_counter()
+    tg = robot.fdyn(duration, np.zeros(n), torque)
+    t_rtb = time.perf_counter() - t0
+    return t_ours, t_rtb, float(np.abs(tg.q[-1] - q_ours).max())
+
+
 def main() -> list[dict[str, Any]]:
     """Measure every n, print the table and the fitted exponents, return the rows."""
     import pinocchio as pin
@@ -120,7 +177,6 @@ def main() -> list[dict[str, Any]]:
         status = int(args[-2][2])
         # one M, C q̇, g evaluation
         rmod = codegen.rigid_module(n)
-        X, Ic, v, a, f, tmp, _zq, _tau = rmod.rb_views(np.zeros(rmod.RB_WORK))
         M = np.zeros((n, n))
         rng = np.random.default_rng(1)
         q, qd = rng.uniform(-1, 1, n), rng.normal(size=n)
@@ -146,9 +202,8 @@ def main() -> list[dict[str, Any]]:
         def crba_path(q=q, qd=qd, tq=tq, p=p, w=w, M=M, L=L, qdd=qdd, rmod=rmod) -> None:
             rmod.rb_accel_crba(q, qd, tq, p, w, M, L, qdd)
 
-        def aba_path(q=q, qd=qd, tq=tq, p=p, X=X, Ic=Ic, v=v, a=a, f=f, tmp=tmp, qdd=qdd,
-                     rmod=rmod) -> None:
-            rmod.rb_forward(q, qd, tq, p, X, Ic, v, a, f, tmp, qdd)
+        def aba_path(q=q, qd=qd, tq=tq, p=p, w=w, qdd=qdd, rmod=rmod) -> None:
+            rmod.rb_forward(q, qd, tq, p, w, qdd)
 
         crba_path()
         aba_path()
@@ -158,21 +213,27 @@ def main() -> list[dict[str, Any]]:
         t_ours = _best(lambda: [ours() for _ in range(REPS)], 5) / REPS
         t_pin = _best(lambda: [theirs() for _ in range(REPS)], 5) / REPS
         t_ref = _scipy_pin(chain, 1.0) * (T / 1.0)
+        k_dh, r_dh, dq = _rtb_pair(n, 1.0)
         rows.append({"n": n, "compile_s": compile_s, "eval_us": t_ours * 1e6,
                      "pin_eval_us": t_pin * 1e6, "eval_ratio": t_ours / t_pin,
                      "sim_ms": t_sim * 1e3, "status": status, "scipy_pin_s": t_ref,
                      "sim_speedup": t_ref / t_sim, "crba_fd_us": t_crba * 1e6,
-                     "aba_fd_us": t_aba * 1e6})
+                     "aba_fd_us": t_aba * 1e6, "dh_sim_ms": k_dh * 1e4,
+                     "rtb_fdyn_s": r_dh * 10.0, "rtb_speedup": r_dh / k_dh, "rtb_dq": dq})
         r = rows[-1]
         print(f"n={n}: compile {compile_s:6.1f} s | eval {r['eval_us']:6.2f} µs vs Pinocchio "
               f"{r['pin_eval_us']:6.2f} µs ({r['eval_ratio']:.2f}×) | 10 s @ 1 kHz "
               f"{r['sim_ms']:7.2f} ms (status {status}) vs scipy+pin.aba {t_ref:6.1f} s "
               f"({r['sim_speedup']:.0f}× faster) | q̈: CRBA+Cholesky {t_crba * 1e6:.2f} µs, "
               f"ABA {t_aba * 1e6:.2f} µs", flush=True)
+        print(f"     DH arm, 10 s @ 1 kHz: kernel {r['dh_sim_ms']:7.2f} ms vs roboticstoolbox "
+              f"fdyn {r['rtb_fdyn_s']:6.1f} s ({r['rtb_speedup']:.0f}× faster; both scaled "
+              f"from 1 s; end-point |Δq| {dq:.1e} rad: sampled vs continuous torque)",
+              flush=True)
     fit = [r for r in rows if 3 <= r["n"] <= 7]
     if len(fit) >= 2:
         ln = np.log([r["n"] for r in fit])
-        for key in ("sim_ms", "eval_us", "compile_s"):
+        for key in ("sim_ms", "eval_us", "compile_s", "dh_sim_ms"):
             k = np.polyfit(ln, np.log([r[key] for r in fit]), 1)[0]
             print(f"fitted exponent of {key} over n = 3…7: {k:.2f}")
     return rows

@@ -32,20 +32,20 @@ from ctrlcheck.simulate._stub import (
     R_SV,
     R_VISC,
     RB_WORK,
-    _rb_inverse,
-    _rb_mass,
-    _rb_transforms,
-    masked_solve,
+    W_TAU,
+    W_ZERO,
     njit,
     njit_inline,
     rb_inverse,
     rb_mass,
-    rb_transforms,
-    rb_views,
+    rb_mass_rows,
+    rb_sweep_in,
+    rb_sweep_out,
     rk4_direct,
 )
 # --- end prelude ---
 import math
+from typing import Any
 
 import numpy as np
 
@@ -54,34 +54,28 @@ W_EXTRA = RB_WORK
 
 
 @njit
-def mass_full(r, p, out, F):
+def mass_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """M(q) with the rotor inertias (CRBA)."""
-    w = np.zeros(RB_WORK)
-    X, Ic, _v, _a, _f, tmp, _zq, _tau = rb_views(w)
-    rb_transforms(r, p, X)
-    rb_mass(p, X, Ic, tmp, out)
+    rb_mass(r, p, np.zeros(RB_WORK), out)
 
 
 @njit
-def bias_full(r, rd, p, out, F):
+def bias_full(r: Any, rd: Any, p: Any, out: Any, F: Any) -> None:
     """C(q, q̇) q̇ + g(q) (RNEA with q̈ = 0)."""
     w = np.zeros(RB_WORK)
-    X, _Ic, v, a, f, tmp, zq, _tau = rb_views(w)
-    rb_transforms(r, p, X)
-    rb_inverse(r, rd, zq, p, True, X, v, a, f, tmp, out)
+    rb_inverse(r, rd, w[W_ZERO:W_ZERO + N_ALL], p, True, w, out)
 
 
 @njit
-def gravity_full(r, p, out, F):
+def gravity_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """g(q) (RNEA with q̇ = q̈ = 0)."""
     w = np.zeros(RB_WORK)
-    X, _Ic, v, a, f, tmp, zq, _tau = rb_views(w)
-    rb_transforms(r, p, X)
-    rb_inverse(r, zq, zq, p, True, X, v, a, f, tmp, out)
+    z = w[W_ZERO:W_ZERO + N_ALL]
+    rb_inverse(r, z, z, p, True, w, out)
 
 
 @njit
-def inputmap_full(p, out, F):
+def inputmap_full(p: Any, out: Any, F: Any) -> None:
     """E from the packed array."""
     mu = max(N_U, 1)
     for a_ in range(N_ALL):
@@ -90,7 +84,7 @@ def inputmap_full(p, out, F):
 
 
 @njit
-def friction_all(p, visc, coul, stat, F):
+def friction_all(p: Any, visc: Any, coul: Any, stat: Any, F: Any) -> None:
     """Viscous, Coulomb and static friction per joint from the packed array."""
     for i in range(N_ALL):
         visc[i] = p[P_VISC + i]
@@ -99,60 +93,106 @@ def friction_all(p, visc, coul, stat, F):
 
 
 @njit
-def limits_all(p, out, F):
+def limits_all(p: Any, out: Any, F: Any) -> None:
     """Effort limit per input from the packed array (NaN: none)."""
     for j in range(max(N_U, 1)):
         out[j] = p[P_LIM + j]
 
 
-@njit
-def stage_accel(S, s, u, p, fr, W, WP, F):
-    """q̈ at the stage in rows R_SQ, R_SV into row s, the held joints fixed: M by the CRBA
-    and C q̇ + g by the RNEA at the stage, then the held-masked Cholesky solve of the
-    kernel (`masked_solve`); row R_F gets the force minus the sliding friction and rows
-    R_M the inertia matrix, which `stick_update` needs."""
-    X, Ic, v, a, f, tmp, zq, tau = rb_views(W[O_RB:O_RB + RB_WORK])
-    q = S[R_SQ]
-    qd = S[R_SV]
-    M = S[R_M:R_M + N_Q]
-    # the rigid-body functions inlined here (once: this function is called, not inlined, by
-    # the RK4 step and the stick-slip update), so the array views they share cost nothing
-    _rb_transforms(q, p, X)
-    _rb_mass(p, X, Ic, tmp, M)
-    _rb_inverse(q, qd, zq, p, True, X, v, a, f, tmp, tau)
+@njit_inline
+def _solve_rows(S: Any, s: Any) -> Any:
+    """Solve M q̈ = f on the rows of S, the held joints fixed.
+
+    Row s of S = M⁻¹ f with the held joints fixed (q̈_i = 0 where S[R_HELD, i] != 0), M in rows
+    R_M, f in row R_F, the Cholesky factor into rows R_L: the kernel's `masked_solve` on the
+    rows of S in place of views of them. False if M is not positive definite.
+    """
+    for j in range(N_Q):
+        if S[R_HELD, j] != 0.0:
+            for i in range(j, N_Q):
+                S[R_L + i, j] = 0.0
+            S[R_L + j, j] = 1.0
+            continue
+        d = S[R_M + j, j]
+        for k in range(j):
+            d -= S[R_L + j, k] * S[R_L + j, k]
+        if not d > 0.0:
+            return False
+        d = math.sqrt(d)
+        S[R_L + j, j] = d
+        for i in range(j + 1, N_Q):
+            if S[R_HELD, i] != 0.0:
+                S[R_L + i, j] = 0.0
+            else:
+                t = S[R_M + i, j]
+                for k in range(j):
+                    t -= S[R_L + i, k] * S[R_L + j, k]
+                S[R_L + i, j] = t / d
     for i in range(N_Q):
-        S[R_F, i] = S[R_FU, i] - tau[i] - S[R_VISC, i] * qd[i] - S[R_COUL, i] * S[R_DIR, i]
-    if not masked_solve(M, S[R_F], S[R_HELD], S[R_L:R_L + N_Q], S[s]):
+        t = 0.0 if S[R_HELD, i] != 0.0 else S[R_F, i]
+        for k in range(i):
+            t -= S[R_L + i, k] * S[s, k]
+        S[s, i] = t / S[R_L + i, i]
+    for i in range(N_Q - 1, -1, -1):
+        t = S[s, i]
+        for k in range(i + 1, N_Q):
+            t -= S[R_L + k, i] * S[s, k]
+        S[s, i] = t / S[R_L + i, i]
+    return True
+
+
+@njit
+def stage_accel(S: Any, s: Any, u: Any, p: Any, fr: Any, W: Any, WP: Any, F: Any) -> Any:
+    """Compute q̈ at the RK4 stage (M by the CRBA, C q̇ + g by the RNEA, one sweep pair).
+
+    q̈ at the stage in rows R_SQ, R_SV into row s, the held joints fixed: M (CRBA) and C q̇ + g
+    (RNEA) from one outward and one inward sweep sharing the transforms, then the held-masked
+    Cholesky solve; row R_F gets the force minus the sliding friction and rows R_M the inertia
+    matrix, which `stick_update` needs.
+    """
+    # everything on the flat scratch W[O_RB:] and the rows of S, by index: the functions
+    # are inlined here (this function is called, not inlined, by the RK4 step and the
+    # stick-slip update)
+    w = W[O_RB:O_RB + RB_WORK]
+    qd = S[R_SV]
+    z = w[W_ZERO:W_ZERO + N_ALL]
+    rb_sweep_out(S[R_SQ], qd, z, p, True, True, w)
+    rb_sweep_in(z, p, False, True, w, w[W_TAU:W_TAU + N_ALL])
+    rb_mass_rows(p, w, S, R_M)
+    for i in range(N_Q):
+        S[R_F, i] = (S[R_FU, i] - w[W_TAU + i] - S[R_VISC, i] * qd[i]
+                     - S[R_COUL, i] * S[R_DIR, i])
+    if not _solve_rows(S, s):
         return math.nan
     return 0.0
 
 
 @njit_inline
-def rk4(S, dt, u, p, fr, W, WP, F):
-    """The kernel's RK4 step with the stage function above inlined."""
+def rk4(S: Any, dt: Any, u: Any, p: Any, fr: Any, W: Any, WP: Any, F: Any) -> Any:
+    """Take the kernel's RK4 step with the stage function above inlined."""
     return rk4_direct(S, dt, u, p, fr, W, WP, F)
 
 
 @njit_inline
-def gamma(r, p, out, F):
+def gamma(r: Any, p: Any, out: Any, F: Any) -> None:
     """No constraints on a tree."""
 
 
 @njit_inline
-def jac(r, p, out, F):
+def jac(r: Any, p: Any, out: Any, F: Any) -> None:
     """No constraints on a tree."""
 
 
 @njit_inline
-def quad(r, rd, p, out, F):
+def quad(r: Any, rd: Any, p: Any, out: Any, F: Any) -> None:
     """No constraints on a tree."""
 
 
 @njit_inline
-def outputs_full(r, p, out, F):
+def outputs_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """No output map on the chain route."""
 
 
 @njit_inline
-def outputs_jac_full(r, p, out, F):
+def outputs_jac_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """No output map on the chain route."""

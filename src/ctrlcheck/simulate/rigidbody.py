@@ -28,9 +28,12 @@ def packed_size(n: int, m: int) -> int:
 
 
 def spatial_inertia(mass: float, com: Array, inertia: Array) -> Array:
-    """6×6 spatial inertia about a frame's origin, (ω; v) ordering, from the mass, the centre
-    of mass c and the rotational inertia I_c about c (Featherstone 2008, eq. (2.63)):
-    [[I_c + m [c]× [c]×ᵀ, m [c]×], [m [c]×ᵀ, m 1]]."""
+    """Return the 6×6 spatial inertia about a frame's origin, (ω; v) ordering.
+
+    6×6 spatial inertia about a frame's origin, (ω; v) ordering, from the mass, the centre of
+    mass c and the rotational inertia I_c about c (Featherstone 2008, eq. (2.63)): [[I_c + m
+    [c]× [c]×ᵀ, m [c]×], [m [c]×ᵀ, m 1]].
+    """
     c = np.asarray(com, float).reshape(3)
     cx = np.array([[0.0, -c[2], c[1]], [c[2], 0.0, -c[0]], [-c[1], c[0], 0.0]])
     out = np.zeros((6, 6))
@@ -43,7 +46,9 @@ def spatial_inertia(mass: float, com: Array, inertia: Array) -> Array:
 
 def pack(chain: ChainData, *, input_map: Array | None = None,
          friction: dict[str, Array] | None = None, limits: Array | None = None) -> Array:
-    """The packed array of ``chain`` with the plant's input map E (n × m), friction (viscous,
+    """Return the packed array of ``chain`` with the plant's input map, friction and limits.
+
+    The packed array of ``chain`` with the plant's input map E (n × m), friction (viscous,
     Coulomb, static per joint; NaN static = none) and effort limits per input (NaN = none).
 
     Parameters
@@ -112,14 +117,20 @@ def pack(chain: ChainData, *, input_map: Array | None = None,
 
 
 def pack_plant(plant: Any) -> Array:
-    """The packed array of a plant with a ``chain`` (its input map, friction and limits)."""
+    """Return the packed array of a plant with a ``chain``.
+
+    The packed array of a plant with a ``chain`` (its input map, friction and limits).
+    """
     chain = plant.chain
     return pack(chain, input_map=plant.input_map_full(), friction=plant.friction,
                 limits=plant.input_limits)
 
 
 def plant_chain(plant: Any) -> ChainData | None:
-    """The plant's `ChainData` when it is a rigid-body tree, else None (symbolic plants)."""
+    """Return the plant's `ChainData` when it is a rigid-body tree, else None.
+
+    The plant's `ChainData` when it is a rigid-body tree, else None (symbolic plants).
+    """
     chain = getattr(plant, "chain", None)
     return chain if isinstance(chain, ChainData) else None
 
@@ -131,33 +142,27 @@ def _module(chain: ChainData) -> Any:
     return codegen.rigid_module(chain.n)
 
 
-def _work(mod: Any) -> tuple[Any, ...]:
-    return tuple(mod.rb_views(np.zeros(mod.RB_WORK)))
-
-
 def mass_matrix(chain: ChainData, q: Array, *, packed: Array | None = None) -> Array:
     """M(q) with the rotor inertias, by the compiled CRBA (Featherstone 2008, Table 6.2)."""
     mod = _module(chain)
     p = pack(chain) if packed is None else packed
-    X, Ic, _v, _a, _f, tmp, _zq, _tau = _work(mod)
     M = np.zeros((chain.n, chain.n))
-    mod.rb_transforms(np.asarray(q, float), p, X)
-    mod.rb_mass(p, X, Ic, tmp, M)
+    mod.rb_mass(np.asarray(q, float), p, np.zeros(mod.RB_WORK), M)
     return M
 
 
 def inverse_dynamics(chain: ChainData, q: Array, qd: Array, qdd: Array, *,
                      gravity: bool = True, packed: Array | None = None) -> Array:
-    """τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the compiled RNEA (Featherstone 2008, Table 5.1);
-    ``gravity=False`` leaves g out."""
+    """Compute τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the compiled RNEA.
+
+    τ = M(q) q̈ + C(q, q̇) q̇ + g(q) by the compiled RNEA (Featherstone 2008, Table 5.1);
+    ``gravity=False`` leaves g out.
+    """
     mod = _module(chain)
     p = pack(chain) if packed is None else packed
-    X, _Ic, v, a, f, tmp, _zq, _tau = _work(mod)
     tau = np.zeros(chain.n)
-    q = np.asarray(q, float)
-    mod.rb_transforms(q, p, X)
-    mod.rb_inverse(q, np.asarray(qd, float), np.asarray(qdd, float), p, gravity, X, v, a, f,
-                   tmp, tau)
+    mod.rb_inverse(np.asarray(q, float), np.asarray(qd, float), np.asarray(qdd, float), p,
+                   gravity, np.zeros(mod.RB_WORK), tau)
     return tau
 
 
@@ -166,8 +171,7 @@ def forward_dynamics(chain: ChainData, q: Array, qd: Array, tau: Array, *,
     """q̈ = M⁻¹(τ − C q̇ − g) by the compiled ABA (Featherstone 2008, Table 7.1)."""
     mod = _module(chain)
     p = pack(chain) if packed is None else packed
-    X, Ic, v, a, f, tmp, _zq, _tau = _work(mod)
     qdd = np.zeros(chain.n)
-    mod.rb_forward(np.asarray(q, float), np.asarray(qd, float), np.asarray(tau, float), p, X,
-                   Ic, v, a, f, tmp, qdd)
+    mod.rb_forward(np.asarray(q, float), np.asarray(qd, float), np.asarray(tau, float), p,
+                   np.zeros(mod.RB_WORK), qdd)
     return qdd

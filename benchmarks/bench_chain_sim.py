@@ -155,6 +155,20 @@ def _rtb_pair(n: int, duration: float) -> tuple[float, float, float]:
     return t_ours, t_rtb, float(np.abs(tg.q[-1] - q_ours).max())
 
 
+def _print_row(r: dict[str, Any]) -> None:
+    """Print one row of the table."""
+    print(f"n={r['n']}: compile {r['compile_s']:6.1f} s | eval {r['eval_us']:6.2f} µs vs "
+          f"Pinocchio {r['pin_eval_us']:6.2f} µs ({r['eval_ratio']:.2f}×) | 10 s @ 1 kHz "
+          f"{r['sim_ms']:7.2f} ms (status {r['status']}) vs scipy+pin.aba "
+          f"{r['scipy_pin_s']:6.1f} s "
+          f"({r['sim_speedup']:.0f}× faster) | q̈: CRBA+Cholesky {r['crba_fd_us']:.2f} µs, "
+          f"ABA {r['aba_fd_us']:.2f} µs", flush=True)
+    print(f"     DH arm, 10 s @ 1 kHz: kernel {r['dh_sim_ms']:7.2f} ms vs roboticstoolbox "
+          f"fdyn {r['rtb_fdyn_s']:6.1f} s ({r['rtb_speedup']:.0f}× faster; both scaled "
+          f"from 1 s; end-point |Δq| {r['rtb_dq']:.1e} rad: sampled vs continuous torque)",
+          flush=True)
+
+
 def main() -> list[dict[str, Any]]:
     """Measure every n, print the table and the fitted exponents, return the rows."""
     import pinocchio as pin
@@ -220,16 +234,7 @@ def main() -> list[dict[str, Any]]:
                      "sim_speedup": t_ref / t_sim, "crba_fd_us": t_crba * 1e6,
                      "aba_fd_us": t_aba * 1e6, "dh_sim_ms": k_dh * 1e4,
                      "rtb_fdyn_s": r_dh * 10.0, "rtb_speedup": r_dh / k_dh, "rtb_dq": dq})
-        r = rows[-1]
-        print(f"n={n}: compile {compile_s:6.1f} s | eval {r['eval_us']:6.2f} µs vs Pinocchio "
-              f"{r['pin_eval_us']:6.2f} µs ({r['eval_ratio']:.2f}×) | 10 s @ 1 kHz "
-              f"{r['sim_ms']:7.2f} ms (status {status}) vs scipy+pin.aba {t_ref:6.1f} s "
-              f"({r['sim_speedup']:.0f}× faster) | q̈: CRBA+Cholesky {t_crba * 1e6:.2f} µs, "
-              f"ABA {t_aba * 1e6:.2f} µs", flush=True)
-        print(f"     DH arm, 10 s @ 1 kHz: kernel {r['dh_sim_ms']:7.2f} ms vs roboticstoolbox "
-              f"fdyn {r['rtb_fdyn_s']:6.1f} s ({r['rtb_speedup']:.0f}× faster; both scaled "
-              f"from 1 s; end-point |Δq| {dq:.1e} rad: sampled vs continuous torque)",
-              flush=True)
+        _print_row(rows[-1])
     fit = [r for r in rows if 3 <= r["n"] <= 7]
     if len(fit) >= 2:
         ln = np.log([r["n"] for r in fit])

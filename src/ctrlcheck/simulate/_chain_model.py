@@ -32,15 +32,11 @@ from ctrlcheck.simulate._stub import (
     R_SV,
     R_VISC,
     RB_WORK,
-    W_TAU,
-    W_ZERO,
     njit,
     njit_inline,
-    rb_inverse,
     rb_mass,
     rb_mass_rows,
-    rb_sweep_in,
-    rb_sweep_out,
+    rb_sweeps,
     rk4_direct,
 )
 # --- end prelude ---
@@ -62,16 +58,19 @@ def mass_full(r: Any, p: Any, out: Any, F: Any) -> None:
 @njit
 def bias_full(r: Any, rd: Any, p: Any, out: Any, F: Any) -> None:
     """C(q, q̇) q̇ + g(q) (RNEA with q̈ = 0)."""
-    w = np.zeros(RB_WORK)
-    rb_inverse(r, rd, w[W_ZERO:W_ZERO + N_ALL], p, True, w, out)
+    Q = np.empty((2, N_ALL))
+    for i in range(N_ALL):
+        Q[0, i] = r[i]
+        Q[1, i] = rd[i]
+    rb_sweeps(Q, 0, 1, 1, p, True, True, False, False, np.zeros(RB_WORK), 0,
+              out.reshape((1, N_ALL)), 0)
 
 
 @njit
 def gravity_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """g(q) (RNEA with q̇ = q̈ = 0)."""
-    w = np.zeros(RB_WORK)
-    z = w[W_ZERO:W_ZERO + N_ALL]
-    rb_inverse(r, z, z, p, True, w, out)
+    rb_sweeps(r.reshape((1, N_ALL)), 0, 0, 0, p, True, False, False, False, np.zeros(RB_WORK),
+              0, out.reshape((1, N_ALL)), 0)
 
 
 @njit
@@ -150,17 +149,13 @@ def stage_accel(S: Any, s: Any, u: Any, p: Any, fr: Any, W: Any, WP: Any, F: Any
     Cholesky solve; row R_F gets the force minus the sliding friction and rows R_M the inertia
     matrix, which `stick_update` needs.
     """
-    # everything on the flat scratch W[O_RB:] and the rows of S, by index: the functions
-    # are inlined here (this function is called, not inlined, by the RK4 step and the
-    # stick-slip update)
-    w = W[O_RB:O_RB + RB_WORK]
-    qd = S[R_SV]
-    z = w[W_ZERO:W_ZERO + N_ALL]
-    rb_sweep_out(S[R_SQ], qd, z, p, True, True, w)
-    rb_sweep_in(z, p, False, True, w, w[W_TAU:W_TAU + N_ALL])
-    rb_mass_rows(p, w, S, R_M)
+    # everything on the flat scratch W[O_RB:] and the rows of S, by index (no views: they
+    # cost reference counting); the sweeps are one compiled function shared with g(q)
+    # τ = C q̇ + g goes to row R_F, then R_F = E u − τ − friction
+    rb_sweeps(S, R_SQ, R_SV, R_SV, p, True, True, False, True, W, O_RB, S, R_F)
+    rb_mass_rows(p, W, O_RB, S, R_M)
     for i in range(N_Q):
-        S[R_F, i] = (S[R_FU, i] - w[W_TAU + i] - S[R_VISC, i] * qd[i]
+        S[R_F, i] = (S[R_FU, i] - S[R_F, i] - S[R_VISC, i] * S[R_SV, i]
                      - S[R_COUL, i] * S[R_DIR, i])
     if not _solve_rows(S, s):
         return math.nan

@@ -39,6 +39,8 @@ from ctrlcheck.simulate._stub import N_ALL, N_U, njit, njit_inline
 import math
 from typing import Any
 
+import numpy as np
+
 
 
 J_SIZE = 54
@@ -65,23 +67,18 @@ W_V = 31
 W_A = 37
 W_F = 43
 W_JOINT = 49
-#: then shared: a 3×3 product (9), the vectors S and F of the CRBA (6 each), τ and a zero
-#: q̈ (N_ALL each)
+#: then shared: a 3×3 product (9), the vectors S and F of the CRBA (6 each)
 W_TMP = N_ALL * W_JOINT
-W_TAU = W_TMP + 21
-W_ZERO = W_TAU + N_ALL
-RB_WORK = W_ZERO + N_ALL
+RB_WORK = W_TMP + 21
 
 
 @njit_inline
 def rb_pose(qi: Any, p: Any, b: Any, W: Any, x: Any) -> None:
     """Write the two non-zero blocks of joint i's motion transform X_i into W.
 
-    E = Rᵀ and L = −Rᵀ[t]× of joint i's transform X_i (parent frame -> joint frame at q_i),
-    Featherstone 2008, eq. (2.24), into W[x:x + 18].
-
-    The joint's motion exp([axis] q_i) (revolute, Rodrigues) or axis q_i (prismatic)
-    follows the fixed placement.
+    E = Rᵀ and L = −Rᵀ[t]× of X_i (parent frame -> joint frame at q_i, Featherstone 2008,
+    eq. (2.24)) into W[x:x + 18]; the joint's motion exp([axis] q_i) (revolute, Rodrigues)
+    or axis q_i (prismatic) follows the fixed placement.
 
     Parameters
     ----------
@@ -100,8 +97,7 @@ def rb_pose(qi: Any, p: Any, b: Any, W: Any, x: Any) -> None:
     ay = p[b + J_AXIS + 1]
     az = p[b + J_AXIS + 2]
     r00 = r11 = r22 = 1.0
-    r01 = r02 = r10 = r12 = r20 = r21 = 0.0
-    tjx = tjy = tjz = 0.0
+    r01 = r02 = r10 = r12 = r20 = r21 = tjx = tjy = tjz = 0.0
     if p[b + J_KIND] == 0.0:
         s = math.sin(qi)
         c1 = 1.0 - math.cos(qi)
@@ -260,8 +256,8 @@ def _composite_init(p: Any, b: Any, W: Any, ci: Any) -> None:
 
 
 @njit_inline
-def rb_sweep_out(q: Any, qd: Any, qdd: Any, p: Any, with_gravity: Any, with_mass: Any,
-                 W: Any) -> None:
+def rb_sweep_out(Q: Any, rq: Any, rqd: Any, rqdd: Any, p: Any, with_gravity: Any,
+                 with_vel: Any, with_accel: Any, with_mass: Any, W: Any, o: Any) -> None:
     """Run the outward sweep of the RNEA (and start the CRBA's composite inertias).
 
     Outward sweep: the transforms X_i at q (`rb_pose`), the RNEA's v_i, a_i and f_i
@@ -270,22 +266,27 @@ def rb_sweep_out(q: Any, qd: Any, qdd: Any, p: Any, with_gravity: Any, with_mass
 
     Parameters
     ----------
-    q, qd, qdd : numpy.ndarray
-        Joint positions, velocities and accelerations (N_ALL each).
+    Q : numpy.ndarray
+        2-D, with the joint positions, velocities and accelerations in rows rq, rqd, rqdd
+        (rows, not views: a view costs reference counting in the simulation's inner loop).
+    rq, rqd, rqdd : int
+        Their rows.
     p : numpy.ndarray
         The packed chain (`ctrlcheck.simulate.rigidbody.pack`).
-    with_gravity, with_mass : bool
-        Include gravity; start the composite inertias.
+    with_gravity, with_vel, with_accel, with_mass : bool
+        Include gravity; read q̇ (else 0); read q̈ (else 0); start the composite inertias.
     W : numpy.ndarray
-        Scratch of RB_WORK floats.
+        Scratch, RB_WORK floats from offset o.
+    o : int
+        The scratch's offset in W.
     """
     gx = -p[P_GRAVITY] if with_gravity else 0.0
     gy = -p[P_GRAVITY + 1] if with_gravity else 0.0
     gz = -p[P_GRAVITY + 2] if with_gravity else 0.0
     for i in range(N_ALL):
         b = i * J_SIZE
-        x = i * W_JOINT
-        rb_pose(q[i], p, b, W, x)
+        x = o + i * W_JOINT
+        rb_pose(Q[rq, i], p, b, W, x)
         par = int(p[b + J_PARENT])
         vi = x + W_V
         ai = x + W_A
@@ -298,10 +299,11 @@ def rb_sweep_out(q: Any, qd: Any, qdd: Any, p: Any, with_gravity: Any, with_mass
                 W[ai + r] = 0.0
                 W[ai + 3 + r] = W[e] * gx + W[e + 1] * gy + W[e + 2] * gz
         else:
-            xp = par * W_JOINT
+            xp = o + par * W_JOINT
             _xmul(W, x, xp + W_V, vi)
             _xmul(W, x, xp + W_A, ai)
-        _joint_motion(p, b, qd[i], qdd[i], W, vi, ai)
+        _joint_motion(p, b, Q[rqd, i] if with_vel else 0.0, Q[rqdd, i] if with_accel else 0.0,
+                      W, vi, ai)
         _body_force(p, b + J_INERTIA, W, vi, ai, x + W_F)
         if with_mass:
             _composite_init(p, b, W, x + W_C)
@@ -361,7 +363,8 @@ def _composite_add(W: Any, x: Any, ci: Any, cp: Any, a: Any) -> None:
 
 
 @njit_inline
-def rb_sweep_in(qdd: Any, p: Any, with_accel: Any, with_mass: Any, W: Any, tau: Any) -> None:
+def rb_sweep_in(Q: Any, rqdd: Any, p: Any, with_accel: Any, with_mass: Any, W: Any, o: Any,
+                T: Any, rt: Any) -> None:
     """Run the inward sweep of the RNEA (and the CRBA's composite inertias).
 
     Inward sweep after `rb_sweep_out`: τ_i = S_iᵀ f_i (+ G²Jm q̈_i ``with_accel``) with the
@@ -370,33 +373,40 @@ def rb_sweep_in(qdd: Any, p: Any, with_accel: Any, with_mass: Any, W: Any, tau: 
 
     Parameters
     ----------
-    qdd : numpy.ndarray
-        Joint accelerations (read only ``with_accel``).
+    Q : numpy.ndarray
+        2-D, with the joint accelerations in row rqdd (read only ``with_accel``).
+    rqdd : int
+        Their row.
     p : numpy.ndarray
         The packed chain.
     with_accel, with_mass : bool
         Add the rotor inertia's G²Jm q̈; accumulate the composite inertias.
     W : numpy.ndarray
         The scratch `rb_sweep_out` filled.
-    tau : numpy.ndarray
-        Output, M q̈ + C q̇ + g (N_ALL).
+    o : int
+        Its offset in W.
+    T : numpy.ndarray
+        Output, M q̈ + C q̇ + g into row rt (2-D, N_ALL columns).
+    rt : int
+        That row.
     """
     for i in range(N_ALL - 1, -1, -1):
         b = i * J_SIZE
-        x = i * W_JOINT
+        x = o + i * W_JOINT
         fi = x + W_F
-        o = fi + (3 if p[b + J_KIND] != 0.0 else 0)
-        t = p[b + J_AXIS] * W[o] + p[b + J_AXIS + 1] * W[o + 1]
+        k = fi + (3 if p[b + J_KIND] != 0.0 else 0)
+        t = p[b + J_AXIS] * W[k] + p[b + J_AXIS + 1] * W[k + 1]
         if with_accel:
-            t = p[b + J_ARMATURE] * qdd[i] + p[b + J_AXIS] * W[o] + p[b + J_AXIS + 1] * W[o + 1]
-        tau[i] = t + p[b + J_AXIS + 2] * W[o + 2]
+            t = (p[b + J_ARMATURE] * Q[rqdd, i] + p[b + J_AXIS] * W[k]
+                 + p[b + J_AXIS + 1] * W[k + 1])
+        T[rt, i] = t + p[b + J_AXIS + 2] * W[k + 2]
         par = int(p[b + J_PARENT])
         if par >= 0:
-            xp = par * W_JOINT
+            xp = o + par * W_JOINT
             for c in range(6):
                 W[xp + W_F + c] += _xtmul(W, x, fi, c)
             if with_mass:
-                _composite_add(W, x, x + W_C, xp + W_C, W_TMP)
+                _composite_add(W, x, x + W_C, xp + W_C, o + W_TMP)
 
 
 @njit_inline
@@ -412,7 +422,7 @@ def _subspace(p: Any, i: Any, W: Any, s: Any) -> None:
 
 
 @njit_inline
-def rb_mass_rows(p: Any, W: Any, M: Any, rm: Any) -> None:
+def rb_mass_rows(p: Any, W: Any, o: Any, M: Any, rm: Any) -> None:
     """Write M(q) from the composite inertias into rows of M (CRBA, Table 6.2).
 
     M(q) from the composite inertias `rb_sweep_in` left in W (CRBA, Featherstone 2008, Table
@@ -425,18 +435,20 @@ def rb_mass_rows(p: Any, W: Any, M: Any, rm: Any) -> None:
         The packed chain.
     W : numpy.ndarray
         The scratch of the sweeps.
+    o : int
+        Its offset in W.
     M : numpy.ndarray
         Output rows (2-D, N_ALL columns).
     rm : int
         First row of M written.
     """
-    S = W_TMP + 9
-    F = W_TMP + 15
+    S = o + W_TMP + 9
+    F = o + W_TMP + 15
     for i in range(N_ALL):
         for j in range(N_ALL):
             M[rm + i, j] = 0.0
     for i in range(N_ALL):
-        ci = i * W_JOINT + W_C
+        ci = o + i * W_JOINT + W_C
         _subspace(p, i, W, S)
         # F = Ic S = (Ī s_ω + h × s_v, m s_v − h × s_ω)
         s0, s1, s2 = W[S], W[S + 1], W[S + 2]
@@ -460,7 +472,7 @@ def rb_mass_rows(p: Any, W: Any, M: Any, rm: Any) -> None:
             if par < 0:
                 break
             # F = X_jᵀ F
-            x = j * W_JOINT
+            x = o + j * W_JOINT
             for c in range(6):
                 W[S + c] = _xtmul(W, x, F, c)
             for k in range(6):
@@ -475,11 +487,53 @@ def rb_mass_rows(p: Any, W: Any, M: Any, rm: Any) -> None:
 
 
 @njit
+def rb_sweeps(Q: Any, rq: Any, rqd: Any, rqdd: Any, p: Any, with_gravity: Any, with_vel: Any,
+              with_accel: Any, with_mass: Any, W: Any, o: Any, T: Any, rt: Any) -> None:
+    """Run both sweeps (`rb_sweep_out`, `rb_sweep_in`): τ by the RNEA, composite inertias.
+
+    One compiled copy serves the simulation's stage function, g(q) for the controller and
+    the direct evaluations (compiling the sweeps once per module instead of once per caller
+    saves seconds of the first simulation's compile; the call costs nanoseconds).
+
+    Parameters
+    ----------
+    Q : numpy.ndarray
+        2-D, joint positions, velocities, accelerations in rows rq, rqd, rqdd.
+    rq, rqd, rqdd : int
+        Their rows.
+    p : numpy.ndarray
+        The packed chain.
+    with_gravity, with_vel, with_accel, with_mass : bool
+        Include gravity; read q̇ (else 0); read q̈ (else 0); the CRBA's composite inertias.
+    W : numpy.ndarray
+        Scratch, RB_WORK floats from offset o.
+    o : int
+        Its offset.
+    T : numpy.ndarray
+        Output, M q̈ + C q̇ [+ g] into row rt (2-D, N_ALL columns).
+    rt : int
+        That row.
+    """
+    rb_sweep_out(Q, rq, rqd, rqdd, p, with_gravity, with_vel, with_accel, with_mass, W, o)
+    rb_sweep_in(Q, rqdd, p, with_accel, with_mass, W, o, T, rt)
+
+
+@njit_inline
+def _rows(a: Any, b: Any, c: Any) -> Any:
+    """Stack three vectors of N_ALL floats as the rows of a new 3 × N_ALL array."""
+    Q = np.empty((3, N_ALL))
+    for i in range(N_ALL):
+        Q[0, i] = a[i]
+        Q[1, i] = b[i]
+        Q[2, i] = c[i]
+    return Q
+
+
+@njit
 def rb_inverse(q: Any, qd: Any, qdd: Any, p: Any, with_gravity: Any, W: Any, tau: Any) -> None:
     """Compute τ = M q̈ + C q̇ [+ g] by the RNEA (Featherstone 2008, Table 5.1).
 
-    τ = M(q) q̈ + C(q, q̇) q̇ [+ g(q)] by the RNEA (Featherstone 2008, Table 5.1) with the
-    rotor inertia's G²Jm q̈ on each joint; W a scratch of RB_WORK floats.
+    With the rotor inertia's G²Jm q̈ on each joint; W a scratch of RB_WORK floats.
 
     Parameters
     ----------
@@ -494,13 +548,13 @@ def rb_inverse(q: Any, qd: Any, qdd: Any, p: Any, with_gravity: Any, W: Any, tau
     tau : numpy.ndarray
         Output.
     """
-    rb_sweep_out(q, qd, qdd, p, with_gravity, False, W)
-    rb_sweep_in(qdd, p, True, False, W, tau)
+    rb_sweeps(_rows(q, qd, qdd), 0, 1, 2, p, with_gravity, True, True, False, W, 0,
+              tau.reshape((1, N_ALL)), 0)
 
 
 @njit
 def rb_mass(q: Any, p: Any, W: Any, M: Any) -> None:
-    """M(q) with the rotor inertias by the CRBA (Featherstone 2008, Table 6.2).
+    """Compute M(q) with the rotor inertias by the CRBA (Featherstone 2008, Table 6.2).
 
     Parameters
     ----------
@@ -513,40 +567,35 @@ def rb_mass(q: Any, p: Any, W: Any, M: Any) -> None:
     M : numpy.ndarray
         Output (N_ALL × N_ALL).
     """
-    z = W[W_ZERO:W_ZERO + N_ALL]
-    rb_sweep_out(q, z, z, p, False, True, W)
-    rb_sweep_in(z, p, False, True, W, W[W_TAU:W_TAU + N_ALL])
-    rb_mass_rows(p, W, M, 0)
+    Q = q.reshape((1, N_ALL))
+    rb_sweeps(Q, 0, 0, 0, p, False, False, False, True, W, 0, np.zeros((1, N_ALL)), 0)
+    rb_mass_rows(p, W, 0, M, 0)
 
 
 @njit
 def rb_mcg(q: Any, qd: Any, p: Any, w: Any, M: Any, h: Any, g: Any) -> None:
     """Compute M(q), C(q, q̇) q̇ + g(q) and g(q) in one call.
 
-    M(q), C(q, q̇) q̇ + g(q) and g(q) in one call (one CRBA + RNEA sweep pair and one gravity
-    RNEA), w a scratch of RB_WORK floats (benchmarks and direct evaluations).
+    One CRBA + RNEA sweep pair and one gravity RNEA, w a scratch of RB_WORK floats
+    (benchmarks and direct evaluations).
     """
-    z = w[W_ZERO:W_ZERO + N_ALL]
-    rb_sweep_out(q, qd, z, p, True, True, w)
-    rb_sweep_in(z, p, False, True, w, h)
-    rb_mass_rows(p, w, M, 0)
-    rb_sweep_out(q, z, z, p, True, False, w)
-    rb_sweep_in(z, p, False, False, w, g)
+    Q = _rows(q, qd, qd)
+    rb_sweeps(Q, 0, 1, 1, p, True, True, False, True, w, 0, h.reshape((1, N_ALL)), 0)
+    rb_mass_rows(p, w, 0, M, 0)
+    rb_sweeps(Q, 0, 1, 1, p, True, False, False, False, w, 0, g.reshape((1, N_ALL)), 0)
 
 
 @njit
 def rb_accel_crba(q: Any, qd: Any, tau: Any, p: Any, w: Any, M: Any, L: Any, qdd: Any) -> None:
     """Compute q̈ the way the simulation kernel does (CRBA, RNEA, Cholesky).
 
-    q̈ = M⁻¹(τ − C q̇ − g) the way the simulation kernel computes it: CRBA and RNEA in one
-    sweep pair, then a Cholesky solve (what `rb_forward`'s ABA is measured against in the
-    benchmark).
+    q̈ = M⁻¹(τ − C q̇ − g): CRBA and RNEA in one sweep pair, then a Cholesky solve (what
+    `rb_forward`'s ABA is measured against in the benchmark).
     """
-    z = w[W_ZERO:W_ZERO + N_ALL]
-    h = w[W_TAU:W_TAU + N_ALL]
-    rb_sweep_out(q, qd, z, p, True, True, w)
-    rb_sweep_in(z, p, False, True, w, h)
-    rb_mass_rows(p, w, M, 0)
+    h = np.empty(N_ALL)
+    rb_sweeps(_rows(q, qd, qd), 0, 1, 1, p, True, True, False, True, w, 0,
+              h.reshape((1, N_ALL)), 0)
+    rb_mass_rows(p, w, 0, M, 0)
     n = N_ALL
     for j in range(n):
         s = M[j, j]

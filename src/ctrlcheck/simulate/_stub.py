@@ -30,7 +30,7 @@ O_RB = 0  # its offset in W
 # layout of the chain route's packed array (see _rigid)
 P_E = P_VISC = P_COUL = P_STAT = P_LIM = P_GRAVITY = 0
 J_SIZE = J_KIND = J_PARENT = J_AXIS = J_INERTIA = J_ARMATURE = W_JOINT = 0
-RB_WORK = W_TAU = W_ZERO = 0
+RB_WORK = 0
 
 
 def njit(fn: Callable[..., Any]) -> Callable[..., Any]:
@@ -48,5 +48,6 @@ def _generated(*_args: Any) -> Any:
 mass_full = bias_full = gamma = jac = quad = inputmap_full = friction_all = _generated
 outputs_full = outputs_jac_full = gravity_full = limits_all = _generated
 errors = indices = stage_accel = rk4 = rk4_direct = _generated
-masked_solve = rb_inverse = rb_mass = rb_mass_rows = rb_sweep_in = rb_sweep_out = _generated
+masked_solve = rb_inverse = rb_mass = rb_mass_rows = _generated
+rb_sweep_in = rb_sweep_out = rb_sweeps = _generated
 rb_pose = _generated

@@ -52,7 +52,7 @@ W_EXTRA = RB_WORK
 @njit
 def mass_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """M(q) with the rotor inertias (CRBA)."""
-    rb_mass(r, p, np.zeros(RB_WORK), out)
+    rb_mass(r, p, np.empty(RB_WORK), out)  # (every scratch entry is written before read)
 
 
 @njit
@@ -62,14 +62,14 @@ def bias_full(r: Any, rd: Any, p: Any, out: Any, F: Any) -> None:
     for i in range(N_ALL):
         Q[0, i] = r[i]
         Q[1, i] = rd[i]
-    rb_sweeps(Q, 0, 1, 1, p, True, True, False, False, np.zeros(RB_WORK), 0,
+    rb_sweeps(Q, 0, 1, 1, p, True, True, False, False, np.empty(RB_WORK), 0,
               out.reshape((1, N_ALL)), 0)
 
 
 @njit
 def gravity_full(r: Any, p: Any, out: Any, F: Any) -> None:
     """g(q) (RNEA with q̇ = q̈ = 0)."""
-    rb_sweeps(r.reshape((1, N_ALL)), 0, 0, 0, p, True, False, False, False, np.zeros(RB_WORK),
+    rb_sweeps(r.reshape((1, N_ALL)), 0, 0, 0, p, True, False, False, False, np.empty(RB_WORK),
               0, out.reshape((1, N_ALL)), 0)
 
 

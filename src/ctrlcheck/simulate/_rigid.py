@@ -212,6 +212,16 @@ def _body_force(p: Any, o: Any, W: Any, vi: Any, ai: Any, fi: Any) -> None:
 
 
 @njit_inline
+def _inertia_times(p: Any, o: Any, W: Any, ai: Any, fi: Any) -> None:
+    """Compute f = I a for the body inertia at p[o] (6×6, row-major)."""
+    for r in range(6):
+        s = 0.0
+        for c in range(6):
+            s += p[o + 6 * r + c] * W[ai + c]
+        W[fi + r] = s
+
+
+@njit_inline
 def _joint_motion(p: Any, b: Any, qdi: Any, qddi: Any, W: Any, vi: Any, ai: Any) -> None:
     """Add S q̇ to v and S q̈ + v ×m (S q̇) to a for joint i (S = (axis; 0) or (0; axis))."""
     prism = p[b + J_KIND] != 0.0
@@ -300,11 +310,20 @@ def rb_sweep_out(Q: Any, rq: Any, rqd: Any, rqdd: Any, p: Any, with_gravity: Any
                 W[ai + 3 + r] = W[e] * gx + W[e + 1] * gy + W[e + 2] * gz
         else:
             xp = o + par * W_JOINT
-            _xmul(W, x, xp + W_V, vi)
             _xmul(W, x, xp + W_A, ai)
-        _joint_motion(p, b, Q[rqd, i] if with_vel else 0.0, Q[rqdd, i] if with_accel else 0.0,
-                      W, vi, ai)
-        _body_force(p, b + J_INERTIA, W, vi, ai, x + W_F)
+            if with_vel:
+                _xmul(W, x, xp + W_V, vi)
+            else:
+                for r in range(6):
+                    W[vi + r] = 0.0
+        if with_vel or with_accel:
+            _joint_motion(p, b, Q[rqd, i] if with_vel else 0.0,
+                          Q[rqdd, i] if with_accel else 0.0, W, vi, ai)
+            _body_force(p, b + J_INERTIA, W, vi, ai, x + W_F)
+        else:
+            # v = 0 (g(q) of the controller, once per sample): v ×m (S q̇) and v ×f (I v)
+            # vanish, f = I a; the skipped terms add exact zeros, so nothing changes
+            _inertia_times(p, b + J_INERTIA, W, ai, x + W_F)
         if with_mass:
             _composite_init(p, b, W, x + W_C)
 

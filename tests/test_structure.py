@@ -37,9 +37,6 @@ ALLOWED_LONG: dict[str, str] = {
 PENDING: dict[str, str] = {
     "ctrlcheck/verify/lyapunov.py": "lyap",
     "ctrlcheck/verify/_lmi.py": "lyap",
-    "ctrlcheck/simulate/codegen.py": "simperf",
-    "ctrlcheck/simulate/_rigid.py": "simperf",
-    "ctrlcheck/simulate/_chain_model.py": "simperf",
     "ctrlcheck/linearize.py": "lyap",
 }
 

@@ -142,6 +142,7 @@ def test_tune_pid_on_a_numeric_plant_never_claims_certified_conditions():
         assert res[f"pid.pid.{cid}"] == "inconclusive"
 
 
+@pytest.mark.slow
 def test_bounds_on_a_7_joint_urdf_reports_searched_values_only():
     """Searched values are Pinocchio's numbers at the configurations reported; the geometric
     upper bounds dominate M(q) at random configurations of the URDF's joint ranges."""

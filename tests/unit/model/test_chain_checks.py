@@ -75,6 +75,7 @@ def test_chain_bounds_search_inside_position_limits_and_are_honest():
         assert np.linalg.eigvalsh(plant.M(q, with_actuators=True)).min() >= c.lower
 
 
+@pytest.mark.slow
 def test_chain_without_rotor_inertia_has_no_certified_lambda_min():
     plant = derive_plant(load_spec(ROOT / "specs" / "robots" / "ur5.yaml"))
     c = certified_bounds(plant, names=["lambda_min_M"])["lambda_min_M"]

@@ -19,6 +19,7 @@ position x, y and the tilts δ, ε of Alvarado, Campa & Ollervides), the model i
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -326,3 +327,108 @@ def controller_gain(spec: Spec, ss: StateSpace, name: str) -> tuple[Array, float
         raise spec.error(base + ("K",), str(exc)) from None
     h = spec.value(base + ("sample_time",), ctrl.sample_time) if ctrl.sample_time else None
     return Kx, h
+
+
+# ===== PD/PID closed loops of manipulators (Pérez Méndez 2022) =========================
+def pid_closed_loop(plant: Any, q_d: Array, *, Kp: Array, Kv: Array, Ki: Array | None,
+                    gravity_compensation: bool, tanh_alpha: float | None = None
+                    ) -> tuple[Array, tuple[str, ...], dict[str, Any]]:
+    """Linearized PD/PID closed loop of a manipulator, states (∫q̃, q̃, q̇) (PD: (q̃, q̇)).
+
+    Control law (Pérez Méndez 2022, eqs. (3.17), (3.43); PD: sec. 4.1; hyperbolic (3.57)):
+    u = Kp q̃ − Kv q̇ + Ki ζ + [gc] ḡ(q), ζ' = q̃, q̃ = q_d − q. The plant is
+    M̄ q̈ + C̄ q̇ + B̄v q̇ + ḡ = Rᵀ(E u) (Coulomb friction is not differentiable at
+    q̇ = 0 and is left out). About the equilibrium q* (q_d for PID; for PD
+    without gravity compensation the root of Bq Kp (q_d − q) = ḡ(q)) and
+    u* with Bq u* = ḡ(q*):
+
+        ζ̃' = q̃,   q̃' = −q̇,
+        M̄ q̈ = Bq Ki ζ̃ + (Bq Kp − J₀ − [gc] Bq Ḡ) q̃ − (Bq Kv + B̄v) q̇,
+
+    with Bq = Rᵀ E, J₀ = ∂/∂q [Rᵀ(E u* − g)] (the exact Jacobian of
+    `Plant.generalized_force_jacobian`) and Ḡ = ∂ḡ/∂q. For a serial arm
+    (Bq = I, J₀ = −Ḡ) this is M q̈ = Ki ζ̃ + (Kp + [not gc] Ḡ) q̃ − (Kv + B) q̇.
+
+    For ``pid_tanh`` (3.57), s(x) = sinh x/(1 + cosh x) = tanh(x/2) has
+    s'(0) = 1/2, so near the origin the law is the PID with gains scaled by
+    α/2 (and ζ = ∫ s(α q̃) ≈ (α/2) ∫ q̃).
+    """
+    n = plant.n
+    q_d = np.asarray(q_d, dtype=float)
+    c = 0.5 * tanh_alpha if tanh_alpha is not None else 1.0
+    Kp, Kv = c * np.asarray(Kp, float), c * np.asarray(Kv, float)
+    Kic = c * np.asarray(Ki, float) if Ki is not None else None
+    Bq = plant.input_matrix(q_d)
+    if Bq.shape != (n, n) or np.linalg.matrix_rank(Bq) < n:
+        raise ValueError(f"PID needs a fully actuated plant: the input matrix is {Bq.shape} "
+                         f"with rank {np.linalg.matrix_rank(Bq)}")
+    gc = bool(gravity_compensation)
+
+    def gbar(q: Array) -> Array:
+        return np.asarray(plant.g(q), dtype=float)
+
+    def gbar_jac(q: Array) -> Array:
+        return -np.asarray(plant.generalized_force_jacobian(q, np.zeros(plant.m)), dtype=float)
+
+    q_star = q_d.copy()
+    if Ki is None and not gc:
+        # PD without gravity compensation: Bq Kp (q_d − q) − ḡ(q) = 0, Newton from q_d
+        for _ in range(50):
+            F = Bq @ Kp @ (q_d - q_star) - gbar(q_star)
+            if np.abs(F).max() < 1e-12 * max(1.0, float(np.abs(Bq @ Kp).max())):
+                break
+            J = -Bq @ Kp - gbar_jac(q_star)
+            q_star = q_star - np.linalg.solve(J, F)
+    u_star = np.linalg.solve(Bq, gbar(q_star))
+    Mt = plant.M(q_star, with_actuators=True)
+    Minv = np.linalg.inv(Mt)
+    J0 = np.asarray(plant.generalized_force_jacobian(q_star, u_star), dtype=float)
+    Gbar = gbar_jac(q_star)
+    Bv = plant.viscous_matrix(q_star)
+    stiff = Bq @ Kp - J0 - (Bq @ Gbar if gc else 0.0)
+    damp = Bq @ Kv + Bv
+    Z, I_ = np.zeros((n, n)), np.eye(n)
+    names = tuple(plant.coordinates)
+    if Kic is not None:
+        A = np.block([[Z, I_, Z], [Z, Z, -I_], [Minv @ Bq @ Kic, Minv @ stiff, -Minv @ damp]])
+        states = (tuple(f"int_e_{s}" for s in names) + tuple(f"e_{s}" for s in names)
+                  + tuple(f"{s}_dot" for s in names))
+    else:
+        A = np.block([[Z, -I_], [Minv @ stiff, -Minv @ damp]])
+        states = tuple(f"e_{s}" for s in names) + tuple(f"{s}_dot" for s in names)
+    info = {"q_d": q_d, "q_star": q_star, "u_star": u_star, "M": Mt, "gravity_jacobian": Gbar,
+            "gain_scale": c, "gravity_compensation": gc,
+            "integrator_equilibrium": (np.linalg.solve(Kic, np.linalg.solve(Bq, gbar(q_star))
+                                                       - (gbar(q_star) if gc else 0.0))
+                                       if Kic is not None else None)}
+    return A, states, info
+
+
+def pid_open_loop(plant: Any, A_cl: Array, info: Mapping[str, Any]
+                  ) -> tuple[Array, Array, Array]:
+    """Open loop (A, B) and gain K of a linearized PD/PID loop, A_cl = A − BK.
+
+    The input is u = u* + v with u* = Bq⁻¹ḡ(q*) (the equilibrium torque; with
+    gravity compensation the integral's equilibrium offset is zero) and v = −Kx
+    linear in x = (ζ̃, q̃, q̇) (PD: (q̃, q̇)); from the law of `pid_closed_loop`
+    with q = q* − q̃, ḡ(q) ≈ ḡ(q*) − Ḡq̃:
+
+        v = Kᵢζ̃ + (Kp − [gc] Ḡ) q̃ − Kv q̇   (gains × s'(0) = α/2 for pid_tanh),
+
+    so K = −[Kᵢ, Kp − [gc]Ḡ, −Kv] and B = [0; 0; M̄⁻¹Bq]; A = A_cl + BK is the
+    plant linearized at constant u = u* (ζ̃' = q̃, q̃' = −q̇,
+    M̄q̈ = −J₀q̃ − B̄v q̇; checked against finite differences in the tests).
+    """
+    n = plant.n
+    c = float(info["gain_scale"])
+    q_star = np.asarray(info["q_star"], dtype=float)
+    Kp, Kv = c * np.asarray(info["Kp"], float), c * np.asarray(info["Kv"], float)
+    Gbar = np.asarray(info["gravity_jacobian"], float) if info["gravity_compensation"] else 0.0
+    Bq = plant.input_matrix(q_star)
+    Minv = np.linalg.inv(np.asarray(info["M"], dtype=float))
+    blocks = [Kp - Gbar, -Kv]
+    if info.get("Ki") is not None:
+        blocks.insert(0, c * np.asarray(info["Ki"], float))
+    K = -np.hstack(blocks)
+    B = np.vstack([np.zeros((K.shape[1] - n, Bq.shape[1])), Minv @ Bq])
+    return np.asarray(A_cl + B @ K, dtype=float), B, K

@@ -85,18 +85,6 @@ class Law:
     details: dict[str, Any] = field(default_factory=dict)
 
 
-def _gain(spec: Spec, path: tuple[str | int, ...], value: Any, n: int) -> Array:
-    """A gain written as a list (diagonal) or a matrix -> n x n array."""
-    if value and isinstance(value[0], list):
-        K = spec.matrix(path, value)
-    else:
-        K = np.diag([spec.value(path + (i,), v) for i, v in enumerate(value)]).astype(float)
-    if K.shape != (n, n):
-        raise spec.error(path, f"expected {n} gains (one per coordinate) or an {n}x{n} matrix; "
-                         f"found shape {list(K.shape)}")
-    return K
-
-
 def _input_inverse(plant: Plant, spec: Spec, name: str, pc: Array) -> tuple[Array, Array]:
     """(E⁻¹, E) of a fully actuated, unconstrained plant at the controller's parameters."""
     base = ("controllers", name)
@@ -152,9 +140,9 @@ def resolve_controller(plant: Plant, spec: Spec, name: str | None,
          if controller.sample_time is not None else None)
     if isinstance(controller, StateFeedback):
         return _state_feedback(plant, spec, label, controller, h)
-    Kp = _gain(spec, base + ("Kp",), controller.Kp, n)
-    Kv = _gain(spec, base + ("Kv",), controller.Kv, n)
-    Ki = (_gain(spec, base + ("Ki",), controller.Ki, n) if isinstance(controller, PID)
+    Kp = spec.gain_matrix(base + ("Kp",), controller.Kp, n)
+    Kv = spec.gain_matrix(base + ("Kv",), controller.Kv, n)
+    Ki = (spec.gain_matrix(base + ("Ki",), controller.Ki, n) if isinstance(controller, PID)
           else zeros_n)
     Binv, E = _input_inverse(plant, spec, label, pc)
     alpha = (spec.value(base + ("alpha",), controller.alpha)

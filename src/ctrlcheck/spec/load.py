@@ -127,6 +127,27 @@ class Spec:
         return np.array([[self.value(path + (i, j), v) for j, v in enumerate(r)]
                          for i, r in enumerate(rows)], dtype=float)
 
+    def gain_matrix(self, path: Path_, value: Any, n: int) -> np.ndarray:
+        """The n×n gain at ``path`` (a list is the diagonal); see `ctrlcheck.spec.gains`.
+
+        Parameters
+        ----------
+        path
+            Key path of the gain, e.g. ``("controllers", "pid", "Kp")``.
+        value
+            The gain as written in the spec.
+        n
+            Number of coordinates.
+
+        Returns
+        -------
+        ndarray
+            The n×n float64 matrix; a `SpecError` naming the field for any other shape.
+        """
+        from ctrlcheck.spec.gains import gain_matrix
+
+        return gain_matrix(self, path, value, n)
+
     def symbols_to_nominal(self) -> dict[sp.Symbol, float]:
         """Substitution dict: base symbol -> nominal value."""
         return {s: self.nominal[n] for n, s in self.symbols.items()}

@@ -15,6 +15,7 @@ from typing import Any
 
 import ctrlcheck
 from ctrlcheck.spec import Spec
+from ctrlcheck.verify.aliases import expand
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import CheckResult, Verdict
 
@@ -106,15 +107,15 @@ def versions() -> dict[str, str]:
 
 
 def _matches(check_id: str, pattern: str) -> bool:
-    return fnmatch.fnmatchcase(check_id, pattern) or check_id == pattern or \
-        check_id.startswith(pattern.rstrip("*").rstrip(".") + ".")
+    return any(fnmatch.fnmatchcase(check_id, p) or check_id == p or
+               check_id.startswith(p.rstrip("*").rstrip(".") + ".") for p in expand(pattern))
 
 
 def _prefix_may_match(prefix: str, pattern: str) -> bool:
-    """Could a check id starting with ``prefix`` match ``pattern``?"""
+    """Could a check id starting with ``prefix`` match ``pattern`` (or the id it is an alias of)?"""
     head = prefix.rstrip(".")
-    first = pattern.split(".")[0]
-    return fnmatch.fnmatchcase(head, first) or pattern.startswith(prefix) or pattern == head
+    return any(fnmatch.fnmatchcase(head, p.split(".")[0]) or p.startswith(prefix) or p == head
+               for p in expand(pattern))
 
 
 def apply_expectations(spec: Spec, results: list[CheckResult]) -> list[Outcome]:

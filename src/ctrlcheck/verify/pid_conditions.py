@@ -171,27 +171,15 @@ class Gains:
         return int(self.Kp.shape[0])
 
 
-def _gain_matrix(spec: Spec, path: tuple[Any, ...], value: Any, n: int) -> Array:
-    if value and isinstance(value[0], list):
-        K = spec.matrix(path, value)
-        if K.shape != (n, n):
-            raise spec.error(path, f"expected a list of {n} gains or an {n}×{n} matrix, "
-                             f"found a {K.shape[0]}×{K.shape[1] if K.ndim > 1 else 0} matrix")
-        return K
-    if len(value) != n:
-        raise spec.error(path, f"expected {n} gains (one per coordinate), found {len(value)}")
-    return np.diag([spec.value(path + (i,), v) for i, v in enumerate(value)]).astype(float)
-
-
 def controller_gains(spec: Spec, name: str, n: int) -> Gains:
     """Read controller ``name`` of ``spec`` (kind pd, pid or pid_tanh) as `Gains`."""
     c = spec.model.controllers.get(name)
     base: tuple[Any, ...] = ("controllers", name)
     if not isinstance(c, PD | PID | PIDTanh):
         raise spec.error(base, f"controller {name!r} is not a pd, pid or pid_tanh controller")
-    Kp = _gain_matrix(spec, base + ("Kp",), c.Kp, n)
-    Kv = _gain_matrix(spec, base + ("Kv",), c.Kv, n)
-    Ki = _gain_matrix(spec, base + ("Ki",), c.Ki, n) if isinstance(c, PID) else None
+    Kp = spec.gain_matrix(base + ("Kp",), c.Kp, n)
+    Kv = spec.gain_matrix(base + ("Kv",), c.Kv, n)
+    Ki = spec.gain_matrix(base + ("Ki",), c.Ki, n) if isinstance(c, PID) else None
     alpha = spec.value(base + ("alpha",), c.alpha) if isinstance(c, PIDTanh) else None
     la = None
     if isinstance(c, PID) and not isinstance(c, PIDTanh) and c.lyapunov_alpha is not None:
@@ -701,21 +689,19 @@ def _linear_conditions(plant: Plant, gains: Gains, consts: Constants, task: Step
                        details={**det, "alpha": alpha, "alpha_given": gains.lyapunov_alpha
                                 is not None, "alpha_low": lo_p, "alpha_high": hi_p}))
 
-    # --- (3.27): the bound matrix positive definite -------------------------------------
-    lki_min = _lmin(gains.Ki)
+    # --- (3.27): the bound matrix positive definite (the one check of (3.27); the old id
+    # lyapunov.<c>.pid_bound is an alias, ctrlcheck.verify.aliases) -----------------------
+    from ctrlcheck.verify.lyapunov import pid_bound_matrix, recheck_tol
 
-    def p_min(c: Mapping[str, float]) -> float:
-        P = np.array([[lki_min / alpha**2, 0, 0],
-                      [0, lkv, -c["lambda_max_M"]],
-                      [0, -c["lambda_max_M"], c["lambda_min_M"] / alpha]])
-        return float(np.linalg.eigvalsh(P)[0])
-
-    pm_p, pm_o = p_min(cp), p_min(co)
+    Qp = pid_bound_matrix(Kvp, gains.Ki, alpha, cp["lambda_min_M"], cp["lambda_max_M"])
+    Qo = pid_bound_matrix(Kvp, gains.Ki, alpha, co["lambda_min_M"], co["lambda_max_M"])
+    pm_p, pm_o = float(np.linalg.eigvalsh(Qp)[0]), float(np.linalg.eigvalsh(Qo)[0])
+    # eigvalsh errs by a few ε‖Q‖: a tolerance relative to Q's largest entry
     out.append(_decide(pre + "bound_matrix", _Side(pm_p, 0.0), _Side(pm_o, 0.0), sense=">=",
                        equation="[[λmin{Ki}/α², 0, 0], [0, λmin{Kv + B}, −λmax{M}], [0, −λmax{M}, "
                                 "λmin{M}/α]] positive definite, Pérez Méndez 2022, eq. (3.27)",
-                       tolerance=1e-14 * max(1.0, lkv),
-                       details={**det, "alpha": alpha}))
+                       tolerance=recheck_tol(3) * float(np.abs(Qp).max()),
+                       details={**det, "alpha": alpha, "Q": Qp, "Q_optimistic": Qo}))
 
     # --- the region where V̇ <= 0 is proved: η of (3.32) --------------------------------
     def eta_332(c: Mapping[str, float]) -> float:

@@ -25,10 +25,11 @@ from collections.abc import Iterable, Sequence
 
 from ctrlcheck.errors import LinearizationError, ModelError, PkgError, SpecError, SpecIssue
 from ctrlcheck.spec import Spec
+from ctrlcheck.verify.aliases import expand
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo
 
 #: families whose check ids read ``<family>.<controller>.<check>``
-PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "pid", "simulate"})
+PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "lyapunov_simulated", "pid", "simulate"})
 
 _GLOB = frozenset("*?[")
 
@@ -36,14 +37,17 @@ _GLOB = frozenset("*?[")
 def _may_match(prefix: str, pattern: str) -> bool:
     """Could a check id starting with ``prefix`` (e.g. ``closed_loop.``) match ``pattern``?"""
     head = prefix.rstrip(".")
-    first = pattern.split(".")[0]
-    return fnmatch.fnmatchcase(head, first) or pattern.startswith(prefix) or pattern == head
+    return any(fnmatch.fnmatchcase(head, p.split(".")[0]) or p.startswith(prefix) or p == head
+               for p in expand(pattern))
 
 
 def id_matches(check_id: str, pattern: str) -> bool:
-    """Does ``check_id`` match a ``verify:`` key or ``--only`` pattern (glob, id or id prefix)?"""
-    return fnmatch.fnmatchcase(check_id, pattern) or check_id == pattern or \
-        check_id.startswith(pattern.rstrip("*").rstrip(".") + ".")
+    """Does ``check_id`` match a ``verify:`` key or ``--only`` pattern (glob, id or id prefix)?
+
+    A pattern naming a renamed check id also matches its new id (`ctrlcheck.verify.aliases`).
+    """
+    return any(fnmatch.fnmatchcase(check_id, p) or check_id == p or
+               check_id.startswith(p.rstrip("*").rstrip(".") + ".") for p in expand(pattern))
 
 
 def key_families(key: str, fams: Iterable[FamilyInfo]) -> list[FamilyInfo]:

@@ -23,9 +23,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ctrlcheck.simulate import ellipsoid_checks as E
 from ctrlcheck.spec import load_spec
 from ctrlcheck.verify import _lmi
 from ctrlcheck.verify import lyapunov as L
+from ctrlcheck.verify.lyapunov import certificates as LC
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
 
@@ -135,7 +137,7 @@ def test_recheck_catches_a_perturbed_P():
 def test_claim_never_exceeds_what_P_certifies():
     A = np.array([[-2.0, 1.0], [0.0, -3.0]])
     P = np.eye(2)
-    sigma, rc = L._claim([A], P, [10.0])  # a solver claiming 10 is ignored
+    sigma, rc = LC._claim([A], P, [10.0])  # a solver claiming 10 is ignored
     assert rc["ok"]
     # for P = I the rate is −½ λmax(A + Aᵀ)
     assert sigma <= -0.5 * np.linalg.eigvalsh(A + A.T).max() + 1e-12
@@ -342,13 +344,13 @@ def test_simulation_fallback_on_the_nonlinear_plant(monkeypatch):
     # a tiny ellipsoid around upright: every boundary run must converge
     P = np.eye(4) * 1e4
     cert = {"P": P, "beta": 1e-2, "directions": np.array([[0, 1.0, 0, 0]])}
-    r = L.simulate_ellipsoid(ctx, cl, cert, check_id="x", count=2, horizon=8.0, rate=0.8)
+    r = E.simulate_ellipsoid(ctx, cl, cert, check_id="x", count=2, horizon=8.0, rate=0.8)
     assert r.verdict is Verdict.PASS
     assert all("solve_ivp" in run["simulator"] for run in r.details["runs"])
     # and a huge one (tilts of 3 rad): the nonlinear plant does not come back
     cert = {"P": np.diag([1e-2, 1 / 9, 1e-2, 1e-2]), "beta": 3.0,
             "directions": np.array([[0, 1.0, 0, 0]])}
-    r = L.simulate_ellipsoid(ctx, cl, cert, check_id="x", count=2, horizon=8.0, rate=0.8)
+    r = E.simulate_ellipsoid(ctx, cl, cert, check_id="x", count=2, horizon=8.0, rate=0.8)
     assert r.verdict is not Verdict.PASS
 
 
@@ -467,7 +469,7 @@ def test_pid_open_loop_matches_finite_differences(tmp_path, kind):
 @pytest.mark.solver
 def test_saturated_pd_pendulum_certificate_rechecks_and_simulations_converge(tmp_path):
     ctx = _pendulum(tmp_path, 30.0)
-    rs = {r.check_id: r for r in L.check_lyapunov(ctx, "pd")}
+    rs = {r.check_id: r for r in L.check_lyapunov(ctx, "pd") + E.ellipsoid_simulations(ctx, "pd")}
     sat, sim = rs["lyapunov.pd.saturated"], rs["lyapunov.pd.saturated_simulation"]
     assert sat.verdict is Verdict.PASS
     d = sat.details
@@ -498,7 +500,7 @@ def test_saturated_pd_pendulum_certificate_rechecks_and_simulations_converge(tmp
 
 def test_saturated_pd_inconclusive_when_the_limit_cannot_hold_gravity(tmp_path):
     ctx = _pendulum(tmp_path, 4.0)  # τmax = 4 N m < g(q_d) = 4.248 N m
-    rs = {r.check_id: r for r in L.check_lyapunov(ctx, "pd")}
+    rs = {r.check_id: r for r in L.check_lyapunov(ctx, "pd") + E.ellipsoid_simulations(ctx, "pd")}
     sat = rs["lyapunov.pd.saturated"]
     assert sat.verdict is Verdict.INCONCLUSIVE
     assert "lyapunov.pd.saturated_simulation" not in rs

@@ -37,6 +37,7 @@ def register(app: typer.Typer) -> None:
             "--json", help="Print {\"results\": [...]} as JSON on stdout.")] = False,
     ) -> None:
         """Lyapunov certificates (SDP + numpy re-check) of a controller's closed loop."""
+        from ctrlcheck.simulate.ellipsoid_checks import ellipsoid_simulations
         from ctrlcheck.spec.schema import StateFeedback
         from ctrlcheck.verify.lyapunov import check_lyapunov
         from ctrlcheck.verify.registry import CheckContext
@@ -63,7 +64,7 @@ def register(app: typer.Typer) -> None:
                                           if k.startswith("lyapunov")])
         results = []
         for name in names:
-            results += check_lyapunov(ctx, name)
+            results += check_lyapunov(ctx, name) + ellipsoid_simulations(ctx, name)
         if json_out:
             console.print_json({"results": [r.to_dict() for r in results]})
         else:

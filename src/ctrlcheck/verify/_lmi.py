@@ -53,6 +53,8 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import NDArray
 
+from ctrlcheck.verify.sdp_cache import memoize_solution
+
 Array = NDArray[np.float64]
 
 #: The SDP solvers, in order of preference; the second is a fallback.
@@ -337,6 +339,7 @@ def _rate_problem(As: Sequence[Array], *, discrete: bool = False, normalize: boo
     return cp.Problem(cp.Minimize(kappa if normalize else 0), cons), P, kappa, par
 
 
+@memoize_solution
 def decay_sdp(As: Sequence[Array], *, lower: float | None = None, upper: float | None = None,
               rel_tol: float = 1e-2, abs_tol: float = 1e-7, max_iter: int = 40,
               discrete: bool = False, normalize: bool = True, tight_upper: bool = False,
@@ -365,13 +368,10 @@ def decay_sdp(As: Sequence[Array], *, lower: float | None = None, upper: float |
         matrix (a diagonal similarity by powers of two); P is returned in the
         given states.
 
-    Notes
-    -----
-    Each step keeps its candidate only if numpy agrees: P ≻ 0 and, for every
-    A, the rate P certifies (`rate_of`) is at least the σ the step tested;
-    a solver status alone never moves the bracket upward. After a feasible
-    step the lower end jumps to the rate that P certifies (often well above
-    the tested σ), which saves bisection steps.
+    Returns
+    -------
+    LMISolution
+        The best candidate (see `_Bisection` for how a step keeps one), or none.
     """
     import cvxpy  # noqa: F401  (import time is not construction time)
 
@@ -386,88 +386,114 @@ def decay_sdp(As: Sequence[Array], *, lower: float | None = None, upper: float |
         dvec = np.asarray(dvec, dtype=float)
     else:
         dvec = np.ones(As[0].shape[0])
-    As_x = As
-    As = [A * dvec[None, :] / dvec[:, None] for A in As_x]
-    prob, P, _kappa, par = _rate_problem(As, discrete=discrete, normalize=normalize)
+    As = [A * dvec[None, :] / dvec[:, None] for A in As]
+    bis = _Bisection(As, discrete=discrete, normalize=normalize, abs_tol=abs_tol,
+                     solvers=solvers)
     t_build = time.perf_counter() - t0
     if upper is None:
         upper = 1.0 if discrete else float(min(np.linalg.norm(A, 2) for A in As))
     lo = 0.0 if lower is None else float(lower)
     hi = float(upper)
-    best: tuple[float, Array, float, SolveStatus, str] | None = None
-    last_status, last_solver = SolveStatus.NO_CANDIDATE, ""
-    solve_time, solves, solvers_used = 0.0, 0, set()
-    history: list[tuple[float, str]] = []
-
-    def certified(Pv: Array) -> float:
-        if discrete:
-            return min(_discrete_rate_of(Pv, A) for A in As)
-        return min(rate_of(Pv, A) for A in As)
-
-    def attempt(s: float) -> bool:
-        nonlocal best, last_status, last_solver, solve_time, solves
-        par.value = s
-        status, label, dt = _solve(prob, solvers)
-        solve_time += dt
-        solves += 1
-        solvers_used.add(label)
-        last_status, last_solver = status, label
-        history.append((s, status.value))
-        if status not in (SolveStatus.OPTIMAL, SolveStatus.OPTIMAL_INACCURATE) or \
-                P.value is None:
-            return False
-        Pv = (P.value + P.value.T) / 2
-        r = certified(Pv)
-        if not r >= s - abs_tol:
-            return False
-        if best is None or s > best[0]:
-            lam = np.linalg.eigvalsh(Pv)
-            best = (s, Pv, float(lam[-1] / lam[0]), status, label)
-        return True
-
-    if tight_upper and hi > 0 and attempt(hi * (1 - rel_tol / 2)):
+    if tight_upper and hi > 0 and bis.attempt(hi * (1 - rel_tol / 2)):
         # optimistic first step just below a tight upper end (the robust case: the vertices'
         # own best rates), often the only SDP solve needed
-        assert best is not None
-        lo = max(hi * (1 - rel_tol / 2), min(certified(best[1]), hi))
+        lo = max(hi * (1 - rel_tol / 2), min(bis.certified_best(), hi))
     elif tight_upper and hi > 0:
         hi = hi * (1 - rel_tol / 2)
-        if (lower is None or lo <= 0) and attempt(hi / 2):  # halfway before testing σ = 0
-            assert best is not None
-            lo = max(hi / 2, min(certified(best[1]), hi))
-    if best is None and (lower is None or lo <= 0):
-        if not attempt(max(lo, 0.0)):
-            return LMISolution(None, 0.0, last_status, last_solver, t_build, solve_time, solves,
-                               {"bracket": [lo, hi], "history": history,
-                                "reason": "infeasible at σ = 0: no common quadratic Lyapunov "
-                                "function was found" if not discrete else
-                                "infeasible at ε = 0"})
-        assert best is not None
-        lo = max(lo, min(certified(best[1]), hi))
+        if (lower is None or lo <= 0) and bis.attempt(hi / 2):  # halfway before testing σ = 0
+            lo = max(hi / 2, min(bis.certified_best(), hi))
+    if bis.best is None and (lower is None or lo <= 0):
+        if not bis.attempt(max(lo, 0.0)):
+            return bis.failure(0.0, t_build, [lo, hi],
+                               "infeasible at σ = 0: no common quadratic Lyapunov "
+                               "function was found" if not discrete else "infeasible at ε = 0")
+        lo = max(lo, min(bis.certified_best(), hi))
     it = 0
     while hi - lo > max(abs_tol, rel_tol * abs(hi)) and it < max_iter:
         it += 1
         mid = 0.5 * (lo + hi)
-        if attempt(mid):
-            assert best is not None
-            lo = max(mid, min(certified(best[1]), hi))
+        if bis.attempt(mid):
+            lo = max(mid, min(bis.certified_best(), hi))
         else:
             hi = mid
-    if best is None:
-        # lower was given and positive, but no solve there succeeded: try it once
-        if not attempt(lo):
-            return LMISolution(None, lo, last_status, last_solver, t_build, solve_time, solves,
-                               {"bracket": [lo, hi], "history": history,
-                                "reason": "no feasible step"})
-        assert best is not None
-    s, Pv, kap, status, label = best
-    Pv = Pv / dvec[:, None] / dvec[None, :]  # back to the given states: D⁻¹ P_z D⁻¹
-    lam = np.linalg.eigvalsh((Pv + Pv.T) / 2)
-    kap = float(lam[-1] / lam[0]) if lam[0] > 0 else math.inf
-    return LMISolution(Pv, s, status, label if len(solvers_used) == 1 else
-                       " / ".join(sorted(solvers_used)), t_build, solve_time, solves,
-                       {"bracket": [lo, hi], "kappa": kap, "iterations": it,
-                        "balancing": dvec, "history": history})
+    # lower was given and positive, but no solve there succeeded: try it once
+    if bis.best is None and not bis.attempt(lo):
+        return bis.failure(lo, t_build, [lo, hi], "no feasible step")
+    return bis.solution(dvec, t_build, [lo, hi], it)
+
+
+class _Bisection:
+    """The state of `decay_sdp`'s bisection: one cvxpy problem, the best candidate so far.
+
+    Each step keeps its candidate only if numpy agrees: P ≻ 0 and, for every
+    A, the rate P certifies (`rate_of`) is at least the σ the step tested;
+    a solver status alone never moves the bracket upward. After a feasible
+    step the lower end jumps to the rate that P certifies (often well above
+    the tested σ), which saves bisection steps.
+    """
+
+    def __init__(self, As: Sequence[Array], *, discrete: bool, normalize: bool,
+                 abs_tol: float, solvers: Sequence[str]):
+        self.As, self.discrete, self.abs_tol, self.solvers = As, discrete, abs_tol, solvers
+        self.prob, self.P, _kappa, self.par = _rate_problem(As, discrete=discrete,
+                                                            normalize=normalize)
+        self.best: tuple[float, Array, float, SolveStatus, str] | None = None
+        self.last_status, self.last_solver = SolveStatus.NO_CANDIDATE, ""
+        self.solve_time, self.solves = 0.0, 0
+        self.solvers_used: set[str] = set()
+        self.history: list[tuple[float, str]] = []
+
+    def certified(self, Pv: Array) -> float:
+        """The rate (or ε) that Pv certifies for every matrix, in numpy."""
+        if self.discrete:
+            return min(_discrete_rate_of(Pv, A) for A in self.As)
+        return min(rate_of(Pv, A) for A in self.As)
+
+    def certified_best(self) -> float:
+        """`certified` of the best candidate (there is one)."""
+        assert self.best is not None
+        return self.certified(self.best[1])
+
+    def attempt(self, s: float) -> bool:
+        """Solve at σ = s; keep the candidate only if numpy certifies at least s."""
+        self.par.value = s
+        status, label, dt = _solve(self.prob, self.solvers)
+        self.solve_time += dt
+        self.solves += 1
+        self.solvers_used.add(label)
+        self.last_status, self.last_solver = status, label
+        self.history.append((s, status.value))
+        if status not in (SolveStatus.OPTIMAL, SolveStatus.OPTIMAL_INACCURATE) or \
+                self.P.value is None:
+            return False
+        Pv = (self.P.value + self.P.value.T) / 2
+        r = self.certified(Pv)
+        if not r >= s - self.abs_tol:
+            return False
+        if self.best is None or s > self.best[0]:
+            lam = np.linalg.eigvalsh(Pv)
+            self.best = (s, Pv, float(lam[-1] / lam[0]), status, label)
+        return True
+
+    def failure(self, value: float, t_build: float, bracket: list[float],
+                reason: str) -> LMISolution:
+        """No candidate: the last solve's status and why."""
+        return LMISolution(None, value, self.last_status, self.last_solver, t_build,
+                           self.solve_time, self.solves,
+                           {"bracket": bracket, "history": self.history, "reason": reason})
+
+    def solution(self, dvec: Array, t_build: float, bracket: list[float], it: int
+                 ) -> LMISolution:
+        """The best candidate, back in the given states: D⁻¹ P_z D⁻¹."""
+        assert self.best is not None
+        s, Pv, kap, status, label = self.best
+        Pv = Pv / dvec[:, None] / dvec[None, :]
+        lam = np.linalg.eigvalsh((Pv + Pv.T) / 2)
+        kap = float(lam[-1] / lam[0]) if lam[0] > 0 else math.inf
+        return LMISolution(Pv, s, status, label if len(self.solvers_used) == 1 else
+                           " / ".join(sorted(self.solvers_used)), t_build, self.solve_time,
+                           self.solves, {"bracket": bracket, "kappa": kap, "iterations": it,
+                                         "balancing": dvec, "history": self.history})
 
 
 def _discrete_rate_of(P: Array, Ad: Array) -> float:
@@ -488,6 +514,7 @@ def discrete_rate_of(P: Array, Ad: Array) -> float:
 
 
 # ----- saturated input: invariant ellipsoid ---------------------------------------------------
+@memoize_solution
 def saturated_ellipsoid(A: Array, B: Array, K: Array, u0: Array, directions: Array, *,
                         sigma: float, bounds: Array | None = None,
                         solvers: Sequence[str] = SOLVERS) -> LMISolution:

@@ -67,7 +67,7 @@ class StateSpace:
         return len(self.inputs)
 
     def to_control(self) -> Any:
-        """This model as a python-control ``StateSpace`` with named signals.
+        """Return this model as a python-control ``StateSpace`` with named signals.
 
         States and inputs keep their names; outputs are the spec's ``outputs:``
         (y = C x + D u) or, when it names none, the full state (C = I, D = 0).
@@ -91,8 +91,9 @@ class StateSpace:
         return np.eye(self.n), np.zeros((self.n, self.m)), self.states
 
     def in_output_coordinates(self) -> StateSpace:
-        """The same model in z = T x (Alvarado, Campa & Ollervides, eq. (14)); raises if not
-        available.
+        """Return the same model in z = T x (Alvarado, Campa & Ollervides, eq. (14)).
+
+        Raises `LinearizationError` when the outputs do not form a change of coordinates.
         """
         if self.T is None:
             raise LinearizationError("the spec's outputs do not form a change of coordinates "
@@ -107,8 +108,10 @@ class StateSpace:
                        output_states=())
 
     def gain_in_states(self, K: Array, names: tuple[str, ...] | list[str] | None) -> Array:
-        """Express a gain given over ``names`` (a permutation of these states or of the
-        output-coordinate states) over this model's states."""
+        """Express a gain given over ``names`` over this model's states.
+
+        ``names`` is a permutation of these states or of the output-coordinate states.
+        """
         K = np.atleast_2d(np.asarray(K, dtype=float))
         if K.shape[0] != self.m:
             raise LinearizationError(f"the gain has {K.shape[0]} rows; the plant has {self.m} "
@@ -199,7 +202,7 @@ def linearize(model: Plant | LinearModel, spec: Spec, *, point: str = "home") ->
     scale = max(1.0, float(np.abs(g).max(initial=0.0)), float(np.abs(Bq).max(initial=0.0)))
     if u is None:
         if m:
-            u, *_ = np.linalg.lstsq(Bq, g, rcond=None)
+            u = np.asarray(np.linalg.lstsq(Bq, g, rcond=None)[0], dtype=float)
         else:
             u = np.zeros(0)
         residual = float(np.abs(Bq @ u - g).max(initial=0.0)) / scale

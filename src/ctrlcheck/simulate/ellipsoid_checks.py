@@ -428,7 +428,7 @@ def simulate_certificate(ctx: Any, name: str, sat: SaturatedCertificate) -> Chec
 
 
 def ellipsoid_simulations(ctx: Any, name: str) -> list[CheckResult]:
-    """The boundary simulations of controller ``name`` (none without a certificate).
+    """Run the boundary simulations of controller ``name`` (none without a certificate).
 
     Parameters
     ----------
@@ -451,7 +451,7 @@ def ellipsoid_simulations(ctx: Any, name: str) -> list[CheckResult]:
 
 @register("lyapunov_simulated", prefixes=("lyapunov.",), applies=has_closed_loop, order=61)
 def ellipsoid_simulation_family(ctx: CheckContext) -> list[CheckResult]:
-    """Simulations of the nonlinear saturated loops from their certified ellipsoids."""
+    """Simulate the nonlinear saturated loops from their certified ellipsoids."""
     out: list[CheckResult] = []
     for name in lyapunov_controllers(ctx.spec):
         try:

@@ -29,7 +29,7 @@ def _shape_of(value: Any) -> str:
 
 
 def gain_matrix(spec: Spec, path: Path_, value: Any, n: int) -> Array:
-    """The n×n gain matrix written at ``path``: a list is its diagonal, a list of rows the matrix.
+    """Read the n×n gain at ``path``: a list is its diagonal, a list of rows the matrix.
 
     Parameters
     ----------

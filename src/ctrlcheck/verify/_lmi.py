@@ -263,7 +263,9 @@ def _solve(prob: Any, solvers: Sequence[str] = SOLVERS) -> tuple[SolveStatus, st
     no candidate at all. A solver status never
     decides a verdict: the callers re-check the candidate in numpy.
     """
-    import cvxpy as cp
+    import cvxpy
+
+    cp: Any = cvxpy  # (cvxpy's partial stubs lack bmat, diag, reshape and PSD operators)
 
     notes: list[str] = []
     elapsed = 0.0
@@ -314,13 +316,16 @@ def _solve(prob: Any, solvers: Sequence[str] = SOLVERS) -> tuple[SolveStatus, st
 
 def _rate_problem(As: Sequence[Array], *, discrete: bool = False, normalize: bool = True
                   ) -> tuple[Any, Any, Any, Any]:
-    """(problem, P, κ, parameter) for: min κ s.t. I ⪯ P ⪯ κI and, for every A in ``As``,
+    """Build (problem, P, κ, parameter) of the rate SDP for the matrices ``As``.
 
+    min κ s.t. I ⪯ P ⪯ κI and, for every A in ``As``,
     continuous: AᵀP + PA + 2σP ⪯ −I;  discrete: AᵀPA − (1 − ε)P ⪯ −I (parameter ε).
     With ``normalize=False`` only P ⪰ I is imposed and nothing is minimized (a
     feasibility problem with one PSD cone less, about 1.7 times faster).
     """
-    import cvxpy as cp
+    import cvxpy
+
+    cp: Any = cvxpy  # (cvxpy's partial stubs lack bmat, diag, reshape and PSD operators)
 
     n = As[0].shape[0]
     eye = np.eye(n)
@@ -444,7 +449,7 @@ class _Bisection:
         self.history: list[tuple[float, str]] = []
 
     def certified(self, Pv: Array) -> float:
-        """The rate (or ε) that Pv certifies for every matrix, in numpy."""
+        """Return the rate (or ε) that Pv certifies for every matrix, in numpy."""
         if self.discrete:
             return min(_discrete_rate_of(Pv, A) for A in self.As)
         return min(rate_of(Pv, A) for A in self.As)
@@ -484,7 +489,7 @@ class _Bisection:
 
     def solution(self, dvec: Array, t_build: float, bracket: list[float], it: int
                  ) -> LMISolution:
-        """The best candidate, back in the given states: D⁻¹ P_z D⁻¹."""
+        """Return the best candidate, back in the given states: D⁻¹ P_z D⁻¹."""
         assert self.best is not None
         s, Pv, kap, status, label = self.best
         Pv = Pv / dvec[:, None] / dvec[None, :]
@@ -532,7 +537,9 @@ def saturated_ellipsoid(A: Array, B: Array, K: Array, u0: Array, directions: Arr
     ``bounds`` (one per state, inf for none), also Wₖₖ ≤ bₖ², i.e. the ellipsoid
     lies in the box |xₖ| ≤ bₖ. ``extra`` holds G = Y W⁻¹ and the diagonal of T = S⁻¹.
     """
-    import cvxpy as cp
+    import cvxpy
+
+    cp: Any = cvxpy  # (cvxpy's partial stubs lack bmat, diag, reshape and PSD operators)
 
     n, m = B.shape
     t0 = time.perf_counter()

@@ -79,18 +79,26 @@ def _environment() -> str:
     return ";".join([__version__, *vers, *env, platform.machine(), platform.processor()])
 
 
-@functools.cache
-def _source_hash(fn_module: str) -> str:
-    import importlib
+def source_hash(fn: Callable[..., Any]) -> str:
+    """Hash the source file of ``fn``'s module (read when the module is being imported).
 
-    mod = importlib.import_module(fn_module)
-    path = inspect.getsourcefile(mod)
-    data = Path(path).read_bytes() if path else b""
-    return hashlib.sha256(data).hexdigest()
+    Parameters
+    ----------
+    fn
+        A function.
+
+    Returns
+    -------
+    str
+        Hex sha256 of the file ("" when it has no source file).
+    """
+    path = inspect.getsourcefile(fn)
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest() if path else ""
 
 
-def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any]) -> str:
-    """The memo key of ``fn(*args, **kwargs)`` (every argument, defaults included).
+def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any],
+             src: str = "") -> str:
+    """Hash ``fn(*args, **kwargs)`` into its memo key (every argument, defaults included).
 
     Parameters
     ----------
@@ -98,6 +106,8 @@ def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, An
         The memoized function.
     args, kwargs
         Its arguments.
+    src
+        `source_hash` of ``fn`` taken when it was decorated.
 
     Returns
     -------
@@ -112,7 +122,7 @@ def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, An
     bound = inspect.signature(fn).bind(*args, **kwargs)
     bound.apply_defaults()
     h = hashlib.sha256()
-    h.update(f"{fn.__module__}.{fn.__qualname__};{_source_hash(fn.__module__)};"
+    h.update(f"{fn.__module__}.{fn.__qualname__};{src};"
              f"{_environment()};".encode())
     for name, v in bound.arguments.items():
         h.update(name.encode() + b"=")
@@ -155,7 +165,7 @@ def encode(v: Any) -> Any:
 
 
 def decode(d: Any) -> Any:
-    """The value `encode` stored.
+    """Return the value `encode` stored.
 
     Parameters
     ----------
@@ -236,6 +246,7 @@ def memoize_solution(fn: F) -> F:
         the stored solution (its ``solve_time`` is the time of the look-up, its
         ``construction_time`` 0).
     """
+    src = source_hash(fn)
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
@@ -244,7 +255,7 @@ def memoize_solution(fn: F) -> F:
         t0 = time.perf_counter()
         folder = _folder()
         try:
-            key = call_key(fn, args, kwargs) if folder is not None else None
+            key = call_key(fn, args, kwargs, src) if folder is not None else None
         except Unencodable:
             key = None
         if folder is None or key is None:

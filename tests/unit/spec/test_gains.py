@@ -53,7 +53,8 @@ def test_bad_shapes_are_spec_errors_naming_the_field(spec, value, found):
 
 def test_a_wrong_size_in_a_spec_file_is_located_at_its_line():
     text = (SPECS / "pendulum-1dof.yaml").read_text()
-    bad = text.replace("pid: {kind: pid, Kp: [9], Kv: [1.5]", "pid: {kind: pid, Kp: [9, 4], Kv: [1.5]")
+    bad = text.replace("pid: {kind: pid, Kp: [9], Kv: [1.5]",
+                       "pid: {kind: pid, Kp: [9, 4], Kv: [1.5]")
     assert bad != text
     spec = load_spec_text(bad, path="p.yaml")
     from ctrlcheck.verify.pid_conditions import controller_gains

@@ -60,7 +60,7 @@ EQ_DIRECT_DISCRETE = "spectral radius ρ(A_d) < 1 is necessary (direct test)"
 
 def _claim(As: Sequence[Array], P: Array, candidates: Sequence[float]
            ) -> tuple[float, dict[str, Any]]:
-    """The largest candidate σ that passes `recheck_decay` (else the best candidate's recheck)."""
+    """Pick the largest candidate σ passing `recheck_decay` (else the best one's recheck)."""
     rate = min(_lmi.rate_of(P, A) for A in As)
     cands = set(float(c) for c in candidates if math.isfinite(c))
     if math.isfinite(rate) and rate > 0:
@@ -405,7 +405,7 @@ def certify_saturated(A: Array, B: Array, K: Array, u0: Array, directions: Array
 
 def pid_bound_matrix(Kv: Array, Ki: Array, alpha: float, lam_min_M: float,
                      lam_max_M: float) -> Array:
-    """The 3×3 matrix Q of Pérez Méndez 2022, eq. (3.27): V ≥ (α/2) zᵀ Q z, z = (‖w‖, ‖q̃‖, ‖q̇‖).
+    """Form the 3×3 Q of Pérez Méndez 2022, eq. (3.27): V ≥ (α/2) zᵀ Q z, z = (‖w‖, ‖q̃‖, ‖q̇‖).
 
         Q = [[λmin{Ki}/α², 0, 0], [0, λmin{Kv}, −λMax{M}], [0, −λMax{M}, λmin{M}/α]].
 

@@ -82,7 +82,7 @@ class SaturatedCertificate:
 
 
 def lyapunov_options(ctx: Any, name: str) -> dict[str, Any]:
-    """The options of controller ``name`` from the ``verify:`` entries of its lyapunov checks.
+    """Read the options of controller ``name`` from the ``verify:`` entries of its checks.
 
     Parameters
     ----------
@@ -220,7 +220,7 @@ def check_lyapunov(ctx: Any, name: str) -> list[CheckResult]:
 
 
 def saturated_certificate(ctx: Any, name: str) -> SaturatedCertificate | None:
-    """The certified ellipsoid of ``lyapunov.<name>.saturated`` (computed once per context).
+    """Return the certified ellipsoid of ``lyapunov.<name>.saturated`` (computed once).
 
     Parameters
     ----------
@@ -239,7 +239,7 @@ def saturated_certificate(ctx: Any, name: str) -> SaturatedCertificate | None:
 
 def _saturated_entry(ctx: Any, name: str
                      ) -> tuple[CheckResult | None, SaturatedCertificate | None]:
-    """(result of ``saturated``, its certificate), memoized per controller."""
+    """Compute (result of ``saturated``, its certificate) once per controller."""
 
     def compute() -> tuple[CheckResult | None, SaturatedCertificate | None]:
         opts = lyapunov_options(ctx, name)
@@ -291,7 +291,7 @@ def _robust(ctx: Any, cl: ClosedLoop, opts: Mapping[str, Any], check_id: str) ->
 
 
 def _directions(ctx: Any, cl: ClosedLoop, names: Sequence[str]) -> Array:
-    """Unit vectors along the named states (a `SpecError` for a name that is not a state)."""
+    """Stack unit vectors along the named states (a `SpecError` for a name not a state)."""
     D = []
     for s in names:
         if s not in cl.states:
@@ -354,7 +354,7 @@ _PID_NOTE = ("u = u* + v, u* = g(q*) the equilibrium torque, v = -K x; the limit
 
 def _saturated_pid(ctx: Any, cl: ClosedLoop, opts: Mapping[str, Any], pre: str
                    ) -> tuple[CheckResult, dict[str, Any] | None]:
-    """The saturated-input certificate of a PD/PID loop (manipulator effort limits).
+    """Certify the saturated-input ellipsoid of a PD/PID loop (manipulator effort limits).
 
     u = u* + v, u* = Bq⁻¹ḡ(q*) and v = −Kx (`ctrlcheck.linearize.pid_open_loop`); the
     actuator clips u at ±u_max, i.e. v at [−u_max − u*, u_max − u*]. The symmetric level
@@ -432,7 +432,7 @@ def has_closed_loop(spec: Any) -> bool:
 
 
 def lyapunov_controllers(spec: Any) -> list[str]:
-    """The controllers whose closed loops the family certifies, in spec order.
+    """List the controllers whose closed loops the family certifies, in spec order.
 
     Parameters
     ----------

@@ -86,7 +86,7 @@ def _target(spec: Any, plant: Any, point: str | None) -> Array:
 
 
 def closed_loop(ctx: Any, name: str, *, point: str | None = None) -> ClosedLoop:
-    """The closed loop of controller ``name`` (state feedback or PD/PID on a plant).
+    """Linearize the closed loop of controller ``name`` (state feedback or PD/PID on a plant).
 
     State feedback u = u* − K(x − x*) is linearized about its point in the
     independent coordinates (q, q̇), with K mapped as in
@@ -128,8 +128,8 @@ def closed_loop(ctx: Any, name: str, *, point: str | None = None) -> ClosedLoop:
         ta = (spec.value(base + ("alpha",), c.alpha) if isinstance(c, PIDTanh) else None)
         q_d = _target(spec, model, point)
 
-        def build(plant: Any) -> Array:
-            A, _, _ = pid_closed_loop(plant, q_d, Kp=Kp, Kv=Kv, Ki=Ki,
+        def build(model: Any) -> Array:
+            A, _, _ = pid_closed_loop(model, q_d, Kp=Kp, Kv=Kv, Ki=Ki,
                                       gravity_compensation=c.gravity_compensation,
                                       tanh_alpha=ta)
             return A
@@ -153,7 +153,7 @@ def closed_loop(ctx: Any, name: str, *, point: str | None = None) -> ClosedLoop:
 
 
 def vertices(spec: Any) -> tuple[list[dict[str, float]], list[str]]:
-    """The vertices of the box of the spec's ``range:`` parameters, and their names.
+    """List the vertices of the box of the spec's ``range:`` parameters, and their names.
 
     Parameters
     ----------
@@ -172,7 +172,7 @@ def vertices(spec: Any) -> tuple[list[dict[str, float]], list[str]]:
 
 
 def samples(spec: Any, count: int, seed: int) -> list[dict[str, float]]:
-    """The nominal point and ``count - 1`` seeded uniform samples of the parameter box.
+    """Draw the nominal point and ``count - 1`` seeded uniform samples of the parameter box.
 
     Parameters
     ----------

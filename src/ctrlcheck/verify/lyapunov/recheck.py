@@ -46,7 +46,7 @@ RECHECK_TOL = recheck_tol(64)
 
 
 def sym(P: Array) -> Array:
-    """The symmetric part (P + Pᵀ)/2.
+    """Return the symmetric part (P + Pᵀ)/2.
 
     Parameters
     ----------
@@ -62,7 +62,7 @@ def sym(P: Array) -> Array:
 
 
 def pow2_scaling(P: Array) -> Array:
-    """s with sᵢ = 2^round(−½ log₂ Pᵢᵢ): S = diag(s) makes diag(SPS) ≈ 1, exactly.
+    """Scale by sᵢ = 2^round(−½ log₂ Pᵢᵢ): S = diag(s) makes diag(SPS) ≈ 1, exactly.
 
     Multiplying by powers of two is exact in binary floating point, so the
     congruence P ↦ SPS, A ↦ S⁻¹AS changes no rounding error: a re-check in the

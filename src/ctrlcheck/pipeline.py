@@ -121,7 +121,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
                 produced.append(r.check_id)
                 if opts.only and not any(_matches(r.check_id, p) for p in opts.only):
                     continue
-                rec.outcomes.append(_apply_entries(spec, r))
+                place_outcome(rec.outcomes, _apply_entries(spec, r), f.after)
     unmatched = unmatched_keys(spec, produced,
                                [f for f in fams if f.name not in rec.family_errors])
     if unmatched:
@@ -130,6 +130,28 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
         opts.progress(f"{spec.name}: done", len(fams), len(fams))
     rec.duration_s = time.perf_counter() - t0
     return rec
+
+
+def place_outcome(outcomes: list[Outcome], o: Outcome,
+                  after: Callable[[str], str | None] | None) -> None:
+    """Append ``o``, or insert it right after the outcome its family names (`register`).
+
+    Parameters
+    ----------
+    outcomes
+        The outcomes so far (changed in place).
+    o
+        The new outcome.
+    after
+        Its family's ``after`` (check id -> the id it follows), or None.
+    """
+    anchor = after(o.result.check_id) if after is not None else None
+    if anchor is not None:
+        for i in range(len(outcomes) - 1, -1, -1):
+            if outcomes[i].result.check_id == anchor:
+                outcomes.insert(i + 1, o)
+                return
+    outcomes.append(o)
 
 
 def _with_warnings(results: list[CheckResult],

@@ -449,7 +449,14 @@ def ellipsoid_simulations(ctx: Any, name: str) -> list[CheckResult]:
     return [simulate_certificate(ctx, name, sat)]
 
 
-@register("lyapunov_simulated", prefixes=("lyapunov.",), applies=has_closed_loop, order=61)
+def _after(check_id: str) -> str | None:
+    """``lyapunov.<c>.saturated_simulation`` is listed right after ``lyapunov.<c>.saturated``."""
+    head, sep, _ = check_id.rpartition(".saturated_simulation")
+    return head + ".saturated" if sep else None
+
+
+@register("lyapunov_simulated", prefixes=("lyapunov.",), applies=has_closed_loop, order=61,
+          after=_after)
 def ellipsoid_simulation_family(ctx: CheckContext) -> list[CheckResult]:
     """Simulate the nonlinear saturated loops from their certified ellipsoids."""
     out: list[CheckResult] = []

@@ -76,6 +76,8 @@ class FamilyInfo:
     default: bool
     order: int
     description: str
+    #: check id -> the id of an earlier family's result it is listed after (None: at the end)
+    after: Callable[[str], str | None] | None = None
 
 
 _FAMILIES: dict[str, FamilyInfo] = {}
@@ -88,6 +90,7 @@ def register(
     applies: Callable[[Spec], bool] = lambda spec: True,
     default: bool = True,
     order: int = 100,
+    after: Callable[[str], str | None] | None = None,
 ) -> Callable[[Family], Family]:
     """Register a check family.
 
@@ -104,12 +107,16 @@ def register(
         Run it for every spec it applies to, even when ``verify:`` does not name it.
     order
         Families run in increasing order (cheap checks first).
+    after
+        For a family that completes an earlier one (e.g. simulations of its certificates):
+        maps a result's check id to the id it is listed right after in the output, so the
+        output order is that of one family (None, or an id not produced: at the end).
     """
 
     def deco(fn: Family) -> Family:
         _FAMILIES[name] = FamilyInfo(name, fn, prefixes or (name + ".",), applies, default,
                                      order, (fn.__doc__ or "").strip().splitlines()[0]
-                                     if fn.__doc__ else "")
+                                     if fn.__doc__ else "", after)
         return fn
 
     return deco

@@ -160,6 +160,50 @@ def operating_point(spec: Spec, plant: Plant, point: str) -> tuple[Array, Array,
     return q, qd, u
 
 
+def _equilibrium_input(spec: Spec, plant: Plant, point: str, q: Array, u: Array | None,
+                       where: dict[str, Any]) -> tuple[Array, float]:
+    """u* with Bq u* = g(q*) (least squares when the point gives none) and its residual."""
+    m = plant.m
+    g = plant.g(q)
+    Bq = plant.input_matrix(q)
+    scale = max(1.0, float(np.abs(g).max(initial=0.0)), float(np.abs(Bq).max(initial=0.0)))
+    if u is None:
+        if m:
+            u = np.asarray(np.linalg.lstsq(Bq, g, rcond=None)[0], dtype=float)
+        else:
+            u = np.zeros(0)
+        residual = float(np.abs(Bq @ u - g).max(initial=0.0)) / scale
+        if residual > EQUILIBRIUM_TOL:
+            raise LinearizationError(
+                f"{spec.path}: operating point {point!r} at {where} is not an equilibrium: the "
+                f"gravity torques {np.round(g, 6).tolist()} cannot be balanced by the inputs "
+                f"{list(plant.inputs)} (residual {residual:.3g}); choose a point where the "
+                "unactuated coordinates are balanced")
+    else:
+        residual = float(np.abs(Bq @ u - g).max(initial=0.0)) / scale
+        if residual > EQUILIBRIUM_TOL:
+            raise LinearizationError(
+                f"{spec.path}: operating point {point!r} at {where} with inputs "
+                f"{dict(zip(plant.inputs, u.tolist(), strict=True))} is not an equilibrium: "
+                f"f(x*, u*) has residual {residual:.3g} > {EQUILIBRIUM_TOL:g}; omit `inputs:` "
+                "to use the equilibrium input")
+    return u, residual
+
+
+def _require_regular_inertia(spec: Spec, point: str, where: dict[str, Any], Mt: Array,
+                             n: int) -> None:
+    """Raise `LinearizationError` when M(q*) is singular (cond > 1e12)."""
+    cond = np.linalg.cond(Mt) if n else 1.0
+    if not np.isfinite(cond) or cond > 1e12:
+        eig = np.linalg.eigvalsh((Mt + Mt.T) / 2) if n else np.zeros(0)
+        raise LinearizationError(
+            f"{spec.path}: the inertia matrix M(q) is singular at operating point {point!r} "
+            f"{where} (smallest eigenvalue {eig.min(initial=0.0):.3g}, condition number "
+            f"{cond:.3g}); the accelerations are not determined there. Check for links "
+            "without mass or inertia about their joint axis (e.g. a massless last link), "
+            "or add the drive-train inertia with `motor:`")
+
+
 def linearize(model: Plant | LinearModel, spec: Spec, *, point: str = "home") -> StateSpace:
     """Linearize about a named operating point with exact Jacobians.
 
@@ -197,41 +241,12 @@ def linearize(model: Plant | LinearModel, spec: Spec, *, point: str = "home") ->
     if np.any(qd != 0):
         raise LinearizationError(f"{spec.path}: operating point {point!r} has nonzero "
                                  f"velocities; a mechanical equilibrium needs q̇ = 0")
-    g = plant.g(q)
-    Bq = plant.input_matrix(q)
-    scale = max(1.0, float(np.abs(g).max(initial=0.0)), float(np.abs(Bq).max(initial=0.0)))
-    if u is None:
-        if m:
-            u = np.asarray(np.linalg.lstsq(Bq, g, rcond=None)[0], dtype=float)
-        else:
-            u = np.zeros(0)
-        residual = float(np.abs(Bq @ u - g).max(initial=0.0)) / scale
-        if residual > EQUILIBRIUM_TOL:
-            raise LinearizationError(
-                f"{spec.path}: operating point {point!r} at {where} is not an equilibrium: the "
-                f"gravity torques {np.round(g, 6).tolist()} cannot be balanced by the inputs "
-                f"{list(plant.inputs)} (residual {residual:.3g}); choose a point where the "
-                "unactuated coordinates are balanced")
-    else:
-        residual = float(np.abs(Bq @ u - g).max(initial=0.0)) / scale
-        if residual > EQUILIBRIUM_TOL:
-            raise LinearizationError(
-                f"{spec.path}: operating point {point!r} at {where} with inputs "
-                f"{dict(zip(plant.inputs, u.tolist(), strict=True))} is not an equilibrium: "
-                f"f(x*, u*) has residual {residual:.3g} > {EQUILIBRIUM_TOL:g}; omit `inputs:` "
-                "to use the equilibrium input")
+    u, residual = _equilibrium_input(spec, plant, point, q, u, where)
     Mt = plant.M(q, with_actuators=True)
     Kq = plant.generalized_force_jacobian(q, u)
     Bv = plant.viscous_matrix(q)
-    cond = np.linalg.cond(Mt) if n else 1.0
-    if not np.isfinite(cond) or cond > 1e12:
-        eig = np.linalg.eigvalsh((Mt + Mt.T) / 2) if n else np.zeros(0)
-        raise LinearizationError(
-            f"{spec.path}: the inertia matrix M(q) is singular at operating point {point!r} "
-            f"{where} (smallest eigenvalue {eig.min(initial=0.0):.3g}, condition number "
-            f"{cond:.3g}); the accelerations are not determined there. Check for links "
-            "without mass or inertia about their joint axis (e.g. a massless last link), "
-            "or add the drive-train inertia with `motor:`")
+    Bq = plant.input_matrix(q)
+    _require_regular_inertia(spec, point, where, Mt, n)
     Minv = np.linalg.inv(Mt)
     A = np.zeros((2 * n, 2 * n))
     A[:n, n:] = np.eye(n)

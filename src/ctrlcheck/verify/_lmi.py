@@ -583,7 +583,17 @@ def saturated_ellipsoid(A: Array, B: Array, K: Array, u0: Array, directions: Arr
     if status not in (SolveStatus.OPTIMAL, SolveStatus.OPTIMAL_INACCURATE) or W.value is None:
         return LMISolution(None, np.nan, status, label, t_build, dt, 1,
                            {"reason": f"solver status {status.value}"})
-    Wz = (W.value + W.value.T) / 2
+    return _ellipsoid_solution(W.value, Y.value, s.value, float(gamma.value), scale,
+                               status, label, t_build, dt)
+
+
+def _ellipsoid_solution(Wval: Array, Yval: Array, sval: Array, gamma: float, scale: Array,
+                        status: SolveStatus, label: str, t_build: float, dt: float
+                        ) -> LMISolution:
+    """Map the solver's (W_z, Y, s, γ) back to the given states: P, G and T = S⁻¹."""
+    Sd = np.diag(scale)
+    Sinv = np.diag(1 / scale)
+    Wz = (Wval + Wval.T) / 2
     Wv = Sd @ Wz @ Sd  # back to the original states: W = S W_z S, P = W⁻¹
     try:
         Pz = np.linalg.inv(Wz)
@@ -591,8 +601,8 @@ def saturated_ellipsoid(A: Array, B: Array, K: Array, u0: Array, directions: Arr
         return LMISolution(None, np.nan, SolveStatus.SOLVER_ERROR, label, t_build, dt, 1,
                            {"reason": "W is singular"})
     Pv = Sinv @ ((Pz + Pz.T) / 2) @ Sinv
-    G = np.asarray(Y.value) @ Pz @ Sinv  # G_z z = G_z S⁻¹ x
-    sv = np.asarray(s.value, dtype=float).reshape(-1)
+    G = np.asarray(Yval) @ Pz @ Sinv  # G_z z = G_z S⁻¹ x
+    sv = np.asarray(sval, dtype=float).reshape(-1)
     if not (np.all(np.isfinite(sv)) and sv.min() > 1e-9 * max(1.0, float(np.abs(sv).max()))):
         # T = S⁻¹ does not exist (a solver answer with s ≈ 0, e.g. SCS after Clarabel
         # failed): there is no sector multiplier to re-check, so no candidate
@@ -600,5 +610,5 @@ def saturated_ellipsoid(A: Array, B: Array, K: Array, u0: Array, directions: Arr
                            {"reason": f"the sector multiplier S = diag(s) is singular "
                             f"(min s = {sv.min():.3g}; solver status {status.value})"})
     T = 1.0 / sv
-    return LMISolution(Pv, float(gamma.value), status, label, t_build, dt, 1,
+    return LMISolution(Pv, gamma, status, label, t_build, dt, 1,
                        {"G": G, "T": T, "W": Wv, "state_scaling": scale})

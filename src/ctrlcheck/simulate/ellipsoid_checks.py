@@ -102,6 +102,30 @@ def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> 
     return pts
 
 
+def _pid_lyapunov_values(tr: Any, P: Array, z0: Array, q_star: Array, ta: float | None,
+                         c: float) -> list[float]:
+    """V = xᵀPx at every sample of a PD/PID run, x = (ζ̃, q* − q, q̇).
+
+    ζ̃ is rebuilt by the controller's forward Euler ζ̃_{j+1} = ζ̃_j + h s(q̃_j) (s = identity,
+    pid_tanh: tanh(α q̃/2)/(α/2)); the running sum is ``np.add.accumulate``, which adds in
+    the same order as the sample-by-sample loop, and each V is the same ``x @ P @ x``.
+    """
+    q = np.asarray(tr.q, float)
+    k = len(z0)
+    n_t = len(tr.t)
+    Z = np.empty((n_t, k))
+    if k:
+        e = np.asarray(tr.q_ref, float) - q
+        if ta is not None:
+            S = np.array([np.tanh(ta * e[j] / 2) / c for j in range(n_t)]).reshape(n_t, k)
+        else:
+            S = e
+        steps = np.vstack([z0[None, :], tr.sample_time * S[:-1]])
+        Z = np.add.accumulate(steps, axis=0)
+    X = np.ascontiguousarray(np.hstack([Z, q_star[None, :] - q, np.asarray(tr.qd, float)]))
+    return [float(x @ P @ x) for x in X]
+
+
 def _pid_run(ctx: Any, cl: ClosedLoop, P: Array, x0: Array, z0: Array, T: float
              ) -> dict[str, Any]:
     """One boundary run of the PD/PID loop, V along it and its outcome."""
@@ -125,15 +149,7 @@ def _pid_run(ctx: Any, cl: ClosedLoop, P: Array, x0: Array, z0: Array, T: float
                             target=dict(zip(plant.coordinates, q_d.tolist(), strict=True)),
                             substeps=SIM_SUBSTEPS, estimate_error=False,
                             friction="viscous")
-        e = np.asarray(tr.q_ref, float) - np.asarray(tr.q, float)
-        Vt = []
-        z = z0.copy()
-        for j in range(len(tr.t)):
-            x = np.concatenate([z, (q_star - np.asarray(tr.q[j], float)), tr.qd[j]])
-            Vt.append(float(x @ P @ x))
-            if k:
-                s = np.tanh(ta * e[j] / 2) / c if ta is not None else e[j]
-                z = z + tr.sample_time * s
+        Vt = _pid_lyapunov_values(tr, P, z0, q_star, ta, c)
         status = str(tr.status.value)
         run.update({"max_V": max(Vt), "final_V": Vt[-1], "t_end": float(tr.t[-1]),
                     "status": status, "simulator": "ctrlcheck.simulate (friction=viscous)",
@@ -263,6 +279,7 @@ class _StateFeedbackRuns:
         self.nq = self.plant.n
         self.K, self.x_eq, self.u_eq, self.umax = cl.K, cl.x0, cl.u0, cl.limits
         self.A, self.B = cl.A, cl.B
+        self.neg_umax = -self.umax
 
     def V(self, x: Array) -> float:
         e = x - self.x_eq
@@ -274,8 +291,11 @@ class _StateFeedbackRuns:
         return np.concatenate([x[self.nq:], qdd])
 
     def rhs_lin(self, _t: float, e: Array) -> Array:
-        u = np.clip(self.u_eq - self.K @ e, -self.umax, self.umax) - self.u_eq
-        return np.asarray(self.A @ e + self.B @ u, dtype=float)
+        # minimum(maximum(.)) is what np.clip computes, without its dispatch overhead (this
+        # right-hand side runs ~10⁵ times per check)
+        u = np.minimum(np.maximum(self.u_eq - self.K @ e, self.neg_umax), self.umax) - self.u_eq
+        out: Array = self.A @ e + self.B @ u
+        return out
 
     def with_simulate(self, x0: Array) -> dict[str, Any]:
         from ctrlcheck.simulate import simulate as run_simulation
@@ -287,7 +307,9 @@ class _StateFeedbackRuns:
                             initial_velocity=dict(zip(plant.coordinates, xs[nq:].tolist(),
                                                       strict=True)),
                             substeps=SIM_SUBSTEPS, estimate_error=False)
-        Vt = [self.V(np.concatenate([q, qd])) for q, qd in zip(tr.q, tr.qd, strict=True)]
+        E = np.ascontiguousarray(np.hstack([np.asarray(tr.q, float), np.asarray(tr.qd, float)])
+                                 - self.x_eq[None, :])
+        Vt = [float(e @ self.P @ e) for e in E]
         status = str(tr.status.value)
         return {"max_V": max(Vt), "final_V": Vt[-1], "t_end": float(tr.t[-1]),
                 "status": status, "simulator": "ctrlcheck.simulate",

@@ -29,6 +29,7 @@ from ctrlcheck.verify.lyapunov import (
 )
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult
+from ctrlcheck.verify.sdp_cache import memoize_value
 
 Array = NDArray[np.float64]
 
@@ -268,6 +269,48 @@ def boundary_points(P: Array, directions: Array, beta: float, count: int, seed: 
     return pts[:max(count, 2 * len(np.atleast_2d(directions)))]
 
 
+@memoize_value
+def linear_saturated_max_v(A: Array, B: Array, K: Array, u_eq: Array, umax: Array, P: Array,
+                           x0: Array, T: float) -> float:
+    """Largest V = eᵀPe along the *linearized* saturated loop from e(0) = x0 (scipy RK45).
+
+    ė = Ae + B(clip(u* − Ke, ±u_max) − u*), what the certificate is about (it must stay ≤ 1
+    from the boundary). Deterministic numpy/scipy, memoized on disk
+    (`ctrlcheck.verify.sdp_cache.memoize_value`).
+
+    Parameters
+    ----------
+    A, B, K
+        Open loop and gain (u = u* − Ke).
+    u_eq, umax
+        Equilibrium input u* and the input limits.
+    P
+        The ellipsoid's matrix.
+    x0
+        Start (relative to the equilibrium).
+    T
+        Horizon [s].
+
+    Returns
+    -------
+    float
+        max over the solver's steps of eᵀPe.
+    """
+    from scipy.integrate import solve_ivp
+
+    neg_umax = -umax
+
+    def rhs_lin(_t: float, e: Array) -> Array:
+        # minimum(maximum(.)) is what np.clip computes, without its dispatch overhead (this
+        # right-hand side runs ~10⁵ times per check)
+        u = np.minimum(np.maximum(u_eq - K @ e, neg_umax), umax) - u_eq
+        out: Array = A @ e + B @ u
+        return out
+
+    lin = solve_ivp(rhs_lin, (0.0, T), x0, rtol=1e-8, atol=1e-10)
+    return max(float(lin.y[:, k] @ P @ lin.y[:, k]) for k in range(lin.y.shape[1]))
+
+
 class _StateFeedbackRuns:
     """The nonlinear and linearized saturated state-feedback loop from one start each."""
 
@@ -279,7 +322,6 @@ class _StateFeedbackRuns:
         self.nq = self.plant.n
         self.K, self.x_eq, self.u_eq, self.umax = cl.K, cl.x0, cl.u0, cl.limits
         self.A, self.B = cl.A, cl.B
-        self.neg_umax = -self.umax
 
     def V(self, x: Array) -> float:
         e = x - self.x_eq
@@ -289,13 +331,6 @@ class _StateFeedbackRuns:
         u = np.clip(self.u_eq - self.K @ (x - self.x_eq), -self.umax, self.umax)
         qdd = self.plant.forward_dynamics(x[:self.nq], x[self.nq:], u)
         return np.concatenate([x[self.nq:], qdd])
-
-    def rhs_lin(self, _t: float, e: Array) -> Array:
-        # minimum(maximum(.)) is what np.clip computes, without its dispatch overhead (this
-        # right-hand side runs ~10⁵ times per check)
-        u = np.minimum(np.maximum(self.u_eq - self.K @ e, self.neg_umax), self.umax) - self.u_eq
-        out: Array = self.A @ e + self.B @ u
-        return out
 
     def with_simulate(self, x0: Array) -> dict[str, Any]:
         from ctrlcheck.simulate import simulate as run_simulation
@@ -332,8 +367,6 @@ class _StateFeedbackRuns:
                 "failed": not sol.success}
 
     def run(self, x0: Array) -> dict[str, Any]:
-        from scipy.integrate import solve_ivp
-
         run: dict[str, Any] = {"x0": x0, "V0": float(x0 @ self.P @ x0)}
         try:
             try:
@@ -354,9 +387,8 @@ class _StateFeedbackRuns:
                         "error": f"{type(exc).__name__}: {exc}"})
         run.pop("escaped", None)
         run.pop("failed", None)
-        lin = solve_ivp(self.rhs_lin, (0.0, self.T), x0, rtol=1e-8, atol=1e-10)
-        run["linear_max_V"] = max(float(lin.y[:, k] @ self.P @ lin.y[:, k])
-                                  for k in range(lin.y.shape[1]))
+        run["linear_max_V"] = linear_saturated_max_v(self.A, self.B, self.K, self.u_eq,
+                                                     self.umax, self.P, x0, self.T)
         return run
 
 

@@ -281,3 +281,49 @@ def memoize_solution(fn: F) -> F:
         return sol
 
     return wrapper  # type: ignore[return-value]
+
+
+def memoize_value(fn: F) -> F:
+    """Decorate a deterministic numeric routine whose result `encode` can store, with the memo.
+
+    Used for the linearized-loop runs of the boundary simulations
+    (`ctrlcheck.simulate.ellipsoid_checks.linear_saturated_max_v`): numpy and scipy only,
+    so a function of its arguments, the code and the versions in the key.
+
+    Parameters
+    ----------
+    fn
+        The routine (arguments as for `memoize_solution`).
+
+    Returns
+    -------
+    callable
+        ``fn`` that first looks the call up in ``$CTRLCHECK_CACHE_DIR/sdp/``.
+    """
+    src = source_hash(fn)
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        folder = _folder()
+        try:
+            key = call_key(fn, args, kwargs, src) if folder is not None else None
+        except Unencodable:
+            key = None
+        if folder is None or key is None:
+            return fn(*args, **kwargs)
+        path = folder / f"{key}.json"
+        stored = _read(path, key)
+        if stored is not None:
+            try:
+                return decode(stored)
+            except (ValueError, KeyError, TypeError):
+                pass  # damaged: recompute and overwrite
+        out = fn(*args, **kwargs)
+        try:
+            data = encode(out)
+        except Unencodable:
+            return out
+        _write(path, key, data)
+        return out
+
+    return wrapper  # type: ignore[return-value]

@@ -82,3 +82,23 @@ def test_damaged_entry_is_recomputed_and_no_cache_bypasses(tmp_path, monkeypatch
     assert not entry.exists()
     # the certified rate never exceeds the spectral bound −max Re λ = 1
     assert first.value <= 1.0 + 1e-9
+
+
+def test_linear_loop_run_is_memoized_and_v_never_grows(tmp_path, monkeypatch):
+    """A Lyapunov P of the unsaturated loop: V = eᵀPe cannot grow from V(0) = 1 (Khalil Thm 4.6)."""
+    import scipy.linalg
+
+    from ctrlcheck.simulate.ellipsoid_checks import linear_saturated_max_v
+
+    monkeypatch.setenv("CTRLCHECK_CACHE_DIR", str(tmp_path))
+    monkeypatch.delenv("CTRLCHECK_NO_CACHE", raising=False)
+    A, B, K = _loop()
+    Acl = A - B @ K
+    P = scipy.linalg.solve_continuous_lyapunov(Acl.T, -np.eye(2))
+    x0 = np.array([1e-3, 0.0])
+    x0 = x0 / np.sqrt(x0 @ P @ x0)  # V(0) = 1, |K x0| far below the limit: no saturation
+    args = (A, B, K, np.zeros(1), np.array([1e3]), P, x0, 5.0)
+    v = linear_saturated_max_v(*args)
+    assert 1.0 - 1e-9 <= v <= 1.0 + 1e-9  # the start is the largest V of the run
+    monkeypatch.setattr(sdp_cache, "_write", lambda *a: pytest.fail("a hit must not write"))
+    assert linear_saturated_max_v(*args) == v

@@ -8,10 +8,6 @@
   package is allowed);
 - every module that registers a check family (``@register(...)``) is listed in
   `ctrlcheck.pipeline.FAMILY_MODULES`, which is how the pipeline finds families.
-
-Findings in files that other branches of the issue-12 refactor are rewriting are in
-`PENDING` (path -> branch): they are checked by an ``xfail`` test naming the branch,
-which the lead removes at merge.
 """
 
 from __future__ import annotations
@@ -19,8 +15,6 @@ from __future__ import annotations
 import ast
 from dataclasses import dataclass
 from pathlib import Path
-
-import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src"
 MAX_MODULE_LINES = 700
@@ -32,14 +26,6 @@ ALLOWED_LONG: dict[str, str] = {
         "numba kernel of the sampled loop: per-sample helper calls cost a reference-count "
         "update per array argument per call, measured 4.4x slower when split"),
 }
-
-#: files being refactored on other branches (issue 12): {path relative to src: branch}
-PENDING: dict[str, str] = {
-    "ctrlcheck/verify/lyapunov.py": "lyap",
-    "ctrlcheck/verify/_lmi.py": "lyap",
-    "ctrlcheck/linearize.py": "lyap",
-}
-
 
 @dataclass(frozen=True)
 class Finding:
@@ -128,7 +114,7 @@ FINDINGS = _scan()
 
 def _mine(kind: str) -> list[str]:
     return [f"{f.path}: {f.text}" for f in FINDINGS
-            if f.path not in PENDING and f.text.startswith(kind)]
+            if f.text.startswith(kind)]
 
 
 def test_no_module_over_700_lines() -> None:
@@ -153,13 +139,6 @@ def test_allow_list_names_existing_long_functions() -> None:
              if lengths.get(k, 0) <= MAX_FUNCTION_LINES}
     assert stale == {}
     assert all(reason.strip() for reason in ALLOWED_LONG.values())
-
-
-@pytest.mark.parametrize("branch", sorted(set(PENDING.values())))
-def test_files_of_other_branches(branch: str) -> None:
-    pending = [f"{f.path}: {f.text}" for f in FINDINGS if PENDING.get(f.path) == branch]
-    if pending:
-        pytest.xfail(f"branch {branch} refactors these (issue 12): " + "; ".join(pending))
 
 
 def _registering_modules() -> set[str]:

@@ -49,8 +49,9 @@ FAMILY_MODULES: tuple[str, ...] = (
     "ctrlcheck.verify.closed_loop",      # closed_loop (30)
     "ctrlcheck.verify.design_checks",    # design     (35)
     "ctrlcheck.verify.pid_conditions",   # pid        (40)
-    "ctrlcheck.verify.lyapunov",         # lyapunov   (60)
+    "ctrlcheck.verify.lyapunov.family",  # lyapunov   (60)
     "ctrlcheck.verify.roa",              # roa        (70)
+    "ctrlcheck.simulate.ellipsoid_checks",  # lyapunov_simulated (61)
     "ctrlcheck.simulate.checks",         # simulate   (80)
     "ctrlcheck.simulate.roa_checks",     # roa_simulated (85)
     "ctrlcheck.sweep.family",            # montecarlo (90)
@@ -125,7 +126,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
                 produced.append(r.check_id)
                 if opts.only and not any(id_matches(r.check_id, p) for p in opts.only):
                     continue
-                rec.outcomes.append(apply_entries(spec, r))
+                place_outcome(rec.outcomes, apply_entries(spec, r), f.after)
     unmatched = unmatched_keys(spec, produced,
                                [f for f in fams if f.name not in rec.family_errors])
     if unmatched:
@@ -201,6 +202,28 @@ def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
         out = out[:-1] + _with_warnings(out[-1:], rest) if per_check else \
             _with_warnings(out, rest)
     return out
+
+
+def place_outcome(outcomes: list[Outcome], o: Outcome,
+                  after: Callable[[str], str | None] | None) -> None:
+    """Append ``o``, or insert it right after the outcome its family names (`register`).
+
+    Parameters
+    ----------
+    outcomes
+        The outcomes so far (changed in place).
+    o
+        The new outcome.
+    after
+        Its family's ``after`` (check id -> the id it follows), or None.
+    """
+    anchor = after(o.result.check_id) if after is not None else None
+    if anchor is not None:
+        for i in range(len(outcomes) - 1, -1, -1):
+            if outcomes[i].result.check_id == anchor:
+                outcomes.insert(i + 1, o)
+                return
+    outcomes.append(o)
 
 
 def _with_warnings(results: list[CheckResult],

@@ -15,6 +15,7 @@ from typing import Any, Literal
 
 import ctrlcheck
 from ctrlcheck.spec import Spec
+from ctrlcheck.verify.aliases import expand
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import CheckResult, Verdict
 
@@ -124,10 +125,12 @@ def id_matches(check_id: str, pattern: str) -> bool:
     Returns
     -------
     bool
-        True when the glob matches, the id is the pattern or starts with ``pattern.``.
+        True when the glob matches, the id is the pattern or starts with ``pattern.``
+        (a pattern naming a renamed check id also matches its new id,
+        `ctrlcheck.verify.aliases`).
     """
-    return fnmatch.fnmatchcase(check_id, pattern) or check_id == pattern or \
-        check_id.startswith(pattern.rstrip("*").rstrip(".") + ".")
+    return any(fnmatch.fnmatchcase(check_id, p) or check_id == p or
+               check_id.startswith(p.rstrip("*").rstrip(".") + ".") for p in expand(pattern))
 
 
 def prefix_may_match(prefix: str, pattern: str) -> bool:
@@ -146,8 +149,8 @@ def prefix_may_match(prefix: str, pattern: str) -> bool:
         True when the pattern's first component may match the prefix's family name.
     """
     head = prefix.rstrip(".")
-    first = pattern.split(".")[0]
-    return fnmatch.fnmatchcase(head, first) or pattern.startswith(prefix) or pattern == head
+    return any(fnmatch.fnmatchcase(head, p.split(".")[0]) or p.startswith(prefix) or p == head
+               for p in expand(pattern))
 
 
 def apply_expectations(spec: Spec, results: list[CheckResult]) -> list[Outcome]:

@@ -401,22 +401,20 @@ def bound_matrix_check(f: _Frame, alpha: float) -> CheckResult:
     CheckResult
         ``pid.<controller>.bound_matrix``; measured its smallest eigenvalue.
     """
+    from ctrlcheck.verify.lyapunov import pid_bound_matrix, recheck_tol
+
     assert f.gains.Ki is not None
-    lki_min = lambda_min(f.gains.Ki)
-    lkv = f.lkv
-
-    def p_min(c: Mapping[str, float]) -> float:
-        P = np.array([[lki_min / alpha**2, 0, 0],
-                      [0, lkv, -c["lambda_max_M"]],
-                      [0, -c["lambda_max_M"], c["lambda_min_M"] / alpha]])
-        return float(np.linalg.eigvalsh(P)[0])
-
-    pm_p, pm_o = p_min(f.cp), p_min(f.co)
+    Kvp = f.gains.Kv + f.B
+    Qp = pid_bound_matrix(Kvp, f.gains.Ki, alpha, f.cp["lambda_min_M"], f.cp["lambda_max_M"])
+    Qo = pid_bound_matrix(Kvp, f.gains.Ki, alpha, f.co["lambda_min_M"], f.co["lambda_max_M"])
+    pm_p, pm_o = float(np.linalg.eigvalsh(Qp)[0]), float(np.linalg.eigvalsh(Qo)[0])
+    # the one check of (3.27): lyapunov.<c>.pid_bound is an alias (ctrlcheck.verify.aliases);
+    # eigvalsh errs by a few ε‖Q‖, so the tolerance is relative to Q's largest entry
     return _decide(f.pre + "bound_matrix", _Side(pm_p, 0.0), _Side(pm_o, 0.0), sense=">=",
                    equation="[[λmin{Ki}/α², 0, 0], [0, λmin{Kv + B}, −λmax{M}], [0, −λmax{M}, "
                             "λmin{M}/α]] positive definite, Pérez Méndez 2022, eq. (3.27)",
-                   tolerance=1e-14 * max(1.0, lkv),
-                   details={**f.det, "alpha": alpha})
+                   tolerance=recheck_tol(3) * float(np.abs(Qp).max()),
+                   details={**f.det, "alpha": alpha, "Q": Qp, "Q_optimistic": Qo})
 
 
 def region_radius_check(f: _Frame, alpha: float) -> CheckResult:

@@ -142,18 +142,6 @@ SYMMETRY_TOL = 1e-12
 _EQ_REF = "Pérez Méndez 2022"
 
 
-def _gain_matrix(spec: Spec, path: tuple[Any, ...], value: Any, n: int) -> Array:
-    if value and isinstance(value[0], list):
-        K = spec.matrix(path, value)
-        if K.shape != (n, n):
-            raise spec.error(path, f"expected a list of {n} gains or an {n}×{n} matrix, "
-                             f"found a {K.shape[0]}×{K.shape[1] if K.ndim > 1 else 0} matrix")
-        return K
-    if len(value) != n:
-        raise spec.error(path, f"expected {n} gains (one per coordinate), found {len(value)}")
-    return np.diag([spec.value(path + (i,), v) for i, v in enumerate(value)]).astype(float)
-
-
 def controller_gains(spec: Spec, name: str, n: int) -> Gains:
     """Read controller ``name`` of ``spec`` (kind pd, pid or pid_tanh) as `Gains`.
 
@@ -175,9 +163,9 @@ def controller_gains(spec: Spec, name: str, n: int) -> Gains:
     base: tuple[Any, ...] = ("controllers", name)
     if not isinstance(c, PD | PID | PIDTanh):
         raise spec.error(base, f"controller {name!r} is not a pd, pid or pid_tanh controller")
-    Kp = _gain_matrix(spec, base + ("Kp",), c.Kp, n)
-    Kv = _gain_matrix(spec, base + ("Kv",), c.Kv, n)
-    Ki = _gain_matrix(spec, base + ("Ki",), c.Ki, n) if isinstance(c, PID) else None
+    Kp = spec.gain_matrix(base + ("Kp",), c.Kp, n)
+    Kv = spec.gain_matrix(base + ("Kv",), c.Kv, n)
+    Ki = spec.gain_matrix(base + ("Ki",), c.Ki, n) if isinstance(c, PID) else None
     alpha = spec.value(base + ("alpha",), c.alpha) if isinstance(c, PIDTanh) else None
     la = None
     if isinstance(c, PID) and not isinstance(c, PIDTanh) and c.lyapunov_alpha is not None:

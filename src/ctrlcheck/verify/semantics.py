@@ -31,7 +31,7 @@ __all__ = ["PER_CONTROLLER", "id_matches", "key_families", "prefix_may_match", "
            "validate"]
 
 #: families whose check ids read ``<family>.<controller>.<check>``
-PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "pid", "simulate"})
+PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "lyapunov_simulated", "pid", "simulate"})
 
 _GLOB = frozenset("*?[")
 

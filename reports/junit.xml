@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<testsuites name="ctrlcheck" tests="852" failures="0" errors="0" skipped="0">
+<testsuites name="ctrlcheck" tests="854" failures="0" errors="0" skipped="0">
   <testsuite name="acrobot" tests="11" failures="0" errors="0" skipped="0">
     <properties>
       <property name="file" value="specs/acrobot.yaml" />
@@ -408,10 +408,10 @@
       <system-out>measured 0.0425 &lt;= bound 10, margin 9.9575 [Σ h over the samples with |u_cmd| &gt; u_max (informative unless the spec sets a max)]</system-out>
     </testcase>
   </testsuite>
-  <testsuite name="cart-pole" tests="23" failures="0" errors="0" skipped="0">
+  <testsuite name="cart-pole" tests="25" failures="0" errors="0" skipped="0">
     <properties>
       <property name="file" value="specs/cart-pole.yaml" />
-      <property name="sha256" value="0383412fcd902ab8394e9d15265a23e85993e51be52474671eaa2987f5ca6aee" />
+      <property name="sha256" value="1d4cc2919f064a2bcf6f2fde0d898c3f99bf6934de30fcf69b7d08329a179b02" />
       <property name="version.ctrlcheck" value="0.1.0" />
       <property name="version.python" value="3.11.7" />
       <property name="version.numpy" value="2.4.6" />
@@ -458,6 +458,9 @@
     <testcase classname="cart-pole" name="lyapunov.lqr.saturated_simulation" time="0">
       <system-out>measured 0 &lt;= bound 0.5, margin 0.5 [simulations of the nonlinear saturated closed loop from the boundary of the certified ellipsoid (direct test: a diverging run fails)]</system-out>
     </testcase>
+    <testcase classname="cart-pole" name="roa.lqr.certified" time="0">
+      <system-out>measured 1.01876 &gt;= bound 1, margin 0.0187603 [V̇ = ∇V·f &lt; 0 on {0 &lt; V ≤ ρ}, V = (x − x*)ᵀP(x − x*): Ω_ρ lies in the region of attraction (Khalil, Nonlinear Systems, 3rd ed., 2002, Thm 4.1, sec. 8.2)]</system-out>
+    </testcase>
     <testcase classname="cart-pole" name="simulate.lqr.completed" time="0">
       <system-out>measured 1 &gt;= bound 1, margin 0 [the closed loop ran to the end of the task without diverging or reaching a singular configuration]</system-out>
     </testcase>
@@ -487,6 +490,9 @@
     </testcase>
     <testcase classname="cart-pole" name="simulate.lqr.peak_tilt" time="0">
       <system-out>measured 5 &lt;= bound 10, margin 5 [max over t of the unactuated coordinates' |q̃| in degrees (the pendulum stayed up while below 90°) (threshold from spec)]</system-out>
+    </testcase>
+    <testcase classname="cart-pole" name="roa.lqr.simulated" time="0">
+      <system-out>measured 0 &lt;= bound 0, margin 0 [every simulated start inside the certified Ω_ρ = {V ≤ ρ} of roa.&lt;c&gt;.certified converges to x* (the certificate's prediction)]</system-out>
     </testcase>
     <testcase classname="cart-pole" name="montecarlo.lqr.success_rate" time="0">
       <system-out>measured 0.998083 &gt;= bound 0.99, margin 0.00808295 [Wilson (1927) 95 % score interval of the fraction of sampled plants meeting every requirement; measured = its lower bound (threshold from spec)]</system-out>

@@ -56,7 +56,7 @@ import sympy as sp
 from numpy.typing import NDArray
 from scipy.optimize import differential_evolution, minimize
 
-from ctrlcheck.errors import ExprError, SynthesisError, UsageError
+from ctrlcheck.errors import ExprError, SynthesisError
 from ctrlcheck.spec.expr import CONSTANTS, FUNCTIONS, parse_expr
 from ctrlcheck.synthesize.pid_formulas import (
     alpha_lower,
@@ -216,23 +216,23 @@ def parse_rule(text: str, *, kind: str) -> GainRule:
 
     Raises
     ------
-    UsageError
+    SynthesisError
         Malformed assignment, unknown left side, a gain a PD does not have, a cycle.
     """
     parts = [p.strip() for p in text.split(",") if p.strip()]
     if not parts:
-        raise UsageError("--rule: expected assignments such as 'kv=0.4*kp, ki=0.02*kv'")
+        raise SynthesisError("--rule: expected assignments such as 'kv=0.4*kp, ki=0.02*kv'")
     raw: dict[str, str] = {}
     for p in parts:
         if "=" not in p:
-            raise UsageError(f"--rule: expected NAME=EXPRESSION, found {p!r}")
+            raise SynthesisError(f"--rule: expected NAME=EXPRESSION, found {p!r}")
         lhs, rhs = (x.strip() for x in p.split("=", 1))
         if lhs not in GAIN_NAMES:
-            raise UsageError(f"--rule: the left side must be one of kp, kv, ki; found {lhs!r}")
+            raise SynthesisError(f"--rule: the left side must be one of kp, kv, ki; found {lhs!r}")
         if lhs == "ki" and kind == "pd":
-            raise UsageError("--rule: a pd controller has no ki")
+            raise SynthesisError("--rule: a pd controller has no ki")
         if lhs in raw:
-            raise UsageError(f"--rule: {lhs} is assigned twice")
+            raise SynthesisError(f"--rule: {lhs} is assigned twice")
         raw[lhs] = rhs
     syms = {nm: sp.Symbol(nm, positive=True) for nm in RULE_NAMES}
     coeffs: list[str] = []
@@ -250,9 +250,9 @@ def parse_rule(text: str, *, kind: str) -> GainRule:
         try:
             e = parse_expr(rhs, names)
         except ExprError as exc:
-            raise UsageError(f"--rule: cannot read {lhs}={rhs!r}: {exc}") from None
+            raise SynthesisError(f"--rule: cannot read {lhs}={rhs!r}: {exc}") from None
         if kind == "pd" and syms["ki"] in e.free_symbols:
-            raise UsageError("--rule: a pd controller has no ki")
+            raise SynthesisError("--rule: a pd controller has no ki")
         exprs[lhs] = e
     order: list[str] = []
     pending = dict(exprs)
@@ -260,8 +260,8 @@ def parse_rule(text: str, *, kind: str) -> GainRule:
         ready = [k for k, e in pending.items()
                  if not any(syms[d] in e.free_symbols for d in pending if d != k)]
         if not ready or any(syms[k] in pending[k].free_symbols for k in ready):
-            raise UsageError(f"--rule: the assignments {sorted(pending)} depend on each other "
-                             "in a cycle")
+            raise SynthesisError(f"--rule: the assignments {sorted(pending)} depend on each other "
+                                 "in a cycle")
         for k in ready:
             order.append(k)
             del pending[k]
@@ -278,7 +278,7 @@ def _identifiers(text: str) -> list[str]:
     try:
         tree = ast.parse(body, mode="eval")
     except SyntaxError as exc:
-        raise UsageError(f"--rule: cannot parse {text!r}: {exc.msg}") from None
+        raise SynthesisError(f"--rule: cannot parse {text!r}: {exc.msg}") from None
     return [n.id for n in ast.walk(tree) if isinstance(n, ast.Name)]
 
 
@@ -495,9 +495,8 @@ def tune_pid(p: PIDProblem, *, rule: str | None = None, seed: int = 0,
     ------
     SynthesisError
         When no gains satisfy the effort limits (e.g. a limit below the gravity
-        torque the joint must hold).
-    UsageError
-        When the rule leaves the problem degenerate (see the module docstring).
+        torque the joint must hold), or when the rule leaves the problem degenerate (see
+        the module docstring).
     """
     text = rule or default_rule(p.kind)
     r = parse_rule(text, kind=p.kind)
@@ -537,11 +536,12 @@ def _check_problem(p: PIDProblem, r: GainRule, free: list[str]) -> None:
     if p.kind == "pid":
         ki_deps = _dependencies(r, "ki")
         if "ki" in free:
-            raise UsageError("--rule must define ki for a pid (e.g. 'ki=0.02*kv'): with ki free "
-                             "the margins grow as ki → 0 and the integral action is tuned away")
+            raise SynthesisError("--rule must define ki for a pid (e.g. 'ki=0.02*kv'): with ki "
+                                 "free the margins grow as ki → 0 and the integral action is "
+                                 "tuned away")
         if "kv" in free and "kv" not in ki_deps:
-            raise UsageError("--rule: with kv free, ki must depend on kv (e.g. 'ki=0.02*kv'); "
-                             "otherwise the margins grow without bound as kv → ∞")
+            raise SynthesisError("--rule: with kv free, ki must depend on kv (e.g. 'ki=0.02*kv'); "
+                                 "otherwise the margins grow without bound as kv → ∞")
 
 
 def _log_bounds(p: PIDProblem, r: GainRule, free: list[str]) -> tuple[list[float], list[float]]:
@@ -567,7 +567,7 @@ def _log_bounds(p: PIDProblem, r: GainRule, free: list[str]) -> tuple[list[float
         lb.append(math.log10(COEFF_RANGE[0]))
         ub.append(math.log10(COEFF_RANGE[1]))
     if not lb:
-        raise UsageError("--rule defines every gain; nothing is left to tune")
+        raise SynthesisError("--rule defines every gain; nothing is left to tune")
     return lb, ub
 
 

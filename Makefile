@@ -27,8 +27,9 @@ test: lint
 	$(BIN)/python -m pytest -q
 
 # the edit-test loop: every test not marked slow (tests over ~1.5 s carry @pytest.mark.slow)
+# the edit-test loop: every test not marked slow, on every core (pytest-xdist)
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/python -m pytest -q -m "not slow" -n auto
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

@@ -29,7 +29,8 @@ J_P, KG_P = 1.2 * 0.2**2 + 0.012, 1.2 * 9.81 * 0.2
 
 
 def _run(*args):
-    return CliRunner().invoke(app, [str(a) for a in args])
+    # a fixed, wide terminal: the table test parses rows, which a narrow terminal wraps
+    return CliRunner(env={"COLUMNS": "200"}).invoke(app, [str(a) for a in args])
 
 
 def test_bounds_json_pendulum_closed_forms():

@@ -32,7 +32,7 @@ from ctrlcheck.verify.outcome import (
     versions,
 )
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
-from ctrlcheck.verify.result import CheckResult
+from ctrlcheck.verify.result import RESULT_CREATED, CheckResult
 from ctrlcheck.verify.semantics import unmatched_keys, validate
 
 __all__ = ["FAMILY_MODULES", "Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations",
@@ -155,12 +155,13 @@ def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
                 log: _Warnings) -> list[CheckResult]:
     """Run one family; its `PkgError` becomes an ``<family>.error`` result.
 
-    Warnings raised while a result was computed go into that result's ``warnings`` detail.
-    A family that *yields* its results one by one (a generator) gets each warning on the
-    result it yields next, i.e. on the check it occurred in. A family that *returns* a
-    list cannot be split that way: the warnings raised while it ran go on each of its
-    results. (Warnings of the semantic validation before the first family go to that
-    family's first results.)
+    Numerical warnings become part of the check they occur in: while the family runs,
+    every `CheckResult` created is noted with the number of warnings recorded so far
+    (`ctrlcheck.verify.result.RESULT_CREATED`), and a warning goes into the ``warnings``
+    detail of the first of the family's results created after it, i.e. the check whose
+    computation raised it. This holds whether the family returns a list or yields its
+    results. Warnings after the last result go on the last one; warnings of the semantic
+    validation before the first family go to that family's first result.
 
     Parameters
     ----------
@@ -179,29 +180,42 @@ def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
         The family's results, with their warnings.
     """
     out: list[CheckResult] = []
-    per_check = False
+    created: list[tuple[CheckResult, int]] = []  # keeps the results alive: ids stay unique
+    token = RESULT_CREATED.set(lambda r: created.append((r, len(log.caught))))
     try:
-        produced = f.fn(ctx)
-        if isinstance(produced, list | tuple):
-            out = list(produced)
-        else:
-            per_check = True
-            for r in produced:
-                new = log.new()
-                out.append(_with_warnings([r], new)[0] if new else r)
+        for r in f.fn(ctx):
+            out.append(r)
     except SpecError:
         raise
     except (LinearizationError, ModelError, SolverError, PkgError) as exc:
         rec.family_errors[f.name] = str(exc)
-        err = CheckResult.inconclusive(f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
-                                       equation=f"family {f.name!r} could not run")
-        out = [*out, err] if per_check else [err]
+        out.append(CheckResult.inconclusive(
+            f"{f.name}.error", reason=f"{type(exc).__name__}: {exc}",
+            equation=f"family {f.name!r} could not run"))
+    finally:
+        RESULT_CREATED.reset(token)
+    return _attribute_warnings(out, created, log)
+
+
+def _attribute_warnings(out: list[CheckResult], created: list[tuple[CheckResult, int]],
+                        log: _Warnings) -> list[CheckResult]:
+    """Give each result the warnings recorded before it was created (see `_run_family`)."""
+    marks: dict[int, int] = {}
+    for r, count in created:
+        marks.setdefault(id(r), count)
+    res: list[CheckResult] = []
+    for r in out:
+        m = marks.get(id(r), -1)
+        if m <= log.seen:
+            res.append(r)
+            continue
+        new = log.caught[log.seen:m]
+        log.seen = m
+        res.append(_with_warnings([r], new)[0])
     rest = log.new()
-    if rest and out:
-        # after the last yield (or a list family): on the last result, or on every result
-        out = out[:-1] + _with_warnings(out[-1:], rest) if per_check else \
-            _with_warnings(out, rest)
-    return out
+    if rest and res:
+        res[-1] = _with_warnings(res[-1:], rest)[0]
+    return res
 
 
 def place_outcome(outcomes: list[Outcome], o: Outcome,

@@ -57,15 +57,24 @@ def test_a_yielding_family_gets_each_warning_on_its_own_check(tmp_path, monkeypa
     assert got["closed_loop.k.third"] is None
 
 
-def test_a_list_family_gets_its_warnings_on_every_result(tmp_path, monkeypatch):
+def test_a_list_family_gets_each_warning_on_the_check_computed_when_it_was_raised(
+        tmp_path, monkeypatch):
     def fn(ctx):
-        warnings.warn("ill-conditioned", RuntimeWarning, stacklevel=1)
-        return [_result("closed_loop.k.first", -1.0), _result("closed_loop.k.second", -1.0)]
+        out = [_result("closed_loop.k.first", -1.0)]
+        warnings.warn("ill-conditioned in the second check", RuntimeWarning, stacklevel=1)
+        out.append(_result("closed_loop.k.second", -1.0))
+        out.append(_result("closed_loop.k.third", -1.0))
+        warnings.warn("raised after the last check", RuntimeWarning, stacklevel=1)
+        return out
 
     _family(monkeypatch, fn)
     got = _warned(tmp_path)
-    assert all("RuntimeWarning: ill-conditioned" in (w or "") for w in got.values())
-    assert len(got) == 2
+    assert got["closed_loop.k.first"] is None
+    assert got["closed_loop.k.second"].startswith(
+        "RuntimeWarning: ill-conditioned in the second check (test_pipeline.py:")
+    assert "after the last" not in got["closed_loop.k.second"]
+    assert "RuntimeWarning: raised after the last check" in got["closed_loop.k.third"]
+    assert len(got) == 3
 
 
 def test_a_yielding_family_that_fails_keeps_its_results_and_reports_the_error(tmp_path,

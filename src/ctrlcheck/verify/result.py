@@ -9,7 +9,8 @@ whose verdict is derived from the measured number and the bound by
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any, Literal
@@ -24,6 +25,13 @@ class Verdict(StrEnum):
 
 
 Sense = Literal["<=", ">="]
+
+
+#: Called with every `CheckResult` as it is created, or None (the default). The pipeline sets
+#: it while a check family runs, to attribute each numerical warning to the check whose
+#: computation raised it (the next result created after the warning).
+RESULT_CREATED: ContextVar[Callable[[CheckResult], None] | None] = ContextVar(
+    "ctrlcheck_result_created", default=None)
 
 
 @dataclass(frozen=True, slots=True)
@@ -59,6 +67,12 @@ class CheckResult:
     margin: float
     equation: str
     details: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        """Report the new result to `RESULT_CREATED`, if a run is listening."""
+        hook = RESULT_CREATED.get()
+        if hook is not None:
+            hook(self)
 
     @classmethod
     def from_bound(

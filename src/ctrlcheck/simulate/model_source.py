@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import re
+import weakref
 from typing import Any
 
 import sympy as sp
@@ -133,9 +134,34 @@ def _ldl_lines(n: int) -> tuple[str, ...]:
     return tuple(L)
 
 
+#: symbolic_key per SymbolicModel object (id -> (weak reference, key)): the model is frozen, so
+#: its key is computed once per process instead of once per simulation (~0.6 s of srepr each)
+_KEYS: dict[int, tuple[weakref.ref[Any], str]] = {}
+
+
 def symbolic_key(plant: Plant) -> str:
-    """Hash of everything the generated code depends on."""
+    """Return the hash of everything the generated code of ``plant`` depends on.
+
+    Parameters
+    ----------
+    plant
+        A plant with a symbolic model.
+
+    Returns
+    -------
+    str
+        24 hex digits; computed once per (frozen) symbolic model object.
+    """
     sym = plant.symbolic
+    hit = _KEYS.get(id(sym))
+    if hit is not None and hit[0]() is sym:
+        return hit[1]
+    key = _symbolic_key(sym)
+    _KEYS[id(sym)] = (weakref.ref(sym), key)
+    return key
+
+
+def _symbolic_key(sym: Any) -> str:
     h = hashlib.sha256()
     parts: list[Any] = [
         CODEGEN_VERSION, sym.kind, sym.coordinates, sym.independent, sym.q, sym.qd, sym.params,

@@ -510,7 +510,6 @@ def stick_update(S, u, p, fr, W, WP, F):
     return released
 
 
-# --- step ---
 @njit_inline
 def _stage(S, s, c):
     """Velocity of stage s into row R_VEL + s; position and velocity of stage s + 1."""
@@ -548,7 +547,6 @@ def rk4_direct(S, dt, u, p, fr, W, WP, F):
         S[R_VN, i] = g * (S[R_QD, i] + dt / 6.0 * (S[R_ACC, i] + 2.0 * S[R_ACC + 1, i]
                                                    + 2.0 * S[R_ACC + 2, i] + S[R_ACC + 3, i]))
     return res if ok else math.nan
-# --- end step ---
 
 
 @njit_inline

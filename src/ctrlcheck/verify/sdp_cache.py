@@ -80,7 +80,7 @@ def _environment() -> str:
 
 
 def source_hash(fn: Callable[..., Any]) -> str:
-    """Hash the source file of ``fn``'s module (read when the module is being imported).
+    """Hash the source file of ``fn``'s module (read once, at the first look-up).
 
     Parameters
     ----------
@@ -93,7 +93,12 @@ def source_hash(fn: Callable[..., Any]) -> str:
         Hex sha256 of the file ("" when it has no source file).
     """
     path = inspect.getsourcefile(fn)
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest() if path else ""
+    return _file_hash(path) if path else ""
+
+
+@functools.cache
+def _file_hash(path: str) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, Any],
@@ -107,7 +112,7 @@ def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, An
     args, kwargs
         Its arguments.
     src
-        `source_hash` of ``fn`` taken when it was decorated.
+        `source_hash` of ``fn``.
 
     Returns
     -------
@@ -246,8 +251,6 @@ def memoize_solution(fn: F) -> F:
         the stored solution (its ``solve_time`` is the time of the look-up, its
         ``construction_time`` 0).
     """
-    src = source_hash(fn)
-
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         from ctrlcheck.verify._lmi import LMISolution, SolveStatus
@@ -255,7 +258,7 @@ def memoize_solution(fn: F) -> F:
         t0 = time.perf_counter()
         folder = _folder()
         try:
-            key = call_key(fn, args, kwargs, src) if folder is not None else None
+            key = call_key(fn, args, kwargs, source_hash(fn)) if folder is not None else None
         except Unencodable:
             key = None
         if folder is None or key is None:
@@ -300,13 +303,11 @@ def memoize_value(fn: F) -> F:
     callable
         ``fn`` that first looks the call up in ``$CTRLCHECK_CACHE_DIR/sdp/``.
     """
-    src = source_hash(fn)
-
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         folder = _folder()
         try:
-            key = call_key(fn, args, kwargs, src) if folder is not None else None
+            key = call_key(fn, args, kwargs, source_hash(fn)) if folder is not None else None
         except Unencodable:
             key = None
         if folder is None or key is None:

@@ -25,7 +25,7 @@ from ctrlcheck.verify._intervals import (
     lower,
     upper,
 )
-from ctrlcheck.verify.rounded import RoundedBoxes, down
+from ctrlcheck.verify.rounded import RoundedBoxes, down, negative_definite
 from ctrlcheck.verify.rounded import up as round_up
 
 Array = NDArray[np.float64]
@@ -126,22 +126,10 @@ class VectorOps:
     def neg_definite(self, S: IMatrix) -> Array:
         """Return True where every symmetric member of the interval matrix S is negative definite.
 
-        Symmetric Gaussian elimination of −S in rounded intervals, as
-        `ctrlcheck.verify._intervals.arb_negative_definite` does in arb.
+        `ctrlcheck.verify.rounded.negative_definite` (as
+        `ctrlcheck.verify._intervals.arb_negative_definite` does in arb).
         """
-        n = len(S)
-        A = [[-(self.common(S[i][j], S[j][i]) if i != j else S[i][i]) for j in range(n)]
-             for i in range(n)]
-        ok = np.ones(self.B, dtype=bool)
-        with np.errstate(all="ignore"):
-            for k in range(n):
-                piv = A[k][k]
-                ok &= piv.lo > 0
-                for i in range(k + 1, n):
-                    f = A[i][k] / piv
-                    for j in range(k + 1, n):
-                        A[i][j] = A[i][j] - f * A[k][j]
-        return ok
+        return negative_definite(S, self.B)
 
 
 class ArbOps:

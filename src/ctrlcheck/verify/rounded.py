@@ -379,3 +379,102 @@ def _trig(x: RoundedBoxes, shift: int) -> RoundedBoxes:
     out_lo = np.where(_contains(slo, shi, ph + math.pi), -1.0, out_lo)
     wide = ~finite | ~((shi - slo) < 6.0)  # wider than ~2π minus a margin
     return RoundedBoxes(np.where(wide, -1.0, out_lo), np.where(wide, 1.0, out_hi))
+
+
+def _common(a: RoundedBoxes, b: RoundedBoxes) -> RoundedBoxes:
+    """Return an interval containing a value known to lie in both a and b."""
+    lo, hi = np.maximum(a.lo, b.lo), np.minimum(a.hi, b.hi)
+    split = lo > hi
+    return RoundedBoxes(np.where(split, np.minimum(a.lo, b.lo), lo),
+                        np.where(split, np.maximum(a.hi, b.hi), hi))
+
+
+def negative_definite(S: list[list[RoundedBoxes]], batch: int) -> Array:
+    """Return True where every symmetric member of the interval matrix S is negative definite.
+
+    Symmetric Gaussian elimination (LDLᵀ) of −S in rounded intervals: each exact
+    pivot of every member lies in the computed interval, so positive lower ends prove
+    every member positive definite (Sylvester's criterion in Gauss form). NaN fails.
+
+    Parameters
+    ----------
+    S
+        An n × n matrix of intervals over a batch (the mirror entries may differ:
+        the symmetric members take a value in both).
+    batch
+        The batch size.
+
+    Returns
+    -------
+    numpy.ndarray
+        (batch,) booleans.
+    """
+    n = len(S)
+    A = [[-(_common(S[i][j], S[j][i]) if i != j else S[i][i]) for j in range(n)]
+         for i in range(n)]
+    ok = np.ones(batch, dtype=bool)
+    with np.errstate(all="ignore"):
+        for k in range(n):
+            piv = A[k][k]
+            ok &= np.broadcast_to(piv.lo > 0, (batch,))
+            for i in range(k + 1, n):
+                f = A[i][k] / piv
+                for j in range(k + 1, n):
+                    A[i][j] = A[i][j] - f * A[k][j]
+    return ok
+
+
+def spectral_norm_upper(A: list[list[RoundedBoxes]], batch: int) -> Array:
+    """Upper bounds of ‖A‖₂ over every member of a batch of n × n interval matrices.
+
+    The float norm of the midpoint plus the Frobenius norm of the radii is a guess σ
+    (Weyl); μ = σ²(1 + ε) is proved >= λmax(AᵀA) by `negative_definite` of the interval
+    AᵀA − μI, for ε = 1e-12, 1e-9, 1e-6, 1e-3 in turn; the bound is √μ rounded up. Where
+    no ε was proved the bound is the Frobenius norm of the entries' magnitudes (rounded
+    up; NaN entries give NaN, never a small bound); 0 for the zero matrix.
+
+    Parameters
+    ----------
+    A
+        The matrices, A[i][j] an interval over the batch.
+    batch
+        The batch size.
+
+    Returns
+    -------
+    numpy.ndarray
+        (batch,) upper bounds.
+    """
+    n = len(A)
+    A = [[x.broadcast(batch) for x in row] for row in A]
+    mid = np.stack([np.stack([0.5 * (x.lo + x.hi) for x in row], axis=-1) for row in A],
+                   axis=-2)
+    rad = np.stack([np.stack([0.5 * (x.hi - x.lo) for x in row], axis=-1) for row in A],
+                   axis=-2)
+    with np.errstate(all="ignore"):
+        clean = np.nan_to_num(mid, nan=0.0, posinf=0.0, neginf=0.0)
+        sig = np.linalg.norm(clean, 2, axis=(-2, -1)) + np.linalg.norm(
+            np.nan_to_num(rad, nan=0.0, posinf=0.0), "fro", axis=(-2, -1))
+    S = [[sum((A[k][i] * A[k][j] for k in range(1, n)), A[0][i] * A[0][j]) for j in range(n)]
+         for i in range(n)]
+    zero = np.ones(batch, dtype=bool)
+    for row in A:
+        for x in row:
+            zero &= (x.lo == 0) & (x.hi == 0)
+    out = np.where(zero, 0.0, _INF)
+    for eps in (1e-12, 1e-9, 1e-6, 1e-3):
+        todo = ~np.isfinite(out)
+        if not np.any(todo):
+            break
+        mu = up(up(sig * sig) * (1.0 + eps) + 1e-300)
+        M = [[S[i][j] - (mu if i == j else 0.0) for j in range(n)] for i in range(n)]
+        ok = negative_definite(M, batch) & todo
+        out = np.where(ok, up(np.sqrt(mu)), out)
+    # what no μ proved: the Frobenius norm of the entries' magnitudes (>= ‖A‖₂)
+    fro = np.zeros(batch)
+    for row in A:
+        for x in row:
+            fro = up(fro + up(x.mag * x.mag))
+    with np.errstate(invalid="ignore"):
+        out = np.where(np.isfinite(out), out, up(np.sqrt(fro)))
+    return out

@@ -133,3 +133,64 @@ def test_products_of_parameters_are_rounded_outward() -> None:
     exact = Fraction(0.1) * Fraction(0.3) + Fraction(1, 3) * Fraction(0.1)
     assert _inside(out, exact)
     assert float(out.lo) < float(out.hi)  # an inexact result is an interval, not a float
+
+
+# ---- spectral norms and definiteness (oracle: mpmath at 60 digits) ---------------------
+
+def _mp_sigma_max(A: np.ndarray) -> mpmath.mpf:
+    with mpmath.workdps(60):
+        M = mpmath.matrix([[mpmath.mpf(float(x)) for x in row] for row in A])
+        return max(mpmath.svd_r(M, compute_uv=False))
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(1, 4), scale=st.floats(1e-6, 1e6),
+       width=st.sampled_from([0.0, 1e-12, 1e-3]))
+def test_spectral_norm_upper_bounds_every_member(seed: int, n: int, scale: float,
+                                                 width: float) -> None:
+    from ctrlcheck.verify.rounded import spectral_norm_upper
+
+    rng = np.random.default_rng(seed)
+    mid = rng.normal(size=(n, n)) * scale
+    rad = np.abs(rng.normal(size=(n, n))) * width * scale
+    A = [[RoundedBoxes(np.array([mid[i, j] - rad[i, j]]), np.array([mid[i, j] + rad[i, j]]))
+          for j in range(n)] for i in range(n)]
+    bound = spectral_norm_upper(A, 1)[0]
+    assert np.isfinite(bound)
+    members = [mid] + [mid + rad * rng.choice([-1.0, 1.0], size=(n, n)) for _ in range(6)]
+    for X in members:
+        assert mpmath.mpf(float(bound)) >= _mp_sigma_max(X)
+    if width == 0.0:  # a point matrix: the bound is tight to the ε of the first attempt
+        assert mpmath.mpf(float(bound)) <= _mp_sigma_max(mid) * (1 + mpmath.mpf("1e-11"))
+
+
+def test_spectral_norm_of_zero_and_rank_one() -> None:
+    from ctrlcheck.verify.rounded import spectral_norm_upper
+
+    z = [[RoundedBoxes(np.zeros(2)) for _ in range(3)] for _ in range(3)]
+    assert np.all(spectral_norm_upper(z, 2) == 0.0)
+    u, v = np.array([1.0, 2.0, 3.0]), np.array([0.5, -1.0, 4.0])
+    R = [[RoundedBoxes(np.array([u[i] * v[j]])) for j in range(3)] for i in range(3)]
+    exact = mpmath.sqrt(sum(mpmath.mpf(x) ** 2 for x in u) * sum(mpmath.mpf(x) ** 2 for x in v))
+    b = spectral_norm_upper(R, 1)[0]
+    assert exact <= b <= exact * (1 + 1e-11)
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n=st.integers(1, 5), shift=st.floats(-2.0, 2.0))
+def test_negative_definite_is_sound(seed: int, n: int, shift: float) -> None:
+    from ctrlcheck.verify.rounded import negative_definite
+
+    rng = np.random.default_rng(seed)
+    X = rng.normal(size=(n, n))
+    S = -(X @ X.T) / n + shift * np.eye(n)
+    S = (S + S.T) / 2
+    with mpmath.workdps(60):
+        ev = mpmath.eigsy(mpmath.matrix(S.tolist()), eigvals_only=True)
+        top = max(ev)
+    said = bool(negative_definite([[RoundedBoxes(np.array([S[i, j]])) for j in range(n)]
+                                   for i in range(n)], 1)[0])
+    if said:
+        assert top < 0
+    if top < -1e-8 * max(1.0, float(np.abs(S).max())):  # well inside: proved
+        assert said

@@ -27,8 +27,14 @@ range). For each constant two numbers are reported:
   ∂F(c) and the Hessian enclosure in balls, λmax bounded by an arb LDLᵀ of μI − A
   (`arb.arb_upper`). A box is dropped during the search only when its float bound is
   below the best value found by a relative 1e-9 (`DROP_MARGIN`), far beyond the
-  rounding of the float evaluation. ``k_C1`` is not re-proved in arb yet: its
-  float bound is inflated by a relative 1e-9, and its ``details.arithmetic`` says so.
+  rounding of the float evaluation. The proofs run on boxes widened by a few ulps
+  (`kc1_proof.covering_radius`), so the float splits leave no gap between boxes.
+  ``k_C1``'s (q-box, z-cell) boxes are re-proved in outward-rounded float64
+  interval arithmetic vectorized in numpy (`kc1_proof`, `ctrlcheck.verify.rounded`):
+  end-point intervals enclose sin and products on wide boxes more tightly than
+  arb's midpoint-radius balls, which loosened k_C1 by 0.6 %. Each result's
+  ``details.arithmetic`` names the arithmetic that proved its guaranteed end (a
+  float bound inflated by a relative 1e-9 only when more than 20,000 boxes are left).
 
 ``k_C1`` (2.24) also needs a supremum over unit vectors:
 k_C1 = sup_q sup_{‖x‖=‖y‖=‖z‖=1} zᵀ C(q, x) y = sup_q sup_{‖z‖=1} ‖A(q, z)‖₂

@@ -13,6 +13,7 @@ import numpy as np
 import sympy as sp
 from numpy.typing import NDArray
 
+from ctrlcheck.verify.bounds.kc1_proof import covering_radius
 from ctrlcheck.verify.bounds.results import ARB_MAX_BOXES, DROP_MARGIN
 from ctrlcheck.verify.bounds.search import SearchResult
 from ctrlcheck.verify.bounds.taylor import Target, phi, vertices
@@ -78,8 +79,8 @@ def _arb_phi(kind: str, vals: list[Any], n: int, guess: float) -> float | None:
     raise ValueError(kind)
 
 
-def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: float
-              ) -> tuple[float, str] | None:
+def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: float,
+              mags: Array) -> tuple[float, str] | None:
     """Return the guaranteed end re-proved in arb on the boxes left by the branch and bound.
 
     On each box c ± r: F(c), ∂F(c) and the Hessian enclosure over the box in ball
@@ -103,6 +104,8 @@ def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: 
         The branch and bound's result (its final boxes).
     slack
         Unused (the entrywise slack is already in the remainder); kept for the call site.
+    mags
+        The largest magnitude of each coordinate's domain (`covering_radius`).
 
     Returns
     -------
@@ -123,7 +126,7 @@ def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: 
     pv = {s: arb(float(v)) for s, v in zip(t.psyms, p, strict=True)}
     best = -math.inf
     for c, r in zip(C, R, strict=True):
-        top = _arb_box_upper(t, progs, pv, kind, n, c, r)
+        top = _arb_box_upper(t, progs, pv, kind, n, c, r, mags)
         if top is None:
             return None
         best = max(best, top)
@@ -134,34 +137,52 @@ def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: 
                   f"relative {DROP_MARGIN:g}")
 
 
-def _arb_box_upper(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], kind: str,
-                   n: int, c: Array, r: Array) -> float | None:
-    """Return a float upper bound of Φ(F) over the box c ± r, proved in arb (None if not finite)."""
+def _arb_taylor(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], c: Array,
+                r: Array) -> tuple[list[Any], list[Any], list[float]] | None:
+    """F(c) and ∂F(c) in balls, and the entrywise remainder magnitudes over c ± r (floats, up).
+
+    ``r`` must already be a `covering_radius` of the box. None when a remainder is not finite.
+    """
     from flint import arb
 
     from ctrlcheck.verify._intervals import arb_interval, upper
 
     fprog, gprog, hprog = progs
-    d = len(t.dims)
     m = len(t.exprs)
     env_c = dict(pv)
     env_c.update({s: arb(float(c[a])) for a, s in enumerate(t.qsyms)})
     F = fprog.arb(env_c)
     G = gprog.arb(env_c)
     env_b = dict(pv)
-    env_b.update({s: arb_interval(float(c[a] - r[a]), float(c[a] + r[a]))
+    env_b.update({s: arb(float(c[a])) + arb_interval(-float(r[a]), float(r[a]))
                   for a, s in enumerate(t.qsyms)})
     H = hprog.arb(env_b)
-    # entrywise remainder magnitudes (floats, rounded up)
     Rm = []
     for i in range(m):
         acc = arb(0)
         for k, (a, b) in enumerate(t.pairs):
             w = arb(float(r[a])) * arb(float(r[b])) * (0.5 if a == b else 1.0)
             acc = acc + H[i * len(t.pairs) + k].abs_upper() * w
-        Rm.append(upper(acc) + float(t.slack[i]) * (1 + 1e-12) if m else 0.0)
+        Rm.append(upper(acc) + float(t.slack[i]) * (1 + 1e-12))
     if any(not math.isfinite(x) for x in Rm):
         return None
+    return F, G, Rm
+
+
+def _arb_box_upper(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], kind: str,
+                   n: int, c: Array, r: Array, mags: Array) -> float | None:
+    """Return a float upper bound of Φ(F) over the box c ± r, proved in arb (None if not finite)."""
+    from flint import arb
+
+    from ctrlcheck.verify._intervals import upper
+
+    d = len(t.dims)
+    m = len(t.exprs)
+    r = covering_radius(r, mags)
+    pieces = _arb_taylor(t, progs, pv, c, r)
+    if pieces is None:
+        return None
+    F, G, Rm = pieces
     top = -math.inf
     for v in vertices(d):
         aff = [F[i] + sum((G[i * d + a] * float(v[a] * r[a]) for a in range(d)), arb(0))
@@ -204,3 +225,4 @@ def _arb_remainder_norm(kind: str, Rm: list[float], n: int) -> float | None:
             math.nextafter(math.sqrt(max(lam, 0.0)), math.inf) * (1 + 4e-16)
     # norm2
     return upper(sum((x * x for x in Rb), arb(0)).sqrt())
+

@@ -15,6 +15,7 @@ from ctrlcheck.errors import ModelError
 from ctrlcheck.model import Plant
 from ctrlcheck.verify.bounds.arb import arb_upper
 from ctrlcheck.verify.bounds.kc1 import bound_kc1
+from ctrlcheck.verify.bounds.kc1_proof import domain_magnitudes
 from ctrlcheck.verify.bounds.results import (
     CONSTANTS,
     ROUNDED_FLOATS,
@@ -316,7 +317,7 @@ def _bound_phi(plant: Plant, prep: Prepared, doms: list[Any], name: str, *, gap:
     res = branch_and_bound(evaluate, c0, r0, np.zeros(len(c0), dtype=int), box_scales(sub),
                             gap=gap, max_nodes=max_nodes, time_limit=time_limit, report=shown)
     at = {plant.coordinates[i]: float(res.at[k]) for k, i in enumerate(t.dims)}
-    rig = arb_upper(t, p, kind, n, res, slack)
+    rig = arb_upper(t, p, kind, n, res, slack, domain_magnitudes(sub))
     if rig is not None:
         top, arithmetic = rig
         hi = max(top, res.lower) * factor

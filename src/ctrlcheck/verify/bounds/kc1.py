@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ctrlcheck.model import Plant
+from ctrlcheck.verify.bounds.kc1_proof import domain_magnitudes, rounded_kc1_upper
 from ctrlcheck.verify.bounds.results import (
     CONSTANTS,
     ROUNDED_FLOATS,
@@ -22,6 +23,7 @@ from ctrlcheck.verify.bounds.results import (
     unbounded_bound,
 )
 from ctrlcheck.verify.bounds.search import (
+    SearchResult,
     box_scales,
     branch_and_bound,
     initial_boxes,
@@ -159,8 +161,17 @@ def bound_kc1(plant: Plant, prep: Prepared, doms: list[Any], *, gap: float, max_
                             time_limit=time_limit, report=report)
     at = {plant.coordinates[i]: float(res.at[k]) for k, i in enumerate(t.dims)}
     at.update({f"z{k + 1}": float(res.at[dq + k]) for k in range(n)})
-    hi = res.upper + ROUNDING * abs(res.upper)
+    return _proved(res, rounded_kc1_upper(t, p, n, dq, faces, res, domain_magnitudes(sub)), at)
+
+
+def _proved(res: SearchResult, rig: tuple[float, str] | None, at: dict[str, float]
+            ) -> ConstantBound:
+    """k_C1 with the re-proved guaranteed end, or the float one inflated (said so)."""
+    if rig is not None:
+        hi, arithmetic = max(rig[0], res.lower), rig[1]
+    else:
+        hi, arithmetic = res.upper + ROUNDING * abs(res.upper), ROUNDED_FLOATS
     return ConstantBound("k_C1", res.lower, hi, "sup", CONSTANTS["k_C1"],
                          relative_gap(res.lower, hi), res.converged, res.nodes, at,
-                         arithmetic=ROUNDED_FLOATS)
+                         arithmetic=arithmetic)
 

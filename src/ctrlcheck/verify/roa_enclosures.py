@@ -23,7 +23,8 @@ Boxes live in z, e = T z. Enclosures of V̇ on a box B = c ± r:
   when every member is negative definite (or when −zᵀQz z + 2|Pe|·|𝒜 − A0|·|e|
   < 0). This is the certified remainder of the linearization of Khalil,
   *Nonlinear Systems*, 3rd ed., 2002, Thm 4.7, proved on boxes instead of
-  estimated.
+  estimated (`ctrlcheck.verify.roa_meanvalue`; where the input saturates, the
+  matrix test is also run at the vertices σ ∈ {σ_lo, 1}^m in the frame z).
 
 The same code runs in two rigorous arithmetics: `VectorOps` evaluates a batch
 of boxes at once in `ctrlcheck.verify.rounded.RoundedBoxes` (numpy, every end
@@ -34,7 +35,6 @@ as enclosures; P, T and the linearization A0 are exact floats by definition.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -530,145 +530,3 @@ def vdot_upper(enc: Enclosures, frame: Frame, zb: ZBox) -> tuple[Any, Any]:
         width.append(ops.mag(gk) * rk)
     zb.width = np.stack([np.asarray(w, float) for w in width], axis=-1)
     return ops.hi(nat), np.minimum(ops.hi(cen), ops.hi(qc))
-
-
-#: Hull boxes are rounded outward to a geometric grid (ratio 2^(1/8)) so that an arb
-#: pass evaluates the Jacobian once per distinct hull (leaves share them).
-_HULL_STEPS = 8.0
-
-
-def _round_out(a: Array) -> Array:
-    """Round |a| up to the grid 2^(k/8) (0 stays 0)."""
-    a = np.asarray(a, dtype=float)
-    out = np.zeros_like(a)
-    pos = a > 0
-    k = np.ceil(np.log2(a[pos]) * _HULL_STEPS)
-    out[pos] = np.exp2(k / _HULL_STEPS)
-    bump = out[pos] < a[pos]  # guard the rounding of exp2 / log2
-    out[pos] = np.where(bump, np.exp2((k + 1) / _HULL_STEPS), out[pos])
-    return out
-
-
-def hull(zb: ZBox) -> tuple[Array, Array]:
-    """hull(e-box ∪ {0}), rounded outward to the grid.
-
-    Parameters
-    ----------
-    zb
-        The boxes.
-
-    Returns
-    -------
-    tuple
-        Lower and upper ends in e.
-    """
-    lo = np.where(np.isnan(zb.elo), -math.inf, zb.elo)  # a NaN end: the whole line
-    hi = np.where(np.isnan(zb.ehi), math.inf, zb.ehi)
-    return -_round_out(-np.minimum(lo, 0.0)), _round_out(np.maximum(hi, 0.0))
-
-
-def hull_jacobian(enc: Enclosures, ops: Ops, hlo: Array, hhi: Array, wstar: Array) -> IMatrix:
-    """𝒜 = F_e + F_u diag(σ) W_e over the hull box (σ the saturation quotient).
-
-    Parameters
-    ----------
-    enc, ops
-        Programs and arithmetic.
-    hlo, hhi
-        The hull in e.
-    wstar
-        w(0).
-
-    Returns
-    -------
-    list
-        The interval matrix 𝒜.
-    """
-    ev = ops.box(hlo, hhi)
-    W, U = inputs(enc, ops, ev)
-    Fe, Fu, We = jacobians(enc, ops, ev, U)
-    sig = [ops.sigma(W[k], float(wstar[k]), float(enc.limits[k])) for k in range(enc.m)]
-    return closed_jacobian(Fe, Fu, We, sig)
-
-
-def remainder_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any:
-    """Upper end of V̇ = −zᵀQz z + 2(Pe)ᵀ(A − A0)e, A ∈ 𝒜 over hull(e-box ∪ {0}).
-
-    Exact split of V̇ = 2eᵀP A e (mean values as in `linear_form`) at the
-    linearization A0; the quadratic part is bounded below box-wise, the
-    remainder by magnitudes.
-
-    Parameters
-    ----------
-    enc, frame
-        Programs and coordinates.
-    zb
-        The boxes.
-    wstar
-        w(0).
-
-    Returns
-    -------
-    float or numpy.ndarray
-        Upper ends.
-    """
-    ops = zb.ops
-    nx = enc.nx
-    hlo, hhi = hull(zb)
-    quad = quadform_lower(frame.matrices(ops)["Qz"], zb)
-    key = ("rem", tuple(hlo.tolist()), tuple(hhi.tolist())) if ops.arb else None
-    dmag = enc.cache.get(key) if key is not None else None
-    if dmag is None:
-        A = hull_jacobian(enc, ops, hlo, hhi, wstar)
-        dmag = [[ops.mag(A[i][j] - float(frame.A0[i, j])) for j in range(nx)]
-                for i in range(nx)]
-        if key is not None:
-            enc.cache[key] = dmag
-    emax = np.maximum(np.abs(zb.elo), np.abs(zb.ehi))
-    rem = ops.point(0.0)
-    for i in range(nx):
-        pm = ops.point(ops.mag(zb.PTz[i]))
-        for j in range(nx):
-            rem = rem + pm * ops.point(dmag[i][j]) * ops.point(emax[..., j])
-    return ops.hi(rem * 2.0 - ops.point(quad))
-
-
-def linear_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any:
-    """Return True where every member of P𝒜 + 𝒜ᵀP over hull(e-box ∪ {0}) is negative definite.
-
-    Parameters
-    ----------
-    enc, frame
-        Programs and coordinates.
-    zb
-        The boxes.
-    wstar
-        w(0).
-
-    Returns
-    -------
-    bool or numpy.ndarray
-        Where V̇ < 0 on the box except at 0 is proved.
-    """
-    ops = zb.ops
-    nx = enc.nx
-    P = frame.P
-    hlo, hhi = hull(zb)
-    key = ("lin", tuple(hlo.tolist()), tuple(hhi.tolist())) if ops.arb else None
-    if key is not None and key in enc.cache:
-        return enc.cache[key]
-    A = hull_jacobian(enc, ops, hlo, hhi, wstar)
-    S = [[ops.point(0.0) for _ in range(nx)] for _ in range(nx)]
-    for i in range(nx):
-        for j in range(nx):
-            acc = ops.point(0.0)
-            for k in range(nx):
-                if P[i, k] != 0.0:
-                    acc = acc + A[k][j] * float(P[i, k])
-                if P[k, j] != 0.0:
-                    acc = acc + A[k][i] * float(P[k, j])
-            S[i][j] = acc
-    out = ops.neg_definite(S)
-    if key is not None:
-        enc.cache[key] = out
-    return out

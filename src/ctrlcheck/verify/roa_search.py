@@ -28,11 +28,10 @@ from ctrlcheck.verify.roa_enclosures import (
     Frame,
     ZBox,
     f_values,
-    linear_form,
-    remainder_form,
     v_lower,
     vdot_upper,
 )
+from ctrlcheck.verify.roa_meanvalue import linear_form, remainder_form
 
 Array = NDArray[np.float64]
 Leaf = tuple[Array, Array, int]
@@ -119,11 +118,10 @@ def _classify(enc: Enclosures, frame: Frame, lo: Array, hi: Array, rho: float,
             width[idx] = np.where(np.isfinite(zs.width), zs.width, np.inf)
             tags[idx[nat < 0]] = NATURAL
             tags[idx[(nat >= 0) & (cen < 0)]] = CENTRED
-        # the linearization form only where the box contains x* (elsewhere the
-        # quadratic + remainder form is as good and cheaper)
-        at_zero = np.all((lo <= 0) & (hi >= 0), axis=1)
+        # the mean-value matrix form last, on every box the others left open (it is the
+        # one that closes boxes where the input saturates: `linear_form`)
         for tag, form in ((REMAINDER, remainder_form), (LINEAR, linear_form)):
-            idx = np.nonzero((tags == 0) & (at_zero if tag == LINEAR else True))[0]
+            idx = np.nonzero(tags == 0)[0]
             if len(idx):
                 zs = ZBox(frame, lo[idx], hi[idx], VectorOps(len(idx)))
                 r = form(enc, frame, zs, wstar)

@@ -23,6 +23,7 @@ from hypothesis import strategies as st
 from ctrlcheck.spec import load_spec
 from ctrlcheck.verify import roa
 from ctrlcheck.verify import roa_enclosures as E
+from ctrlcheck.verify import roa_meanvalue as MV
 from ctrlcheck.verify import roa_search as S
 from ctrlcheck.verify._intervals import (
     FloatBoxes,
@@ -274,3 +275,54 @@ def test_simulation_from_the_boundary_converges() -> None:
     out = simulate_certificate(ctx, "pd", cert, seed=1)
     inside = [r for r in out["runs"] if r["where"] != "beyond"]
     assert inside and all(r["converged"] for r in inside)
+
+
+def _furuta_f(rl, plant, E_: np.ndarray) -> np.ndarray:
+    """ė of the saturated LQR loop at error states E_, by the plant's own forward dynamics."""
+    cl = rl.linear
+    n = plant.n
+    out = np.empty_like(E_)
+    for k, e in enumerate(E_):
+        x = rl.x_star + e
+        u = np.clip(cl.u0 - cl.K @ e, -cl.limits, cl.limits)
+        out[k, :n] = x[n:]
+        out[k, n:] = plant.forward_dynamics(x[:n], x[n:], u)
+    return out
+
+
+def test_sector_vertex_form_closes_saturated_boxes_soundly() -> None:
+    """The mean-value matrix form at the saturation's vertices (Furuta LQR, ±0.05 N m).
+
+    Oracle: V̇ = 2eᵀPė with ė from `Plant.forward_dynamics` (not the interval
+    programs) on 400 points of every proved box must be < 0; arb re-proves the boxes.
+    Boxes around x* whose input saturates are proved only by the vertex test (the
+    interval σ ∈ [σ_lo, 1] adds a width to every entry that splitting cannot shrink).
+    """
+    ctx = CheckContext(load_spec(SPECS / "furuta-pendulum.yaml"))
+    rl = roa.loop_of(ctx, "lqr")
+    enc = E.Enclosures(rl.loop)
+    P = roa.candidate_P(rl)
+    frame = E.Frame.of(P, enc.jacobian_at_zero())
+    wstar = enc.w_at_zero()
+    rng = np.random.default_rng(7)
+    half = np.sqrt(np.diag(np.linalg.inv(P)))
+    proved_saturated = 0
+    for scale in (2e-5, 5e-5, 1e-4, 2e-4, 4e-4):
+        for _ in range(6):
+            c = rng.uniform(-1, 1, size=4) * half * scale
+            r = half * scale * rng.uniform(0.2, 1.0)
+            z0 = np.linalg.solve(frame.T, c)
+            zr = np.abs(np.linalg.solve(frame.T, np.diag(r))).sum(axis=1)
+            zb = E.ZBox(frame, (z0 - zr)[None], (z0 + zr)[None], VectorOps(1))
+            ok = bool(np.asarray(MV.linear_form(enc, frame, zb, wstar))[0])
+            if not ok:
+                continue
+            pts = rng.uniform(zb.elo[0], zb.ehi[0], size=(400, 4))
+            vd = 2 * np.einsum("bi,ij,bj->b", pts, P, _furuta_f(rl, ctx.model, pts))
+            assert np.all(vd < 0), (scale, c, r)
+            W, _ = E.inputs(enc, VectorOps(1), VectorOps(1).box(*MV.hull(zb)))
+            if float(np.asarray(W[0].hi)[0]) > enc.limits[0]:
+                proved_saturated += 1
+                zb_arb = E.ZBox(frame, (z0 - zr), (z0 + zr), ArbOps())
+                assert MV.linear_form(enc, frame, zb_arb, wstar)
+    assert proved_saturated >= 1

@@ -33,6 +33,9 @@ from ctrlcheck.verify.roa_enclosures import (
 
 Array = NDArray[np.float64]
 
+#: the vertex test enumerates 2^k vertices for k saturating inputs; above this k it is skipped
+MAX_SECTOR_INPUTS = 4
+
 
 #: Hull boxes are rounded outward to a geometric grid (ratio 2^(1/8)) so that an arb
 #: pass evaluates the Jacobian once per distinct hull (leaves share them).
@@ -218,14 +221,19 @@ def sector_vertices_form(frame: Frame, ops: Ops, Fe: IMatrix, Fu: IMatrix, We: I
     Returns
     -------
     bool or numpy.ndarray
-        Where every vertex is proved.
+        Where every vertex is proved (nowhere when more than `MAX_SECTOR_INPUTS`
+        inputs saturate in the batch: 2^k vertices).
     """
     from itertools import product
 
     T = frame.T
     PTe = frame.matrices(ops)["PT"]  # rows of intervals (an IntervalMatrix or ball lists)
     nx = len(T)
-    ends = [(ops.point(ops.lo(s)), ops.point(1.0)) for s in sig]
+    # an input that saturates nowhere in the batch (σ = [1, 1]) has one vertex
+    ends = [(ops.point(1.0),) if bool(np.all(np.asarray(ops.lo(s)) >= 1.0)) else
+            (ops.point(ops.lo(s)), ops.point(1.0)) for s in sig]
+    if sum(len(e) > 1 for e in ends) > MAX_SECTOR_INPUTS:
+        return False if ops.arb else np.zeros(ops.B, dtype=bool)
     ok: Any = True
     for combo in product(*ends):
         A = closed_jacobian(Fe, Fu, We, list(combo))

@@ -116,13 +116,6 @@ class VectorOps:
         """Upper bounds of |v|."""
         return np.broadcast_to(self.lift(v).mag, (self.B,)).copy()
 
-    def common(self, a: RoundedBoxes, b: RoundedBoxes) -> RoundedBoxes:
-        """Return an interval containing a value known to lie in both a and b."""
-        lo, hi = np.maximum(a.lo, b.lo), np.minimum(a.hi, b.hi)
-        split = lo > hi
-        return RoundedBoxes(np.where(split, np.minimum(a.lo, b.lo), lo),
-                            np.where(split, np.maximum(a.hi, b.hi), hi))
-
     def neg_definite(self, S: IMatrix) -> Array:
         """Return True where every symmetric member of the interval matrix S is negative definite.
 

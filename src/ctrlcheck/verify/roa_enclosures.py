@@ -228,7 +228,7 @@ class Frame:
         return np.asarray(self.T.T @ self.P @ self.T, dtype=float)
 
     def arb_matrices(self) -> dict[str, IMatrix]:
-        """P T, Tᵀ P T and Tᵀ Q T in arb (keys ``PT``, ``Mz``, ``Qz``).
+        """P T, Tᵀ P, Tᵀ P T and Tᵀ Q T in arb (keys ``PT``, ``TtP``, ``Mz``, ``Qz``).
 
         Returns
         -------
@@ -251,7 +251,8 @@ class Frame:
             PT = mm(Pa, Ta)
             PA = mm(Pa, A0)
             Q = [[-(PA[i][j] + PA[j][i]) for j in range(n)] for i in range(n)]
-            self._arb = {"PT": PT, "Mz": mm(Tt, PT), "Qz": mm(Tt, mm(Q, Ta))}
+            TtP = [[PT[j][i] for j in range(n)] for i in range(n)]  # (P T)ᵀ = Tᵀ P
+            self._arb = {"PT": PT, "TtP": TtP, "Mz": mm(Tt, PT), "Qz": mm(Tt, mm(Q, Ta))}
         return self._arb
 
     def matrices(self, ops: Ops) -> dict[str, Any]:
@@ -265,7 +266,7 @@ class Frame:
         Returns
         -------
         dict
-            Interval (or ball) matrices ``PT``, ``Mz``, ``Qz``.
+            Interval (or ball) matrices ``PT``, ``TtP``, ``Mz``, ``Qz``.
         """
         a = self.arb_matrices()
         if ops.arb:

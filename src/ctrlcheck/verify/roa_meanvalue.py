@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ctrlcheck.verify.roa_arith import IMatrix, Ops
+from ctrlcheck.verify.roa_arith import IMatrix, Ops, matvec
 from ctrlcheck.verify.roa_enclosures import (
     Enclosures,
     Frame,
@@ -72,6 +72,31 @@ def hull(zb: ZBox) -> tuple[Array, Array]:
     return -_round_out(-np.minimum(lo, 0.0)), _round_out(np.maximum(hi, 0.0))
 
 
+def hull_parts(enc: Enclosures, ops: Ops, hlo: Array, hhi: Array, wstar: Array
+               ) -> tuple[IMatrix, IMatrix, IMatrix, list[Any]]:
+    """F_e, F_u, W_e over the hull box and the saturations' quotients σ ∈ [σ_lo, 1].
+
+    Parameters
+    ----------
+    enc, ops
+        Programs and arithmetic.
+    hlo, hhi
+        The hull in e.
+    wstar
+        w(0).
+
+    Returns
+    -------
+    tuple
+        (F_e, F_u, W_e, σ): 𝒜 = F_e + F_u diag(σ) W_e (`closed_jacobian`).
+    """
+    ev = ops.box(hlo, hhi)
+    W, U = inputs(enc, ops, ev)
+    Fe, Fu, We = jacobians(enc, ops, ev, U)
+    sig = [ops.sigma(W[k], float(wstar[k]), float(enc.limits[k])) for k in range(enc.m)]
+    return Fe, Fu, We, sig
+
+
 def hull_jacobian(enc: Enclosures, ops: Ops, hlo: Array, hhi: Array, wstar: Array) -> IMatrix:
     """𝒜 = F_e + F_u diag(σ) W_e over the hull box (σ the saturation quotient).
 
@@ -89,11 +114,7 @@ def hull_jacobian(enc: Enclosures, ops: Ops, hlo: Array, hhi: Array, wstar: Arra
     list
         The interval matrix 𝒜.
     """
-    ev = ops.box(hlo, hhi)
-    W, U = inputs(enc, ops, ev)
-    Fe, Fu, We = jacobians(enc, ops, ev, U)
-    sig = [ops.sigma(W[k], float(wstar[k]), float(enc.limits[k])) for k in range(enc.m)]
-    return closed_jacobian(Fe, Fu, We, sig)
+    return closed_jacobian(*hull_parts(enc, ops, hlo, hhi, wstar))
 
 
 def remainder_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any:
@@ -174,10 +195,7 @@ def linear_form(enc: Enclosures, frame: Frame, zb: ZBox, wstar: Array) -> Any:
     key = ("lin", tuple(hlo.tolist()), tuple(hhi.tolist())) if ops.arb else None
     if key is not None and key in enc.cache:
         return enc.cache[key]
-    ev = ops.box(hlo, hhi)
-    W, U = inputs(enc, ops, ev)
-    Fe, Fu, We = jacobians(enc, ops, ev, U)
-    sig = [ops.sigma(W[k], float(wstar[k]), float(enc.limits[k])) for k in range(enc.m)]
+    Fe, Fu, We, sig = hull_parts(enc, ops, hlo, hhi, wstar)
     A = closed_jacobian(Fe, Fu, We, sig)
     S = [[ops.point(0.0) for _ in range(nx)] for _ in range(nx)]
     for i in range(nx):
@@ -227,7 +245,7 @@ def sector_vertices_form(frame: Frame, ops: Ops, Fe: IMatrix, Fu: IMatrix, We: I
     from itertools import product
 
     T = frame.T
-    PTe = frame.matrices(ops)["PT"]  # rows of intervals (an IntervalMatrix or ball lists)
+    TtP = frame.matrices(ops)["TtP"]
     nx = len(T)
     # an input that saturates nowhere in the batch (σ = [1, 1]) has one vertex
     ends = [(ops.point(1.0),) if bool(np.all(np.asarray(ops.lo(s)) >= 1.0)) else
@@ -237,26 +255,10 @@ def sector_vertices_form(frame: Frame, ops: Ops, Fe: IMatrix, Fu: IMatrix, We: I
     ok: Any = True
     for combo in product(*ends):
         A = closed_jacobian(Fe, Fu, We, list(combo))
-        X = [[_dot_float(ops, [A[i][k] for k in range(nx)], T[:, j]) for j in range(nx)]
-             for i in range(nx)]  # 𝒜 T
-        Wz = [[_dot(ops, [PTe[k][i] for k in range(nx)], [X[k][j] for k in range(nx)])
-               for j in range(nx)] for i in range(nx)]  # (P T)ᵀ 𝒜 T
-        Sz = [[Wz[i][j] + Wz[j][i] for j in range(nx)] for i in range(nx)]
+        # column j of Tᵀ P 𝒜 T = (Tᵀ P)(𝒜 T[:, j])
+        cols = [matvec(TtP, matvec(A, [float(x) for x in T[:, j]], ops), ops)
+                for j in range(nx)]
+        Sz = [[cols[j][i] + cols[i][j] for j in range(nx)] for i in range(nx)]
         r = ops.neg_definite(Sz)
         ok = (ok and bool(r)) if ops.arb else (np.asarray(ok) & np.asarray(r, bool))
     return ok
-
-
-def _dot_float(ops: Ops, a: list[Any], t: Array) -> Any:
-    acc = ops.point(0.0)
-    for x, c in zip(a, t, strict=True):
-        if c != 0.0:
-            acc = acc + x * float(c)
-    return acc
-
-
-def _dot(ops: Ops, a: list[Any], b: list[Any]) -> Any:
-    acc = ops.point(0.0)
-    for x, y in zip(a, b, strict=True):
-        acc = acc + x * y
-    return acc

@@ -14,8 +14,12 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ctrlcheck.verify.bounds.kc1_proof import covering_radius, domain_magnitudes
-from ctrlcheck.verify.bounds.search import _split_top, initial_boxes
+from ctrlcheck.verify.bounds.search import (
+    _split_top,
+    covering_radius,
+    domain_magnitudes,
+    initial_boxes,
+)
 
 
 @settings(max_examples=60, deadline=None)

@@ -28,7 +28,7 @@ range). For each constant two numbers are reported:
   (`arb.arb_upper`). A box is dropped during the search only when its float bound is
   below the best value found by a relative 1e-9 (`DROP_MARGIN`), far beyond the
   rounding of the float evaluation. The proofs run on boxes widened by a few ulps
-  (`kc1_proof.covering_radius`), so the float splits leave no gap between boxes.
+  (`search.covering_radius`), so the float splits leave no gap between boxes.
   ``k_C1``'s (q-box, z-cell) boxes are re-proved in outward-rounded float64
   interval arithmetic vectorized in numpy (`kc1_proof`, `ctrlcheck.verify.rounded`):
   end-point intervals enclose sin and products on wide boxes more tightly than

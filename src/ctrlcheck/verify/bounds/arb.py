@@ -10,28 +10,13 @@ import math
 from typing import Any
 
 import numpy as np
-import sympy as sp
 from numpy.typing import NDArray
 
-from ctrlcheck.verify.bounds.kc1_proof import covering_radius
 from ctrlcheck.verify.bounds.results import ARB_MAX_BOXES, DROP_MARGIN
-from ctrlcheck.verify.bounds.search import SearchResult
-from ctrlcheck.verify.bounds.taylor import Target, phi, vertices
+from ctrlcheck.verify.bounds.search import SearchResult, covering_radius
+from ctrlcheck.verify.bounds.taylor import Target, interval_programs, phi, vertices
 
 Array = NDArray[np.float64]
-
-
-def _arb_programs(t: Target) -> tuple[Any, Any, Any]:
-    """Arb programs of F, ∂F and the Hessian entries of a target (built once per target)."""
-    progs = getattr(t, "_arb", None)
-    if progs is None:
-        from ctrlcheck.verify._intervals import Program
-
-        grads = [sp.diff(e, s) for e in t.exprs for s in t.qsyms]
-        hess = [sp.diff(e, t.qsyms[a], t.qsyms[b]) for e in t.exprs for a, b in t.pairs]
-        progs = (Program(t.exprs), Program(grads), Program(hess))
-        t._arb = progs  # type: ignore[attr-defined]
-    return progs
 
 
 def _arb_lam_max(A: list[list[Any]], guess: float) -> float | None:
@@ -122,7 +107,7 @@ def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: 
     C, R, _, _ = res.final
     if len(C) > ARB_MAX_BOXES:
         return None
-    progs = _arb_programs(t)
+    progs = interval_programs(t)
     pv = {s: arb(float(v)) for s, v in zip(t.psyms, p, strict=True)}
     best = -math.inf
     for c, r in zip(C, R, strict=True):
@@ -137,18 +122,17 @@ def arb_upper(t: Target, p: Array, kind: str, n: int, res: SearchResult, slack: 
                   f"relative {DROP_MARGIN:g}")
 
 
-def _arb_taylor(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], c: Array,
-                r: Array) -> tuple[list[Any], list[Any], list[float]] | None:
-    """F(c) and ∂F(c) in balls, and the entrywise remainder magnitudes over c ± r (floats, up).
-
-    ``r`` must already be a `covering_radius` of the box. None when a remainder is not finite.
-    """
+def _arb_box_upper(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], kind: str,
+                   n: int, c: Array, r: Array, mags: Array) -> float | None:
+    """Return a float upper bound of Φ(F) over the box c ± r, proved in arb (None if not finite)."""
     from flint import arb
 
     from ctrlcheck.verify._intervals import arb_interval, upper
 
     fprog, gprog, hprog = progs
+    d = len(t.dims)
     m = len(t.exprs)
+    r = covering_radius(r, mags)  # the boxes the proof covers overlap (no float gaps)
     env_c = dict(pv)
     env_c.update({s: arb(float(c[a])) for a, s in enumerate(t.qsyms)})
     F = fprog.arb(env_c)
@@ -157,6 +141,7 @@ def _arb_taylor(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], c: A
     env_b.update({s: arb(float(c[a])) + arb_interval(-float(r[a]), float(r[a]))
                   for a, s in enumerate(t.qsyms)})
     H = hprog.arb(env_b)
+    # entrywise remainder magnitudes (floats, rounded up)
     Rm = []
     for i in range(m):
         acc = arb(0)
@@ -166,23 +151,6 @@ def _arb_taylor(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], c: A
         Rm.append(upper(acc) + float(t.slack[i]) * (1 + 1e-12))
     if any(not math.isfinite(x) for x in Rm):
         return None
-    return F, G, Rm
-
-
-def _arb_box_upper(t: Target, progs: tuple[Any, Any, Any], pv: dict[Any, Any], kind: str,
-                   n: int, c: Array, r: Array, mags: Array) -> float | None:
-    """Return a float upper bound of Φ(F) over the box c ± r, proved in arb (None if not finite)."""
-    from flint import arb
-
-    from ctrlcheck.verify._intervals import upper
-
-    d = len(t.dims)
-    m = len(t.exprs)
-    r = covering_radius(r, mags)
-    pieces = _arb_taylor(t, progs, pv, c, r)
-    if pieces is None:
-        return None
-    F, G, Rm = pieces
     top = -math.inf
     for v in vertices(d):
         aff = [F[i] + sum((G[i * d + a] * float(v[a] * r[a]) for a in range(d)), arb(0))
@@ -225,4 +193,3 @@ def _arb_remainder_norm(kind: str, Rm: list[float], n: int) -> float | None:
             math.nextafter(math.sqrt(max(lam, 0.0)), math.inf) * (1 + 4e-16)
     # norm2
     return upper(sum((x * x for x in Rb), arb(0)).sqrt())
-

@@ -15,7 +15,6 @@ from ctrlcheck.errors import ModelError
 from ctrlcheck.model import Plant
 from ctrlcheck.verify.bounds.arb import arb_upper
 from ctrlcheck.verify.bounds.kc1 import bound_kc1
-from ctrlcheck.verify.bounds.kc1_proof import domain_magnitudes
 from ctrlcheck.verify.bounds.results import (
     CONSTANTS,
     ROUNDED_FLOATS,
@@ -28,6 +27,7 @@ from ctrlcheck.verify.bounds.results import (
 from ctrlcheck.verify.bounds.search import (
     box_scales,
     branch_and_bound,
+    domain_magnitudes,
     domains,
     initial_boxes,
     relative_gap,

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ctrlcheck.model import Plant
-from ctrlcheck.verify.bounds.kc1_proof import domain_magnitudes, rounded_kc1_upper
+from ctrlcheck.verify.bounds.kc1_proof import rounded_kc1_upper
 from ctrlcheck.verify.bounds.results import (
     CONSTANTS,
     ROUNDED_FLOATS,
@@ -26,6 +26,7 @@ from ctrlcheck.verify.bounds.search import (
     SearchResult,
     box_scales,
     branch_and_bound,
+    domain_magnitudes,
     initial_boxes,
     relative_gap,
 )

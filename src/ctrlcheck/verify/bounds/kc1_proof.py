@@ -36,8 +36,8 @@ import sympy as sp
 from numpy.typing import NDArray
 
 from ctrlcheck.verify.bounds.results import ARB_MAX_BOXES, DROP_MARGIN
-from ctrlcheck.verify.bounds.search import SearchResult
-from ctrlcheck.verify.bounds.taylor import Target, vertices
+from ctrlcheck.verify.bounds.search import SearchResult, covering_radius
+from ctrlcheck.verify.bounds.taylor import Target, interval_programs, vertices
 from ctrlcheck.verify.rounded import RoundedBoxes, down, spectral_norm_upper, up
 
 Array = NDArray[np.float64]
@@ -47,70 +47,11 @@ ROUNDED_INTERVALS = ("outward-rounded float64 interval arithmetic (numpy nextaft
                      "operation, ctrlcheck.verify.rounded; non-float constants from arb)")
 
 
-def covering_radius(r: Array, mag: Array) -> Array:
-    """Half-widths widened so that the float boxes of a partition cover its domain.
-
-    The boxes of the branch and bound are exact halvings (r/2 is exact) of boxes whose
-    centres are computed in floats: each split c ± r/2 rounds once, by at most half an
-    ulp of the domain's largest magnitude M (every centre lies in the domain), the first
-    grid lo + (k + ½) w a few times more, and the float ends of a periodic domain (±π as
-    a float) miss the period by less than an ulp. A box of half-width r has been halved
-    at most log2(M / r) + 1 times, so widening it by (log2(M / r) + 12) ulp(M) makes the
-    boxes overlap and cover the whole domain.
-
-    Parameters
-    ----------
-    r
-        Half-widths of boxes, (B, d).
-    mag
-        The largest magnitude of each coordinate's domain, (d,).
-
-    Returns
-    -------
-    numpy.ndarray
-        The widened half-widths, rounded up.
-    """
-    r = np.asarray(r, dtype=float)
-    mag = np.broadcast_to(np.maximum(np.asarray(mag, dtype=float), 1.0), r.shape)
-    with np.errstate(divide="ignore"):
-        halvings = np.ceil(np.log2(mag / np.maximum(r, 1e-300))) + 12.0
-    return up(r + up(np.maximum(halvings, 12.0) * np.spacing(mag)))
-
-
-def domain_magnitudes(doms: list[tuple[float, float, bool]]) -> Array:
-    """Return the largest magnitude of each domain (for `covering_radius`).
-
-    Parameters
-    ----------
-    doms
-        ``(lo, hi, periodic)`` per coordinate.
-
-    Returns
-    -------
-    numpy.ndarray
-        max(|lo|, |hi|) per coordinate.
-    """
-    return np.array([max(abs(lo), abs(hi)) for lo, hi, _ in doms], dtype=float)
-
-
-def _programs(t: Target) -> tuple[Any, Any, Any]:
-    """Programs of F, ∂F and the Hessian entries of a target (built once per target)."""
-    progs = getattr(t, "_rounded_programs", None)
-    if progs is None:
-        from ctrlcheck.verify._intervals import Program
-
-        grads = [sp.diff(e, s) for e in t.exprs for s in t.qsyms]
-        hess = [sp.diff(e, t.qsyms[a], t.qsyms[b]) for e in t.exprs for a, b in t.pairs]
-        progs = (Program(t.exprs), Program(grads), Program(hess))
-        t._rounded_programs = progs  # type: ignore[attr-defined]
-    return progs
-
-
 def _taylor(t: Target, p: Array, cq: Array, rq: Array
             ) -> tuple[list[RoundedBoxes], list[RoundedBoxes], Array]:
     """F(c), ∂F(c) as intervals and the entrywise remainder magnitudes (m, B) over c ± r."""
     B = len(cq)
-    fprog, gprog, hprog = _programs(t)
+    fprog, gprog, hprog = interval_programs(t)
     env: dict[sp.Symbol, Any] = {s: RoundedBoxes(float(v)) for s, v in zip(t.psyms, p,
                                                                              strict=True)}
     env_c = dict(env)
@@ -174,7 +115,8 @@ def rounded_kc1_upper(t: Target, p: Array, n: int, dq: int, faces: list[tuple[in
     res
         The branch and bound's result (its final boxes; the tags are face indices).
     mags
-        The largest magnitude of each q coordinate's domain (`domain_magnitudes`).
+        The largest magnitude of each q coordinate's domain
+        (`ctrlcheck.verify.bounds.search.domain_magnitudes`).
 
     Returns
     -------

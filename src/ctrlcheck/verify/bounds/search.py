@@ -16,6 +16,7 @@ from ctrlcheck.model import Plant
 from ctrlcheck.spec.expr import as_expr
 from ctrlcheck.verify.bounds.results import DROP_MARGIN
 from ctrlcheck.verify.bounds.taylor import TWO_PI, Prepared
+from ctrlcheck.verify.rounded import up
 
 Array = NDArray[np.float64]
 
@@ -241,6 +242,52 @@ def initial_boxes(doms: list[tuple[float, float, bool]], splits: int) -> tuple[A
         cs.append([c for c, _ in combo])
         rs.append([r for _, r in combo])
     return np.array(cs, dtype=float), np.array(rs, dtype=float)
+
+
+def covering_radius(r: Array, mag: Array) -> Array:
+    """Half-widths widened so that the float boxes of a partition cover its domain.
+
+    The boxes of the branch and bound are exact halvings (r/2 is exact) of boxes whose
+    centres are computed in floats: each split c ± r/2 rounds once, by at most half an
+    ulp of the domain's largest magnitude M (every centre lies in the domain), the first
+    grid lo + (k + ½) w a few times more, and the float ends of a periodic domain (±π as
+    a float) miss the period by less than an ulp. A box of half-width r has been halved
+    at most log2(M / r) + 1 times, so widening it by (log2(M / r) + 12) ulp(M) makes the
+    boxes overlap and cover the whole domain.
+
+    Parameters
+    ----------
+    r
+        Half-widths of boxes, (B, d).
+    mag
+        The largest magnitude of each coordinate's domain, (d,).
+
+    Returns
+    -------
+    numpy.ndarray
+        The widened half-widths, rounded up.
+    """
+    r = np.asarray(r, dtype=float)
+    mag = np.broadcast_to(np.maximum(np.asarray(mag, dtype=float), 1.0), r.shape)
+    with np.errstate(divide="ignore"):
+        halvings = np.ceil(np.log2(mag / np.maximum(r, 1e-300))) + 12.0
+    return up(r + up(np.maximum(halvings, 12.0) * np.spacing(mag)))
+
+
+def domain_magnitudes(doms: list[tuple[float, float, bool]]) -> Array:
+    """Return the largest magnitude of each domain (for `covering_radius`).
+
+    Parameters
+    ----------
+    doms
+        ``(lo, hi, periodic)`` per coordinate.
+
+    Returns
+    -------
+    numpy.ndarray
+        max(|lo|, |hi|) per coordinate.
+    """
+    return np.array([max(abs(lo), abs(hi)) for lo, hi, _ in doms], dtype=float)
 
 
 def box_scales(doms: list[tuple[float, float, bool]]) -> Array:

@@ -525,6 +525,34 @@ def taylor_model(t: Target, p: Array, c: Array, r: Array) -> Taylor:
     return Taylor(F, J, R)
 
 
+def interval_programs(t: Target) -> tuple[Any, Any, Any]:
+    """Programs of F, ∂F and the Hessian entries of a target, built once per target.
+
+    `ctrlcheck.verify._intervals.Program` evaluates them in arb balls (``.arb``) or
+    in outward-rounded numpy intervals (``.rounded``); the re-proofs of the
+    guaranteed ends use them (`ctrlcheck.verify.bounds.arb`, `ctrlcheck.verify.bounds.kc1_proof`).
+
+    Parameters
+    ----------
+    t
+        The target.
+
+    Returns
+    -------
+    tuple
+        (F, ∂F flattened [entry, coordinate], ∂²F flattened [entry, pair of `Target.pairs`]).
+    """
+    progs = getattr(t, "_interval_programs", None)
+    if progs is None:
+        from ctrlcheck.verify._intervals import Program
+
+        grads = [sp.diff(e, s) for e in t.exprs for s in t.qsyms]
+        hess = [sp.diff(e, t.qsyms[a], t.qsyms[b]) for e in t.exprs for a, b in t.pairs]
+        progs = (Program(t.exprs), Program(grads), Program(hess))
+        t._interval_programs = progs  # type: ignore[attr-defined]
+    return progs
+
+
 def vertices(d: int) -> Array:
     """Return the 2^d sign patterns (a single empty one for d = 0).
 

@@ -23,7 +23,8 @@ enclosures):
 Interval (end-point) arithmetic rather than arb's midpoint-radius balls: on
 boxes a fifth of a radian wide, a ball's sin and products overestimate the
 Hessian enclosure enough to loosen k_C1 by 0.6 % (anthropomorphic 3-DOF), and
-the vectorized evaluation is ~40× faster than the per-box arb one.
+the vectorized evaluation is ~14× faster than the per-box arb one (0.6 s against 8.5 s
+for the 4,182 boxes of the anthropomorphic 3-DOF).
 """
 
 from __future__ import annotations

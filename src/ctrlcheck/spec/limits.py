@@ -33,6 +33,23 @@ MAX_EXPANDED_TERMS = 20_000
 MAX_SERIAL_JOINTS = 6
 #: joints of a chain evaluated numerically (Pinocchio: cost linear to quadratic in the joints)
 MAX_CHAIN_JOINTS = 64
+#: bytes in a URDF file (the bundled ones are 12 and 16 kB; meshes are separate files)
+MAX_URDF_BYTES = 10_000_000
+#: XML elements in a URDF file (the bundled Panda has 351), counted before any parser runs
+MAX_URDF_ELEMENTS = 100_000
+#: nesting depth of a URDF file's elements (``robot/link/visual/geometry/mesh`` is 5)
+MAX_URDF_DEPTH = 32
+#: ``<link>`` elements of a URDF file (Pinocchio's parser recurses once per link: a
+#: 5,000-link chain overflows its stack; 1,000 take 0.3 s)
+MAX_URDF_LINKS = 1_000
+#: ``<joint>`` elements of a URDF file, fixed ones included (60,000 fixed joints take minutes)
+MAX_URDF_JOINTS = 1_000
+#: mass of one URDF link (kg)
+MAX_LINK_MASS = 1e6
+#: largest principal moment of inertia of one URDF link about its centre of mass (kg m²)
+MAX_LINK_INERTIA = 1e8
+#: absolute value of a URDF length: an ``<origin xyz>`` component (m)
+MAX_URDF_LENGTH = 1e3
 #: coordinates of a lagrangian or matrices plant
 MAX_COORDINATES = 12
 #: states (and inputs) of a linear plant

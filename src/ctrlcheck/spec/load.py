@@ -9,6 +9,7 @@ col)}`` table built from ``yaml.compose``.
 from __future__ import annotations
 
 import hashlib
+import logging
 from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
@@ -22,13 +23,14 @@ from ctrlcheck.errors import ExprError, SpecError, SpecIssue
 from ctrlcheck.spec import limits
 from ctrlcheck.spec.document import RESERVED_NAMES, Spec, dot
 from ctrlcheck.spec.expr import CONSTANTS, FUNCTIONS, parse_expr
+from ctrlcheck.spec.files import InputFileError, decode_utf8, read_regular_file
 from ctrlcheck.spec.schema import (
     Distribution,
     SpecModel,
     UncertainParameter,
     UrdfPlant,
 )
-from ctrlcheck.spec.urdf import UrdfProblem, read_urdf
+from ctrlcheck.spec.urdf import UrdfProblem, UrdfProblems, UrdfSource, read_urdf
 from ctrlcheck.spec.validate import SpecChecker, distribution_issues
 from ctrlcheck.spec.yaml_lines import (
     Locations,
@@ -40,6 +42,8 @@ from ctrlcheck.spec.yaml_lines import (
     nonfinite_values,
     pydantic_message,
 )
+
+log = logging.getLogger("ctrlcheck.spec")
 
 __all__ = ["RESERVED_NAMES", "Spec", "dot", "iter_spec_files", "load_spec", "load_spec_text"]
 
@@ -63,33 +67,13 @@ def load_spec(path: str | Path) -> Spec:
     """
     p = Path(path)
     try:
-        text = _read_bounded(p)
+        text = decode_utf8(read_regular_file(p, limit_name="MAX_FILE_BYTES", what="spec file"),
+                           p, what="spec file")
     except FileNotFoundError:
         raise SpecError.single(str(p), (), "file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise SpecError.single(str(p), (), f"cannot read the file: {exc}") from None
+    except InputFileError as exc:
+        raise SpecError.single(str(p), (), exc.reason, line=exc.line or 1, column=1) from None
     return load_spec_text(text, path=p)
-
-
-def _read_bounded(p: Path) -> str:
-    """Read a regular file of at most `limits.MAX_FILE_BYTES` bytes (symlinks followed)."""
-    import os
-    import stat
-
-    fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))  # a FIFO must not block
-    with os.fdopen(fd, "rb") as fh:
-        st = os.fstat(fh.fileno())
-        if not stat.S_ISREG(st.st_mode):
-            raise SpecError.single(str(p), (), "not a regular file (a device, FIFO or "
-                                   "directory); give a YAML spec file", line=1, column=1)
-        if st.st_size > limits.MAX_FILE_BYTES:
-            raise SpecError.single(str(p), (), f"the file has {st.st_size} bytes "
-                                   f"({limits.named('MAX_FILE_BYTES')})", line=1, column=1)
-        raw = fh.read(limits.MAX_FILE_BYTES + 1)
-    if len(raw) > limits.MAX_FILE_BYTES:
-        raise SpecError.single(str(p), (), f"the file has more than {limits.MAX_FILE_BYTES} "
-                               f"bytes ({limits.named('MAX_FILE_BYTES')})", line=1, column=1)
-    return raw.decode("utf-8")
 
 
 def load_spec_text(text: str, *, path: str | Path = "<string>") -> Spec:
@@ -145,11 +129,47 @@ def load_spec_text(text: str, *, path: str | Path = "<string>") -> Spec:
     spec = _resolve_parameters(model, text, Path(path), locations)
     if isinstance(model.plant, UrdfPlant):
         try:
-            spec = replace(spec, urdf=read_urdf(Path(path), model.plant.file))
+            src = read_urdf(Path(path), model.plant)
         except UrdfProblem as exc:
-            raise spec.error(("plant", "file"), str(exc), exc.hint) from None
+            items = exc.items if isinstance(exc, UrdfProblems) else [exc]
+            raise SpecError([spec.issue(("plant", "file"), str(p), p.hint)
+                             for p in items]) from None
+        spec = replace(spec, urdf=src, model=_with_transmissions(spec.model, src))
     SpecChecker(spec).run()
     return spec
+
+
+def _with_transmissions(model: SpecModel, src: UrdfSource) -> SpecModel:
+    """Read each kept joint's ``<transmission>`` reduction G into ``plant.motors``.
+
+    A joint with ``plant.motors.<joint>`` but no ``ratio:`` takes G as its ratio (the rotor
+    inertia G²·Jm and the reflected motor friction follow); an explicit ``ratio:`` wins. A
+    reduction other than 1 on a joint without ``motors:`` changes nothing in the joint-side
+    model (the URDF gives no rotor inertia): it is reported in one warning line.
+    """
+    plant = model.plant
+    assert isinstance(plant, UrdfPlant)
+    keep = set(plant.joints) if plant.joints is not None else set(src.movable)
+    motors = dict(plant.motors)
+    for name, tr in src.transmissions.items():
+        if name not in keep:
+            continue
+        where = f"{src.path}:{tr.line}: <transmission> of joint {name!r}"
+        mot = motors.get(name)
+        if mot is None:
+            if tr.reduction != 1:
+                log.warning("warning: %s: mechanicalReduction %g is not used: the URDF gives "
+                            "no rotor inertia, so the joint-side model does not depend on it; "
+                            "give `plant.motors.%s: {inertia: Jm}` to add G²·Jm to M",
+                            where, tr.reduction, name)
+        elif "ratio" not in mot.model_fields_set:
+            motors[name] = mot.model_copy(update={"ratio": tr.reduction})
+        elif mot.ratio != tr.reduction:
+            log.warning("warning: %s: plant.motors.%s.ratio = %s overrides the "
+                        "mechanicalReduction %g", where, name, mot.ratio, tr.reduction)
+    if motors == plant.motors:
+        return model
+    return model.model_copy(update={"plant": plant.model_copy(update={"motors": motors})})
 
 
 def _resolve_parameters(model: SpecModel, text: str, path: Path, locations: Locations) -> Spec:

@@ -178,6 +178,9 @@ class UrdfPlant(Strict):
     friction: dict[str, Friction] = Field(default_factory=dict)
     limits: dict[str, Limits] = Field(default_factory=dict)
     motors: dict[str, Motor] = Field(default_factory=dict)
+    #: as for `SerialDHPlant`: the URDF's inertias are lumped values, the triangle inequality
+    #: of the principal moments is not enforced (positive semidefinite still is)
+    lumped_inertia: bool = False
 
 
 class LagrangianPlant(Strict):

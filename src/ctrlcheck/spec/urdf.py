@@ -1,38 +1,40 @@
 """Read the URDF file a ``kind: urdf`` spec points at (the only place URDF files are read).
 
-The text is scanned once with the standard library's expat parser to locate
-every ``<joint>`` (line numbers for messages, kinds we do not support), then
-parsed by Pinocchio (`pinocchio.buildModelFromXML`, kinematics and inertias
-only: mesh files are never opened) to learn the movable joints in Pinocchio's
-kinematic (depth-first) order, which is the order of the coordinates.
+1. The file is read only if it is a regular file within `limits.MAX_URDF_BYTES`
+   (`ctrlcheck.spec.files`: no FIFO, device or directory is ever read from).
+2. A streaming pre-pass with the standard library's expat parser
+   (`ctrlcheck.spec.urdf_scan`) counts elements, depth, links and joints against their
+   limits, refuses ``<!DOCTYPE>`` and entities, and records every element with its line.
+3. The physics is validated (`ctrlcheck.spec.urdf_physics`): masses, inertias, axes,
+   origins, limits, one tree, mimic joints, links that move without inertia.
+4. Only then is the text parsed by Pinocchio (`pinocchio.buildModelFromXML`, kinematics
+   and inertias only: mesh files are never opened) to learn the movable joints in
+   Pinocchio's kinematic (depth-first) order, which is the order of the coordinates.
 
-Every problem becomes a `SpecIssue` located at the spec's ``plant.file`` line
-whose message names the URDF file, the element and its line.
+Every problem becomes a `SpecIssue` located at the spec's ``plant.file`` line whose
+message names the URDF file, the line and the element.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import sys
 import tempfile
-import xml.parsers.expat
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-#: URDF joint types accepted (``continuous`` = revolute without position limits).
-SUPPORTED = {"revolute", "prismatic", "fixed", "continuous"}
-#: A URDF file larger than this is refused (a robot description is tens of KB).
-MAX_BYTES = 20_000_000
+from ctrlcheck.spec.files import InputFileError, decode_utf8, read_regular_file
+from ctrlcheck.spec.urdf_physics import MOVABLE, Mimic, validate_tree
+from ctrlcheck.spec.urdf_scan import JointRec, UrdfProblem, UrdfProblems, UrdfTree, scan_urdf
 
+if TYPE_CHECKING:
+    from ctrlcheck.spec.schema import UrdfPlant
 
-class UrdfProblem(Exception):
-    """One problem in a URDF file (message already names the file and element)."""
-
-    def __init__(self, message: str, hint: str | None = None):
-        super().__init__(message)
-        self.hint = hint
+__all__ = ["Transmission", "UrdfJoint", "UrdfProblem", "UrdfProblems", "UrdfSource",
+           "build_pinocchio", "read_urdf"]
 
 
 @dataclass(frozen=True)
@@ -44,6 +46,14 @@ class UrdfJoint:
     line: int
     offset: int = -1        # byte offset of the start tag in the UTF-8 text
     has_limit: bool = False
+
+
+@dataclass(frozen=True)
+class Transmission:
+    """A ``<transmission>``'s reduction G for one joint (joint torque = G · motor torque)."""
+
+    reduction: float
+    line: int
 
 
 @dataclass(frozen=True)
@@ -67,6 +77,12 @@ class UrdfSource:
         ``revolute`` or ``prismatic`` for each of `movable`.
     elements
         Every ``<joint>`` element with its line, by name.
+    position_limits
+        ``(lower, upper)`` of each revolute and prismatic joint with a ``<limit>``.
+    mimic
+        The ``<mimic>`` joints (none of them a coordinate, see `ctrlcheck.spec.urdf_physics`).
+    transmissions
+        The ``<mechanicalReduction>`` of each joint driven by a ``<transmission>``.
     """
 
     path: Path
@@ -75,6 +91,9 @@ class UrdfSource:
     movable: tuple[str, ...]
     kinds: tuple[str, ...]
     elements: dict[str, UrdfJoint]
+    position_limits: dict[str, tuple[float, float]] = field(default_factory=dict)
+    mimic: dict[str, Mimic] = field(default_factory=dict)
+    transmissions: dict[str, Transmission] = field(default_factory=dict)
 
     def where(self, joint: str) -> str:
         """``file:line: <joint name=...>`` for messages."""
@@ -82,66 +101,6 @@ class UrdfSource:
         if el is None:
             return f"{self.path}"
         return f"{self.path}:{el.line}: <joint name={el.name!r} type={el.type!r}>"
-
-
-def _scan(path: Path, text: str) -> tuple[str, dict[str, UrdfJoint]]:
-    """Locate ``<robot>`` and every ``<joint>`` with expat (raises `UrdfProblem`)."""
-    parser = xml.parsers.expat.ParserCreate()
-    joints: dict[str, UrdfJoint] = {}
-    depth = [0]
-    robot: list[str] = []
-    current: list[str] = []
-
-    def start(tag: str, attrs: dict[str, str]) -> None:
-        depth[0] += 1
-        line = parser.CurrentLineNumber
-        if tag == "limit" and depth[0] == 3 and current:
-            j = joints[current[0]]
-            joints[j.name] = UrdfJoint(j.name, j.type, j.line, j.offset, True)
-        if depth[0] == 1:
-            if tag != "robot":
-                raise UrdfProblem(f"{path}:{line}: the root element is <{tag}>; a URDF file "
-                                  "has <robot name=...> at its root")
-            robot.append(attrs.get("name", ""))
-        if tag == "joint" and depth[0] == 2:
-            name = attrs.get("name")
-            typ = attrs.get("type")
-            if not name or not typ:
-                raise UrdfProblem(f"{path}:{line}: <joint> needs both `name` and `type` "
-                                  f"attributes (found {dict(attrs)})")
-            joints[name] = UrdfJoint(name, typ, line, parser.CurrentByteIndex)
-            current[:] = [name]
-
-    def end(tag: str) -> None:
-        if tag == "joint" and depth[0] == 2:
-            current.clear()
-        depth[0] -= 1
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = end
-    try:
-        parser.Parse(text, True)
-    except xml.parsers.expat.ExpatError as exc:
-        raise UrdfProblem(f"{path}:{exc.lineno}:{exc.offset + 1}: malformed XML: "
-                          f"{xml.parsers.expat.ErrorString(exc.code)}",
-                          "the URDF must be well-formed XML (check the tags near that line)"
-                          ) from None
-    if not robot:
-        raise UrdfProblem(f"{path}: no <robot> element")
-    return robot[0], joints
-
-
-def _check_kinds(path: Path, joints: dict[str, UrdfJoint]) -> None:
-    for j in joints.values():
-        if j.type in SUPPORTED:
-            continue
-        where = f"{path}:{j.line}: <joint name={j.name!r} type={j.type!r}>"
-        if j.type == "floating":
-            raise UrdfProblem(f"{where}: a floating joint (a free-flying base) is not supported; "
-                              "ctrlcheck models fixed-base robots",
-                              "remove the floating joint so that the robot is fixed to the world")
-        raise UrdfProblem(f"{where}: joint type {j.type!r} is not supported; expected one of "
-                          "revolute, prismatic, fixed")
 
 
 def _parser_messages(raw: str) -> list[str]:
@@ -210,33 +169,34 @@ def build_pinocchio(text: str, path: Path) -> Any:
     return model
 
 
-def read_urdf(spec_path: Path, file: str) -> UrdfSource:
-    """Read and check the URDF ``file`` (relative to the spec file ``spec_path``).
+def read_urdf(spec_path: Path, plant: UrdfPlant) -> UrdfSource:
+    """Read and check the URDF ``plant.file`` (relative to the spec file ``spec_path``).
+
+    ``plant.joints`` (the coordinates kept) and ``plant.lumped_inertia`` shape the checks
+    of `ctrlcheck.spec.urdf_physics`.
 
     Raises
     ------
     UrdfProblem
-        Missing or unreadable file, malformed XML, or an unsupported joint.
+        Missing, unreadable or oversized file, malformed XML, a limit exceeded, an
+        unsupported joint, impossible physics (`UrdfProblems`: every one found).
     """
-    path = Path(file)
+    path = Path(plant.file)
     if not path.is_absolute():
         path = spec_path.parent / path
     try:
-        size = path.stat().st_size
+        raw = read_regular_file(path, limit_name="MAX_URDF_BYTES", what="URDF file")
+        text = decode_utf8(raw, path, what="URDF file")
     except FileNotFoundError:
         raise UrdfProblem(f"URDF file not found: {path}",
                           "`file:` is relative to the spec file's folder") from None
-    except OSError as exc:
-        raise UrdfProblem(f"cannot read the URDF file {path}: {exc}") from None
-    if size > MAX_BYTES:
-        raise UrdfProblem(f"{path}: {size} bytes is too large for a robot description "
-                          f"(limit {MAX_BYTES})")
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise UrdfProblem(f"cannot read the URDF file {path}: {exc}") from None
-    robot, joints = _scan(path, text)
-    _check_kinds(path, joints)
+    except InputFileError as exc:
+        raise UrdfProblem(str(exc)) from None
+    tree = scan_urdf(path, raw)
+    mimic = validate_tree(tree, path, keep=plant.joints,
+                          lumped_inertia=bool(getattr(plant, "lumped_inertia", False)))
+    joints = {n: UrdfJoint(n, j.type, j.line, j.offset, "limit" in j.parts)
+              for n, j in tree.joints.items()}
     text = _revolute_text(text, joints)
     model = build_pinocchio(text, path)
     movable, kinds = [], []
@@ -252,5 +212,41 @@ def read_urdf(spec_path: Path, file: str) -> UrdfSource:
         kinds.append("prismatic" if "Prismatic" in jm.shortname()
                      or jm.shortname().startswith("JointModelP") else "revolute")
     if not movable:
-        raise UrdfProblem(f"{path}: the robot {robot!r} has no revolute or prismatic joint")
-    return UrdfSource(path, text, robot, tuple(movable), tuple(kinds), joints)
+        raise UrdfProblem(f"{path}: the robot {tree.robot!r} has no revolute or prismatic joint")
+    return UrdfSource(path, text, tree.robot, tuple(movable), tuple(kinds), joints,
+                      _position_limits(tree), mimic, _transmissions(tree, path))
+
+
+def _position_limits(tree: UrdfTree) -> dict[str, tuple[float, float]]:
+    out = {}
+    for n, j in tree.joints.items():
+        lim = j.parts.get("limit")
+        if j.type in ("revolute", "prismatic") and lim is not None:
+            out[n] = (float(lim.attrs.get("lower", "0")), float(lim.attrs.get("upper", "0")))
+    return out
+
+
+def _transmissions(tree: UrdfTree, path: Path) -> dict[str, Transmission]:
+    """Reduction G of each movable joint named by a ``<transmission>`` (1 when none given)."""
+    out: dict[str, Transmission] = {}
+    problems = []
+    for tr in tree.transmissions:
+        if tr.reduction is None:
+            continue
+        try:
+            g = float(tr.reduction)
+        except ValueError:
+            g = math.nan
+        if not (math.isfinite(g) and g != 0):
+            problems.append(UrdfProblem(
+                f"{path}:{tr.reduction_line}: <transmission name={tr.name!r}> "
+                f"<mechanicalReduction>: expected a finite nonzero number, found "
+                f"{tr.reduction!r}"))
+            continue
+        for name in tr.joints:
+            j: JointRec | None = tree.joints.get(name)
+            if j is not None and j.type in MOVABLE:
+                out[name] = Transmission(g, tr.reduction_line)
+    if problems:
+        raise UrdfProblems(problems)
+    return out

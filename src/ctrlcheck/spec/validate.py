@@ -467,6 +467,7 @@ class SpecChecker:
             keep = [m for m in movable if m in keep]  # Pinocchio's order
             if not keep:
                 self.fail(("plant", "joints"), "keep at least one joint")
+        values: dict[str, float | None] = {}
         for name, v in plant.locked.items():
             if name not in movable:
                 self.fail(("plant", "locked", name), f"{name!r} is not a movable joint of "
@@ -475,7 +476,8 @@ class SpecChecker:
                 self.fail(("plant", "locked", name), f"{name!r} is kept in `joints:`; only "
                           "the joints left out are locked")
             else:
-                self.number(("plant", "locked", name), v)
+                values[name] = self.number(("plant", "locked", name), v)
+        self._locked_in_limits(plant, src, [m for m in movable if m not in keep], values)
         if plant.gravity is not None:
             for k, gv in enumerate(plant.gravity):
                 self.number(("plant", "gravity", k), gv)
@@ -495,6 +497,35 @@ class SpecChecker:
         for c, mot in plant.motors.items():
             self._motor(mot, ("plant", "motors", c))
         return keep
+
+    def _locked_in_limits(self, plant: UrdfPlant, src: Any, locked: list[str],
+                          values: dict[str, float | None]) -> None:
+        """Locked positions within the URDF's limits, and consistent with its ``<mimic>``."""
+        q: dict[str, float] = {}
+        for name in locked:
+            path: Path_ = ("plant", "locked", name) if name in plant.locked else ("plant",
+                                                                                  "joints")
+            given = "locked at" if name in plant.locked else "left out of `joints:`, locked at"
+            v = values.get(name) if name in plant.locked else 0.0
+            if v is None:
+                continue
+            q[name] = v
+            lo, hi = src.position_limits.get(name, (-np.inf, np.inf))
+            tol = 1e-12 * max(1.0, abs(lo), abs(hi))
+            if lo < hi and not lo - tol <= v <= hi + tol:
+                self.fail(path, f"joint {name!r} is {given} {v:g}, outside its limits "
+                          f"[{lo:g}, {hi:g}] ({src.where(name)})",
+                          "give a position within the limits in `plant.locked:`")
+        for name, m in src.mimic.items():
+            if name in q and m.master in q:
+                want = m.multiplier * q[m.master] + m.offset
+                if abs(q[name] - want) > 1e-9 * max(1.0, abs(want)):
+                    path = ("plant", "locked", name) if name in plant.locked else (
+                        "plant", "joints")
+                    self.fail(path, f"joint {name!r} is locked at {q[name]:g} but mimics "
+                              f"{m.master!r} ({src.path}:{m.line}): {m.multiplier:g} × "
+                              f"{q[m.master]:g} + {m.offset:g} = {want:g}",
+                              f"lock {name!r} at {want:g}")
 
     def _limits(self, lim: Any, base: Path_) -> None:
         if lim.effort is not None:

@@ -93,21 +93,46 @@ def _symmetric(plant: Plant, pts: list[np.ndarray], base: Base) -> list[CheckRes
 
 
 def _positive_definite(plant: Plant, pts: list[np.ndarray], base: Base) -> list[CheckResult]:
-    """``model.M_positive_definite``: λmin{M(q)} > 0 on the samples."""
+    """``model.M_positive_definite``: λmin{M(q)} > 0 on the samples.
+
+    A coordinate whose diagonal entry M_ii(q) = e_iᵀ M(q) e_i is zero (it moves no mass and
+    no rotor inertia: a zero-mass leaf link) is a direct proof that M is singular, since
+    λmin ≤ e_iᵀ M e_i for the unit vector e_i (Rayleigh quotient): the check then fails
+    and names that joint, instead of comparing a λmin of the order of rounding with 0.
+    """
     out: list[CheckResult] = []
     # M positive definite (sampled: the certified bound is `ctrlcheck bounds`)
     lam_min, lam_max, at = np.inf, 0.0, pts[0]
+    diag_min, diag_at, diag_i = np.inf, pts[0], 0
     for q in pts:
         M = plant.M(q)
         eig = np.linalg.eigvalsh((M + M.T) / 2)
         lam_max = max(lam_max, float(eig[-1]))
         if float(eig[0]) < lam_min:
             lam_min, at = float(eig[0]), q
+        d = np.diag(M)
+        if float(d.min()) < diag_min:
+            diag_min, diag_at, diag_i = float(d.min()), q, int(np.argmin(d))
     # strict: λmin must exceed float64 accuracy of M (a singular M is never a pass)
     tol = IDENTITY_TOL * max(1.0, lam_max)
+    equation = "λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))"
+    if diag_min <= 0.0:
+        joint = plant.coordinates[diag_i]
+        out.append(CheckResult.from_bound(
+            "model.M_positive_definite", measured=diag_min, bound=tol, sense=">=",
+            equation=equation,
+            details={**base, "metric": f"M_ii = e_iᵀ M e_i ≥ λmin{{M}} of coordinate {joint!r} "
+                     "(Rayleigh quotient), against float64 accuracy of M",
+                     "at": _where(plant, diag_at), "joint": joint,
+                     "reason": f"joint {joint!r} moves no inertia (M_ii = {diag_min:g}: a "
+                     "zero-mass link with nothing massive beyond it and no rotor inertia), "
+                     "so M is singular and the accelerations cannot be solved for",
+                     "hint": "give the link moved by that joint its mass and inertia, a rotor "
+                     "inertia (`motor:`), or remove the joint from the coordinates"}))
+        return out
     out.append(CheckResult.from_bound(
         "model.M_positive_definite", measured=lam_min, bound=0.0, sense=">=",
-        equation="λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))", tolerance=tol,
+        equation=equation, tolerance=tol,
         details={**base, "metric": "smallest eigenvalue of M over the samples",
                  "at": _where(plant, at),
                  "note": "sampled, not certified over the whole space"}))

@@ -141,6 +141,8 @@ def _joint_axis(jm: Any, short: str) -> Array:
     for suffix, axis in (("X", (1.0, 0.0, 0.0)), ("Y", (0.0, 1.0, 0.0)), ("Z", (0.0, 0.0, 1.0))):
         if short.endswith(suffix) and "Unaligned" not in short:
             return np.array(axis)
-    a = np.asarray(jm.axis, dtype=float).reshape(3)
+    # the generic JointModel wrapper of Pinocchio 3 has no `axis`; the concrete model has
+    axis_of = jm.axis if hasattr(jm, "axis") else jm.extract().axis
+    a = np.asarray(axis_of, dtype=float).reshape(3)
     out: Array = a / np.linalg.norm(a)
     return out

@@ -1,4 +1,4 @@
-"""Physical validation of a URDF (from the pre-pass of `ctrlcheck.spec.urdf_scan`), before Pinocchio.
+"""Physical validation of a URDF (pre-pass of `ctrlcheck.spec.urdf_scan`), before Pinocchio.
 
 The same rules as for the links of a DH spec (`ctrlcheck.spec.validate`), each problem
 named with the URDF file, the line of the element and the link or joint:
@@ -274,7 +274,7 @@ class _Checker:
 
     def moving_mass(self, root: str, children: dict[str, list[JointRec]],
                     masses: dict[str, float]) -> None:
-        """A kept joint whose child link has no <inertial> and no mass below it is refused."""
+        """Refuse a kept joint whose child link has no <inertial> and no mass below it."""
         subtree = dict(masses)
         for n in reversed(self.reach(root, children)):
             subtree[n] = masses.get(n, 0.0) + sum(subtree[j.parts["child"].attrs["link"]]

@@ -1,5 +1,5 @@
-# expect: 7 plant.file: the URDF parser (urdfdom, in Pinocchio) reports
-# URDF error: bad-mass, found by urdfdom inside Pinocchio (its stderr is captured into the message).
+# expect: 7 plant.file: bad-mass.urdf:1: <link name='l1'> <mass>: value='abc': 'abc' is not a number
+# URDF error: bad-mass, found by the validation before Pinocchio (the URDF line and link).
 name: urdf-bad-mass
 source: "ctrlcheck test data"
 plant:

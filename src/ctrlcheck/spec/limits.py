@@ -35,7 +35,7 @@ MAX_SERIAL_JOINTS = 6
 MAX_CHAIN_JOINTS = 64
 #: bytes in a URDF file (the bundled ones are 12 and 16 kB; meshes are separate files)
 MAX_URDF_BYTES = 10_000_000
-#: XML elements in a URDF file (the bundled Panda has 351), counted before any parser runs
+#: XML elements in a URDF file (the bundled Panda has 242), counted before any parser runs
 MAX_URDF_ELEMENTS = 100_000
 #: nesting depth of a URDF file's elements (``robot/link/visual/geometry/mesh`` is 5)
 MAX_URDF_DEPTH = 32

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 from ctrlcheck.cli.app import app
@@ -273,3 +275,57 @@ def test_coordinates_of_a_urdf_are_limited_before_pinocchio(tmp_path):
     r = _run(tmp_path, _chain(n), "  joints: [j1, j2]\n", "model", ("--json",))
     assert r.exit_code == 0, r.stderr
     assert json.loads(r.stdout)["coordinates"] == ["j1", "j2"]
+
+
+def _one_link(ixx, ixy, ixz, iyy, iyz, izz) -> bytes:
+    return (f'<robot name="r"><link name="b"/><link name="l"><inertial><mass value="1"/>'
+            f'<inertia ixx="{ixx!r}" ixy="{ixy!r}" ixz="{ixz!r}" iyy="{iyy!r}" iyz="{iyz!r}" '
+            f'izz="{izz!r}"/></inertial></link><joint name="j" type="revolute"><parent '
+            'link="b"/><child link="l"/><limit lower="-1" upper="1" effort="1" velocity="1"/>'
+            '</joint></robot>').encode()
+
+
+def _check(data: bytes) -> None:
+    from ctrlcheck.spec.urdf_physics import validate_tree
+    from ctrlcheck.spec.urdf_scan import scan_urdf
+
+    validate_tree(scan_urdf(Path("r.urdf"), data), Path("r.urdf"), keep=None,
+                  lumped_inertia=False)
+
+
+points = st.lists(st.tuples(st.floats(0.01, 10), *[st.floats(-1, 1)] * 3), min_size=1,
+                  max_size=6)
+
+
+@settings(max_examples=60, deadline=None)
+@given(points)
+def test_inertia_of_any_mass_distribution_is_accepted(pts):
+    """Point masses m_k at r_k: I = Σ m_k (|d_k|² 1 − d_k d_kᵀ) about the COM is realizable."""
+    m = np.array([p[0] for p in pts])
+    r = np.array([p[1:] for p in pts])
+    d = r - (m[:, None] * r).sum(0) / m.sum()
+    inertia = sum(mk * (dk @ dk * np.eye(3) - np.outer(dk, dk)) for mk, dk in zip(m, d,
+                                                                                strict=True))
+    if np.abs(inertia).max() < 1e-6:  # a single point (or collinear, tiny): skip degenerate
+        return
+    _check(_one_link(*(float(inertia[i, j]) for i, j in
+                       ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.floats(0.01, 1), st.floats(0.01, 1), st.floats(-1, -0.01),
+       st.lists(st.floats(-3, 3), min_size=3, max_size=3))
+def test_tensor_with_a_negative_principal_moment_is_refused(a, b, c, angles):
+    from ctrlcheck.spec.urdf_scan import UrdfProblem
+
+    rot = np.eye(3)
+    for k, t in enumerate(angles):  # a rotation R: R diag(a, b, c) Rᵀ has eigenvalues a, b, c
+        i, j = [(1, 2), (0, 2), (0, 1)][k]
+        g = np.eye(3)
+        g[i, i] = g[j, j] = np.cos(t)
+        g[i, j], g[j, i] = -np.sin(t), np.sin(t)
+        rot = rot @ g
+    inertia = rot @ np.diag([a, b, c]) @ rot.T
+    with pytest.raises(UrdfProblem, match=r"r\.urdf:1: <link name='l'> <inertia>"):
+        _check(_one_link(*(float(inertia[i, j]) for i, j in
+                           ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))))

@@ -179,9 +179,14 @@ class _Checker:
                           f"(length >= {AXIS_MIN_NORM:g}, normalized)",
                           "e.g. <axis xyz=\"0 0 1\"/> for the joint frame's z axis")
         lim = j.parts.get("limit")
-        if lim is not None:
+        if lim is None and j.type != "continuous":
+            self.fail(f"{j.where(self.path)}: a {j.type} joint needs <limit lower=... "
+                      "upper=... effort=... velocity=...> (urdfdom refuses it otherwise)",
+                      "a joint without position limits is `type=\"continuous\"`")
+        elif lim is not None:
             where = j.where(self.path, lim) + " <limit>"
-            vals = {k: self.numbers(where, lim, k, 1, "0")
+            # urdfdom requires effort and velocity; lower and upper default to 0
+            vals = {k: self.numbers(where, lim, k, 1, "0" if k in ("lower", "upper") else None)
                     for k in ("lower", "upper", "effort", "velocity")}
             lo, hi = vals["lower"], vals["upper"]
             if j.type != "continuous" and lo and hi and lo[0] > hi[0]:

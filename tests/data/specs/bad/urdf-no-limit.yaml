@@ -1,5 +1,5 @@
-# expect: 7 plant.file: the URDF parser (urdfdom, in Pinocchio) reports
-# URDF error: no-limit, found by urdfdom inside Pinocchio (its stderr is captured into the message).
+# expect: 7 plant.file: no-limit.urdf:2: <joint name='j1' type='revolute'>: a revolute joint needs <limit
+# URDF error: no-limit, found before Pinocchio (urdfdom would refuse it without a line).
 name: urdf-no-limit
 source: "ctrlcheck test data"
 plant:

@@ -120,7 +120,8 @@ def _positive_definite(plant: Plant, pts: list[np.ndarray], base: Base) -> list[
         joint = plant.coordinates[diag_i]
         out.append(CheckResult.from_bound(
             "model.M_positive_definite", measured=diag_min, bound=tol, sense=">=",
-            equation=equation,
+            equation=f"λmin{{M(q)}} ≤ M_ii = 0 for joint {joint!r}, which moves no inertia "
+                     "(Rayleigh quotient; Pérez Méndez 2022, eq. (2.19))",
             details={**base, "metric": f"M_ii = e_iᵀ M e_i ≥ λmin{{M}} of coordinate {joint!r} "
                      "(Rayleigh quotient), against float64 accuracy of M",
                      "at": _where(plant, diag_at), "joint": joint,

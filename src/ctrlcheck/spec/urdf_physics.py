@@ -98,8 +98,13 @@ class _Checker:
                       "URDF lengths are in metres")
 
     # ----- links ------------------------------------------------------------------------
-    def link(self, lk: LinkRec) -> float:
-        """Check one link's <inertial>; return its mass (0 when none or invalid)."""
+    def link(self, lk: LinkRec, moved: bool) -> float:
+        """Check one link's <inertial>; return its mass (0 when none or invalid).
+
+        The inertia's physics (positive semidefinite, triangle inequality) is checked where
+        it enters M, C and g: on links ``moved`` by a coordinate. A link fixed to the world
+        (a mobile base's antenna) needs only finite numbers within the limits.
+        """
         if lk.inertial is None:
             return 0.0
         self.origin(lk.where(self.path, lk.origin) + " <inertial><origin>", lk.origin)
@@ -119,10 +124,10 @@ class _Checker:
             self.fail(f"{lk.where(self.path, lk.inertial)}: <inertial> has no <inertia "
                       "ixx=... ixy=... ixz=... iyy=... iyz=... izz=...>")
         else:
-            self.inertia(lk, lk.inertia)
+            self.inertia(lk, lk.inertia, moved)
         return mass
 
-    def inertia(self, lk: LinkRec, tag: Tag) -> None:
+    def inertia(self, lk: LinkRec, tag: Tag, moved: bool) -> None:
         where = lk.where(self.path, tag) + " <inertia>"
         vals = [self.numbers(where, tag, k, 1) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")]
         if any(v is None for v in vals):
@@ -132,7 +137,9 @@ class _Checker:
         lams = np.linalg.eigvalsh(tensor)
         tol = 1e-9 * max(1e-12, float(abs(tensor).max()))
         moments = ", ".join(f"{v:.6g}" for v in lams)
-        if lams[0] < -tol:
+        if not moved:
+            pass
+        elif lams[0] < -tol:
             self.fail(f"{where}: the inertia tensor must be positive semidefinite; its "
                       f"principal moments are {moments}", _INERTIA_HINT)
         elif lams[0] + lams[1] < lams[2] - tol and not self.lumped:
@@ -140,8 +147,8 @@ class _Checker:
                       f"inequality ({lams[0]:.6g} + {lams[1]:.6g} < {lams[2]:.6g}); no rigid "
                       "body has this inertia", _INERTIA_HINT + "; for published data with "
                       "lumped link inertias set `plant.lumped_inertia: true` in the spec")
-        elif lams[2] > limits.MAX_LINK_INERTIA:
-            self.fail(f"{where}: the largest principal moment {lams[2]:g} kg m² exceeds "
+        if abs(lams).max() > limits.MAX_LINK_INERTIA:
+            self.fail(f"{where}: the principal moment {abs(lams).max():g} kg m² exceeds "
                       f"{limits.named('MAX_LINK_INERTIA')}")
 
     # ----- joints -----------------------------------------------------------------------
@@ -226,7 +233,8 @@ class _Checker:
                       "are then locked; give consistent `plant.locked:` values)")
 
     # ----- the tree ---------------------------------------------------------------------
-    def tree_shape(self, masses: dict[str, float]) -> None:
+    def tree_shape(self) -> tuple[str, dict[str, list[JointRec]]] | None:
+        """Check that the links form one tree; return its root and children (None if not)."""
         links, joints = self.tree.links, self.tree.joints
         parent_of: dict[str, JointRec] = {}
         children: dict[str, list[JointRec]] = {n: [] for n in links}
@@ -245,7 +253,7 @@ class _Checker:
         roots = [lk for n, lk in links.items() if n not in parent_of]
         if len(roots) != 1:
             self.roots(roots)
-            return
+            return None
         reached = self.reach(roots[0].name, children)
         lost = [lk for n, lk in links.items() if n not in reached]
         if lost:
@@ -254,14 +262,20 @@ class _Checker:
                       f"the root link {roots[0].name!r}: {names}; their joints form a loop "
                       "detached from the robot (Pinocchio would drop them silently)",
                       "connect them to the robot or delete them")
-            return
-        self.moving_mass(roots[0].name, children, masses)
+            return None
+        return roots[0].name, children
 
     def roots(self, roots: list[LinkRec]) -> None:
-        if not roots:
+        if not self.tree.links:
+            self.fail(f"{self.path}:{self.tree.robot_line}: <robot name={self.tree.robot!r}> "
+                      "has no <link>")
+        elif not roots:
             self.fail(f"{self.path}: every link is the child of a joint (the joints form a "
                       "loop); a URDF needs one root link")
-            return
+        else:
+            self.several_roots(roots)
+
+    def several_roots(self, roots: list[LinkRec]) -> None:
         names = ", ".join(f"{lk.name!r} (line {lk.line})" for lk in roots[:5])
         self.fail(f"{self.path}:{roots[1].line}: {len(roots)} links are the child of no "
                   f"joint: {names}; a URDF is one tree with one root link, so all but one "
@@ -276,6 +290,18 @@ class _Checker:
             order.append(n)
             stack.extend(j.parts["child"].attrs["link"] for j in children[n])
         return order
+
+    def moved_links(self, root: str, children: dict[str, list[JointRec]]) -> set[str]:
+        """Links with a kept movable joint among their ancestors (they enter M, C, g)."""
+        out: set[str] = set()
+        stack = [(root, False)]
+        while stack:
+            n, moving = stack.pop()
+            if moving:
+                out.add(n)
+            stack.extend((j.parts["child"].attrs["link"], moving or j.name in self.keep)
+                         for j in children[n])
+        return out
 
     def moving_mass(self, root: str, children: dict[str, list[JointRec]],
                     masses: dict[str, float]) -> None:
@@ -327,10 +353,13 @@ def validate_tree(tree: UrdfTree, path: Path, *, keep: Iterable[str] | None,
                           f"({limits.named('MAX_CHAIN_JOINTS')})",
                           "keep a subset with `plant.joints:` (the others are locked)")
     ck = _Checker(tree, path, kept, lumped_inertia)
-    masses = {lk.name: ck.link(lk) for lk in tree.links.values()}
     for j in tree.joints.values():
         ck.joint(j)
-    ck.tree_shape(masses)
+    shape = ck.tree_shape()
+    moved = set(tree.links) if shape is None else ck.moved_links(*shape)
+    masses = {lk.name: ck.link(lk, lk.name in moved) for lk in tree.links.values()}
+    if shape is not None:
+        ck.moving_mass(shape[0], shape[1], masses)
     if ck.problems:
         raise UrdfProblems(ck.problems)
     return ck.mimic

@@ -98,6 +98,7 @@ class UrdfTree:
     joints: dict[str, JointRec]
     transmissions: list[TransmissionRec]
     duplicates: list[UrdfProblem]  # a second <link> or <joint> of the same name
+    robot_line: int = 1
 
 
 _JOINT_PARTS = {"parent", "child", "origin", "axis", "limit", "dynamics", "mimic",
@@ -113,6 +114,7 @@ class _Scanner:
         self.stack: list[str] = []
         self.elements = 0
         self.robot: str | None = None
+        self.robot_line = 1
         self.links: dict[str, LinkRec] = {}
         self.joints: dict[str, JointRec] = {}
         self.trans: list[TransmissionRec] = []
@@ -141,7 +143,9 @@ class _Scanner:
             if tag != "robot":
                 raise UrdfProblem(f"{self.path}:{line}: the root element is <{tag}>; a URDF "
                                   "file has <robot name=...> at its root")
-            self.robot = attrs.get("name", "")
+            self.robot, self.robot_line = attrs.get("name", ""), line
+            if not self.robot:  # urdfdom refuses it, without a line
+                raise UrdfProblem(f"{self.path}:{line}: <robot> needs a `name` attribute")
         elif depth == 2:
             self.top(tag, attrs, line)
         elif depth == 3:
@@ -233,7 +237,8 @@ class _Scanner:
                               "line)") from None
         if self.robot is None:
             raise UrdfProblem(f"{self.path}: no <robot> element")
-        return UrdfTree(self.robot, self.links, self.joints, self.trans, self.dups)
+        return UrdfTree(self.robot, self.links, self.joints, self.trans, self.dups,
+                        self.robot_line)
 
 
 def scan_urdf(path: Path, data: bytes) -> UrdfTree:

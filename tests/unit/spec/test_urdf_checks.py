@@ -329,3 +329,23 @@ def test_tensor_with_a_negative_principal_moment_is_refused(a, b, c, angles):
     with pytest.raises(UrdfProblem, match=r"r\.urdf:1: <link name='l'> <inertia>"):
         _check(_one_link(*(float(inertia[i, j]) for i, j in
                            ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))))
+
+
+def test_inertia_of_a_link_fixed_to_the_world_enters_nothing_and_is_not_judged(tmp_path):
+    """An indefinite tensor on a link no coordinate moves (a mobile base's antenna, as in
+    TIAGo's URDF) does not change M, C or g: accepted; the same tensor on a moved link is not."""
+    antenna = ('<link name="antenna"><inertial><mass value="0.01"/><inertia ixx="1e-7" '
+               'ixy="1e-7" ixz="0" iyy="1e-8" iyz="0" izz="1e-7"/></inertial></link>\n'
+               '<joint name="mount" type="fixed"><parent link="{p}"/><child link="antenna"/>'
+               '</joint>\n')
+    assert np.linalg.eigvalsh([[1e-7, 1e-7, 0], [1e-7, 1e-8, 0], [0, 0, 1e-7]]).min() < 0
+    r = _run(tmp_path, ARM.replace(END, antenna.format(p="base") + END), command="model",
+             args=("--json",))
+    assert r.exit_code == 0, r.stderr
+    _refused(tmp_path, ARM.replace(END, antenna.format(p="fore") + END), 'ixy="1e-7"',
+             "<link name='antenna'>", "positive semidefinite")
+
+
+def test_robot_without_links_or_name_is_refused(tmp_path):
+    _refused(tmp_path, '<robot name="empty">\n</robot>\n', "<robot", "no <link>")
+    _refused(tmp_path, ARM.replace('<robot name="arm">', "<robot>"), "<robot>", "`name`")

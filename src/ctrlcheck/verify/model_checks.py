@@ -117,7 +117,8 @@ def _positive_definite(plant: Plant, pts: list[np.ndarray], base: Base) -> list[
     tol = IDENTITY_TOL * max(1.0, lam_max)
     equation = "λmin{M(q)} > 0 (Pérez Méndez 2022, eq. (2.19))"
     if diag_min <= 0.0:
-        joint = plant.coordinates[diag_i]
+        names = list(plant.coordinates)
+        joint = names[diag_i] if diag_i < len(names) else f"coordinate {diag_i + 1}"
         out.append(CheckResult.from_bound(
             "model.M_positive_definite", measured=diag_min, bound=tol, sense=">=",
             equation=f"λmin{{M(q)}} ≤ M_ii = 0 for joint {joint!r}, which moves no inertia "

@@ -23,7 +23,7 @@ import sympy as sp
 
 from ctrlcheck.errors import PkgError
 from ctrlcheck.model import Plant
-from ctrlcheck.report import plots
+from ctrlcheck.report import escape, plots, summary
 from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
@@ -200,42 +200,8 @@ def _units(model: Any) -> dict[str, str]:
 
 
 # ----- verdicts -------------------------------------------------------------------------------
-def _status(o: Any) -> tuple[str, str]:
-    """(text label, css class) of an outcome: the label alone says it (colour is a second cue)."""
-    r = o.result
-    if o.status is Status.FAILED:
-        return "✗ FAIL", "fail"
-    if o.status is Status.XPASS:
-        return "✗ UNEXPECTED PASS (documented failure now passes)", "xpass"
-    if o.status is Status.XFAIL:
-        return "✓ FAIL, documented", "xfail"
-    if o.status is Status.INCONCLUSIVE:
-        return "? INCONCLUSIVE", "inconclusive"
-    if r.verdict is Verdict.PASS:
-        return "✓ PASS", "pass"
-    return f"✓ {r.verdict.value.upper()}, as documented", "xfail"
-
-
 def _banner(rec: RunRecord) -> dict[str, Any]:
-    c = rec.counts()
-    code = rec.exit_code
-    word, css = {0: ("PASS", "pass"), 1: ("FAIL", "fail"), 3: ("INCONCLUSIVE", "inconclusive")
-                 }.get(code, ("ERROR", "fail"))
-    parts = [f"{c['ok']} ok", f"{c['failed']} failed", f"{c['xpass']} unexpectedly passing",
-             f"{c['inconclusive']} inconclusive", f"{c['xfail']} documented failures"]
-    if code == 0 and c["xfail"]:
-        headline = (f"all {len(rec.outcomes)} checks as expected ({c['xfail']} documented "
-                    "failures)")
-    elif code == 0:
-        headline = f"all {len(rec.outcomes)} checks pass"
-    elif code == 1:
-        n = c["failed"] + c["xpass"]
-        headline = f"{n} check{'s' if n != 1 else ''} failed"
-    else:
-        n = c["inconclusive"]
-        headline = f"{n} check{'s' if n != 1 else ''} could not be decided"
-    return {"word": word, "css": css, "exit_code": code, "headline": headline,
-            "counts": ", ".join(parts)}
+    return summary.banner(rec.outcomes, rec.exit_code, _num)
 
 
 def _anchor(prefix: str, check_id: str) -> str:
@@ -260,13 +226,17 @@ def _cert_states(o: Any, outcomes: Sequence[Any]) -> list[str]:
 
 
 def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
-                with_details: bool = False, states: Sequence[str] | None = None
-                ) -> dict[str, Any]:
+                with_details: bool = False, states: Sequence[str] | None = None,
+                lines: Mapping[str, int] | None = None,
+                refuted: Mapping[str, str] | None = None) -> dict[str, Any]:
     r = o.result
-    label, css = _status(o)
+    why = (refuted or {}).get(r.check_id)
+    label, css = summary.row_verdict(o, line=(lines or {}).get(r.check_id), refuted=why)
     row: dict[str, Any] = {
         "id": r.check_id, "anchor": _anchor("check-", r.check_id),
         "cert": _anchor("cert-", r.check_id), "verdict": label, "css": css,
+        "cat": summary.category(o), "result": summary.result_text(r, _num),
+        "refuted": why or "", "linearized": summary.linearized(r.check_id),
         "measured": _num(r.measured), "bound": f"{r.sense} {_num(r.bound)}",
         "margin": _num(r.margin), "equation": r.equation, "note": o.note or "",
         "reason": str(r.details.get("reason", "")), "status": o.status.value}
@@ -275,7 +245,7 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
             str(s) for s in r.details.get("states", [])]
         units = units or {}
         row["details"] = _details(r.details, states, units)
-        row["statement"] = _statement(o)
+        row["statement"] = _statement(o, why)
         row["headline"] = [{"key": label_, "value": _inline(r.details[k])}
                            for k, label_ in _HEADLINE.items() if k in r.details]
         P = r.details.get("P")
@@ -289,17 +259,18 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
     return row
 
 
-def _statement(o: Any) -> str:
+def _statement(o: Any, refuted: str | None = None) -> str:
     """One sentence: what the certificate proves (or why it does not)."""
     r = o.result
     claim = r.equation.rstrip(".")
-    nums = f"measured {_num(r.measured)} {r.sense} {_num(r.bound)}, margin {_num(r.margin)}"
+    scope = " for the linearized loop" if summary.linearized(r.check_id) else ""
+    nums = summary.result_text(r, _num)
     if r.verdict is Verdict.PASS:
-        return f"Proven: {claim}; re-checked in floating point, {nums}."
+        text = f"Proven{scope}: {claim}; re-checked in floating point: {nums}."
+        return text + (f" But {refuted}." if refuted else "")
     if r.verdict is Verdict.FAIL:
-        return f"Fails a direct test: {claim} ({nums})."
-    reason = str(r.details.get("reason", "")).rstrip(".")
-    return f"Not decided: {reason or 'the method cannot decide this case'} ({claim})."
+        return f"Fails a direct test: {claim}; {nums}."
+    return f"Not decided: {claim}; {nums}."
 
 
 # ----- the view -------------------------------------------------------------------------------
@@ -326,7 +297,8 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
         "source": m.source, "references": m.references, "path": rec.spec_path,
         "sha256": rec.spec_sha256, "versions": rec.versions,
         "command": rec.command or f"ctrlcheck report {rec.spec_path}",
-        "counts": rec.counts(), "exit_code": rec.exit_code, "banner": _banner(rec),
+        "counts": summary.tally(rec.outcomes), "exit_code": rec.exit_code,
+        "banner": _banner(rec),
         "plots": {},
     }
     view["parameters"] = _parameters_view(spec)
@@ -344,7 +316,7 @@ def build_view(rec: RunRecord) -> dict[str, Any]:
     outcomes = rec.outcomes
     _controllability_view(outcomes, view)
     _controllers_view(spec, lin, outcomes, units, view)
-    _results_view(outcomes, units, view)
+    _results_view(outcomes, units, view, spec)
     view["simulations"] = _simulations(ctx, units, view["plots"])
     _figures_view(ctx, outcomes, units, view)
     view["constants"] = _constants(ctx, model)
@@ -453,15 +425,18 @@ def _controllers_view(spec: Spec, lin: Any, outcomes: list[Outcome], units: Any,
         view["plots"]["poles"] = plots.pole_map(poles)
 
 
-def _results_view(outcomes: list[Outcome], units: Any, view: dict[str, Any]) -> None:
-    view["results"] = [_result_row(o) for o in outcomes]
-    view["families"] = _families(view["results"])
+def _results_view(outcomes: list[Outcome], units: Any, view: dict[str, Any],
+                  spec: Spec | None = None) -> None:
+    lines = summary.expectation_lines(spec, outcomes)
+    refuted = summary.refutations(outcomes, _num)
+    view["results"] = [_result_row(o, lines=lines, refuted=refuted) for o in outcomes]
+    view["families"] = summary.families(view["results"])
     order = {Status.FAILED: 0, Status.XPASS: 1, Status.INCONCLUSIVE: 2}
     view["attention"] = sorted((r for r in view["results"] if r["status"] in
                                 {s.value for s in order}),
                                key=lambda r: order[Status(r["status"])])
-    view["lyapunov"] = [_result_row(o, units=units, with_details=True,
-                                    states=_cert_states(o, outcomes))
+    view["lyapunov"] = [_result_row(o, units=units, with_details=True, lines=lines,
+                                    refuted=refuted, states=_cert_states(o, outcomes))
                         for o in outcomes if o.result.check_id.startswith("lyapunov.")]
     cert_ids = {r["id"] for r in view["lyapunov"]}
     for r in view["results"]:
@@ -496,29 +471,6 @@ def _figures_view(ctx: CheckContext, outcomes: list[Outcome], units: Any,
         except (KeyError, ValueError, TypeError, np.linalg.LinAlgError):
             pass
     view["roa_plots"] = [k for k in view["plots"] if k.startswith("roa-")]
-
-
-_CSS_WORDS = {"pass": "pass", "fail": "failed", "xpass": "unexpectedly passing",
-              "inconclusive": "inconclusive", "xfail": "documented failures"}
-
-
-def _families(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Group result rows by family (the first part of the check id), in run order.
-
-    A family is shown folded when none of its checks needs attention.
-    """
-    groups: dict[str, list[dict[str, Any]]] = {}
-    for r in rows:
-        groups.setdefault(r["id"].split(".", 1)[0], []).append(r)
-    out = []
-    for name, rs in groups.items():
-        counts = {w: sum(r["css"] == css for r in rs) for css, w in _CSS_WORDS.items()}
-        needs = any(r["css"] in ("fail", "xpass", "inconclusive") for r in rs)
-        summary = ", ".join(f"{n} {w}" for w, n in counts.items() if n)
-        out.append({"name": name, "rows": rs, "open": needs, "summary": summary,
-                    "css": "fail" if counts["failed"] or counts["unexpectedly passing"] else
-                    ("inconclusive" if counts["inconclusive"] else "pass")})
-    return out
 
 
 def _complex(z: complex, digits: int = 6) -> str:
@@ -630,8 +582,11 @@ def _env() -> jinja2.Environment:
                              autoescape=lambda name: name is not None and ".html" in name,
                              undefined=jinja2.StrictUndefined, trim_blocks=True,
                              lstrip_blocks=True, keep_trailing_newline=True)
-    # a Markdown table cell may not contain a bare "|" or a newline
-    env.filters["md"] = lambda s: str(s).replace("|", "\\|").replace("\n", " ")
+    # every user string in Markdown: inert inline text, a table cell, a code span
+    env.filters["md"] = escape.md_text
+    env.filters["code"] = escape.md_code
+    env.filters["codecell"] = lambda s: escape.md_code(s, cell=True)
+    env.filters["url"] = escape.md_url
     return env
 
 
@@ -664,8 +619,10 @@ def index_view(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, st
         title = rec.spec_title or rec.spec_name  # rec.spec is None after --jobs N
         rows.append({"path": rec.spec_path, "stem": report_stem(rec.spec_path), "title": title,
                      "name": rec.spec_name, "word": b["word"], "css": b["css"],
-                     "exit_code": rec.exit_code, "counts": rec.counts(),
-                     "symbol": {"pass": "✓", "inconclusive": "?"}.get(b["css"], "✗"),
+                     "exit_code": rec.exit_code, "counts": b["tally"],
+                     "shortfalls": b["shortfalls"],
+                     "symbol": {"pass": "✓", "inconclusive": "?", "xfail": "!"}.get(b["css"],
+                                                                                   "✗"),
                      "attention": [{"id": o.result.check_id,
                                     "anchor": _anchor("check-", o.result.check_id)}
                                    for o in rec.outcomes
@@ -675,9 +632,11 @@ def index_view(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, st
     code = 2 if errors else next((c for c in (1, 3) if c in codes), 0)
     word, css = {0: ("PASS", "pass"), 1: ("FAIL", "fail"), 2: ("ERROR", "fail"),
                  3: ("INCONCLUSIVE", "inconclusive")}[code]
-    totals = {k: sum(r["counts"][k] for r in rows) for k in (s.value for s in Status)}
+    totals = {k: sum(r["counts"][k] for r in rows) for k, _ in summary.LABELS}
+    if code == 0 and any(r["shortfalls"] for r in rows):
+        css = "xfail"  # every check as documented, but some design does not achieve all
     return {"rows": rows, "errors": list(errors), "word": word, "css": css, "exit_code": code,
-            "totals": totals}
+            "totals": totals, "totals_text": summary.count_text(totals)}
 
 
 def render_index(records: Sequence[RunRecord], *, errors: Sequence[Mapping[str, str]] = (),

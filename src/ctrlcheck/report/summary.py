@@ -57,7 +57,7 @@ def number(x: Any, digits: int = 6) -> str:
 
 # ----- counts ---------------------------------------------------------------------------------
 def category(o: Outcome) -> str:
-    """The `tally` category of an outcome (a key of `LABELS`)."""
+    """Return the `tally` category of an outcome (a key of `LABELS`)."""
     if o.status is Status.OK:
         return "xinconclusive" if o.result.verdict is Verdict.INCONCLUSIVE else "passed"
     return {Status.FAILED: "failed", Status.XFAIL: "xfail", Status.XPASS: "xpass",
@@ -73,7 +73,7 @@ def tally(outcomes: Iterable[Outcome]) -> dict[str, int]:
 
 
 def json_counts(t: Mapping[str, int]) -> dict[str, int]:
-    """The JSON document's ``counts`` (``RunRecord.counts()``) from a `tally`."""
+    """Return the JSON document's ``counts`` (``RunRecord.counts()``) from a `tally`."""
     return {"ok": t["passed"] + t["xinconclusive"], "failed": t["failed"], "xfail": t["xfail"],
             "xpass": t["xpass"], "inconclusive": t["inconclusive"]}
 
@@ -86,7 +86,7 @@ def count_text(t: Mapping[str, int], *, all_counts: bool = True) -> str:
 
 # ----- rows -----------------------------------------------------------------------------------
 def result_text(r: CheckResult, num: Any = number) -> str:
-    """A row's result in words: what was measured against which limit, and the verdict."""
+    """Word a row's result: what was measured against which limit, and the verdict."""
     m, b = num(r.measured), num(r.bound)
     if r.verdict is Verdict.PASS:
         return f"{m} {r.sense} {b} (limit), margin {num(r.margin)}"
@@ -196,13 +196,13 @@ def row_verdict(o: Outcome, *, line: int | None = None, refuted: str | None = No
 
 # ----- shortfalls -----------------------------------------------------------------------------
 def controller_of(check_id: str) -> str | None:
-    """The controller a check id names (``closed_loop.<c>.stable``), else None."""
+    """Return the controller a check id names (``closed_loop.<c>.stable``), else None."""
     parts = check_id.split(".")
     return parts[1] if len(parts) >= 3 and parts[0] in _PER_CONTROLLER else None
 
 
 def shortfalls(outcomes: Sequence[Outcome], num: Any = number) -> list[str]:
-    """What the design does not achieve, one sentence per controller and family.
+    """List what the design does not achieve, one sentence per controller and family.
 
     Every failed or undecided check (expected or not) belongs to one sentence: grouped
     by controller (`controller_of`) and family (the first id part), worded by family,
@@ -283,7 +283,7 @@ def _not_reached(ctrl: str, os_: Sequence[Outcome], num: Any) -> str:
 
 # ----- banner and families --------------------------------------------------------------------
 def banner(outcomes: Sequence[Outcome], exit_code: int, num: Any = number) -> dict[str, Any]:
-    """The verdict banner: word, css, headline, what the design does not achieve, counts.
+    """Return the verdict banner: word, css, headline, what the design does not achieve, counts.
 
     Exit code 0 with shortfalls (documented failures, undecided conditions, refuted
     certificates) is amber, not green: every check is as documented, but the design does

@@ -285,12 +285,16 @@ class _Log:
             for file, line, msg in r.issues or [(r.path, None, r.error)]:
                 self._annotate("error", file, line, f"ctrlcheck: {label.lower()}", msg)
             return
+        from ctrlcheck.report.summary import result_text, shortfalls
+
         rec = r.record
         c = _counts(rec)
         verdict = {0: "ok", 1: "FAILED", 3: "INCONCLUSIVE"}.get(rec.exit_code, "FAILED")
         if not self.quiet:
             self._err(f"{verdict:<6} {r.path}: {_count_text(c, all_counts=False)} "
                       f"({rec.duration_s:.1f} s)")
+            for text in shortfalls(rec.outcomes):
+                self._err(f"  does not achieve: {text}")
         if self.verbose and self.tables:
             title = (f"{rec.spec_path} ({rec.spec_name}, sha256 {rec.spec_sha256[:12]}, "
                      f"{rec.duration_s:.2f} s)")
@@ -303,14 +307,10 @@ class _Log:
                 continue
             res = o.result
             what = {"failed": "FAILED", "xpass": "XPASS", "inconclusive": "INCONCLUSIVE"}[st]
-            msg = (f"measured {console.fmt(res.measured)} {res.sense} bound "
-                   f"{console.fmt(res.bound)}, margin {console.fmt(res.margin)} "
-                   f"[{res.equation}]")
+            msg = f"{result_text(res)} [{res.equation}]"
             if st == "xpass":
                 msg += ("; was expected to fail and now passes: remove `expect: fail` from its "
                         "verify: entry")
-            elif st == "inconclusive" and "reason" in res.details:
-                msg += f"; {res.details['reason']}"
             if "warnings" in res.details:
                 msg += f"; warnings: {res.details['warnings']}"
             text = f"{what} {res.check_id}: {msg}"
@@ -349,26 +349,14 @@ class _Log:
 
 
 def _counts(rec: Any) -> dict[str, int]:
-    """Per status, with passes and expected-inconclusive results apart."""
-    c = {"passed": 0, "failed": 0, "xfail": 0, "xpass": 0, "inconclusive": 0,
-         "expected inconclusive": 0}
-    for o in rec.outcomes:
-        st = o.status.value
-        if st == "ok":
-            c["expected inconclusive" if o.result.verdict.value == "inconclusive"
-              else "passed"] += 1
-        else:
-            c[st] += 1
-    return c
+    """Per status, with passes and expected-inconclusive results apart (`summary.tally`)."""
+    from ctrlcheck.report.summary import tally
 
-
-_LABELS = (("passed", "passed"), ("failed", "failed"), ("xfail", "documented failures"),
-           ("xpass", "documented failures now passing"), ("inconclusive", "inconclusive"),
-           ("expected inconclusive", "inconclusive as documented"))
+    return tally(rec.outcomes)
 
 
 def _count_text(c: dict[str, int], *, all_counts: bool = True) -> str:
     """``12 passed, 0 failed, ...`` (with ``all_counts=False`` only the non-zero ones)."""
-    parts = [f"{c.get(k, 0)} {label}" for k, label in _LABELS
-             if all_counts or c.get(k, 0) or k == "passed"]
-    return ", ".join(parts)
+    from ctrlcheck.report.summary import count_text
+
+    return count_text(c, all_counts=all_counts)

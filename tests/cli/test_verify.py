@@ -135,4 +135,5 @@ def test_inconclusive_exits_3(runner, tmp_path):
     assert r["measured"] == 0.0 and r["margin"] == 0.0
     assert r["details"]["eigenvalues"] == [[0.0, 0.0], [0.0, 0.0]]
     assert doc["specs"][0]["counts"]["inconclusive"] == 1
-    assert "INCONCLUSIVE closed_loop.k.stable: measured 0 <= bound 0" in res.stderr
+    assert "INCONCLUSIVE closed_loop.k.stable: undecided: " in res.stderr
+    assert "(0 against <= 0 (limit))" in res.stderr

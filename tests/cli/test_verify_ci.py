@@ -59,8 +59,7 @@ def test_exit_1_lists_the_failure_at_the_end(runner, tmp_path):
     res = runner.invoke(app, ["verify", str(_spec(tmp_path, k1=-1.0, k2=1.0))])
     assert res.exit_code == 1
     tail = res.stderr.split("problem(s):", 1)[1]
-    assert "FAILED closed_loop.k.stable: measured 0.618034" in tail
-    assert "margin -0.618034" in tail
+    assert "FAILED closed_loop.k.stable: fails: 0.618034 > 0 (limit)" in tail
 
 
 def test_exit_2_for_a_bad_spec_and_the_others_still_run(runner, tmp_path):
@@ -185,7 +184,7 @@ def test_github_annotations_point_at_the_spec_line(runner, tmp_path):
     line = _line_of(spec, "  k:")
     ann = [t for t in res.stdout.splitlines() if t.startswith("::error ")]
     assert any(t.startswith(f"::error file={spec},line={line},title=FAILED "
-                            "closed_loop.k.stable::measured 0.618034") for t in ann), ann
+                            "closed_loop.k.stable::fails: 0.618034 > 0 (limit)") for t in ann), ann
     th = _spec(tmp_path, "th", verify='verify:\n  "closed_loop.k.stable": {max: -2}\n')
     res = runner.invoke(app, ["verify", str(th), "--format", "github"])
     assert f"file={th},line={_line_of(th, 'closed_loop.k.stable')}," in res.stdout

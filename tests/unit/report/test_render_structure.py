@@ -234,11 +234,23 @@ def _banner_counts(html: str) -> dict[str, int]:
     m = re.search(r'<div class="banner (\w+)" id="banner"[^>]*>(.*?)</div>\s*</div>', html,
                   flags=re.S)
     assert m, "no banner"
-    text = re.sub(r"<[^>]+>", "", m.group(2))
-    words = {"ok": "ok", "failed": "failed", "unexpectedly passing": "xpass",
-             "inconclusive": "inconclusive", "documented failures": "xfail"}
-    return {key: int(re.search(rf"(\d+) {w}\b", text).group(1))  # type: ignore[union-attr]
+    text = re.sub(r"<[^>]+>", "", m.group(2)).splitlines()[-1]  # the counts come last
+    words = {"passed": "passed", "failed": "failed", "documented failures": "xfail",
+             "documented failures now passing": "xpass", "inconclusive": "inconclusive",
+             "inconclusive as documented": "xinconclusive"}
+    return {key: int(re.search(rf"(\d+) {w}(,|$)", text).group(1))  # type: ignore[union-attr]
             for w, key in words.items()}
+
+
+def _recount(results: list[dict]) -> dict[str, int]:
+    """Counts from the JSON results: status, and the verdict for an ``ok`` inconclusive."""
+    out = dict.fromkeys(("passed", "failed", "xfail", "xpass", "inconclusive",
+                         "xinconclusive"), 0)
+    for r in results:
+        st = r["status"]
+        out[st if st != "ok" else "xinconclusive" if r["verdict"] == "inconclusive"
+            else "passed"] += 1
+    return out
 
 
 @pytest.mark.slow
@@ -247,16 +259,16 @@ def test_banner_counts_equal_the_json_counts(rendered, stem: str) -> None:
     records, out, _ = rendered
     doc = json.loads(json.dumps(json_document([records[stem]], command="test")))
     results = doc["specs"][0]["results"]
-    recount = {k: sum(r["status"] == k for r in results)
-               for k in ("ok", "failed", "xpass", "inconclusive", "xfail")}
+    recount = _recount(results)
     html = (out / f"{stem}.html").read_text(encoding="utf-8")
     assert _banner_counts(html) == recount
     assert f"exit code <b>{doc['exit_code']}</b>" in html
     md = (out / f"{stem}.md").read_text(encoding="utf-8")
     assert f"exit code **{doc['exit_code']}**" in md
-    assert (f"({recount['ok']} ok, {recount['failed']} failed, {recount['xpass']} unexpectedly "
-            f"passing, {recount['inconclusive']} inconclusive, {recount['xfail']} documented "
-            "failures)") in md
+    assert (f"({recount['passed']} passed, {recount['failed']} failed, {recount['xfail']} "
+            f"documented failures, {recount['xpass']} documented failures now passing, "
+            f"{recount['inconclusive']} inconclusive, {recount['xinconclusive']} inconclusive as "
+            "documented)") in md
 
 
 @pytest.mark.slow
@@ -345,8 +357,7 @@ def test_small_report_structure(tmp_path: Path) -> None:
     assert {"Re λ (1/s)", "Im λ (rad/s)"} <= set(_svg_texts(svg))
     assert sorted(_svg_texts(svg)) == sorted(_svg_texts(first["failing-poles.svg"].decode()))
     doc = json_document([records["failing"]], command="test")
-    recount = {k: sum(r["status"] == k for r in doc["specs"][0]["results"])
-               for k in ("ok", "failed", "xpass", "inconclusive", "xfail")}
+    recount = _recount(doc["specs"][0]["results"])
     assert _banner_counts(html) == recount and recount["failed"] == 1
     assert "closed_loop.k.stable" in html and f"{math.sqrt(2) - 1:.6f}" in html
     for name, data in first.items():

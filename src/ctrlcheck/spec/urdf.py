@@ -154,6 +154,9 @@ def _parser_messages(raw: str) -> list[str]:
     return out
 
 
+#: a movable joint's name becomes a coordinate (a symbol, a state name, part of check ids and
+#: report labels): restricted to the identifiers a spec's own names use (`spec.schema.Ident`)
+_IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _CONTINUOUS = re.compile(rb"""(type\s*=\s*)(["'])continuous\2""")
 
 
@@ -248,6 +251,15 @@ def read_urdf(spec_path: Path, file: str) -> UrdfSource:
             where = f"{path}:{el.line}: <joint name={name!r}>" if el else f"{path}: {name!r}"
             raise UrdfProblem(f"{where}: has {jm.nq} position coordinates; only 1-DOF revolute "
                               "and prismatic joints are supported")
+        if not _IDENTIFIER.match(name):
+            el = joints.get(name)
+            where = f"{path}:{el.line}: <joint name={name!r}>" if el else f"{path}: {name!r}"
+            suggestion = re.sub(r"\W", "_", name)
+            suggestion = suggestion if suggestion[:1].isalpha() else "j_" + suggestion
+            raise UrdfProblem(f"{where}: a movable joint's name is a coordinate of the model and "
+                              "must be an identifier (a letter, then letters, digits or _)",
+                              f"rename the joint in the URDF, e.g. {suggestion!r} (fixed joints "
+                              "and links may keep any name)")
         movable.append(name)
         kinds.append("prismatic" if "Prismatic" in jm.shortname()
                      or jm.shortname().startswith("JointModelP") else "revolute")

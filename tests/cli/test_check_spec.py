@@ -83,7 +83,7 @@ def test_printed_2_128_fails_a_check_exit_1(tmp_path):
     """Pérez Méndez 2022, eq. (2.128) as printed: Ṁ − 2C not skew -> a model check fails -> exit 1.
 
     The bundled spec documents that failure (`verify:` with `expect: fail`), so the check is
-    run on a copy without that section; the bundled spec itself reports XFAIL and exits 0.
+    run on a copy without that section; the bundled spec itself reports FAIL (expected) and exits 0.
     """
     bundled = ROOT / "specs" / "planar-2dof-arm-printed.yaml"
     text = bundled.read_text()
@@ -94,7 +94,7 @@ def test_printed_2_128_fails_a_check_exit_1(tmp_path):
     assert "model.skew_symmetry" in result.stdout
     documented = CliRunner().invoke(app, ["check-spec", str(bundled)])
     assert documented.exit_code == 0, (documented.stdout, documented.stderr)
-    assert "XFAIL" in documented.stdout
+    assert "FAIL (expected)" in documented.stdout
 
 
 @pytest.mark.slow

@@ -55,8 +55,10 @@ def results_table(results: list[CheckResult], title: str | None = None,
                   statuses: list[Any] | None = None) -> Table:
     """Rich table of check results: id, verdict, measured, bound, margin, equation.
 
-    With ``statuses`` (pipeline outcomes), documented failures show as XFAIL and
-    documented failures that now pass as XPASS.
+    With ``statuses`` (pipeline outcomes), a documented failure shows as ``FAIL
+    (expected)``, a documented inconclusive result as ``INCONCLUSIVE (expected)`` (the
+    words of the reports, `ctrlcheck.report.summary`) and a documented failure that now
+    passes as XPASS.
     """
     t = Table(title=title, show_lines=False)
     for col in ("check", "verdict", "measured", "bound", "margin", "equation"):
@@ -66,7 +68,9 @@ def results_table(results: list[CheckResult], title: str | None = None,
         if statuses is not None:
             st = statuses[i].status.value
             if st == "xfail":
-                label, style = "XFAIL", "magenta"
+                label, style = "FAIL (expected)", "yellow"
+            elif st == "ok" and r.verdict is Verdict.INCONCLUSIVE:
+                label = "INCONCLUSIVE (expected)"
             elif st == "xpass":
                 label, style = "XPASS", "bold red"
         t.add_row(r.check_id, label, fmt(r.measured), f"{r.sense} {fmt(r.bound)}",

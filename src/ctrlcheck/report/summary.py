@@ -133,7 +133,7 @@ def refutations(outcomes: Sequence[Outcome], num: Any = number) -> dict[str, str
             c = by_id.get(cert_id)
             if c is None or c.verdict is not Verdict.PASS or r.verdict is not Verdict.FAIL:
                 continue
-            out[cert_id] = f"refuted on the nonlinear plant: {_diverged(r, num)} ({cid})"
+            out[cert_id] = f"refuted by {cid}: {_diverged(r, num)}"
     return out
 
 
@@ -151,7 +151,7 @@ def _diverged(r: CheckResult, num: Any) -> str:
     where = f" of {num(total)}" if total else ""
     worst = d.get("worst_start")
     tail = f", e.g. from {_vector(worst, num)}" if worst is not None else ""
-    return f"{num(bad)}{where} simulated starts diverge{tail}"
+    return f"{num(bad)}{where} simulated starts diverge on the nonlinear plant{tail}"
 
 
 def _vector(v: Any, num: Any) -> str:
@@ -188,7 +188,7 @@ def row_verdict(o: Outcome, *, line: int | None = None, refuted: str | None = No
     if cat == "xinconclusive":
         return f"? INCONCLUSIVE ({where})", "xfail"
     if refuted:
-        return "! PASS for the linearized loop only, refuted on the nonlinear plant", "xfail"
+        return "! PASS for the linearized loop only (refuted on the nonlinear plant)", "xfail"
     if linearized(o.result.check_id):
         return "✓ PASS (linearized loop)", "pass"
     return "✓ PASS", "pass"
@@ -222,13 +222,13 @@ def shortfalls(outcomes: Sequence[Outcome], num: Any = number) -> list[str]:
         fails = [o for o in os_ if o.result.verdict is Verdict.FAIL]
         undecided = [o for o in os_ if o.result.verdict is Verdict.INCONCLUSIVE]
         refuted_here = [o for o in os_ if o.result.check_id in refuted]
-        for o in refuted_here:
-            what = "region of attraction" if fam == "roa" else "saturated certificate"
-            sim = refuted[o.result.check_id].removeprefix("refuted on the nonlinear plant: ")
-            out.append(f"{who}the {what} holds for the linearized loop only ({sim})"
-                       if fam == "lyapunov" else f"{who}the certified {what} is refuted by "
-                       f"simulation ({sim})")
         sims = {f"{fam}.{ctrl}.{s}" for f_, _, s in PAIRS if f_ == fam}
+        for o in refuted_here:
+            sim = [x for x in os_ if x.result.check_id in sims]
+            claim = ("the saturated certificate holds for the linearized loop only"
+                     if fam == "lyapunov" else "the certified region of attraction is refuted")
+            found = "; ".join(f"{_diverged(x.result, num)} ({x.result.check_id}" for x in sim)
+            out.append(f"{who}{claim}: {found}{_notes(sim)})")
         fails = [o for o in fails if o.result.check_id not in sims or not refuted_here]
         if fam == "simulate" and ctrl:
             target = [o for o in fails if o.result.check_id.split(".")[2] in _TARGET]

@@ -253,15 +253,16 @@ def test_refuted_certificate_and_target_not_reached() -> None:
     settle = _o(_r("simulate.pd.settling_time.q1", 10.0025, 10.0), "fail", "friction")
     outs = [cert, sim, sse, settle]
     why = summary.refutations(outs)
-    assert why == {"lyapunov.lqr.saturated": "refuted on the nonlinear plant: 6 of 8 "
-                   "simulated starts diverge, e.g. from [0.5, -1.25] "
-                   "(lyapunov.lqr.saturated_simulation)"}
+    assert why == {"lyapunov.lqr.saturated": "refuted by lyapunov.lqr.saturated_simulation: "
+                   "6 of 8 simulated starts diverge on the nonlinear plant, e.g. from "
+                   "[0.5, -1.25]"}
     label, css = summary.row_verdict(cert, refuted=why["lyapunov.lqr.saturated"])
     assert not label.startswith("✓") and "linearized loop" in label and css == "xfail"
     assert summary.row_verdict(cert)[0] == "✓ PASS (linearized loop)"
     assert summary.shortfalls(outs) == [
-        "lqr: the saturated certificate holds for the linearized loop only (6 of 8 simulated "
-        "starts diverge, e.g. from [0.5, -1.25] (lyapunov.lqr.saturated_simulation))",
+        "lqr: the saturated certificate holds for the linearized loop only: 6 of 8 simulated "
+        "starts diverge on the nonlinear plant, e.g. from [0.5, -1.25] "
+        "(lyapunov.lqr.saturated_simulation, expected)",
         "pd does not reach its target within the task (q1: final error 0.239 > 0.0157; "
         "expected: friction)"]
     b = summary.banner(outs, 0)

@@ -223,7 +223,7 @@ def shortfalls(outcomes: Sequence[Outcome], num: Any = number) -> list[str]:
         undecided = [o for o in os_ if o.result.verdict is Verdict.INCONCLUSIVE]
         refuted_here = [o for o in os_ if o.result.check_id in refuted]
         sims = {f"{fam}.{ctrl}.{s}" for f_, _, s in PAIRS if f_ == fam}
-        for o in refuted_here:
+        if refuted_here:  # one certificate per controller and family
             sim = [x for x in os_ if x.result.check_id in sims]
             claim = ("the saturated certificate holds for the linearized loop only"
                      if fam == "lyapunov" else "the certified region of attraction is refuted")

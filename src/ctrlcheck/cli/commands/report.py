@@ -11,7 +11,7 @@ from typing import Annotated
 import typer
 
 from ctrlcheck.cli import console
-from ctrlcheck.cli.common import atomic_write, handles_errors
+from ctrlcheck.cli.common import atomic_write, handles_errors, printable
 from ctrlcheck.errors import UsageError
 from ctrlcheck.pipeline import RunOptions, RunRecord, run
 from ctrlcheck.report.pareto import saved_figures
@@ -22,6 +22,7 @@ from ctrlcheck.report.render import (
     render_markdown,
     report_stem,
 )
+from ctrlcheck.report.summary import count_text, shortfalls, tally
 from ctrlcheck.spec import iter_spec_files
 
 
@@ -108,7 +109,9 @@ def register(app: typer.Typer) -> None:
             records.append(rec)
             for p in write_reports(rec, out, formats=formats):
                 print(p)
-            console.err.print(f"{f}: {rec.counts()}")
+            console.err.print(printable(f"{f}: {count_text(tally(rec.outcomes))}"))
+            for text in shortfalls(rec.outcomes):
+                console.err.print(printable(f"  does not achieve: {text}"))
         if len(records) > 1:
             for p in write_index(records, out, formats=formats):
                 print(p)

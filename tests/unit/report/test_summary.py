@@ -287,3 +287,16 @@ def test_escaped_text_renders_as_itself(s: str) -> None:
 
 def test_markdown_path_link_is_percent_encoded() -> None:
     assert escape.md_url("a b(c).svg") == "a%20b%28c%29.svg"
+
+
+def test_roa_certificate_refuted_by_its_simulation() -> None:
+    cert = _o(_r("roa.lqr.certified", 10.0, 0.0, ">="))
+    sim = _o(_r("roa.lqr.simulated", 2.0, 0.0, inside=40, inside_diverged=2))
+    why = summary.refutations([cert, sim])
+    assert why == {"roa.lqr.certified": "refuted by roa.lqr.simulated: 2 of 40 simulated "
+                   "starts diverge on the nonlinear plant"}
+    (text,) = summary.shortfalls([cert, sim])
+    assert text.startswith("lqr: the certified region of attraction is refuted: 2 of 40")
+    # a passing simulation leaves the certificate's tick alone
+    ok = _o(_r("roa.lqr.simulated", 0.0, 0.0, inside=40, inside_diverged=0))
+    assert summary.refutations([cert, ok]) == {} and summary.shortfalls([cert, ok]) == []

@@ -36,8 +36,6 @@ CSS = {"passed": "pass", "failed": "fail", "xfail": "xfail", "xpass": "xpass",
 _PER_CONTROLLER = PER_CONTROLLER | {"roa"}
 #: (certificate, the simulation that tests it on the nonlinear plant), by check-id suffix
 PAIRS = (("lyapunov", "saturated", "saturated_simulation"), ("roa", "certified", "simulated"))
-#: simulate checks whose failure means the target is not reached within the task
-_TARGET = ("steady_state_error", "settling_time")
 
 
 def number(x: Any, digits: int = 6) -> str:
@@ -231,7 +229,7 @@ def shortfalls(outcomes: Sequence[Outcome], num: Any = number) -> list[str]:
             out.append(f"{who}{claim}: {found}{_notes(sim)})")
         fails = [o for o in fails if o.result.check_id not in sims or not refuted_here]
         if fam == "simulate" and ctrl:
-            target = [o for o in fails if o.result.check_id.split(".")[2] in _TARGET]
+            target = [o for o in fails if _misses_target(o.result)]
             if target:
                 out.append(_not_reached(ctrl, target, num))
             fails = [o for o in fails if o not in target]
@@ -270,14 +268,29 @@ def _notes(os_: Sequence[Outcome]) -> str:
     return ("; expected: " if expected else "; ") + "; ".join(notes)
 
 
+def _misses_target(r: CheckResult) -> bool:
+    """Tell whether a failed simulate check means the target is not reached within the task.
+
+    The run did not complete, the final error is outside the settling band, or the
+    step never settled (``details.settled`` false; a late but settled step is not this).
+    """
+    kind = r.check_id.split(".")[2] if r.check_id.count(".") >= 2 else ""
+    return kind in ("completed", "steady_state_error") or (
+        kind == "settling_time" and r.details.get("settled") is False)
+
+
 def _not_reached(ctrl: str, os_: Sequence[Outcome], num: Any) -> str:
     """``pd does not reach its target within the task (q1: final error 0.239 > 0.0157 ...)``."""
-    errs = [o.result for o in os_ if o.result.check_id.split(".")[2] == "steady_state_error"]
-    parts = [f"{r.check_id.split('.', 3)[3] if r.check_id.count('.') >= 3 else 'final'}: "
-             f"final error {num(r.measured, 3)} > {num(r.bound, 3)}" for r in errs]
-    if not errs:
-        parts = [f"{r.check_id.split('.', 3)[-1]}: not settled" for r in (o.result for o in os_)]
-    return (f"{ctrl} does not reach its target within the task ({'; '.join(parts)}"
+    parts: dict[str, str] = {}
+    for r in (o.result for o in os_):
+        kind, _, coord = r.check_id.split(".", 2)[2].partition(".")
+        if kind == "completed":
+            parts[""] = "the run did not complete"
+        elif kind == "steady_state_error":
+            parts[coord] = f"{coord}: final error {num(r.measured, 3)} > {num(r.bound, 3)}"
+        else:
+            parts.setdefault(coord, f"{coord}: not settled")
+    return (f"{ctrl} does not reach its target within the task ({'; '.join(parts.values())}"
             + _notes(os_) + ")")
 
 

@@ -250,7 +250,8 @@ def test_refuted_certificate_and_target_not_reached() -> None:
     sim = _o(_r("lyapunov.lqr.saturated_simulation", 6.0, 0.5, diverged=6, converged=2,
                 worst_start=[0.5, -1.25]), expect="fail")
     sse = _o(_r("simulate.pd.steady_state_error.q1", 0.239, 0.0157), "fail", "friction")
-    settle = _o(_r("simulate.pd.settling_time.q1", 10.0025, 10.0), "fail", "friction")
+    settle = _o(_r("simulate.pd.settling_time.q1", 10.0025, 10.0, settled=False), "fail",
+                "friction")
     outs = [cert, sim, sse, settle]
     why = summary.refutations(outs)
     assert why == {"lyapunov.lqr.saturated": "refuted by lyapunov.lqr.saturated_simulation: "
@@ -300,3 +301,12 @@ def test_roa_certificate_refuted_by_its_simulation() -> None:
     # a passing simulation leaves the certificate's tick alone
     ok = _o(_r("roa.lqr.simulated", 0.0, 0.0, inside=40, inside_diverged=0))
     assert summary.refutations([cert, ok]) == {} and summary.shortfalls([cert, ok]) == []
+
+
+def test_late_settling_is_not_a_missed_target() -> None:
+    late = _o(_r("simulate.pd.settling_time.q1", 3.0, 2.0, settled=True))
+    never = _o(_r("simulate.pd.settling_time.q2", 10.0025, 10.0, settled=False))
+    assert summary.shortfalls([late]) == ["pd: simulation requirements missed (1 check)"]
+    assert summary.shortfalls([late, never]) == [
+        "pd does not reach its target within the task (q2: not settled)",
+        "pd: simulation requirements missed (1 check)"]

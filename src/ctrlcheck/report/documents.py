@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import ctrlcheck
+from ctrlcheck.report.summary import result_text
 from ctrlcheck.verify.outcome import RunRecord, Status, versions
 
 
@@ -65,8 +66,7 @@ def junit_xml(records: Sequence[RunRecord], errors: Sequence[dict[str, str]] = (
             r = o.result
             case = ET.SubElement(suite, "testcase", classname=rec.spec_name, name=r.check_id,
                                  time="0")
-            text = (f"measured {_fmt(r.measured)} {r.sense} bound {_fmt(r.bound)}, margin "
-                    f"{_fmt(r.margin)} [{r.equation}]")
+            text = f"{result_text(r, _fmt)} [{r.equation}]"  # the words of the reports
             if o.status is Status.FAILED:
                 counts["failures"] += 1
                 f = ET.SubElement(case, "failure", message=f"{r.check_id}: {r.verdict.value}",

@@ -120,6 +120,15 @@ def mixed(tmp_path_factory: pytest.TempPathFactory) -> object:
     return run(path, RunOptions(only=ONLY))
 
 
+@pytest.fixture(scope="module")
+def mixed_pages(mixed) -> dict[str, object]:
+    """The view, HTML, Markdown and index pages of the mixed run (rendered once)."""
+    view = build_view(mixed)
+    ihtml, imd = render_index([mixed])
+    return {"view": view, "html": render_html(mixed, view).text,
+            "md": render_markdown(mixed, view).text, "ihtml": ihtml, "imd": imd}
+
+
 def _literal(s: str) -> str:
     return re.sub(r"\s+", " ", s).strip()
 
@@ -180,23 +189,22 @@ def _recount(doc: dict) -> dict[str, int]:
     return out
 
 
-def test_banner_badges_index_and_json_agree(mixed) -> None:
+def test_banner_badges_index_and_json_agree(mixed, mixed_pages) -> None:
     doc = json_document([mixed], command="test")["specs"][0]
     recount = _recount(doc)
     assert recount["xfail"] == 1 and recount["xinconclusive"] == 1  # one of each, at least
     t = summary.tally(mixed.outcomes)
     assert t == recount and summary.json_counts(t) == doc["counts"]
-    view = build_view(mixed)
+    view = mixed_pages["view"]
     assert view["banner"]["counts"] == summary.count_text(recount)
     badges = {k: sum(f["counts"][k] for f in view["families"]) for k, _ in summary.LABELS}
     assert badges == recount
-    html = render_html(mixed).text
+    html = mixed_pages["html"]
     banner = html[html.index('id="banner"'):]
     banner = banner[:banner.index('<nav class="toc"')]
     assert summary.count_text(recount) in banner
-    md = render_markdown(mixed).text
+    md, ihtml, imd = mixed_pages["md"], mixed_pages["ihtml"], mixed_pages["imd"]
     assert escape.md_text(summary.count_text(recount)) in md.split("\n\n# ")[0]
-    ihtml, imd = render_index([mixed])
     cells = re.search(r"<td class=\"num\">(\d+)</td>" * 7, ihtml)
     assert cells is not None
     exit_code, *cols = (int(x) for x in cells.groups())
@@ -207,15 +215,15 @@ def test_banner_badges_index_and_json_agree(mixed) -> None:
     assert fam["css"] == "xfail"
 
 
-def test_expected_failure_is_a_cross_with_its_spec_line(mixed) -> None:
-    view = build_view(mixed)
+def test_expected_failure_is_a_cross_with_its_spec_line(mixed_pages) -> None:
+    view = mixed_pages["view"]
     rows = {r["id"]: r for r in view["results"]}
     bad, marginal = rows["closed_loop.bad.stable"], rows["closed_loop.marginal.stable"]
     # MIXED: "closed_loop.bad.*" is on line 13, "closed_loop.marginal.*" on line 14
     assert bad["verdict"] == "✗ FAIL (expected: spec line 13)" and bad["css"] == "xfail"
     assert marginal["verdict"] == "? INCONCLUSIVE (expected: spec line 14)"
     assert not any(r["verdict"].startswith("✓") for r in (bad, marginal))
-    assert "✓ FAIL" not in render_markdown(mixed).text
+    assert "✓ FAIL" not in mixed_pages["md"] and "✓ FAIL" not in mixed_pages["html"]
     b = view["banner"]
     assert b["css"] == "xfail" and b["exit_code"] == 0
     assert b["shortfalls"][0] == ("bad: the closed loop is unstable (1 check; expected: the "

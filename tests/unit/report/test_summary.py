@@ -318,3 +318,18 @@ def test_late_settling_is_not_a_missed_target() -> None:
     assert summary.shortfalls([late, never]) == [
         "pd does not reach its target within the task (q2: not settled)",
         "pd: simulation requirements missed (1 check)"]
+
+
+@pytest.mark.parametrize("where", ["controllers", "parameters"])
+def test_names_from_a_spec_are_identifiers(tmp_path, where: str) -> None:
+    """A name reaches ids, labels and code spans, so the schema admits identifiers only."""
+    from ctrlcheck.errors import SpecError
+    from ctrlcheck.spec.load import load_spec
+
+    text = MIXED.replace("  good: {kind", "  '<b>good</b>': {kind") if where == "controllers" \
+        else MIXED.replace("plant:\n", "parameters:\n  '`m|1`': {value: 1}\nplant:\n", 1)
+    path = tmp_path / "names.yaml"
+    path.write_text(text)
+    with pytest.raises(SpecError) as exc:
+        load_spec(path)
+    assert "names.yaml" in str(exc.value)

@@ -6,9 +6,16 @@ friction events). k is found by step halving: starting from ⌈h / 1 ms⌉, the 
 compared with one with 2k; the largest difference of any position over all
 samples estimates the error of the k run (for a smooth right-hand side RK4's
 error at 2k is about 1/16 of it). When it is at most ``tol`` (default 1e-6 rad
-or m) the k run is returned with that estimate, otherwise k doubles. A trajectory
-whose difference does not shrink at RK4's rate (chaotic, e.g. a fallen pendulum)
-stops the search and its estimate is reported as it is.
+or m) the k run is returned with that estimate, otherwise k doubles, up to
+`MAX_SUBSTEPS` per period. A trajectory whose (finite) difference does not shrink at
+RK4's rate (chaotic, e.g. a fallen pendulum) stops the search and its estimate is
+reported as it is. While the estimate is infinite (one of the two runs diverged or
+stopped, e.g. the coarse step is outside RK4's stability region on a stiff plant) the
+search keeps halving up to the cap: a stop is only believed when the runs with k and 2k
+substeps stop the same way at the same sample, at least one sample in, and agree up to
+it (`_same_stop`); a divergence that finer steps do not reproduce is a numerical failure,
+reported as ``inaccurate`` (every check measured on it inconclusive), never as
+``diverged``.
 """
 
 from __future__ import annotations
@@ -451,6 +458,31 @@ def _difference(a: OutputRecord, b: OutputRecord) -> float:
     return float(np.abs(a.q[:k] - b.q[:k]).max())
 
 
+def _same_stop(a: OutputRecord, b: OutputRecord) -> float:
+    """Relative difference of two runs that both stopped (inf unless it confirms the stop).
+
+    Both must stop with the same status at the same sample, at least one sample after the
+    start (a run that leaves ±1e6 within its first period says nothing about the step),
+    and their positions up to that sample are compared relative to their size,
+    max |Δq| / max(1, |q|): an escape both step sizes reproduce is the plant's, not the
+    integrator's.
+    """
+    sa, sb = a.stats, b.stats
+    if (sa[Stat.STATUS] == 0 or sa[Stat.STATUS] != sb[Stat.STATUS]
+            or sa[Stat.SAMPLES] != sb[Stat.SAMPLES] or sa[Stat.SAMPLES] < 1):
+        return math.inf
+    k = int(sa[Stat.SAMPLES]) + 1
+    qa, qb = a.q[:k], b.q[:k]
+    rel = np.abs(qa - qb) / np.maximum(1.0, np.maximum(np.abs(qa), np.abs(qb)))
+    return float(rel.max()) if np.all(np.isfinite(rel)) else math.inf
+
+
+def _estimate(a: OutputRecord, b: OutputRecord) -> float:
+    """Error estimate of run ``a`` from ``b`` (twice as fine): `_difference`, else `_same_stop`."""
+    err = _difference(a, b)
+    return err if math.isfinite(err) else _same_stop(a, b)
+
+
 def _check_cost(T: float, h: float) -> None:
     """Duration and sample count within `ctrlcheck.spec.limits` (bounded time and memory)."""
     from ctrlcheck.spec import limits
@@ -502,24 +534,26 @@ def integrate(setup: Setup, *, substeps: int | None, max_step: float = DEFAULT_M
         err = math.nan
         if estimate_error:
             fine, _ = setup.run(2 * substeps)
-            err = _difference(out, fine)
+            err = _estimate(out, fine)
         return out, substeps, err, wall
     k = max(1, math.ceil(setup.h / max_step - 1e-9))
     coarse, wall = setup.run(k)
     previous = math.inf
     while True:
         fine, wall_fine = setup.run(2 * k)
-        err = _difference(coarse, fine)
+        err = _estimate(coarse, fine)
         if err <= tol:
             # the coarse run is within the tolerance of one twice as fine (whose own
             # error is ~1/16 of it for a smooth right-hand side): keep it, with err as
-            # its error estimate
+            # its error estimate (for two runs that stop alike, their relative difference)
             return coarse, k, err, wall
         k *= 2
-        # halving stops paying when the difference does not shrink at RK4's rate (a
+        # halving stops paying when a finite difference does not shrink at RK4's rate (a
         # chaotic trajectory, e.g. a fallen pendulum); report the finest run and its
-        # estimate as they are
-        if 2 * k > MAX_SUBSTEPS or not err < previous / 4:
+        # estimate as they are. An infinite one (a run diverged that the other did not
+        # reproduce) keeps halving up to the cap.
+        if 2 * k > MAX_SUBSTEPS or (math.isfinite(err) and math.isfinite(previous)
+                                    and not err < previous / 4):
             return fine, k, err, wall_fine
         previous = err
         coarse, wall = fine, wall_fine
@@ -564,7 +598,17 @@ def _trajectory(setup: Setup, plant: Plant, spec: Spec, out: OutputRecord, nsub:
                           unactuated=setup.unactuated, duration=(k - 1) * h)
     status = status_of(stats[Stat.STATUS])
     notes = list(setup.notes)
-    if status is not Status.OK:
+    if status is Status.DIVERGED and not math.isnan(err) and not err <= tol:
+        # the halving never saw this escape twice (another step size ran on, or left
+        # ±1e6 elsewhere): the integrator failed, which says nothing about the loop
+        status = Status.INACCURATE
+        notes.append(f"the run with {nsub} substep(s) per period left ±1e6 after t = "
+                     f"{(k - 1) * h:g} s, but step halving (up to {MAX_SUBSTEPS} substeps "
+                     "per period) never saw two step sizes stop alike and agree: a "
+                     "numerical failure of the integration (e.g. a step outside RK4's "
+                     "stability region on a stiff plant), not an instability; nothing "
+                     "measured on it is decided")
+    elif status is not Status.OK:
         notes.append(f"stopped at t = {(k - 1) * h:g} s: {status.value}")
     elif not math.isnan(err) and not err <= tol:
         # a run whose own error estimate exceeds its tolerance is not "ok"

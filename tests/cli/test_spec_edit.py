@@ -111,3 +111,65 @@ def test_new_controller_in_an_existing_section_keeps_every_line_once(runner, tmp
     added = len(after) - len(before)
     assert added == 6  # "  lqr:", kind, "K:", one row, states, design (provenance)
     load_spec(spec)
+
+
+# ----- YAML anchors and aliases (issue 29) -------------------------------------------------
+
+_DI = ("name: double-integrator\nplant:\n  kind: linear\n  states: [x, v]\n  inputs: [u]\n"
+       "  A: [[0, 1], [0, 0]]\n  B: [[0], [1]]\ncontrollers:\n")
+_LAYOUTS = {
+    # an anchor inside the tuned entry, used elsewhere
+    "anchor-in-K": "  lqr:\n    kind: state_feedback\n    K: &kk [[1.0, 2.0]]\n"
+                   "  backup:\n    kind: state_feedback\n    K: *kk\n",
+    # the tuned entry itself anchored, aliased and merged elsewhere
+    "entry-anchored": "  lqr: &base\n    kind: state_feedback\n    K: [[1.0, 2.0]]\n"
+                      "  backup: *base\n  slow: {<<: *base, sample_time: 0.01}\n",
+    # the tuned entry is an alias of another one
+    "entry-is-alias": "  backup: &t {kind: state_feedback, K: [[1.0, 2.0]]}\n  lqr: *t\n",
+    # a mapping the edit merges into (design:) shared with another entry
+    "shared-design": "  backup:\n    kind: state_feedback\n    K: [[1.0, 2.0]]\n"
+                     "    design: &d {method: lqr, Q: [1, 1]}\n"
+                     "  lqr:\n    kind: state_feedback\n    K: [[3.0, 4.0]]\n    design: *d\n",
+}
+
+
+@pytest.mark.parametrize("layout", sorted(_LAYOUTS))
+def test_write_with_anchors_changes_only_the_tuned_entry(runner, tmp_path, layout):
+    """Oracle: PyYAML's safe_load of the file before and after, and the LQR closed form.
+
+    Every node but controllers.lqr loads to its old value (an alias keeps what it stood
+    for); lqr has the gain of Q = diag(4, 1), R = 1: k1 = √q1 = 2, k2 = √(q2 + 2 k1) = √5.
+    """
+    import yaml
+
+    spec = tmp_path / "di.yaml"
+    spec.write_text(_DI + _LAYOUTS[layout])
+    before = yaml.safe_load(spec.read_text())
+    res = runner.invoke(app, ["tune", str(spec), "--controller", "lqr", "--Q", "diag(4, 1)",
+                              "--write"])
+    assert res.exit_code == 0, res.stdout + res.stderr
+    after = yaml.safe_load(spec.read_text())
+    new = after["controllers"].pop("lqr")
+    before["controllers"].pop("lqr")
+    assert after == before
+    np.testing.assert_allclose(np.array(new["K"], dtype=float), [[2.0, np.sqrt(5.0)]],
+                               rtol=1e-5)
+    assert new["design"]["Q"] == [4, 1]
+    load_spec(spec)
+
+
+def test_an_edit_that_would_not_load_does_not_blame_the_file(tmp_path):
+    """The loader's problems with the edited text name the edit, not the file's lines."""
+    from ctrlcheck.cli.spec_edit import write_spec_text
+    from ctrlcheck.errors import UsageError
+
+    spec_path = _double_integrator(tmp_path / "di.yaml")
+    before = spec_path.read_bytes()
+    spec = load_spec(spec_path)
+    with pytest.raises(UsageError) as exc:
+        write_spec_text(spec, spec.text + "controllers:\n  lqr: *nowhere\n")
+    msg = str(exc.value)
+    assert msg.startswith(f"{spec_path} was not changed: the edited spec would not load")
+    assert "edited text, line 9" in msg and "undefined alias" in msg
+    assert f"{spec_path}:" not in msg
+    assert spec_path.read_bytes() == before

@@ -22,6 +22,7 @@ from ctrlcheck.model import LinearModel, Plant
 from ctrlcheck.spec import Spec
 from ctrlcheck.sweep.engine import Progress, SweepPlan, execute, plan_sweep, prime
 from ctrlcheck.sweep.result import SweepResult
+from ctrlcheck.sweep.scheduler import CONNECT_TIMEOUT, WORKER_TIMEOUT
 from ctrlcheck.sweep.stats import spearman, wilson_interval
 
 
@@ -30,7 +31,8 @@ def run_sweep(spec: Spec, plant: Plant | LinearModel, controller: str, *, sample
               workers: int | None = None,
               ranges: Mapping[str, tuple[float, float]] | None = None,
               duration: float | None = None, linear: bool = True,
-              progress: Progress | None = None) -> SweepResult:
+              progress: Progress | None = None, connect_timeout: float = CONNECT_TIMEOUT,
+              worker_timeout: float = WORKER_TIMEOUT) -> SweepResult:
     """Run a Monte Carlo sweep of controller ``controller`` on the spec's task.
 
     Parameters
@@ -48,6 +50,9 @@ def run_sweep(spec: Spec, plant: Plant | LinearModel, controller: str, *, sample
         See `ctrlcheck.sweep.engine.plan_sweep`.
     progress
         ``progress(done, total, passed)`` after each chunk.
+    connect_timeout, worker_timeout
+        Longest waits (s) for a Dask scheduler and for its first worker
+        (`ctrlcheck.sweep.scheduler`).
 
     Returns
     -------
@@ -59,7 +64,8 @@ def run_sweep(spec: Spec, plant: Plant | LinearModel, controller: str, *, sample
     if isinstance(plant, Plant):
         prime(spec, plant)
     parts, ex = execute(plan, scheduler=scheduler, chunk=chunk, workers=workers,
-                        progress=progress)
+                        progress=progress, connect_timeout=connect_timeout,
+                        worker_timeout=worker_timeout)
     return SweepResult.gather(plan, parts, ex, time.perf_counter() - t0)
 
 

@@ -7,7 +7,8 @@ start, stop)` rebuilds (and caches, per process) the spec and the derived plant,
 its samples from their own random streams (`ctrlcheck.sweep.sampling`) and returns
 their measured indices and margins. Nothing depends on which chunk or worker runs a
 sample, so the gathered arrays are identical for every scheduler, chunking and worker
-count. A chunk lost with its worker is simply run again by Dask's scheduler.
+count. A chunk lost with its worker is run again by Dask's scheduler (twice at most),
+then reported as missing (`ctrlcheck.sweep.scheduler`).
 """
 
 from __future__ import annotations
@@ -16,8 +17,7 @@ import math
 import os
 import threading
 import time
-from collections.abc import Callable, Iterator, Mapping
-from contextlib import contextmanager
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any, cast
 
@@ -30,6 +30,14 @@ from ctrlcheck.spec import Spec, dot
 from ctrlcheck.spec.schema import StateFeedback
 from ctrlcheck.sweep.requirements import Requirement, margins, select_requirements
 from ctrlcheck.sweep.sampling import Draw, draw, initial_draws, parameter_draws
+from ctrlcheck.sweep.scheduler import (
+    CONNECT_TIMEOUT,
+    WORKER_TIMEOUT,
+    Execution,
+    dask_client,
+    gather,
+    parse_address,
+)
 
 Array = NDArray[np.float64]
 #: samples per chunk when not given: thousands, so scheduling stays a small fraction
@@ -318,56 +326,38 @@ def default_chunk(samples: int, workers: int) -> int:
     return max(50, min(DEFAULT_CHUNK, math.ceil(samples / (4 * max(workers, 1)))))
 
 
-@dataclass
-class Execution:
-    """How the chunks ran (for ``timing``)."""
+def check_scheduler(scheduler: str, *, connect_timeout: float = CONNECT_TIMEOUT,
+                    worker_timeout: float = WORKER_TIMEOUT) -> str:
+    """Validate ``--scheduler`` and the timeouts before any work; return the scheduler.
 
-    scheduler: str
-    workers: int
-    startup_s: float = 0.0
-    shutdown_s: float = 0.0
+    Raises
+    ------
+    SweepError
+        Not threads, processes, auto or a well-formed Dask address (`parse_address`), or
+        a timeout that is not a positive number of seconds.
+    """
+    for opt, v in (("--connect-timeout", connect_timeout), ("--worker-timeout", worker_timeout)):
+        if not (math.isfinite(v) and v > 0):
+            raise SweepError(f"{opt} must be a positive number of seconds; found {v!r}")
+    if scheduler in ("threads", "processes", "auto"):
+        return scheduler
+    if "://" not in scheduler:
+        raise SweepError(f"--scheduler must be threads, processes, auto or a Dask "
+                         f"scheduler address such as tcp://host:8786; found {scheduler!r}")
+    return parse_address(scheduler)
 
 
-@contextmanager
-def _dask_client(address: str | None, workers: int, execution: Execution) -> Iterator[Any]:
-    """Open a distributed Client on ``address``, or on a LocalCluster (127.0.0.1, no dashboard)."""
-    import logging
-
-    import distributed
-
-    # distributed has no type annotations
-    Client: Any = distributed.Client
-    LocalCluster: Any = distributed.LocalCluster
-    t0 = time.perf_counter()
-    if address is not None:
-        client = Client(address, timeout="20s")
-        try:
-            execution.workers = max(1, sum(w.get("nthreads", 1) for w in
-                                           client.scheduler_info()["workers"].values()))
-            execution.startup_s = time.perf_counter() - t0
-            yield client
-        finally:
-            client.close()
-        return
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           host="127.0.0.1", dashboard_address=None,
-                           silence_logs=logging.CRITICAL)
-    t1 = time.perf_counter()
-    try:
-        client = Client(cluster)
-        try:
-            execution.startup_s = time.perf_counter() - t0
-            yield client
-        finally:
-            t1 = time.perf_counter()
-            client.close()
-    finally:
-        cluster.close()
-        execution.shutdown_s = time.perf_counter() - t1
+def _missing_chunk(plan: SweepPlan, start: int, stop: int) -> ChunkResult:
+    """Rows for samples that did not run: their drawn values, NaN measured (no pass)."""
+    values = draw(plan.parameters + plan.initial, plan.seed, start, stop)
+    shape = (stop - start, len(plan.requirements))
+    bounds = np.tile(np.array([r.bound for r in plan.requirements], float), (stop - start, 1))
+    return ChunkResult(start, stop, values, np.full(shape, math.nan), bounds, 0.0, -1)
 
 
 def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = None,
-            workers: int | None = None, progress: Progress | None = None
+            workers: int | None = None, progress: Progress | None = None,
+            connect_timeout: float = CONNECT_TIMEOUT, worker_timeout: float = WORKER_TIMEOUT
             ) -> tuple[list[ChunkResult], Execution]:
     """Run every chunk of ``plan`` and return them in sample order.
 
@@ -384,13 +374,19 @@ def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = Non
         Threads or local worker processes (default: one per CPU).
     progress
         Called as ``progress(done, total, passed)`` after each chunk.
+    connect_timeout, worker_timeout
+        Longest waits (s) for a Dask scheduler to answer and for it to have a worker
+        (`ctrlcheck.sweep.scheduler`); either running out is a `SweepError`.
 
     Returns
     -------
     tuple
-        The chunks' results in sample order, and how they ran (`Execution`).
+        The chunks' results in sample order, and how they ran (`Execution`). A chunk
+        Dask gave up on is listed in ``Execution.missing`` and its rows are NaN.
     """
     w = workers or os.cpu_count() or 1
+    scheduler = check_scheduler(scheduler, connect_timeout=connect_timeout,
+                                worker_timeout=worker_timeout)
     if scheduler == "auto":
         scheduler = "threads" if plan.samples < THREADS_BELOW else "processes"
     if chunk is not None and chunk < 1:
@@ -416,25 +412,21 @@ def execute(plan: SweepPlan, *, scheduler: str = "auto", chunk: int | None = Non
             futs = [pool.submit(run_chunk, plan, a, b) for a, b in parts]
             for f in as_completed(futs):
                 done(f.result())
-    elif scheduler == "processes" or scheduler.startswith(("tcp://", "tls://", "ws://",
-                                                           "wss://", "inproc://")):
-        import distributed
-
-        dask_completed: Any = distributed.as_completed
-
+    else:
         address = None if scheduler == "processes" else scheduler
         ex = Execution("processes" if address is None else address, w)
-        with _dask_client(address, w, ex) as client:
-            # pure=False: a chunk's key is unique to this run; a lost chunk is recomputed
+        with dask_client(address, w, ex, connect_timeout=connect_timeout,
+                         worker_timeout=worker_timeout) as client:
+            # pure=False: a chunk's key is unique to this run; a chunk lost with its
+            # worker is recomputed (up to 2 retries), then reported as missing
             futs = [client.submit(run_chunk, plan, a, b, pure=False, retries=2)
                     for a, b in parts]
-            for f in dask_completed(futs):
-                done(f.result())
-    else:
-        raise SweepError(f"--scheduler must be threads, processes or a Dask scheduler "
-                         f"address such as tcp://host:8786; found {scheduler!r}")
+            gather(client, futs, parts, ex, done, worker_timeout=worker_timeout)
+    for a, b, _ in ex.missing:
+        results[a] = _missing_chunk(plan, a, b)
     return [results[a] for a, _ in parts], ex
 
 
-__all__ = ["ChunkResult", "Execution", "SweepPlan", "chunks", "default_chunk", "execute",
+__all__ = ["ChunkResult", "Execution", "SweepPlan", "check_scheduler", "chunks",
+           "default_chunk", "execute",
            "plan_sweep", "prime", "run_chunk"]

@@ -73,6 +73,9 @@ class SweepResult:
     passed: NDArray[np.bool_]
     worst_margin: Array
     timing: dict[str, Any] = field(default_factory=dict)
+    #: (start, stop, reason) of the sample ranges that did not run (their workers were
+    #: lost beyond Dask's retries); their rows are NaN and never pass
+    missing: tuple[tuple[int, int, str], ...] = ()
 
     @classmethod
     def gather(cls, plan: SweepPlan, parts: list[ChunkResult], execution: Execution,
@@ -98,13 +101,19 @@ class SweepResult:
             # without starting and closing a LocalCluster (what a long-lived cluster sees)
             "samples_per_s_excluding_startup": round(plan.samples / compute, 2)
             if compute > 0 else None,
-            "processes": len({p.pid for p in parts}),
+            "processes": len({p.pid for p in parts if p.pid >= 0}),
             # throughput on a shared machine depends on what else runs there
             "load_average_1min": round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg")
             else None,
         }
         names = tuple(d.name for d in plan.parameters + plan.initial)
-        return cls(plan, names, values, measured, bounds, m, ok, worst, timing)
+        return cls(plan, names, values, measured, bounds, m, ok, worst, timing,
+                   tuple(execution.missing))
+
+    @property
+    def completed(self) -> int:
+        """Number of samples that ran (the requested ones minus the missing)."""
+        return self.count - sum(b - a for a, b, _ in self.missing)
 
     # ------------------------------------------------------------------ statistics
     @property
@@ -136,7 +145,10 @@ class SweepResult:
     def worst(self, k: int = WORST) -> list[dict[str, Any]]:
         """Return the ``k`` samples with the smallest relative margin (a failed run first)."""
         key = np.where(np.isnan(self.worst_margin), -np.inf, self.worst_margin)
-        order = np.lexsort((np.arange(self.count), key))[:k]
+        ran = np.ones(self.count, dtype=bool)
+        for a, b, _ in self.missing:
+            ran[a:b] = False  # a sample that did not run is not a worst case
+        order = [i for i in np.lexsort((np.arange(self.count), key)) if ran[i]][:k]
         out = []
         reqs = self.plan.requirements
         for i in order:
@@ -164,7 +176,12 @@ class SweepResult:
                                                 if key != "check_id"}}
         return {
             "spec": self.plan.spec_path, "controller": self.plan.controller,
-            "samples": self.count, "seed": self.plan.seed, "success_rate": rate,
+            "samples": self.count, "seed": self.plan.seed,
+            # requested vs run: a missing sample counts as failing every requirement
+            "requested": self.count, "completed": self.completed,
+            "missing": [{"start": a, "stop": b, "samples": b - a, "reason": r}
+                        for a, b, r in self.missing],
+            "success_rate": rate,
             "ci95": list(ci), "passed": int(self.all_passed.sum()),
             "requirements": reqs, "worst": self.worst(),
             "influence": {n: round(v, 12) for n, v in self.influence().items()},

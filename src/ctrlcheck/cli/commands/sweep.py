@@ -95,6 +95,12 @@ def register(app: typer.Typer) -> None:
             "--scheduler", help="threads, processes (a LocalCluster on 127.0.0.1), a Dask "
             "scheduler address tcp://host:8786, or auto (threads below 20000 samples).")
         ] = "auto",
+        connect_timeout: Annotated[float, typer.Option(
+            "--connect-timeout", help="Seconds to wait for a Dask scheduler to answer "
+            "(then exit 2).")] = 10.0,
+        worker_timeout: Annotated[float, typer.Option(
+            "--worker-timeout", help="Seconds a Dask scheduler may have no worker, at the "
+            "start or after all left (then exit 2).")] = 60.0,
         chunk: Annotated[int | None, typer.Option(
             "--chunk", help="Samples per task (default: up to 2000).")] = None,
         workers: Annotated[int | None, typer.Option(
@@ -117,7 +123,11 @@ def register(app: typer.Typer) -> None:
         from ctrlcheck.model import derive_plant
         from ctrlcheck.spec import load_spec
         from ctrlcheck.sweep import run_sweep
+        from ctrlcheck.sweep.engine import check_scheduler
 
+        # a malformed address or timeout is reported before the model is derived
+        check_scheduler(scheduler, connect_timeout=connect_timeout,
+                        worker_timeout=worker_timeout)
         spec = load_spec(spec_path)
         plant = derive_plant(spec)
         if controller is None:
@@ -129,7 +139,8 @@ def register(app: typer.Typer) -> None:
             res = run_sweep(spec, plant, controller, samples=samples, seed=seed,
                             scheduler=scheduler, chunk=chunk, workers=workers,
                             ranges=_ranges(spread, spec), duration=duration, linear=linear,
-                            progress=bar)
+                            progress=bar, connect_timeout=connect_timeout,
+                            worker_timeout=worker_timeout)
         summary = res.summary()
         if out is not None:
             t0 = time.perf_counter()
@@ -146,7 +157,21 @@ def register(app: typer.Typer) -> None:
             console.print_json(summary)
         else:
             _print(summary)
-        raise typer.Exit(code=0 if summary["passed"] == summary["samples"] else 1)
+        raise typer.Exit(code=_exit_code(summary))
+
+
+def _exit_code(summary: dict[str, Any]) -> int:
+    """0 every sample passed; 1 a sample that ran failed; 3 only missing samples kept a pass."""
+    if summary["passed"] == summary["samples"]:
+        return 0
+    missing = summary["samples"] - summary["completed"]
+    if missing:
+        console.err.print(f"{summary['spec']}: {missing} of {summary['requested']} sample(s) "
+                          "did not run (their Dask workers were lost beyond the retries): "
+                          + "; ".join(f"{m['start']}..{m['stop'] - 1}: {m['reason']}"
+                                      for m in summary["missing"][:5])
+                          + "; they count as failing, and the sweep is not a pass")
+    return 1 if summary["passed"] < summary["completed"] else 3
 
 
 def _f(x: float | None, d: int = 4) -> str:

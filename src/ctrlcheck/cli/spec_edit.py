@@ -169,8 +169,8 @@ def _aliases(text: str) -> tuple[list[_Alias], pyyaml.Node | None, pyyaml.SafeLo
 
 def _flow(value: Any) -> str:
     """One-line YAML flow text of a plain value (what PyYAML's safe dumper writes)."""
-    text = pyyaml.safe_dump([value], default_flow_style=True, width=10**9,
-                            allow_unicode=True, sort_keys=False).strip()
+    text = str(pyyaml.safe_dump([value], default_flow_style=True, width=10**9,
+                                allow_unicode=True, sort_keys=False)).strip()
     return text[1:-1]
 
 

@@ -13,9 +13,9 @@ reported as it is. While the estimate is infinite (one of the two runs diverged 
 stopped, e.g. the coarse step is outside RK4's stability region on a stiff plant) the
 search keeps halving up to the cap: a stop is only believed when the runs with k and 2k
 substeps stop the same way at the same sample, at least one sample in, and agree up to
-it (`_same_stop`); a divergence that finer steps do not reproduce is a numerical failure,
-reported as ``inaccurate`` (every check measured on it inconclusive), never as
-``diverged``.
+it (`ctrlcheck.simulate.halving.same_stop`); a divergence that finer steps do not
+reproduce is a numerical failure, reported as ``inaccurate`` (every check measured on
+it inconclusive), never as ``diverged``.
 """
 
 from __future__ import annotations
@@ -45,6 +45,7 @@ from ctrlcheck.simulate.codes import (
     VelocityMode,
     run_kernel,
 )
+from ctrlcheck.simulate.halving import error_estimate
 from ctrlcheck.simulate.laws import AnyController, Law, resolve_controller
 from ctrlcheck.simulate.linear import simulate_linear
 from ctrlcheck.simulate.metrics import from_arrays
@@ -448,41 +449,6 @@ def _joint_types(plant: Plant) -> tuple[str, ...]:
     return tuple(plant.symbolic.joint_types)
 
 
-def _difference(a: OutputRecord, b: OutputRecord) -> float:
-    """Return the largest position difference of two runs (inf if either stopped)."""
-    sa, sb = a.stats, b.stats
-    if (sa[Stat.STATUS] != 0 or sb[Stat.STATUS] != 0
-            or sa[Stat.SAMPLES] != sb[Stat.SAMPLES]):
-        return math.inf
-    k = int(sa[Stat.SAMPLES]) + 1
-    return float(np.abs(a.q[:k] - b.q[:k]).max())
-
-
-def _same_stop(a: OutputRecord, b: OutputRecord) -> float:
-    """Relative difference of two runs that both stopped (inf unless it confirms the stop).
-
-    Both must stop with the same status at the same sample, at least one sample after the
-    start (a run that leaves ±1e6 within its first period says nothing about the step),
-    and their positions up to that sample are compared relative to their size,
-    max |Δq| / max(1, |q|): an escape both step sizes reproduce is the plant's, not the
-    integrator's.
-    """
-    sa, sb = a.stats, b.stats
-    if (sa[Stat.STATUS] == 0 or sa[Stat.STATUS] != sb[Stat.STATUS]
-            or sa[Stat.SAMPLES] != sb[Stat.SAMPLES] or sa[Stat.SAMPLES] < 1):
-        return math.inf
-    k = int(sa[Stat.SAMPLES]) + 1
-    qa, qb = a.q[:k], b.q[:k]
-    rel = np.abs(qa - qb) / np.maximum(1.0, np.maximum(np.abs(qa), np.abs(qb)))
-    return float(rel.max()) if np.all(np.isfinite(rel)) else math.inf
-
-
-def _estimate(a: OutputRecord, b: OutputRecord) -> float:
-    """Error estimate of run ``a`` from ``b`` (twice as fine): `_difference`, else `_same_stop`."""
-    err = _difference(a, b)
-    return err if math.isfinite(err) else _same_stop(a, b)
-
-
 def _check_cost(T: float, h: float) -> None:
     """Duration and sample count within `ctrlcheck.spec.limits` (bounded time and memory)."""
     from ctrlcheck.spec import limits
@@ -534,14 +500,14 @@ def integrate(setup: Setup, *, substeps: int | None, max_step: float = DEFAULT_M
         err = math.nan
         if estimate_error:
             fine, _ = setup.run(2 * substeps)
-            err = _estimate(out, fine)
+            err = error_estimate(out, fine)
         return out, substeps, err, wall
     k = max(1, math.ceil(setup.h / max_step - 1e-9))
     coarse, wall = setup.run(k)
     previous = math.inf
     while True:
         fine, wall_fine = setup.run(2 * k)
-        err = _estimate(coarse, fine)
+        err = error_estimate(coarse, fine)
         if err <= tol:
             # the coarse run is within the tolerance of one twice as fine (whose own
             # error is ~1/16 of it for a smooth right-hand side): keep it, with err as

@@ -55,7 +55,7 @@ class Draw:
             llo, lhi, m, s = math.log(self.lo), math.log(self.hi), self.a, self.b
             x = np.exp(np.asarray(truncnorm.ppf(u, (llo - m) / s, (lhi - m) / s, loc=m,
                                                 scale=s), float))
-            out = np.clip(x, self.lo, self.hi)
+            out = np.asarray(np.clip(x, self.lo, self.hi), dtype=np.float64)
             return out
         raise ValueError(f"unknown distribution {self.kind!r}")
 

@@ -249,11 +249,11 @@ def gather(client: Any, futures: list[Any], parts: list[tuple[int, int]],
             if f.status == "finished":
                 done(f.result())
                 continue
-            exc = f.exception()
-            if f.status == "cancelled" or _lost(exc):
-                execution.missing.append((a, b, _describe(exc)))
+            error = f.exception()
+            if f.status == "cancelled" or _lost(error):
+                execution.missing.append((a, b, _describe(error)))
                 continue
-            raise exc  # an error of run_chunk itself: the same as in a thread
+            raise error  # an error of run_chunk itself: the same as in a thread
         if finished:
             idle_since = None
             continue

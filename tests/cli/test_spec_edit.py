@@ -124,6 +124,9 @@ _LAYOUTS = {
     # the tuned entry itself anchored, aliased and merged elsewhere
     "entry-anchored": "  lqr: &base\n    kind: state_feedback\n    K: [[1.0, 2.0]]\n"
                       "  backup: *base\n  slow: {<<: *base, sample_time: 0.01}\n",
+    # a row of K anchored and used in another gain
+    "row-alias": "  lqr:\n    kind: state_feedback\n    K: [&r [1.0, 2.0]]\n"
+                 "  backup:\n    kind: state_feedback\n    K: [*r]\n",
     # the tuned entry is an alias of another one
     "entry-is-alias": "  backup: &t {kind: state_feedback, K: [[1.0, 2.0]]}\n  lqr: *t\n",
     # a mapping the edit merges into (design:) shared with another entry
@@ -173,3 +176,18 @@ def test_an_edit_that_would_not_load_does_not_blame_the_file(tmp_path):
     assert "edited text, line 9" in msg and "undefined alias" in msg
     assert f"{spec_path}:" not in msg
     assert spec_path.read_bytes() == before
+
+
+def test_merge_key_in_the_tuned_entry_is_refused_without_blaming_the_file(runner, tmp_path):
+    """`<<: *b` then the new K: a key given twice, which the loader refuses; nothing written."""
+    spec = tmp_path / "di.yaml"
+    spec.write_text(_DI + "  base: &b {kind: state_feedback, K: [[1.0, 2.0]]}\n"
+                          "  lqr:\n    <<: *b\n    sample_time: 0.01\n")
+    before = spec.read_bytes()
+    res = runner.invoke(app, ["tune", str(spec), "--controller", "lqr", "--Q", "diag(4, 1)",
+                              "--write"])
+    assert res.exit_code == 2, res.stdout + res.stderr
+    assert f"{spec} was not changed: the edited spec would not load" in res.stderr
+    assert "edited text, line" in res.stderr and "duplicate key" in res.stderr
+    assert f"{spec}:" not in res.stderr and "Traceback" not in res.stderr
+    assert spec.read_bytes() == before

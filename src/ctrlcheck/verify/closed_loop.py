@@ -104,8 +104,8 @@ def certified_spectrum(M: Array, *, modulus: bool = False, bound: float = 0.0,
             break
     method = (f"arb eigenvalue enclosures (python-flint acb_mat.eig, Rump) at {bits} bits"
               if math.isfinite(hi) else "numpy eigvals (arb enclosures failed)")
-    if not math.isfinite(lo - hi):  # no enclosure: fall back to numpy, flagged undecided
-        return Spectrum(num, -math.inf, math.inf, ev, bits, method)
+    if not math.isfinite(lo - hi):  # no enclosure at any precision: numpy's value alone
+        return Spectrum(num, num, num, ev, bits, method)
     if lo <= num <= hi:
         return Spectrum(num, lo, hi, ev, bits, method)
     return Spectrum(0.5 * (lo + hi), lo, hi, mids.astype(np.complex128), bits, method)

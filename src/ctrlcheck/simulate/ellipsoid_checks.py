@@ -231,8 +231,9 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
                "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
                "integration_failed": outcomes.count("integration_failed"), "P": P,
                "initial_integral": z0,
-               "note": "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*",
                "elapsed": time.perf_counter() - t_start}
+    if k:  # a PD has no integral state to start anywhere
+        details["note"] = "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*"
     return _verdict(check_id, outcomes, details)
 
 

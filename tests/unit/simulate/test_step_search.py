@@ -82,3 +82,30 @@ def test_unresolvable_stiffness_is_inaccurate_and_decides_nothing(pendulum):
     assert any("numerical failure" in n for n in traj.notes)
     res = results_for(traj, "pd")
     assert res and all(r.verdict is Verdict.INCONCLUSIVE for r in res)
+
+
+def test_a_physical_divergence_is_still_diverged(pendulum):
+    """Negative damping b = −5 (J = 1): the loop really escapes; both step sizes agree on when.
+
+    Oracle: the exact ZOH recursion (with the spec's ±15 N m saturation) leaves ±1e6 at the
+    same sample as the simulator's run stops.
+    """
+    spec, plant = pendulum
+    params = {"m": 0.0, "Ir": 1.0, "b": -5.0, "g0": 0.0}
+    traj = simulate(plant, spec, "pd", duration=10.0, params=params, controller_params=params)
+    assert traj.status is Status.DIVERGED
+    assert traj.error_estimate <= traj.tolerance  # the halving reproduced the escape
+    h = traj.sample_time
+    blk = np.zeros((3, 3))
+    blk[:2, :2], blk[1, 2] = [[0.0, 1.0], [0.0, 5.0]], 1.0
+    E = scipy.linalg.expm(blk * h)
+    x, stop = np.zeros(2), None
+    for k in range(1, 4001):
+        u = float(np.clip(9.0 * (math.pi / 2 - x[0]) - 1.5 * x[1], -15.0, 15.0))
+        x = E[:2, :2] @ x + E[:2, 2] * u
+        if not (abs(x[0]) < 1e6 and abs(x[1]) < 1e6):
+            stop = k - 1  # the last sample recorded before the escape
+            break
+    assert stop is not None
+    assert abs(round(traj.t[-1] / h) - stop) <= 1
+    assert not any("numerical failure" in n for n in traj.notes)

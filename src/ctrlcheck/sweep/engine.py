@@ -118,6 +118,26 @@ def _initial_states(plant: Plant, setup: Any, draws: tuple[Draw, ...], values: A
     return x0
 
 
+def _abscissa(M: Array) -> float:
+    """Max Re λ(M): numpy's, or the certified enclosure's when numpy's may be rounding noise.
+
+    numpy's eigenvalues err by about n ε ‖M‖ (times the eigenvalue's condition); when its
+    answer is within 10⁴ times that of 0 (e.g. a −0.67 pole next to −3·10³⁰⁰), the
+    enclosure of `ctrlcheck.verify.closed_loop.certified_spectrum` decides, and NaN (no
+    pass) is returned when even that cannot.
+    """
+    from ctrlcheck.verify.closed_loop import STABILITY_TOL, certified_spectrum
+
+    if not np.all(np.isfinite(M)):
+        return math.nan
+    num = float(np.linalg.eigvals(M).real.max())
+    noise = 1e4 * len(M) * np.finfo(float).eps * float(np.abs(M).sum(axis=0).max())
+    if abs(num) > noise:
+        return num
+    sp = certified_spectrum(M)
+    return sp.value if sp.radius <= STABILITY_TOL or abs(sp.value) > sp.radius else math.nan
+
+
 def _stable(plant: Plant, spec: Spec, plan: SweepPlan, params: Array) -> Array:
     """Max Re λ(A(p) − B(p) K) per sample: the linearization of `ctrlcheck.linearize` at p.
 
@@ -168,7 +188,7 @@ def _stable(plant: Plant, spec: Spec, plan: SweepPlan, params: Array) -> Array:
             if in_outputs:
                 H = pl.output_jacobian(q)
                 Kx = K @ np.block([[H, np.zeros((n, n))], [np.zeros((n, n)), H]])
-            out[b] = float(np.linalg.eigvals(A - B @ Kx).real.max())
+            out[b] = _abscissa(A - B @ Kx)
         except (np.linalg.LinAlgError, PkgError):
             continue
     return out

@@ -86,3 +86,13 @@ def test_triangular_eigenvalues_are_the_diagonal(d):
     M = np.diag(d) + np.triu(np.ones((3, 3)), 1)
     sp = certified_spectrum(M)
     assert sp.lo <= max(d) <= sp.hi
+
+
+def test_the_sweeps_linear_certificate_uses_the_enclosure_when_numpy_is_noise():
+    """`sweep`'s per-sample closed_loop.<c>.stable: the same −2/3 (closed form), not 0."""
+    from ctrlcheck.sweep.engine import _abscissa
+
+    M = np.array([[0.0, 1.0], [-2e300, -3e300]])
+    np.testing.assert_allclose(_abscissa(M), _max_real_root(3e300, 2e300), rtol=1e-12)
+    # an ordinary matrix keeps numpy's value: s² + 3 s + 2 = (s + 1)(s + 2)
+    assert _abscissa(np.array([[0.0, 1.0], [-2.0, -3.0]])) == pytest.approx(-1.0, rel=1e-14)

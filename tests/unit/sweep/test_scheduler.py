@@ -164,3 +164,31 @@ def test_exit_code_with_missing_samples():
     assert _exit_code({**base, "passed": 5, "completed": 5}) == 3  # undecided, not a pass
     assert _exit_code({**base, "passed": 4, "completed": 5}) == 1  # a sample that ran failed
     assert _exit_code({**base, "passed": 10, "completed": 10, "missing": []}) == 0
+
+
+def test_every_worker_leaving_mid_run_is_an_error_within_the_timeout(plan, monkeypatch):
+    import logging
+    import threading
+
+    from distributed import LocalCluster
+
+    import ctrlcheck.sweep.engine as engine
+
+    def slow(p, a, b):
+        time.sleep(0.6)
+        raise AssertionError("never gathered")
+
+    monkeypatch.setattr(engine, "run_chunk", slow)
+    cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                           dashboard_address=None, silence_logs=logging.CRITICAL)
+    try:
+        stop = threading.Timer(0.1, lambda: cluster.scale(0))
+        stop.start()
+        t0 = time.monotonic()
+        with pytest.raises(SweepError, match=r"every worker .* left and none came back within "
+                                             r"0.3 s \(--worker-timeout\); 12 sample\(s\)"):
+            execute(plan, scheduler=cluster.scheduler_address, chunk=4, worker_timeout=0.3)
+        assert time.monotonic() - t0 < 8
+        stop.join()
+    finally:
+        cluster.close()

@@ -78,6 +78,10 @@ def test_to_control_keeps_the_spec_outputs():
     np.testing.assert_array_equal(sys_.C, ss.C)
 
 
+# slow: `tune` simulates the cart-pole, whose compiled simulator (numba) is rebuilt in every
+# session's fresh cache: 35 s cold, ~5 s warm on the loaded 2-core machine; python-control
+# stays in the fast subset through tests/unit/synthesize/test_requirements.py
+@pytest.mark.slow
 def test_control_lqr_reproduces_tune(runner):
     Q = np.diag([1.0, 10.0, 1.0, 1.0])
     R = np.array([[0.1]])

@@ -119,7 +119,8 @@ def test_counterexample_refutes_the_next_level(cert: dict[str, Any]) -> None:
     assert V == pytest.approx(cert["level_refuted"], rel=1e-9)
     assert float(_Pendulum(SPEC).vdot(P, x[:1], x[1:])[0]) >= 0
     assert rho < V  # a certified set cannot contain a state where V̇ ≥ 0
-    assert rho >= (1 - cert["proof"]["gap"]) * V  # within the stated gap of the refuted level
+    gap = float((cert.get("proof") or {}).get("gap", roa.GAP))
+    assert rho >= (1 - gap) * V  # within the stated gap of the refuted level
 
 
 def test_certified_extent_is_the_ellipsoids_axis_in_degrees(cert: dict[str, Any]) -> None:

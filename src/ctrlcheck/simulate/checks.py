@@ -157,7 +157,8 @@ def results_for(traj: Any, name: str) -> list[CheckResult]:
     """
     m = traj.metrics
     base = f"simulate.{name}"
-    planned = traj.q_ref.shape[0] - 1
+    # the task's length, not the rows kept: a run that stopped early has fewer rows
+    planned = traj.planned_samples if traj.planned_samples >= 0 else traj.q_ref.shape[0] - 1
     done = (traj.t[-1] / (traj.sample_time * planned)) if planned else 1.0
     integ = {"method": traj.method, "substeps": traj.substeps, "status": traj.status.value,
              "simulate_s": traj.simulate_s, "law": traj.law}

@@ -595,7 +595,8 @@ def _trajectory(setup: Setup, plant: Plant, spec: Spec, out: OutputRecord, nsub:
         rest_events=int(stats[Stat.REST_EVENTS]), breakaways=int(stats[Stat.BREAKAWAYS]),
         simulate_s=wall, method=_method(setup, plant, nsub),
         law=setup.law.description, notes=tuple(notes), limits=setup.lim[:m].copy(),
-        velocity_limits=setup.velocity_limits.copy(), stop_contacts=contacts)
+        velocity_limits=setup.velocity_limits.copy(), stop_contacts=contacts,
+        planned_samples=int(setup.nsamp))
 
 
 def simulate(plant: Plant | LinearModel, spec: Spec,

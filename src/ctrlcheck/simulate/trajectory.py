@@ -105,6 +105,8 @@ class Trajectory:
     velocity_limits: Array = field(default_factory=lambda: np.zeros(0))
     #: times a joint hit one of its stops (velocity into the stop removed)
     stop_contacts: int = 0
+    #: samples the task asked for (t_end = planned_samples · h); -1: as many as were run
+    planned_samples: int = -1
 
     @property
     def final_state(self) -> Array:

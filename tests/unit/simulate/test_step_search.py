@@ -109,3 +109,8 @@ def test_a_physical_divergence_is_still_diverged(pendulum):
     assert stop is not None
     assert abs(round(traj.t[-1] / h) - stop) <= 1
     assert not any("numerical failure" in n for n in traj.notes)
+    # a run that stopped early did not complete the task: the fraction is of the task's 10 s
+    done = next(r for r in results_for(traj, "pd") if r.check_id == "simulate.pd.completed")
+    assert done.verdict is Verdict.FAIL
+    assert done.measured == pytest.approx(traj.t[-1] / 10.0, rel=1e-12)
+    assert done.measured < 1.0

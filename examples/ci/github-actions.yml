@@ -17,15 +17,15 @@ jobs:
           cache: pip
       - name: Install ctrlcheck
         run: python -m pip install "$CTRLCHECK_SOURCE"
-      - name: ctrlcheck version (model cache key)
+      - name: ctrlcheck version
         id: ctrlcheck
         run: echo "version=$(ctrlcheck --version | cut -d' ' -f2)" >> "$GITHUB_OUTPUT"
-      - name: Cache derived models and compiled simulators
-        uses: actions/cache@v4
-        with:
-          path: ~/.cache/ctrlcheck
-          key: ctrlcheck-${{ steps.ctrlcheck.outputs.version }}-${{ runner.os }}-${{ hashFiles('specs/**') }}
-          restore-keys: ctrlcheck-${{ steps.ctrlcheck.outputs.version }}-${{ runner.os }}-
+      # No actions/cache of ~/.cache/ctrlcheck (derived models, SDP answers, compiled
+      # simulators): those entries decide verdicts or run code, so ctrlcheck authenticates each
+      # with a per-user key (~/.config/ctrlcheck/cache.key) that this job makes afresh and that
+      # is never cached. A restored folder would only be rebuilt, with a warning; and caching
+      # the key with it would let whoever can write the CI cache choose the verdict
+      # (docs/cache.md, "CI caches"). Only pip's downloads are cached (setup-python above).
       - name: Verify the specs
         run: ctrlcheck verify specs/ --format github --junit ctrlcheck-junit.xml --json ctrlcheck.json --report reports/
       - uses: actions/upload-artifact@v4

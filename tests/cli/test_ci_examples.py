@@ -46,9 +46,11 @@ def test_workflow_is_well_formed():
     assert all("pip install ctrlcheck" not in r for r in runs)  # not on PyPI
     verify = next(r for r in runs if r.startswith("ctrlcheck verify"))
     assert "--format github" in verify and "--junit" in verify
-    cache = next(s for s in steps if str(s.get("uses", "")).startswith("actions/cache"))
-    assert cache["with"]["path"] == "~/.cache/ctrlcheck"
-    assert "steps.ctrlcheck.outputs.version" in cache["with"]["key"]
+    # nothing a CI provider's cache restores may decide a verdict or run code (docs/cache.md):
+    # no cache step for ctrlcheck's folders or its key, only pip's downloads
+    assert not [s for s in steps if str(s.get("uses", "")).startswith("actions/cache")]
+    setup = next(s for s in steps if str(s.get("uses", "")).startswith("actions/setup-python"))
+    assert setup["with"]["cache"] == "pip"
     upload = next(s for s in steps if str(s.get("uses", "")).startswith("actions/upload"))
     assert upload["if"] == "always()"
 
@@ -93,7 +95,9 @@ def test_workflow_shell_steps_run_in_a_temporary_clone(tmp_path):
                 # ("0" disables build isolation, pip's inverted spelling)
                 "PIP_NO_DEPS": "1", "PIP_NO_BUILD_ISOLATION": "0",
                 "PIP_DISABLE_PIP_VERSION_CHECK": "1"})
-    env.pop("CTRLCHECK_CACHE_DIR", None)  # the workflow caches ~/.cache/ctrlcheck
+    for var in ("CTRLCHECK_CACHE_DIR", "CTRLCHECK_SIM_CACHE_DIR", "CTRLCHECK_CACHE_KEY_FILE",
+                "XDG_CACHE_HOME", "XDG_CONFIG_HOME"):
+        env.pop(var, None)  # the defaults under HOME, as on a CI runner
     for step in job["steps"]:
         if "run" not in step:
             continue  # `uses:` steps need GitHub
@@ -107,7 +111,9 @@ def test_workflow_shell_steps_run_in_a_temporary_clone(tmp_path):
     assert sorted(Path(s["spec"]).name for s in doc["specs"]) == sorted(KEEP)
     ET.parse(repo / "ctrlcheck-junit.xml")
     assert list((repo / "reports").glob("*.html"))
-    assert (tmp_path / "home" / ".cache" / "ctrlcheck").is_dir()  # what the cache step keeps
+    assert (tmp_path / "home" / ".cache" / "ctrlcheck").is_dir()
+    key = tmp_path / "home" / ".config" / "ctrlcheck" / "cache.key"  # made by the job, 0600
+    assert key.stat().st_size == 32 and key.stat().st_mode & 0o777 == 0o600
 
 
 @pytest.mark.slow

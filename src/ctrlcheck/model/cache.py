@@ -1,19 +1,22 @@
-r"""On-disk cache of derived symbolic models: data only, checksummed, locked per key.
+r"""On-disk cache of derived symbolic models: data only, authenticated, locked per key.
 
 Symbolic derivation (Christoffel symbols of a spatial chain) is the slow step, so its result is
 stored under ``$CTRLCHECK_CACHE_DIR`` (default ``~/.cache/ctrlcheck``) in ``models/``, as the
 JSON form of `ctrlcheck.model.exprjson` (never a pickle). An entry is::
 
-    ctrlcheck-model-cache 1 <sha256 of the rest, hex>\n
+    ctrlcheck-model-cache 2 <HMAC-SHA256 of the key and the rest under the user's key, hex>\n
     <JSON document: {"key": ..., "document": {...}}>
 
-The key covers the spec text, ctrlcheck's version, the derivation version, the format version
-and the sympy version. An entry that is truncated, corrupt, not UTF-8, unreadable, for another
-key or outside the format is ignored with one warning line and re-derived; an entry is read
-only if its checksum matches, so a damaged one never loads as a different model. The cache
-folder must pass `ctrlcheck.model.cachedir.trusted_dir` (owned by the user, not writable by
-others); an unwritable folder just means no caching. Set ``CTRLCHECK_NO_CACHE=1`` to bypass it.
-See docs/cache.md.
+The key covers the spec text, the hash of the source of the code that derives a model
+(`ctrlcheck.model.cacheauth.DERIVATION_SOURCES`), ctrlcheck's version, the derivation version,
+the format version and the sympy version. The HMAC is computed with the per-user secret key of
+`ctrlcheck.model.cacheauth` (kept outside the cache folder), so an entry someone else wrote or
+copied in, however well-formed, is not authenticated: it is ignored with one warning line and
+re-derived. An entry that is truncated, corrupt, not UTF-8, unreadable, for another key or
+outside the format is ignored the same way. The cache folder must pass
+`ctrlcheck.model.cachedir.trusted_dir` (owned by the user, not writable by others); an
+unwritable folder or an unusable key just means no caching. Set ``CTRLCHECK_NO_CACHE=1`` to
+bypass it. See docs/cache.md.
 """
 
 from __future__ import annotations
@@ -27,10 +30,12 @@ from typing import Any
 import sympy as sp
 
 from ctrlcheck import __version__
-from ctrlcheck.model import cachedir, exprjson
+from ctrlcheck.model import cacheauth, cachedir, exprjson
 from ctrlcheck.model.derive import DERIVATION_VERSION, SymbolicLinear, SymbolicModel
 
-MAGIC = b"ctrlcheck-model-cache 1 "
+MAGIC = b"ctrlcheck-model-cache 2 "
+#: the HMAC domain of a model entry
+DOMAIN = "model-entry"
 #: an entry larger than this is ignored (bytes)
 MAX_ENTRY_BYTES = 256 * 1024 * 1024
 _CLEANED: set[Path] = set()
@@ -48,8 +53,8 @@ def cache_dir() -> Path:
 def cache_key(spec_text: str) -> str:
     """Hash of everything a derived model depends on."""
     h = hashlib.sha256()
-    for part in (spec_text, DERIVATION_VERSION, __version__, sp.__version__,
-                 f"{exprjson.FORMAT}/{exprjson.VERSION}"):
+    for part in (spec_text, cacheauth.derivation_digest(), DERIVATION_VERSION, __version__,
+                 sp.__version__, f"{exprjson.FORMAT}/{exprjson.VERSION}"):
         h.update(part.encode("utf-8"))
         h.update(b"\0")
     return h.hexdigest()
@@ -60,10 +65,19 @@ def enabled() -> bool:
     return not os.environ.get("CTRLCHECK_NO_CACHE")
 
 
+class Unauthenticated(ValueError):
+    """An entry whose HMAC is not ours (written under another key, planted, or damaged)."""
+
+
+def auth_key() -> bytes | None:
+    """Return the user's cache key (`cacheauth.user_key`; refused inside the cache folder)."""
+    return cacheauth.user_key(cache_dir())
+
+
 def models_dir() -> Path | None:
-    """Return the trusted ``models/`` folder, or None (no caching)."""
+    """Return the trusted ``models/`` folder, or None (no caching, also without a key)."""
     root = cachedir.trusted_dir(cache_dir())
-    if root is None:
+    if root is None or auth_key() is None:
         return None
     folder = cachedir.trusted_dir(root / "models", private=True)
     if folder is not None and folder not in _CLEANED:
@@ -92,9 +106,19 @@ def load(key: str, folder: Path | None = None) -> SymbolicModel | SymbolicLinear
         return None
     try:
         return _parse(raw, key)
+    except Unauthenticated:
+        cacheauth.foreign_entry(folder, "model cache entries")
+        return None
     except (ValueError, RecursionError, MemoryError) as exc:
         cachedir.warn_once(f"ignoring the model cache entry {path}: {exc}; re-deriving")
         return None
+
+
+def _require_key() -> bytes:
+    k = auth_key()
+    if k is None:
+        raise ValueError("no usable cache key (docs/cache.md)")
+    return k
 
 
 def _parse(raw: bytes, key: str) -> SymbolicModel | SymbolicLinear:
@@ -102,9 +126,10 @@ def _parse(raw: bytes, key: str) -> SymbolicModel | SymbolicLinear:
         raise ValueError(f"larger than {MAX_ENTRY_BYTES} bytes")
     head, nl, body = raw.partition(b"\n")
     if not nl or not head.startswith(MAGIC):
-        raise ValueError("not a ctrlcheck model cache entry")
-    if head[len(MAGIC):].decode("ascii", "replace") != hashlib.sha256(body).hexdigest():
-        raise ValueError("checksum mismatch (truncated or corrupt)")
+        raise ValueError("not a ctrlcheck model cache entry of this version")
+    # authenticated before anything of the body is parsed (it covers damage too)
+    if not cacheauth.verify(_require_key(), head[len(MAGIC):], DOMAIN, key.encode(), body):
+        raise Unauthenticated("not authenticated by this user's cache key")
     try:
         doc: Any = json.loads(body.decode("utf-8"))
     except UnicodeDecodeError:
@@ -115,10 +140,14 @@ def _parse(raw: bytes, key: str) -> SymbolicModel | SymbolicLinear:
 
 
 def serialize(key: str, sym: SymbolicModel | SymbolicLinear) -> bytes:
-    """Return the bytes of the cache entry of ``sym`` (raises `exprjson.Unsupported`)."""
+    """Return the bytes of the signed cache entry of ``sym``.
+
+    Raises `exprjson.Unsupported` outside the format, ValueError without a cache key.
+    """
     body = json.dumps({"key": key, "document": exprjson.encode(sym)},
                       separators=(",", ":"), ensure_ascii=True).encode("ascii")
-    return MAGIC + hashlib.sha256(body).hexdigest().encode("ascii") + b"\n" + body
+    mac = cacheauth.sign(_require_key(), DOMAIN, key.encode(), body)
+    return MAGIC + mac.encode("ascii") + b"\n" + body
 
 
 def store(key: str, obj: SymbolicModel | SymbolicLinear, folder: Path | None = None) -> None:
@@ -128,7 +157,7 @@ def store(key: str, obj: SymbolicModel | SymbolicLinear, folder: Path | None = N
         return
     try:
         data = serialize(key, obj)
-    except exprjson.Unsupported:
+    except (exprjson.Unsupported, ValueError):
         return  # outside the format: not cached (re-derived next time)
     try:
         cachedir.atomic_write(_entry(folder, key), data, mode=0o600)

@@ -46,8 +46,21 @@ def warn_once(message: str) -> None:
     log.warning("warning: %s", message)
 
 
-def _unsafe_reason(path: Path, st: os.stat_result) -> str | None:
-    """Why a folder must not hold code or cached models, or None when it may."""
+def unsafe_reason(path: Path, st: os.stat_result) -> str | None:
+    """Why a folder must not hold code, cached models or the cache key, or None when it may.
+
+    Parameters
+    ----------
+    path
+        The folder.
+    st
+        Its ``stat``.
+
+    Returns
+    -------
+    str or None
+        The reason (one line), or None.
+    """
     if not stat.S_ISDIR(st.st_mode):
         return f"{path} is not a directory"
     if st.st_uid != os.getuid():
@@ -89,7 +102,7 @@ def trusted_dir(path: Path, *, private: bool = False) -> Path | None:
         st = path.stat()
     except OSError:
         return None
-    reason = _unsafe_reason(path, st)
+    reason = unsafe_reason(path, st)
     if reason is not None:
         warn_once(f"not using the cache folder: {reason}")
         return None

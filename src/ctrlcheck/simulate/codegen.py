@@ -21,18 +21,23 @@ Two routes, one kernel (`_kernel.py`, with the indices of `_metrics.py`):
   robot with n joints and m inputs shares the module.
 
 Module files live in ``<ctrlcheck cache>/sim/`` under names that hash what they depend on
-(the symbolic model, the shape, this generator's version and the template texts), so the
-sympy step and numba's compilation happen once per machine; later processes import the
-files and numba loads the machine code from its cache. With ``CTRLCHECK_NO_CACHE`` set,
-modules go to a temporary directory and numba's cache is off; ``CTRLCHECK_SIM_CACHE_DIR``
-moves the folder.
+(the symbolic model, the shape, and the source of the generator and of every template it
+copies: `ctrlcheck.model.cacheauth.GENERATOR_SOURCES`), so the sympy step and numba's
+compilation happen once per machine; later processes import the files and numba loads the
+machine code from its cache. Each module sits in a subfolder named by an HMAC of its name
+under the user's cache key (`ctrlcheck.model.cacheauth`), and its first line is an HMAC of
+its text: the text is checked before it is executed, and numba's cache files (pickles,
+written next to the module or under ``$NUMBA_CACHE_DIR`` at a path that contains the
+subfolder) are only ever looked up in a folder whose name nobody without the key can
+compute (docs/cache.md). With ``CTRLCHECK_NO_CACHE`` set or no usable key, modules go to a
+temporary directory and numba's cache is off; ``CTRLCHECK_SIM_CACHE_DIR`` moves the folder.
 """
 
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import os
+import shutil
 import sys
 import tempfile
 import threading
@@ -43,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from ctrlcheck.model import Plant, cachedir
+from ctrlcheck.model import Plant, cacheauth, cachedir
 from ctrlcheck.model import cache as model_cache
 from ctrlcheck.simulate import codes
 from ctrlcheck.simulate.model_source import (
@@ -61,6 +66,11 @@ __all__ = ["CODEGEN_VERSION", "MODEL_FUNCTIONS", "SimModule", "chain_module", "c
            "rigid_module", "scratch_rows", "shape_source", "sim_dir", "symbolic_key"]
 
 _PRELUDE_END = "# --- end prelude ---"
+#: first line of a generated module: the HMAC of its name and the text after this line
+_MAC_PREFIX = b"# ctrlcheck-hmac-sha256 "
+_MAC_DOMAIN = "sim-module"
+#: a generated module larger than this is not read (bytes)
+MAX_MODULE_BYTES = 64 * 1024 * 1024
 _LOCK = threading.Lock()
 _MODULES: dict[str, ModuleType] = {}
 
@@ -241,22 +251,74 @@ def sim_dir() -> Path:
     return model_cache.cache_dir() / "sim"
 
 
+def _name_hash(*parts: str) -> str:
+    """16 hex digits naming a module: its parts, the generator's version and source digest."""
+    return hashlib.sha256("\0".join((CODEGEN_VERSION, cacheauth.generator_digest(), *parts))
+                          .encode()).hexdigest()[:16]
+
+
+def _module_folder(name: str) -> tuple[Path, bytes | None]:
+    """Folder for module ``name`` and the key that signs it (None: temporary, numba cache off).
+
+    In the trusted sim folder, each module gets a subfolder named by an HMAC of its name, so
+    numba's pickled cache of it lies where nobody without the user's key can plant one.
+    """
+    trusted = cachedir.code_dir(sim_dir()) if model_cache.enabled() else None
+    key = cacheauth.user_key(model_cache.cache_dir(), sim_dir()) if trusted else None
+    if trusted is not None and key is not None:
+        tag = cacheauth.sign(key, "sim-folder", name.encode())[:32]
+        folder = cachedir.trusted_dir(trusted / tag, private=True)
+        if folder is not None:
+            return folder, key
+    return Path(tempfile.mkdtemp(prefix="ctrlcheck-sim-")), None
+
+
+def _verified_source(path: Path, name: str, key: bytes) -> bytes | None:
+    """Return the bytes of ``path`` if its first line is our HMAC of the rest, else None."""
+    try:
+        with path.open("rb") as fh:
+            raw = fh.read(MAX_MODULE_BYTES + 1)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        cachedir.warn_once(f"not using the generated module {path}: cannot read it ({exc})")
+        return None
+    head, nl, body = raw.partition(b"\n")
+    if (nl and head.startswith(_MAC_PREFIX) and len(raw) <= MAX_MODULE_BYTES
+            and cacheauth.verify(key, head[len(_MAC_PREFIX):], _MAC_DOMAIN, name.encode(),
+                                 body)):
+        return raw
+    cacheauth.foreign_entry(sim_dir(), "generated simulator modules")
+    # numba's cache next to a module we do not trust is not trusted either
+    shutil.rmtree(path.parent / "__pycache__", ignore_errors=True)
+    return None
+
+
 def _load(name: str, source_fn: Any) -> ModuleType:
     with _LOCK:
         if name in _MODULES:
             return _MODULES[name]
-        # code is imported only from a folder nobody else can write (docs/cache.md)
-        trusted = cachedir.code_dir(sim_dir()) if model_cache.enabled() else None
-        use_cache = trusted is not None
-        folder = trusted or Path(tempfile.mkdtemp(prefix="ctrlcheck-sim-"))
+        # code is executed only from a folder nobody else can write and only if signed with
+        # the user's key (docs/cache.md)
+        folder, key = _module_folder(name)
         path = folder / f"{name}.py"
-        if not path.exists():
-            cachedir.atomic_write(path, source_fn(cache=use_cache), mode=0o600)
-        spec = importlib.util.spec_from_file_location(name, path)
-        assert spec is not None and spec.loader is not None
-        mod = importlib.util.module_from_spec(spec)
+        raw = _verified_source(path, name, key) if key is not None else None
+        if raw is None:
+            body = source_fn(cache=key is not None).encode("utf-8")
+            mac = cacheauth.sign(key, _MAC_DOMAIN, name.encode(), body) if key else "-"
+            raw = _MAC_PREFIX + mac.encode("ascii") + b"\n" + body
+            cachedir.atomic_write(path, raw, mode=0o600)
+        # the verified bytes themselves are compiled (not the file re-read by an importer):
+        # what runs is what was authenticated; the file name lets numba find its cache
+        code = compile(raw, str(path), "exec", dont_inherit=True)
+        mod = ModuleType(name)
+        mod.__file__ = str(path)
         sys.modules[name] = mod  # numba's cache resolves functions through sys.modules
-        spec.loader.exec_module(mod)
+        try:
+            exec(code, mod.__dict__)  # our own generated code, authenticated above
+        except BaseException:
+            sys.modules.pop(name, None)
+            raise
         _MODULES[name] = mod
         return mod
 
@@ -306,8 +368,7 @@ def chain_module(n: int, m: int) -> ModuleType:
     """
     rigid, model = _chain_templates()
     metrics, kernel = _templates()
-    h = hashlib.sha256("\0".join((CODEGEN_VERSION, "chain", str(n), str(m), rigid, model,
-                                   metrics, kernel)).encode()).hexdigest()[:16]
+    h = _name_hash("chain", str(n), str(m), rigid, model, metrics, kernel)
     suffix = "" if model_cache.enabled() else "_nc"
     return _load(f"ctrlcheck_simc_{n}_{m}_{h}{suffix}",
                  lambda cache: chain_source(n, m, cache=cache))
@@ -321,8 +382,7 @@ def rigid_module(n: int) -> ModuleType:
     """
     rigid, _ = _chain_templates()
     aba = _template_body("_aba.py")
-    h = hashlib.sha256("\0".join((CODEGEN_VERSION, "rigid", str(n), rigid, aba)).encode()
-                       ).hexdigest()[:16]
+    h = _name_hash("rigid", str(n), rigid, aba)
     suffix = "" if model_cache.enabled() else "_nc"
     return _load(f"ctrlcheck_simr_{n}_{h}{suffix}", lambda cache: "\n".join(
         _header(f"rigid-body algorithms for trees of {n} joints", n, n, n, 0, tuple(range(n)),
@@ -354,10 +414,9 @@ def module_for(plant: Plant) -> SimModule:
         return _SIMS[key + suffix]
     shape = model_shape(plant)
     metrics, kernel = _templates()
-    skey = hashlib.sha256("\0".join((CODEGEN_VERSION, "symbolic", repr(shape),
-                                      repr(sorted(MODEL_ARGS.items())), metrics,
-                                      kernel)).encode()).hexdigest()[:16]
-    model = _load(f"ctrlcheck_sim_{key}{suffix}",
+    skey = _name_hash("symbolic", repr(shape), repr(sorted(MODEL_ARGS.items())), metrics,
+                      kernel)
+    model = _load(f"ctrlcheck_sim_{key}_{_name_hash('model', key)}{suffix}",
                   lambda cache: generate_source(plant, cache=cache))
     kmod = _load(f"ctrlcheck_simk_{skey}{suffix}",
                  lambda cache: shape_source(shape, cache=cache))
@@ -406,7 +465,7 @@ def noop_module() -> ModuleType:
 
     The compiled no-op callbacks (`_noop_source`).
     """
-    h = hashlib.sha256((CODEGEN_VERSION + _noop_source()).encode()).hexdigest()[:16]
+    h = _name_hash("noop", _noop_source())
     suffix = "" if model_cache.enabled() else "_nc"
     return _load(f"ctrlcheck_simnoop_{h}{suffix}", _noop_source)
 
@@ -416,6 +475,6 @@ def metrics_module() -> ModuleType:
 
     The compiled indices (no plant).
     """
-    h = hashlib.sha256((CODEGEN_VERSION + _templates()[0]).encode()).hexdigest()[:16]
+    h = _name_hash("metrics", _templates()[0])
     suffix = "" if model_cache.enabled() else "_nc"
     return _load(f"ctrlcheck_metrics_{h}{suffix}", metrics_source)

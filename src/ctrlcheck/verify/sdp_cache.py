@@ -8,9 +8,13 @@ the same arguments: the key covers every argument (arrays by their bytes, floats
 exact hex), the source of `ctrlcheck.verify._lmi`, the versions of ctrlcheck, numpy, scipy,
 cvxpy, Clarabel and SCS, the machine and the BLAS kernel override (``OPENBLAS_CORETYPE``).
 The answer is a candidate, never a verdict: the certificates re-check it in numpy as if it
-came from the solver. An entry is data only (JSON with floats written exactly, never a
-pickle), checksummed, written atomically, and ignored (recomputed) when damaged or of
-another key, as the model cache (docs/cache.md). ``CTRLCHECK_NO_CACHE=1`` bypasses it.
+came from the solver; the memoized linearized-loop runs (`memoize_value`) are values a check
+compares with its bound. An entry is data only (JSON with floats written exactly, never a
+pickle), authenticated with an HMAC-SHA256 under the user's cache key
+(`ctrlcheck.model.cacheauth`, kept outside the cache folder), written atomically, and ignored
+(recomputed) when damaged, of another key, or not authenticated by this user's key (one
+warning line: a cache copied in from elsewhere is rebuilt, never trusted), as the model cache
+(docs/cache.md). ``CTRLCHECK_NO_CACHE=1`` bypasses it.
 """
 
 from __future__ import annotations
@@ -32,9 +36,11 @@ import numpy as np
 
 from ctrlcheck import __version__
 from ctrlcheck.model import cache as model_cache
-from ctrlcheck.model import cachedir
+from ctrlcheck.model import cacheauth, cachedir
 
-MAGIC = b"ctrlcheck-sdp-cache 1 "
+MAGIC = b"ctrlcheck-sdp-cache 2 "
+#: the HMAC domain of an entry
+DOMAIN = "sdp-entry"
 #: an entry larger than this is ignored (bytes)
 MAX_ENTRY_BYTES = 64 * 1024 * 1024
 #: environment variables that select BLAS kernels or threads (answers may depend on them)
@@ -127,7 +133,8 @@ def call_key(fn: Callable[..., Any], args: tuple[Any, ...], kwargs: dict[str, An
     bound = inspect.signature(fn).bind(*args, **kwargs)
     bound.apply_defaults()
     h = hashlib.sha256()
-    h.update(f"{fn.__module__}.{fn.__qualname__};{src};"
+    # this module's own source too: it decides how an answer is stored and read back
+    h.update(f"{fn.__module__}.{fn.__qualname__};{src};{_file_hash(__file__)};"
              f"{_environment()};".encode())
     for name, v in bound.arguments.items():
         h.update(name.encode() + b"=")
@@ -202,21 +209,25 @@ def _folder() -> Path | None:
     if not model_cache.enabled():
         return None
     root = cachedir.trusted_dir(model_cache.cache_dir())
-    if root is None:
+    if root is None or model_cache.auth_key() is None:
         return None
     return cachedir.trusted_dir(root / "sdp", private=True)
 
 
 def _read(path: Path, key: str) -> Any:
     try:
-        if path.stat().st_size > MAX_ENTRY_BYTES:
-            return None
-        raw = path.read_bytes()
+        with path.open("rb") as fh:
+            raw = fh.read(MAX_ENTRY_BYTES + 1)
     except OSError:
         return None
+    auth = model_cache.auth_key()
+    if auth is None or len(raw) > MAX_ENTRY_BYTES:
+        return None
     head, _, body = raw.partition(b"\n")
-    if not head.startswith(MAGIC) or hashlib.sha256(body).hexdigest().encode() != \
-            head[len(MAGIC):]:
+    if not head.startswith(MAGIC):
+        return None  # not an entry of this version: recomputed and overwritten
+    if not cacheauth.verify(auth, head[len(MAGIC):], DOMAIN, key.encode(), body):
+        cacheauth.foreign_entry(path.parent, "SDP memo entries")
         return None
     try:
         doc = json.loads(body.decode("utf-8"))
@@ -228,8 +239,11 @@ def _read(path: Path, key: str) -> Any:
 
 
 def _write(path: Path, key: str, value: Any) -> None:
+    auth = model_cache.auth_key()
+    if auth is None:
+        return
     body = json.dumps({"key": key, "value": value}, separators=(",", ":")).encode("utf-8")
-    data = MAGIC + hashlib.sha256(body).hexdigest().encode() + b"\n" + body
+    data = MAGIC + cacheauth.sign(auth, DOMAIN, key.encode(), body).encode() + b"\n" + body
     try:
         cachedir.atomic_write(path, data, mode=0o600)
     except OSError:

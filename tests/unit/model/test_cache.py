@@ -1,4 +1,4 @@
-"""The model cache: a second derivation is not repeated; entries are checksummed data (never
+"""The model cache: a second derivation is not repeated; entries are authenticated data (never
 pickles) read through a whitelist; damaged, foreign and untrusted entries are ignored."""
 
 from __future__ import annotations
@@ -117,13 +117,18 @@ def test_decoder_refuses_anything_outside_the_table(node):
         exprjson._Decoder([["Integer", "1"], node])
 
 
-def test_entry_is_data_with_checksum(tmp_path, monkeypatch):
+def test_entry_is_data_with_an_hmac(tmp_path, monkeypatch):
+    import hmac
+
     monkeypatch.setenv("CTRLCHECK_CACHE_DIR", str(tmp_path))
     derive_plant(load_spec_text(SPEC, path="a.yaml"))
     (entry,) = (tmp_path / "models").glob("*.json")
     raw = entry.read_bytes()
     head, _, body = raw.partition(b"\n")
-    assert head == cache.MAGIC + hashlib.sha256(body).hexdigest().encode()
+    secret = Path(os.environ["CTRLCHECK_CACHE_KEY_FILE"]).read_bytes()
+    msg = b"model-entry\0" + b"".join(len(p).to_bytes(8, "big") + p
+                                       for p in (entry.stem.encode(), body))
+    assert head == cache.MAGIC + hmac.new(secret, msg, "sha256").hexdigest().encode()
     doc = json.loads(body)
     assert doc["document"]["format"] == "ctrlcheck-model" and doc["document"]["version"] == 1
     assert not raw.startswith(b"\x80")  # not a pickle
@@ -367,7 +372,7 @@ def test_four_verify_processes_on_an_empty_cache_agree(tmp_path):
     assert all(o == outs[0] for o in outs[1:])
     cache_root = tmp_path / "cache"
     assert len(list((cache_root / "models").glob("*.json"))) == 1
-    assert len(list((cache_root / "sim").glob("ctrlcheck_sim_*.py"))) == 1
+    assert len(list((cache_root / "sim").rglob("ctrlcheck_sim_*.py"))) == 1
     assert not list(cache_root.rglob("*.tmp"))
     entry = next((cache_root / "models").glob("*.json"))
     assert cache.load(entry.stem, cache_root / "models") is not None

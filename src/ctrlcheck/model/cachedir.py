@@ -121,7 +121,10 @@ def code_dir(folder: Path) -> Path | None:
 
     The folder must pass `trusted_dir` and is made private (0700). numba writes its index
     (``.nbi``, a pickle) and machine code (``.nbc``) into ``__pycache__`` next to the module,
-    or into ``$NUMBA_CACHE_DIR`` when that is set, which must then pass the same check.
+    or into ``$NUMBA_CACHE_DIR`` when that is set, which must then pass the same check. Each
+    module sits in a subfolder named by an HMAC under the user's cache key
+    (`ctrlcheck.simulate.codegen`), so those pickles are only looked up where nobody without
+    the key can have put one (docs/cache.md).
     """
     d = trusted_dir(folder, private=True)
     if d is None:

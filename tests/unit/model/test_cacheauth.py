@@ -252,10 +252,10 @@ def test_module_folders_differ_between_keys(tmp_path, monkeypatch):
 
 
 def test_sdp_entry_under_another_key_is_recomputed(tmp_path, monkeypatch, caplog):
+    import numpy as np
+
     from ctrlcheck.simulate.ellipsoid_checks import linear_saturated_max_v
     from ctrlcheck.verify import sdp_cache
-
-    import numpy as np
 
     # ė = −e from e(0) = (1, 0) with P = I: V = |e|² is largest at the start, V = 1
     args = (-np.eye(2), np.zeros((2, 1)), np.zeros((1, 2)), np.zeros(1), np.ones(1),
@@ -263,7 +263,7 @@ def test_sdp_entry_under_another_key_is_recomputed(tmp_path, monkeypatch, caplog
     v = linear_saturated_max_v(*args)
     assert v == pytest.approx(1.0, abs=1e-12)
     (entry,) = (tmp_path / "cache" / "sdp").glob("*.json")
-    head, _, body = entry.read_bytes().partition(b"\n")
+    _head, _, body = entry.read_bytes().partition(b"\n")
     doc = json.loads(body)
     doc["value"] = -5.0  # a forged answer that would pass any bound, checksummed
     body = json.dumps(doc).encode()

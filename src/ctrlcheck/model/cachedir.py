@@ -46,8 +46,21 @@ def warn_once(message: str) -> None:
     log.warning("warning: %s", message)
 
 
-def _unsafe_reason(path: Path, st: os.stat_result) -> str | None:
-    """Why a folder must not hold code or cached models, or None when it may."""
+def unsafe_reason(path: Path, st: os.stat_result) -> str | None:
+    """Why a folder must not hold code, cached models or the cache key, or None when it may.
+
+    Parameters
+    ----------
+    path
+        The folder.
+    st
+        Its ``stat``.
+
+    Returns
+    -------
+    str or None
+        The reason (one line), or None.
+    """
     if not stat.S_ISDIR(st.st_mode):
         return f"{path} is not a directory"
     if st.st_uid != os.getuid():
@@ -89,7 +102,7 @@ def trusted_dir(path: Path, *, private: bool = False) -> Path | None:
         st = path.stat()
     except OSError:
         return None
-    reason = _unsafe_reason(path, st)
+    reason = unsafe_reason(path, st)
     if reason is not None:
         warn_once(f"not using the cache folder: {reason}")
         return None
@@ -108,7 +121,10 @@ def code_dir(folder: Path) -> Path | None:
 
     The folder must pass `trusted_dir` and is made private (0700). numba writes its index
     (``.nbi``, a pickle) and machine code (``.nbc``) into ``__pycache__`` next to the module,
-    or into ``$NUMBA_CACHE_DIR`` when that is set, which must then pass the same check.
+    or into ``$NUMBA_CACHE_DIR`` when that is set, which must then pass the same check. Each
+    module sits in a subfolder named by an HMAC under the user's cache key
+    (`ctrlcheck.simulate.codegen`), so those pickles are only looked up where nobody without
+    the key can have put one (docs/cache.md).
     """
     d = trusted_dir(folder, private=True)
     if d is None:

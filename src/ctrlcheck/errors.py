@@ -98,6 +98,17 @@ class SolverError(PkgError):
     exit_code = 3
 
 
+class WallClockLimit(PkgError):
+    """A wall-clock limit the user asked for (e.g. ``--time-budget``) was reached: no verdict.
+
+    Results depend on work budgets only (boxes, bisection steps, samples); a limit in
+    seconds can stop a run, never change its verdict, so reaching one is an error
+    (exit 3) that names it.
+    """
+
+    exit_code = 3
+
+
 class UsageError(PkgError):
     """A command-line argument is malformed (e.g. ``--at q1=abc``)."""
 

@@ -18,7 +18,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ctrlcheck.errors import LinearizationError, ModelError, PkgError, SolverError, SpecError
+from ctrlcheck.errors import (
+    LinearizationError,
+    ModelError,
+    PkgError,
+    SolverError,
+    SpecError,
+    WallClockLimit,
+)
 from ctrlcheck.spec import Spec, load_spec
 from ctrlcheck.verify.outcome import (
     Outcome,
@@ -185,8 +192,8 @@ def _run_family(f: FamilyInfo, ctx: CheckContext, rec: RunRecord,
     try:
         for r in f.fn(ctx):
             out.append(r)
-    except SpecError:
-        raise
+    except (SpecError, WallClockLimit):
+        raise  # a bad spec, or a wall-clock limit the user set: the run ends (no verdict)
     except (LinearizationError, ModelError, SolverError, PkgError) as exc:
         rec.family_errors[f.name] = str(exc)
         out.append(CheckResult.inconclusive(

@@ -17,6 +17,10 @@ linearization remainder near x*, where V̇ → 0). The search runs in float
 intervals; every box it closes is then re-proved in ``arb`` ball arithmetic
 (python-flint, outward rounding), and only that proof makes the result pass.
 
+Every budget counts work (boxes evaluated, over all levels: ``max_boxes``), so a
+certificate is the same on any machine and under any load; a wall-clock limit
+(``time_budget``) can only end the run with `ctrlcheck.errors.WallClockLimit`.
+
 Bisection on ρ is done by the branch and bound itself: it minimizes V over the
 boxes where V̇ < 0 is not proved, so it returns a bracket ρ ≤ ρ* < ρ_refuted,
 where ρ_refuted is V at a state with V̇ ≥ 0 (a counterexample, re-evaluated in
@@ -53,16 +57,23 @@ from ctrlcheck.verify._intervals import arb_description
 from ctrlcheck.verify.registry import CheckContext, register
 from ctrlcheck.verify.result import CheckResult, Verdict
 from ctrlcheck.verify.roa_loop import NotApplicable, RoaLoop, loop_of
+from ctrlcheck.verify.roa_options import (
+    GAP,
+    MAX_BOXES,
+    min_extent_of,
+    options_for,
+    spec_clock,
+)
+from ctrlcheck.verify.wallclock import WallClock
 
 __all__ = ["NotApplicable", "RoaCertificate", "RoaLoop", "asked_controllers", "candidate_P",
-           "certificate_for", "certify", "loop_of", "options_for", "result_of"]
+           "certificate_for", "certify", "loop_of", "min_extent_of", "options_for", "result_of",
+           "spec_clock", "without_timing"]
 
 Array = NDArray[np.float64]
 
 EQUATION = ("V̇ = ∇V·f < 0 on {0 < V ≤ ρ}, V = (x − x*)ᵀP(x − x*): Ω_ρ lies in the region of "
             "attraction (Khalil, Nonlinear Systems, 3rd ed., 2002, Thm 4.1, sec. 8.2)")
-#: Default time budget of one certificate (seconds): search and proof together.
-TIME_BUDGET = 60.0
 
 
 def arithmetic_description() -> str:
@@ -78,19 +89,8 @@ def arithmetic_description() -> str:
             "constant matrices and the sublevel-set cover in " + arb_description())
 
 
-#: Default box budget of the search.
-MAX_BOXES = 3_000_000
-#: Requested relative gap between the proved level and the refuted one.
-GAP = 0.02
 #: Default half-widths of the search box: angles, lengths, velocities, integrals (SI).
 DEFAULT_BOX = {"revolute": math.pi, "prismatic": 5.0, "velocity": 20.0, "integral": 20.0}
-
-#: Options accepted under ``verify: {roa.<c>.certified: {options: {...}}}``.
-OPTIONS: dict[str, type | tuple[type, ...]] = {
-    "candidate": str, "time_budget": (int, float), "max_boxes": int, "gap": (int, float),
-    "search_box": dict, "lyapunov_q": str, "min_extent": dict, "coulomb": str,
-}
-
 
 #: Decay rate fraction of the saturated-ellipsoid candidate: a P with a decay margin (the
 #: default 1e-2 of the lyapunov family gives a nearly marginal V̇ that no nonlinear
@@ -253,8 +253,9 @@ def _box(rl: RoaLoop, given: Mapping[str, Any] | None) -> Array:
 
 
 def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = None,
-            time_budget: float = TIME_BUDGET, max_boxes: int = MAX_BOXES, gap: float = GAP,
-            goal_extent: Mapping[str, float] | None = None) -> RoaCertificate:
+            max_boxes: int = MAX_BOXES, gap: float = GAP,
+            goal_extent: Mapping[str, float] | None = None,
+            clock: WallClock | None = None) -> RoaCertificate:
     """Prove the largest level ρ with V̇ < 0 on {0 < V ≤ ρ} (see the module docstring).
 
     Parameters
@@ -267,12 +268,15 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     search_box
         Half-width per state (SI) of the region searched; the level is capped at
         the largest sublevel set inside it.
-    time_budget, max_boxes, gap
-        Budget of the whole certificate (search and proof), and the relative gap
-        between the proved and the refuted level at which the search stops.
+    max_boxes, gap
+        Work budget (boxes evaluated by the search, all levels together) and the
+        relative gap between the proved and the refuted level at which it stops.
     goal_extent
         Extents per state (SI) at which the search may stop (the level
         maxᵢ mᵢ² Pᵢᵢ gives them), e.g. the spec's ``min_extent``.
+    clock
+        Optional wall-clock limit: reaching it raises
+        `ctrlcheck.errors.WallClockLimit` (no certificate), it never changes one.
 
     Returns
     -------
@@ -281,7 +285,7 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         when the linearized loop is unstable or the candidate is refuted at every
         level (a counterexample arbitrarily close to x*); INCONCLUSIVE otherwise.
     """
-    t0 = time.monotonic()
+    t0 = time.monotonic()  # for the time_s report only
     P = np.asarray(P, float)
     P = 0.5 * (P + P.T)
     enc = E.Enclosures(rl.loop)
@@ -298,8 +302,7 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     goal = max((float(v) ** 2 * P[rl.states.index(k), rl.states.index(k)]
                 for k, v in (goal_extent or {}).items() if k in rl.states), default=math.inf)
     res = S.search(enc, frame, rho_max, gap=gap, max_boxes=max_boxes,
-                   time_budget=max(0.5, time_budget - (time.monotonic() - t0)),
-                   wstar=enc.w_at_zero(), goal=goal * (1 + 1e-9))
+                   wstar=enc.w_at_zero(), goal=goal * (1 + 1e-9), clock=clock)
     cex = res.counterexample
     if cex is not None and not S.confirm_counterexample(enc, P, cex)[0]:
         cex = None  # not confirmed in arb: keep the bracket from the search only
@@ -307,10 +310,12 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         S.covered_cube_ok(frame, res.level_lower, res.cube) else 0.0
     pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
              "leaves": len(res.leaves), "leaves_by_method": res.by_tag,
-             "search_closed": res.closed, "gap": gap, "level_search": res.level_lower,
+             "search_closed": res.closed, "gap": gap, "max_boxes": max_boxes,
+             "level_search": res.level_lower,
              "restarts": res.restarts, "levels_tried": res.levels_tried,
              "frame": "e = T z, TᵀPT ≈ I (boxes in z)"}
-    return _verdict(common, level, res, cex, rho_max, gap, pinfo, time.monotonic() - t0)
+    return _verdict(common, level, res, cex, rho_max, (gap, max_boxes), pinfo,
+                    time.monotonic() - t0)
 
 
 def _check_linearization(rl: RoaLoop, enc: E.Enclosures) -> Array:
@@ -360,11 +365,13 @@ def _refuted_at_x_star(rl: RoaLoop, enc: E.Enclosures, P: Array, common: dict[st
 
 
 def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Array | None,
-             rho_max: float, gap: float, pinfo: dict[str, Any], elapsed: float
+             rho_max: float, budget: tuple[float, int], pinfo: dict[str, Any], elapsed: float
              ) -> RoaCertificate:
     """PASS when the proved level is the best of V (search box, or within the gap)."""
+    gap, max_boxes = budget
     if level <= 0:
-        why = "no level was closed within the budget" if res.level_lower <= 0 else \
+        why = f"no level was closed within the budget of {max_boxes} boxes (max_boxes)" \
+            if res.level_lower <= 0 else \
             "the cover of the sublevel set by the cube of boxes was not proved in arb"
         return RoaCertificate(**common, level=0.0, level_refuted=res.level_upper,
                               counterexample=cex, verdict=Verdict.INCONCLUSIVE, reason=why,
@@ -377,8 +384,9 @@ def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Arr
         why = (f"V̇ >= 0 at a state with V = {res.level_upper:.4g} (the refuted level), within "
                f"the gap {gap} of the proved level")
     else:
-        why = ("the levels above the proved one were not decided within the budget (no "
-               f"counterexample closer than the gap {gap}); the level given is proved")
+        why = ("the levels above the proved one were not decided within the budget of "
+               f"{max_boxes} boxes (max_boxes; no counterexample closer than the gap {gap}); "
+               "the level given is proved")
     return RoaCertificate(**common, level=level, level_refuted=res.level_upper,
                           counterexample=cex, verdict=Verdict.PASS if full or refuted_close
                           else Verdict.INCONCLUSIVE, reason=why, boxes=res.boxes,
@@ -386,44 +394,8 @@ def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Arr
 
 
 # ===== the check family =======================================================================
-def options_for(ctx: CheckContext, name: str) -> dict[str, Any]:
-    """Options of ``roa.<name>.*`` entries of the spec's ``verify:`` (validated).
-
-    Parameters
-    ----------
-    ctx
-        The check context.
-    name
-        The controller.
-
-    Returns
-    -------
-    dict
-        Option name to value (``roa.*`` entries apply to every controller).
-    """
-    out: dict[str, Any] = {}
-    for e in ctx.entries:
-        key = str(e.get("key", ""))
-        if not key.startswith("roa"):
-            continue
-        parts = key.split(".")
-        if len(parts) > 1 and parts[1] not in ("*", name):
-            continue
-        for k, v in (e.get("options") or {}).items():
-            if k not in OPTIONS:
-                raise ctx.spec.error(("verify", key, "options", k),
-                                     f"unknown option {k!r} for the roa checks; known: "
-                                     f"{sorted(OPTIONS)}")
-            typ = OPTIONS[k]
-            if not isinstance(v, typ) or isinstance(v, bool):
-                raise ctx.spec.error(("verify", key, "options", k),
-                                     f"option {k!r}: expected {typ}, found {v!r}")
-            out[k] = v
-    return out
-
-
-def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None
-                    ) -> RoaCertificate:
+def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None = None,
+                    *, clock: WallClock | None = None) -> RoaCertificate:
     """Return the certificate of controller ``name`` with the spec's options (memoized).
 
     Parameters
@@ -434,6 +406,10 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         The controller.
     opts
         The options (default: the spec's, `options_for`).
+    clock
+        A wall-clock limit already running (``ctrlcheck roa --time-budget``); default:
+        the spec's ``time_budget`` (`spec_clock`), started when the certificate is
+        computed, else none. Reaching it raises `ctrlcheck.errors.WallClockLimit`.
 
     Returns
     -------
@@ -444,13 +420,15 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
     ------
     NotApplicable
         When the loop is outside what the certificate handles.
+    WallClockLimit
+        When the wall-clock limit is reached (no certificate).
     """
     o = dict(options_for(ctx, name)) if opts is None else dict(opts)
     if o.get("candidate", "quadratic") != "quadratic":
         raise NotApplicable(f"candidate {o['candidate']!r} is not implemented (quadratic only)")
 
     def run() -> RoaCertificate:
-        started = time.monotonic()  # the budget covers building the loop and P too
+        wall = clock if clock is not None else spec_clock(ctx, name)  # covers the loop and P
         coul = str(o.get("coulomb", "refuse"))
         if coul not in ("refuse", "ignore"):
             raise ModelError(f"option coulomb must be 'refuse' or 'ignore' (got {coul!r})")
@@ -458,10 +436,9 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         P = candidate_P(rl, lyapunov_q=str(o.get("lyapunov_q", "auto")))
         box = {k: ctx.spec.value(("verify", "roa", "options", "search_box", k), v)
                for k, v in (o.get("search_box") or {}).items()}
-        budget = float(o.get("time_budget", TIME_BUDGET)) - (time.monotonic() - started)
-        cert = certify(rl, P, search_box=box, time_budget=max(1.0, budget),
-                       max_boxes=int(o.get("max_boxes", MAX_BOXES)),
-                       gap=float(o.get("gap", GAP)), goal_extent=min_extent_of(ctx, name, o))
+        cert = certify(rl, P, search_box=box, max_boxes=int(o.get("max_boxes", MAX_BOXES)),
+                       gap=float(o.get("gap", GAP)), goal_extent=min_extent_of(ctx, name, o),
+                       clock=wall)
         if coul == "ignore" and np.any(np.asarray(getattr(ctx.model, "friction", {}).get(
                 "coulomb", 0.0)) != 0):
             from dataclasses import replace
@@ -475,45 +452,42 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
     return ctx.memo(key, run)  # type: ignore[no-any-return]
 
 
-def min_extent_of(ctx: CheckContext, name: str, opts: Mapping[str, Any]
-                  ) -> dict[str, float] | None:
-    """Return the ``min_extent`` option in SI units (None when not given).
+def without_timing(d: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Split a certificate's JSON (`RoaCertificate.to_dict`) into its result and its wall times.
 
     Parameters
     ----------
-    ctx
-        The check context (the spec converts units).
-    name
-        The controller.
-    opts
-        The roa options (`options_for`).
+    d
+        The JSON fields.
 
     Returns
     -------
-    dict or None
-        Extent per state.
+    tuple
+        (the fields without ``time_s``, ``proof.search_s`` and ``proof.levels_tried[].s``,
+        which are the same on any machine and under any load; the wall times as
+        ``{"time_s", "search_s", "levels_s"}``).
     """
-    me = opts.get("min_extent")
-    if me is None:
-        return None
-    return {k: float(ctx.spec.value(("verify", f"roa.{name}.certified", "options",
-                                     "min_extent", k), v)) for k, v in me.items()}
+    rest = {k: v for k, v in d.items() if k != "time_s"}
+    proof = dict(rest.get("proof") or {})
+    levels = [dict(t) for t in proof.get("levels_tried", [])]
+    timing = {"time_s": d.get("time_s"), "search_s": proof.pop("search_s", None),
+              "levels_s": [t.pop("s", None) for t in levels]}
+    if levels:
+        proof["levels_tried"] = levels
+    if "proof" in rest:
+        rest["proof"] = proof
+    return rest, timing
 
 
 def _without_wall_times(d: dict[str, Any]) -> dict[str, Any]:
     """Return the certificate's fields with the wall times moved into a ``timing`` block.
 
     ``verify --no-timing`` drops ``timing`` blocks, so the rest is byte-identical
-    between runs when the search ends before its time budget.
+    between runs (every budget counts boxes).
     """
-    details = {k: v for k, v in d.items() if k not in ("verdict", "time_s")}
-    proof = dict(details.get("proof") or {})
-    levels = [dict(t) for t in proof.get("levels_tried", [])]
-    timing = {"time_s": d.get("time_s"), "search_s": proof.pop("search_s", None),
-              "levels_s": [t.pop("s", None) for t in levels]}
-    if levels:
-        proof["levels_tried"] = levels
-    details["proof"] = proof
+    details, timing = without_timing(d)
+    details.pop("verdict", None)
+    details.setdefault("proof", {})
     details["timing"] = timing
     return details
 

@@ -7,7 +7,12 @@ to have V̇ < 0 on it (`ctrlcheck.verify.roa_enclosures`). The search runs in
 is a proof, not a candidate for one. `prove` re-checks leaves one by one in arb
 (an independent second arithmetic, used by the tests and on request).
 
-Nothing here decides a verdict.
+Nothing here decides a verdict, and nothing here depends on time: every budget
+counts boxes (`search`'s ``max_boxes``, the share of each level, `prove`'s
+``max_boxes``), so the same input gives the same result on any machine and under
+any load. Wall times are measured for the ``time_s`` / ``s`` report fields only; an
+optional `ctrlcheck.verify.wallclock.WallClock` can stop a run (an error, never a
+different result).
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ from ctrlcheck.verify.roa_enclosures import (
     vdot_upper,
 )
 from ctrlcheck.verify.roa_meanvalue import linear_form, remainder_form
+from ctrlcheck.verify.wallclock import WallClock
 
 Array = NDArray[np.float64]
 Leaf = tuple[Array, Array, int]
@@ -252,7 +258,8 @@ class Tree:
 
 
 def attempt(enc: Enclosures, frame: Frame, tree: Tree, rho: float, *, max_boxes: int,
-            deadline: float, wstar: Array, batch: int = 2048) -> Attempt:
+            wstar: Array, batch: int = 2048, clock: WallClock | None = None,
+            done: int = 0) -> Attempt:
     """Try to close level ρ by branch and bound over the tree's boxes (rigorous arithmetic).
 
     Parameters
@@ -263,12 +270,16 @@ def attempt(enc: Enclosures, frame: Frame, tree: Tree, rho: float, *, max_boxes:
         The boxes (updated in place).
     rho
         The level.
-    max_boxes, deadline
-        Budget (boxes, `time.monotonic` deadline).
+    max_boxes
+        Budget of boxes (work: the outcome does not depend on the machine's speed).
     wstar
         w(0).
     batch
         Boxes evaluated at once.
+    clock, done
+        Optional wall-clock limit, checked between batches (reaching it raises
+        `ctrlcheck.errors.WallClockLimit`), and the boxes evaluated before this level
+        (for its message).
 
     Returns
     -------
@@ -280,8 +291,10 @@ def attempt(enc: Enclosures, frame: Frame, tree: Tree, rho: float, *, max_boxes:
     tree.reopen(rho)
     boxes = 0
     while len(tree.pend_lo):
-        if boxes >= max_boxes or time.monotonic() > deadline:
+        if boxes >= max_boxes:
             return Attempt("budget", boxes)
+        if clock is not None:
+            clock.check(f"{done + boxes} boxes")
         k = min(len(tree.pend_lo), batch)
         lo, hi = tree.pend_lo[:k], tree.pend_hi[:k]
         tree.pend_lo, tree.pend_hi = tree.pend_lo[k:], tree.pend_hi[k:]
@@ -350,8 +363,8 @@ GROWTH = 2.0
 
 
 def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_boxes: int,
-           time_budget: float, wstar: Array, batch: int = 2048,
-           goal: float = math.inf) -> SearchResult:
+           wstar: Array, batch: int = 2048, goal: float = math.inf,
+           clock: WallClock | None = None) -> SearchResult:
     """Bisection on ρ, each level tried by `attempt` on one `Tree`.
 
     A level is *refuted* by a box centre with V <= ρ and V̇ >= 0 (the next upper
@@ -359,12 +372,12 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     *undecided* when its share of the budget runs out (the bisection goes down,
     but the level is not refuted). Stops when the bracket [closed, refuted or
     undecided] is within the relative ``gap``, when a level >= ``goal`` is closed,
-    or when the budget is spent.
+    or when the budget of ``max_boxes`` boxes (all levels together) is spent.
 
     Each level may evaluate max(20 000, half the boxes evaluated so far) boxes (an
-    undecided level is resumed later with the work kept), so the sequence of levels
-    and the result do not depend on the machine's speed unless the time budget
-    (the safety net) runs out.
+    undecided level is resumed later with the work kept). Every budget counts boxes,
+    so the sequence of levels and the result are the same on any machine and under
+    any load; ``clock`` can only stop the search with an error.
 
     Parameters
     ----------
@@ -372,22 +385,23 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
         Programs and coordinates.
     rho_max
         The largest level inside the search box.
-    gap, max_boxes, time_budget
-        Stopping rule and budget.
+    gap, max_boxes
+        Stopping rule and budget (boxes evaluated, all levels together).
     goal
         Stop once a level this high is closed.
     wstar
         w(0).
     batch
         Boxes evaluated at once.
+    clock
+        Optional wall-clock limit (raises `ctrlcheck.errors.WallClockLimit`).
 
     Returns
     -------
     SearchResult
         The highest closed level with its leaves, and the bracket.
     """
-    t0 = time.monotonic()
-    deadline = t0 + time_budget
+    t0 = time.monotonic()  # for the time_s report only
     br = _Bracket(hi=rho_max)
     boxes, tries, rho = 0, 0, rho_max * 1e-4
     tree = Tree(enc.nx, cube_half(frame, rho))
@@ -396,15 +410,15 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
         tries += 1
         now = time.monotonic()
         share = min(max(20_000, boxes // 2), max_boxes - boxes)
-        a = attempt(enc, frame, tree, rho, max_boxes=share, deadline=deadline, wstar=wstar,
-                    batch=batch)
+        a = attempt(enc, frame, tree, rho, max_boxes=share, wstar=wstar, batch=batch,
+                    clock=clock, done=boxes)
         boxes += a.boxes
         tried.append({"level": rho, "status": a.status, "boxes": a.boxes,
                       "s": round(time.monotonic() - now, 3)})
         br.update(rho, a, tree)
         if br.done(gap, rho_max) or br.lo >= goal:
             break
-        if time.monotonic() > deadline or boxes >= max_boxes:
+        if boxes >= max_boxes:
             break
         rho = br.next_level(rho, a.status, rho_max, gap)
     done = br.leaves is not None and br.done(gap, rho_max)
@@ -417,6 +431,10 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
 
 
 # ==== the arb re-proof ====================================================================
+
+#: Default budget of `prove` (boxes evaluated in arb, ~1 ms each).
+PROVE_MAX_BOXES = 200_000
+
 
 @dataclass
 class ProofResult:
@@ -461,7 +479,7 @@ def _arb_closes(enc: Enclosures, frame: Frame, zb: ZBox, tag: int, wstar: Array
 
 
 def prove(enc: Enclosures, frame: Frame, leaves: list[Leaf], level: float, *, wstar: Array,
-          time_budget: float, max_splits: int = 6) -> ProofResult:
+          max_boxes: int = PROVE_MAX_BOXES, max_splits: int = 6) -> ProofResult:
     """Re-prove every leaf in arb, splitting a leaf that does not close (``max_splits``).
 
     Parameters
@@ -475,8 +493,8 @@ def prove(enc: Enclosures, frame: Frame, leaves: list[Leaf], level: float, *, ws
         The level.
     wstar
         w(0).
-    time_budget, max_splits
-        Budget.
+    max_boxes, max_splits
+        Budget: boxes evaluated in arb (leaves and their splits), splits per leaf.
 
     Returns
     -------
@@ -489,7 +507,7 @@ def prove(enc: Enclosures, frame: Frame, leaves: list[Leaf], level: float, *, ws
     stack = [(np.asarray(lo, float), np.asarray(hi, float), tag, 0) for lo, hi, tag in leaves]
     boxes = 0
     while stack:
-        if time.monotonic() - t0 > time_budget:
+        if boxes >= max_boxes:
             return ProofResult(False, boxes, by, None, time.monotonic() - t0)
         lo, hi, tag, depth = stack.pop()
         boxes += 1

@@ -57,7 +57,7 @@ def test_unstable_controller_is_never_certified(tmp_path: Path) -> None:
     rl = roa.loop_of(ctx, "pd")
     assert np.max(np.linalg.eigvals(rl.A_cl).real) > 0  # numpy: the linearization is unstable
     P = np.eye(2)
-    cert = roa.certify(rl, P, time_budget=5)
+    cert = roa.certify(rl, P, max_boxes=200_000)
     assert cert.verdict is Verdict.FAIL
     assert cert.level == 0.0
     r = roa.result_of(cert, "roa.pd.certified")
@@ -72,7 +72,7 @@ def test_perturbed_candidate_is_refuted_with_a_counterexample() -> None:
     P = np.diag([1.0, 1e-4])
     Q = P @ rl.A_cl + rl.A_cl.T @ P
     assert np.linalg.eigvalsh(Q).max() > 0  # numpy: V̇ is indefinite near x*
-    cert = roa.certify(rl, P, time_budget=5)
+    cert = roa.certify(rl, P, max_boxes=200_000)
     assert cert.verdict is Verdict.FAIL
     assert cert.counterexample is not None
     # re-evaluate V̇ at the counterexample with the plant's numeric model (lambdify path)
@@ -90,7 +90,7 @@ def test_perturbed_candidate_is_refuted_with_a_counterexample() -> None:
 
 def test_pendulum_pd_region_is_certified_rigorously() -> None:
     ctx = _ctx()
-    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    cert = roa.certificate_for(ctx, "pd", {"max_boxes": 1_000_000})
     assert cert.verdict is Verdict.PASS
     assert "arb" in cert.arithmetic
     # the extent along q̃ exceeds the unsaturated band |Kp q̃| <= 15 − m g lc (closed form)
@@ -152,7 +152,7 @@ def test_negative_definite_check_agrees_with_numpy() -> None:
 
 
 def test_json_contract_fields() -> None:
-    cert = roa.certificate_for(_ctx(), "pd", {"time_budget": 20})
+    cert = roa.certificate_for(_ctx(), "pd", {"max_boxes": 1_000_000})
     d = cert.to_dict()
     for k in ("states", "candidate", "P", "level", "certified_extent", "verdict", "arithmetic",
               "boxes", "time_s"):
@@ -216,7 +216,7 @@ def _pendulum_vdot(ctx: CheckContext, P: np.ndarray, E_: np.ndarray, limit: floa
 @pytest.mark.slow
 def test_vdot_is_negative_on_a_fine_sample_of_the_certified_set() -> None:
     ctx = _ctx()
-    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    cert = roa.certificate_for(ctx, "pd", {"max_boxes": 1_000_000})
     assert cert.verdict is Verdict.PASS
     P = cert.P
     # a polar grid of Ω_ρ = {eᵀPe <= ρ}: 60 radii x 180 directions, e = √(rρ) L⁻ᵀ u
@@ -236,7 +236,7 @@ def test_exactly_linear_loop_certifies_the_closed_form_level(tmp_path: Path) -> 
     text = (SPECS / "pendulum-1dof.yaml").read_text().replace(
         "limits: {q1: {effort: 15}}", "limits: {q1: {effort: 1.0e9}}")
     ctx = _ctx(text, tmp_path)
-    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    cert = roa.certificate_for(ctx, "pd", {"max_boxes": 1_000_000})
     M = 1.2 * 0.2**2 + 0.012
     A = np.array([[0.0, -1.0], [9.0 / M, -(1.5 + 0.05) / M]])
     np.testing.assert_allclose(cert.P @ A + A.T @ cert.P,
@@ -254,11 +254,10 @@ def test_arb_reproves_the_leaves_of_the_numpy_search() -> None:
     enc = E.Enclosures(rl.loop)
     frame = E.Frame.of(P, enc.jacobian_at_zero())
     rho_max = float(np.min(np.array([np.pi, 20.0]) ** 2 / np.diag(np.linalg.inv(P))))
-    res = S.search(enc, frame, rho_max, gap=0.02, max_boxes=100_000, time_budget=20,
+    res = S.search(enc, frame, rho_max, gap=0.02, max_boxes=100_000,
                    wstar=enc.w_at_zero())
     assert res.level_lower > 0 and res.leaves
-    pr = S.prove(enc, frame, res.leaves, res.level_lower, wstar=enc.w_at_zero(),
-                 time_budget=60)
+    pr = S.prove(enc, frame, res.leaves, res.level_lower, wstar=enc.w_at_zero())
     assert pr.proved
     assert S.covered_cube_ok(frame, res.level_lower, res.cube)
     # and the cover is a partition of the cube: volumes add up (exact in floats here)
@@ -271,7 +270,7 @@ def test_simulation_from_the_boundary_converges() -> None:
     from ctrlcheck.simulate.roa_checks import simulate_certificate
 
     ctx = _ctx()
-    cert = roa.certificate_for(ctx, "pd", {"time_budget": 20})
+    cert = roa.certificate_for(ctx, "pd", {"max_boxes": 1_000_000})
     out = simulate_certificate(ctx, "pd", cert, seed=1)
     inside = [r for r in out["runs"] if r["where"] != "beyond"]
     assert inside and all(r["converged"] for r in inside)

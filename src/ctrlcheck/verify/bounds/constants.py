@@ -113,7 +113,7 @@ def certified_bounds(
         Budget per constant; when it runs out the achieved gap is reported with
         ``converged = False`` (the bounds are still valid). The default budget is work
         (boxes) only, so the result does not depend on the machine's load; a time limit
-        in seconds makes it load-dependent.
+        in seconds can only stop the run (`ctrlcheck.errors.WallClockLimit`, no result).
 
     Returns
     -------
@@ -182,7 +182,7 @@ def gravity_sup(plant: Plant, *, gap: float = 1e-3, max_nodes: int = 100_000,
     max_nodes
         Budget of boxes per coordinate.
     time_limit
-        Optional budget in seconds (makes the result load-dependent).
+        Optional wall-clock limit (s): reaching it raises WallClockLimit, no result.
 
     Returns
     -------

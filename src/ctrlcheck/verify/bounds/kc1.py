@@ -107,7 +107,7 @@ def bound_kc1(plant: Plant, prep: Prepared, doms: list[Any], *, gap: float, max_
     max_nodes
         Budget of boxes.
     time_limit
-        Optional budget in seconds (makes the result load-dependent).
+        Optional wall-clock limit (s): reaching it raises WallClockLimit, no result.
     report
         Called as ``report(lower, upper)`` while refining, or None.
 

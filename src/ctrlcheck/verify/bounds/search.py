@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import product
@@ -17,6 +16,7 @@ from ctrlcheck.spec.expr import as_expr
 from ctrlcheck.verify.bounds.results import DROP_MARGIN
 from ctrlcheck.verify.bounds.taylor import TWO_PI, Prepared
 from ctrlcheck.verify.rounded import up
+from ctrlcheck.verify.wallclock import WallClock
 
 Array = NDArray[np.float64]
 
@@ -115,7 +115,9 @@ def branch_and_bound(
     max_nodes
         Budget of boxes evaluated.
     time_limit
-        Optional budget in seconds (makes the result load-dependent).
+        Optional wall-clock limit in seconds: reaching it raises
+        `ctrlcheck.errors.WallClockLimit` (exit 3, no bound), it never shortens the
+        search. The result depends on ``max_nodes`` (work) only.
     report
         Called as ``report(lower, upper)`` while refining, or None.
 
@@ -124,7 +126,8 @@ def branch_and_bound(
     SearchResult
         The best value found, the guaranteed bound and the boxes left.
     """
-    t0 = time.monotonic()
+    clock = WallClock(time_limit, what=f"time_limit = {time_limit:g} s of the constant bound") \
+        if time_limit is not None else None
     ub, lb, pts = evaluate(centers, halfwidths, tags)
     nodes = len(ub)
     best = int(np.argmax(lb))
@@ -144,8 +147,10 @@ def branch_and_bound(
         if top - best_lb <= gap * max(abs(top), abs(best_lb)):
             converged = True
             break
-        if nodes >= max_nodes or (time_limit is not None and time.monotonic() - t0 > time_limit):
+        if nodes >= max_nodes:
             break
+        if clock is not None:
+            clock.check(f"{nodes} boxes")
         idx, cc, rr, tt = _split_top(C, R, T, U, scales)
         nub, nlb, npts = evaluate(cc, rr, tt)
         nodes += len(nub)

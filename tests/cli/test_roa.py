@@ -93,3 +93,74 @@ def test_verify_runs_roa_when_asked() -> None:
     sim = res["roa.pd.simulated"]
     assert sim["verdict"] == "pass" and sim["measured"] == 0.0
     assert sim["details"]["inside_diverged"] == 0 and sim["details"]["inside"] > 0
+
+
+class _SlowClock:
+    """Stand-in for the `time` module of `ctrlcheck.verify.wallclock`: an hour per reading."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def monotonic(self) -> float:
+        self.now += 3600.0
+        return self.now
+
+
+def test_time_budget_reached_is_an_error_naming_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``--time-budget`` on a machine slower than it: exit 3 and the limit named, no verdict."""
+    from ctrlcheck.verify import wallclock
+
+    monkeypatch.setattr(wallclock, "time", _SlowClock())
+    r = _run("roa", SPECS / "pendulum-1dof.yaml", "--controller", "pd", "--json",
+             "--time-budget", "60")
+    assert r.exit_code == 3, r.stdout + r.stderr
+    assert r.stdout == ""  # no certificate, no verdict
+    assert "wall-clock limit --time-budget 60 s reached" in r.stderr
+    assert "no verdict" in r.stderr
+
+
+def test_spec_time_budget_reached_in_verify_ends_the_spec_with_the_error(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    from ctrlcheck.verify import wallclock
+
+    monkeypatch.setattr(wallclock, "time", _SlowClock())
+    r = _run("verify", GOOD / "roa-pendulum.yaml", "--only", "roa.*", "--json", "-")
+    assert r.exit_code == 3, r.stdout + r.stderr
+    out = json.loads(r.stdout)
+    assert out["specs"] == [] and out["exit_code"] == 3  # no verdict, no results
+    (spec,) = out["errors"]
+    assert spec["exit_code"] == 3
+    assert spec["error"].startswith("wall-clock limit time_budget = 20 s (")
+    assert "roa-pendulum.yaml:62: verify.roa.pd.certified.options.time_budget)" in spec["error"]
+
+
+@pytest.mark.parametrize(("args", "expect"), [
+    (("--max-boxes", "0"), "--max-boxes: expected a whole number of boxes from 1 to"),
+    (("--max-boxes", "many"), "Invalid value for '--max-boxes'"),
+    (("--time-budget", "0"), "--time-budget: expected a number of seconds > 0 (got 0)"),
+    (("--time-budget", "-3"), "--time-budget: expected a number of seconds > 0 (got -3)"),
+])
+def test_bad_budgets_are_usage_errors(args: tuple[str, ...], expect: str) -> None:
+    r = _run("roa", SPECS / "pendulum-1dof.yaml", "--controller", "pd", *args)
+    assert r.exit_code == 2
+    assert expect in r.stderr
+    assert r.stdout == ""
+
+
+def test_max_boxes_is_the_budget_and_no_timing_drops_wall_times() -> None:
+    r = _run("roa", SPECS / "pendulum-1dof.yaml", "--controller", "pd", "--json",
+             "--no-timing", "--max-boxes", "40")
+    assert r.exit_code == 3, r.stdout + r.stderr  # the budget ran out: inconclusive
+    d = json.loads(r.stdout)
+    assert d["verdict"] == "inconclusive" and "budget of 40 boxes" in d["reason"]
+    assert d["proof"]["max_boxes"] == 40 and d["proof"]["stopped"] == "budget"
+    assert d["boxes"] >= 40 and d["level"] > 0
+    assert "time_s" not in d and "search_s" not in d["proof"]
+    assert all("s" not in t for t in d["proof"]["levels_tried"])
+    # the proved level: V̇ < 0 on Ω_ρ for the numpy model above (Pérez Méndez 2022, §2.7.1)
+    P, rho = np.array(d["P"]), d["level"]
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        y = rng.normal(size=2)
+        y *= np.sqrt(rho / (y @ P @ y)) * np.sqrt(rng.uniform(1e-4, 1.0))
+        assert 2 * y @ P @ _pendulum_pd_loop(y, np.pi / 2) < 0, y

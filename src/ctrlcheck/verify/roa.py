@@ -310,7 +310,8 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         S.covered_cube_ok(frame, res.level_lower, res.cube) else 0.0
     pinfo = {"search_boxes": res.boxes, "search_s": round(res.time_s, 3),
              "leaves": len(res.leaves), "leaves_by_method": res.by_tag,
-             "search_closed": res.closed, "gap": gap, "max_boxes": max_boxes,
+             "search_closed": res.closed, "stopped": res.stopped, "gap": gap,
+             "max_boxes": max_boxes,
              "level_search": res.level_lower,
              "restarts": res.restarts, "levels_tried": res.levels_tried,
              "frame": "e = T z, TᵀPT ≈ I (boxes in z)"}
@@ -383,6 +384,9 @@ def _verdict(common: dict[str, Any], level: float, res: S.SearchResult, cex: Arr
     elif refuted_close:
         why = (f"V̇ >= 0 at a state with V = {res.level_upper:.4g} (the refuted level), within "
                f"the gap {gap} of the proved level")
+    elif res.stopped == "goal":
+        why = ("the search stopped once the proved level reached the goal (min_extent); "
+               "the levels above it were not tried, the level given is proved")
     else:
         why = ("the levels above the proved one were not decided within the budget of "
                f"{max_boxes} boxes (max_boxes; no counterexample closer than the gap {gap}); "

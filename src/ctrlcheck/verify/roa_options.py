@@ -20,11 +20,11 @@ from ctrlcheck.verify.wallclock import WallClock
 __all__ = ["GAP", "MAX_BOXES", "MAX_BOXES_LIMIT", "OPTIONS", "min_extent_of", "options_for",
            "spec_clock"]
 
-#: Default work budget of the search: boxes evaluated over all levels. The search's only
-#: budget, so results do not depend on time (measured on this machine, quiet: the
-#: cart-pole's 4-D boxes cost ~20 µs of CPU each, so the default is about the 60 s
-#: that the former time budget allowed; docs/roa.md).
-MAX_BOXES = 3_000_000
+#: Default work budget of the search: boxes evaluated over all levels, the search's only
+#: budget, so results do not depend on time. Chosen so that a run that spends it takes
+#: about the 60 s the former time budget allowed on this machine (4-D loops: ~30 µs of
+#: wall time a box quiet, 36 µs of CPU under load; docs/roa.md).
+MAX_BOXES = 2_000_000
 #: Largest ``max_boxes`` a spec or the CLI may ask for (bounded time and memory: the tree
 #: keeps every box, ~100 bytes each in 4-D).
 MAX_BOXES_LIMIT = 100_000_000
@@ -92,7 +92,9 @@ def _check_option(ctx: CheckContext, path: tuple[str, ...], k: str, v: Any) -> N
                              f"{sorted(OPTIONS)}")
     typ = OPTIONS[k]
     if not isinstance(v, typ) or isinstance(v, bool):
-        raise ctx.spec.error(path, f"option {k!r}: expected {typ}, found {v!r}",
+        kind = {int: "a whole number", str: "a string", dict: "a mapping"}.get(
+            typ, "a number") if not isinstance(typ, tuple) else "a number"
+        raise ctx.spec.error(path, f"option {k!r}: expected {kind}, found {v!r}",
                              hint=_BUDGET_HINTS.get(k))
     bad = {"max_boxes": lambda x: not 1 <= x <= MAX_BOXES_LIMIT,
            "time_budget": lambda x: not (math.isfinite(x) and x > 0),

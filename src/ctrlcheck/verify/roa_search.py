@@ -64,6 +64,10 @@ class SearchResult:
         That point (e coordinates), or None.
     closed
         The bracket reached the gap (else the budget ran out).
+    stopped
+        Why the search stopped: ``"gap"`` (the bracket closed or the whole search box
+        is certified), ``"goal"`` (a level >= the goal closed) or ``"budget"`` (the
+        boxes of ``max_boxes`` were spent).
     """
 
     level_lower: float
@@ -77,6 +81,7 @@ class SearchResult:
     cube: float = 0.0
     by_tag: dict[str, int] = field(default_factory=dict)
     levels_tried: list[dict[str, Any]] = field(default_factory=list)
+    stopped: str = "budget"
 
 
 def cube_half(frame: Frame, rho: float) -> float:
@@ -406,6 +411,7 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     boxes, tries, rho = 0, 0, rho_max * 1e-4
     tree = Tree(enc.nx, cube_half(frame, rho))
     tried: list[dict[str, Any]] = []
+    stopped = "budget"
     while True:
         tries += 1
         now = time.monotonic()
@@ -417,8 +423,10 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
                       "s": round(time.monotonic() - now, 3)})
         br.update(rho, a, tree)
         if br.done(gap, rho_max) or br.lo >= goal:
+            stopped = "gap" if br.done(gap, rho_max) else "goal"
             break
         if boxes >= max_boxes:
+            stopped = "budget"
             break
         rho = br.next_level(rho, a.status, rho_max, gap)
     done = br.leaves is not None and br.done(gap, rho_max)
@@ -427,7 +435,7 @@ def search(enc: Enclosures, frame: Frame, rho_max: float, *, gap: float, max_box
     for _, _, t in leaves:
         by[TAG_NAMES[t]] += 1
     return SearchResult(br.lo, br.refuted, br.cex, done, leaves, boxes,
-                        time.monotonic() - t0, tries, br.cube, by, tried)
+                        time.monotonic() - t0, tries, br.cube, by, tried, stopped)
 
 
 # ==== the arb re-proof ====================================================================

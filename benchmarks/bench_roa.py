@@ -2,7 +2,7 @@
 
 Four numbers for the largest initial tilt θ₀ at rest (other states zero) and their times:
 
-* **certified** (`ctrlcheck.verify.roa.certify`, default candidate and budget 60 s):
+* **certified** (`ctrlcheck.verify.roa.certify`, default candidate and work budget (`max_boxes`)):
   V̇ < 0 on {V ≤ ρ} of the real nonlinear saturated loop, proved in outward-rounded
   float intervals (numpy, `ctrlcheck.verify.rounded`; constant matrices and the
   cover in arb); once with the whole budget, once stopping at 10° (the spec's
@@ -104,9 +104,8 @@ def main() -> list[dict[str, Any]]:
     spec = load_spec(ROOT / "specs" / "cart-pole.yaml")
     ctx = CheckContext(spec)
     rows = []
-    for label, opts in (("budget 60 s", {"time_budget": 60}),
-                        ("stop at 10°", {"time_budget": 60,
-                                         "min_extent": {"theta": math.radians(10)}})):
+    for label, opts in (("default work budget", {}),
+                        ("stop at 10°", {"min_extent": {"theta": math.radians(10)}})):
         t0, c0 = time.perf_counter(), time.process_time()
         cert = roa.certificate_for(ctx, "lqr", opts)
         t_cert, c_cert = time.perf_counter() - t0, time.process_time() - c0

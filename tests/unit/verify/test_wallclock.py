@@ -139,3 +139,31 @@ def test_wall_clock_limit_raises_once_passed(monkeypatch: pytest.MonkeyPatch) ->
 def test_wall_clock_limit_must_be_positive(bad: float) -> None:
     with pytest.raises(ValueError, match="finite number > 0"):
         WallClock(bad, what="x")
+
+
+def test_bounds_time_limit_stops_with_the_error_never_a_looser_bound(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """`branch_and_bound` of `ctrlcheck bounds`: max cos(x) on [−1, 1] is 1 (closed form)."""
+    import numpy as np
+
+    from ctrlcheck.verify.bounds.search import branch_and_bound
+
+    def evaluate(c: np.ndarray, r: np.ndarray, t: np.ndarray):
+        # an upper bound of cos on [c − r, c + r] (|cos'| <= 1), and its value at c
+        return np.cos(c[:, 0]) + r[:, 0], np.cos(c[:, 0]), c.copy()
+
+    args = (evaluate, np.zeros((1, 1)), np.ones((1, 1)), np.zeros(1, int), np.ones(1))
+    free = branch_and_bound(*args, gap=1e-6, max_nodes=400, time_limit=None, report=None)
+    assert free.lower == 1.0 and 1.0 <= free.upper <= 1.001 and free.nodes > 2
+    limited = branch_and_bound(*args, gap=1e-6, max_nodes=400, time_limit=1e6, report=None)
+    assert (limited.lower, limited.upper, limited.nodes) == (free.lower, free.upper, free.nodes)
+    fake = _FakeTime()
+    monkeypatch.setattr(wallclock, "time", fake)
+
+    def slow(c: np.ndarray, r: np.ndarray, t: np.ndarray):
+        fake.now += 3600.0  # an hour per batch
+        return evaluate(c, r, t)
+
+    with pytest.raises(WallClockLimit, match="time_limit = 60 s of a model constant"):
+        branch_and_bound(slow, *args[1:], gap=1e-6, max_nodes=400, time_limit=60,
+                         report=None)

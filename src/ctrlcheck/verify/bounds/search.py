@@ -110,14 +110,12 @@ def branch_and_bound(
         An integer per box passed back to ``evaluate`` (e.g. a sphere face).
     scales
         Weights making the widths of the coordinates comparable.
-    gap
-        Requested relative gap between the search value and the guaranteed bound.
-    max_nodes
-        Budget of boxes evaluated.
+    gap, max_nodes
+        Requested relative gap between the search value and the guaranteed bound, and
+        the budget (boxes evaluated).
     time_limit
-        Optional wall-clock limit in seconds: reaching it raises
-        `ctrlcheck.errors.WallClockLimit` (exit 3, no bound), it never shortens the
-        search. The result depends on ``max_nodes`` (work) only.
+        Optional wall-clock limit (s): reaching it raises `ctrlcheck.errors.WallClockLimit`
+        (no bound); it never shortens the search, which depends on ``max_nodes`` only.
     report
         Called as ``report(lower, upper)`` while refining, or None.
 
@@ -126,8 +124,7 @@ def branch_and_bound(
     SearchResult
         The best value found, the guaranteed bound and the boxes left.
     """
-    clock = WallClock(time_limit, what=f"time_limit = {time_limit:g} s of the constant bound") \
-        if time_limit is not None else None
+    clock = WallClock(time_limit, what=f"time_limit = {time_limit} s of a model constant")
     ub, lb, pts = evaluate(centers, halfwidths, tags)
     nodes = len(ub)
     best = int(np.argmax(lb))
@@ -149,8 +146,7 @@ def branch_and_bound(
             break
         if nodes >= max_nodes:
             break
-        if clock is not None:
-            clock.check(f"{nodes} boxes")
+        clock.check(f"{nodes} boxes")
         idx, cc, rr, tt = _split_top(C, R, T, U, scales)
         nub, nlb, npts = evaluate(cc, rr, tt)
         nodes += len(nub)

@@ -59,7 +59,7 @@ from ctrlcheck.verify.result import CheckResult, Verdict
 from ctrlcheck.verify.roa_loop import NotApplicable, RoaLoop, loop_of
 from ctrlcheck.verify.roa_options import (
     GAP,
-    MAX_BOXES,
+    default_max_boxes,
     min_extent_of,
     options_for,
     spec_clock,
@@ -253,7 +253,7 @@ def _box(rl: RoaLoop, given: Mapping[str, Any] | None) -> Array:
 
 
 def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = None,
-            max_boxes: int = MAX_BOXES, gap: float = GAP,
+            max_boxes: int | None = None, gap: float = GAP,
             goal_extent: Mapping[str, float] | None = None,
             clock: WallClock | None = None) -> RoaCertificate:
     """Prove the largest level ρ with V̇ < 0 on {0 < V ≤ ρ} (see the module docstring).
@@ -269,8 +269,9 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         Half-width per state (SI) of the region searched; the level is capped at
         the largest sublevel set inside it.
     max_boxes, gap
-        Work budget (boxes evaluated by the search, all levels together) and the
-        relative gap between the proved and the refuted level at which it stops.
+        Work budget (boxes evaluated by the search, all levels together; default
+        `ctrlcheck.verify.roa_options.default_max_boxes` of the loop's dimension) and
+        the relative gap between the proved and the refuted level at which it stops.
     goal_extent
         Extents per state (SI) at which the search may stop (the level
         maxᵢ mᵢ² Pᵢᵢ gives them), e.g. the spec's ``min_extent``.
@@ -286,6 +287,8 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
         level (a counterexample arbitrarily close to x*); INCONCLUSIVE otherwise.
     """
     t0 = time.monotonic()  # for the time_s report only
+    if max_boxes is None:
+        max_boxes = default_max_boxes(len(rl.states))
     P = np.asarray(P, float)
     P = 0.5 * (P + P.T)
     enc = E.Enclosures(rl.loop)
@@ -440,7 +443,8 @@ def certificate_for(ctx: CheckContext, name: str, opts: Mapping[str, Any] | None
         P = candidate_P(rl, lyapunov_q=str(o.get("lyapunov_q", "auto")))
         box = {k: ctx.spec.value(("verify", "roa", "options", "search_box", k), v)
                for k, v in (o.get("search_box") or {}).items()}
-        cert = certify(rl, P, search_box=box, max_boxes=int(o.get("max_boxes", MAX_BOXES)),
+        mb = o.get("max_boxes")
+        cert = certify(rl, P, search_box=box, max_boxes=None if mb is None else int(mb),
                        gap=float(o.get("gap", GAP)), goal_extent=min_extent_of(ctx, name, o),
                        clock=wall)
         if coul == "ignore" and np.any(np.asarray(getattr(ctx.model, "friction", {}).get(

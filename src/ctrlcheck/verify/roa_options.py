@@ -17,14 +17,39 @@ from typing import Any
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.wallclock import WallClock
 
-__all__ = ["GAP", "MAX_BOXES", "MAX_BOXES_LIMIT", "OPTIONS", "min_extent_of", "options_for",
-           "spec_clock"]
+__all__ = ["GAP", "MAX_BOXES", "MAX_BOXES_LIMIT", "OPTIONS", "default_max_boxes",
+           "min_extent_of", "options_for", "spec_clock"]
 
 #: Default work budget of the search: boxes evaluated over all levels, the search's only
 #: budget, so results do not depend on time. Chosen so that a run that spends it takes
 #: about the 60 s the former time budget allowed on this machine (4-D loops: ~30 µs of
 #: wall time a box quiet, 36 µs of CPU under load; docs/roa.md).
 MAX_BOXES = 2_000_000
+
+
+def default_max_boxes(nx: int) -> int:
+    """Return the default work budget of a loop with ``nx`` states.
+
+    `MAX_BOXES` up to 4 states; beyond, MAX_BOXES·(4/nx)⁴ rounded to thousands (6
+    states: 395 000, 8: 125 000), because a box costs about nx⁴ (measured on this
+    machine: ~36 µs of CPU a box at 4 states, ~150 µs at 6), so a run that spends
+    the budget takes about the same time whatever the dimension. A function of the
+    dimension only: the budget, like the result, does not depend on the machine.
+
+    Parameters
+    ----------
+    nx
+        Number of states of the loop.
+
+    Returns
+    -------
+    int
+        Boxes.
+    """
+    if nx <= 4:
+        return MAX_BOXES
+    return max(1000, int(round(MAX_BOXES * (4 / nx) ** 4, -3)))
+
 #: Largest ``max_boxes`` a spec or the CLI may ask for (bounded time and memory: the tree
 #: keeps every box, ~100 bytes each in 4-D).
 MAX_BOXES_LIMIT = 100_000_000
@@ -76,7 +101,8 @@ def _located_options(ctx: CheckContext, name: str) -> dict[str, tuple[Any, tuple
 #: Hints for the options whose values are bounded (`_check_option`).
 _BUDGET_HINTS = {
     "max_boxes": f"max_boxes is the work budget of the search: boxes evaluated over all "
-                 f"levels (default {MAX_BOXES}); the result depends on it, never on time",
+                 f"levels (default {MAX_BOXES} up to 4 states, {MAX_BOXES}·(4/n)⁴ for n "
+                 "states beyond); the result depends on it, never on time",
     "time_budget": "time_budget is a wall-clock limit in seconds: reaching it ends the run "
                    "with an error (exit 3) and no verdict, it never changes a verdict; leave "
                    "it out for no limit (max_boxes is the budget that bounds the work)",

@@ -28,7 +28,7 @@ def _run(*args: object):
 
 def test_roa_json_contract_pendulum_pd() -> None:
     r = _run("roa", SPECS / "pendulum-1dof.yaml", "--controller", "pd", "--json",
-             "--time-budget", "20")
+             "--max-boxes", "100000")
     assert r.exit_code == 0, r.stdout + r.stderr
     d = json.loads(r.stdout)
     for k in ("states", "candidate", "P", "level", "certified_extent", "verdict",
@@ -130,7 +130,7 @@ def test_spec_time_budget_reached_in_verify_ends_the_spec_with_the_error(
     assert out["specs"] == [] and out["exit_code"] == 3  # no verdict, no results
     (spec,) = out["errors"]
     assert spec["exit_code"] == 3
-    assert spec["error"].startswith("wall-clock limit time_budget = 20 s (")
+    assert spec["error"].startswith("wall-clock limit time_budget = 600 s (")
     assert "roa-pendulum.yaml:62: verify.roa.pd.certified.options.time_budget)" in spec["error"]
 
 

@@ -255,7 +255,8 @@ def _box(rl: RoaLoop, given: Mapping[str, Any] | None) -> Array:
 def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = None,
             max_boxes: int | None = None, gap: float = GAP,
             goal_extent: Mapping[str, float] | None = None,
-            clock: WallClock | None = None) -> RoaCertificate:
+            clock: WallClock | None = None, time_budget: float | None = None
+            ) -> RoaCertificate:
     """Prove the largest level ρ with V̇ < 0 on {0 < V ≤ ρ} (see the module docstring).
 
     Parameters
@@ -275,9 +276,11 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     goal_extent
         Extents per state (SI) at which the search may stop (the level
         maxᵢ mᵢ² Pᵢᵢ gives them), e.g. the spec's ``min_extent``.
-    clock
-        Optional wall-clock limit: reaching it raises
-        `ctrlcheck.errors.WallClockLimit` (no certificate), it never changes one.
+    clock, time_budget
+        Optional wall-clock limit (a running `WallClock`, or seconds from now; the
+        latter is the former meaning of ``time_budget``, kept for callers): reaching
+        it raises `ctrlcheck.errors.WallClockLimit` (no certificate), it never
+        changes one.
 
     Returns
     -------
@@ -289,6 +292,8 @@ def certify(rl: RoaLoop, P: Array, *, search_box: Mapping[str, Any] | None = Non
     t0 = time.monotonic()  # for the time_s report only
     if max_boxes is None:
         max_boxes = default_max_boxes(len(rl.states))
+    if clock is None and time_budget is not None:
+        clock = WallClock(time_budget, what=f"time_budget = {time_budget:g} s", started=t0)
     P = np.asarray(P, float)
     P = 0.5 * (P + P.T)
     enc = E.Enclosures(rl.loop)

@@ -122,7 +122,7 @@ def test_budget_bound_search_same_certificate_at_any_speed(
 
 def test_spec_time_budget_is_a_wall_clock_limit_not_a_verdict(
         monkeypatch: pytest.MonkeyPatch) -> None:
-    """``time_budget: 20`` of a spec: on a machine slower than that, an error naming it."""
+    """``time_budget: 600`` of a spec: on a machine slower than that, an error naming it."""
     spec = load_spec(GOOD / "roa-pendulum.yaml")
     ctx = CheckContext(spec, entries=[{"key": k, **e.model_dump()}
                                       for k, e in spec.model.verify.items()])
@@ -132,7 +132,7 @@ def test_spec_time_budget_is_a_wall_clock_limit_not_a_verdict(
         with pytest.raises(WallClockLimit) as info:
             roa.certificate_for(ctx, "pd")
     msg = str(info.value)
-    assert msg.startswith("wall-clock limit time_budget = 20 s (")
+    assert msg.startswith("wall-clock limit time_budget = 600 s (")
     assert "roa-pendulum.yaml:62: verify.roa.pd.certified.options.time_budget)" in msg
     assert "no verdict" in msg
 
@@ -151,7 +151,7 @@ def test_spec_time_budget_is_a_wall_clock_limit_not_a_verdict(
 def test_bad_budget_options_name_file_and_line(tmp_path: Path, option: str, value: str,
                                                expect: str) -> None:
     text = (GOOD / "roa-pendulum.yaml").read_text()
-    old = "options: {time_budget: 20, "
+    old = "options: {time_budget: 600, "
     assert old in text
     bad = tmp_path / "bad.yaml"
     bad.write_text(text.replace(old, f"options: {{{option}: {value}, "))
@@ -165,3 +165,12 @@ def test_bad_budget_options_name_file_and_line(tmp_path: Path, option: str, valu
     assert issue.file == str(bad) and issue.line == 62
     assert issue.path == ("verify", "roa.pd.certified", "options", option)
     assert expect in issue.message
+
+
+def test_certify_time_budget_keyword_is_a_wall_clock_limit(
+        monkeypatch: pytest.MonkeyPatch, tmp_path_factory: pytest.TempPathFactory) -> None:
+    rl, P = _loop("15", tmp_path_factory)
+    with monkeypatch.context() as m:
+        m.setattr(time, "monotonic", _Clock(3600.0))
+        with pytest.raises(WallClockLimit, match=r"^wall-clock limit time_budget = 60 s reached"):
+            roa.certify(rl, P, time_budget=60)

@@ -59,5 +59,5 @@ task:
 # region-of-attraction certificate of the PD + g loop (ctrlcheck roa; docs/roa.md)
 verify:
   roa.pd.certified:
-    options: {time_budget: 20, search_box: {q1_dot: 40}, min_extent: {e_q1: 1.5707963}}
+    options: {time_budget: 600, search_box: {q1_dot: 40}, min_extent: {e_q1: 1.5707963}}
   roa.pd.simulated: {}

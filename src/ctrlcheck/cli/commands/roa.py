@@ -8,7 +8,7 @@ x*), 2 bad spec or usage, 3 inconclusive (work budget spent, or not applicable)
 or the wall-clock limit ``--time-budget`` reached (an error naming it, no verdict).
 
 The result depends on the work budget (``--max-boxes``, else the spec's
-``max_boxes``, else `ctrlcheck.verify.roa_options.MAX_BOXES`) only, never on the
+``max_boxes``, else `ctrlcheck.verify.roa_options.default_max_boxes`) only, never on the
 machine's speed or load: ``--json --no-timing`` is byte-identical between runs.
 """
 
@@ -38,8 +38,9 @@ def register(app: typer.Typer) -> None:
         controller: Annotated[str, typer.Option("--controller", help="Controller name.")],
         max_boxes: Annotated[int | None, typer.Option(
             "--max-boxes", help="Work budget: boxes the search evaluates over all levels "
-            "(default: the spec's max_boxes option, else 3000000). The result depends on "
-            "this budget only, never on the machine's speed.")] = None,
+            "(default: the spec's max_boxes option, else 2000000 up to 4 states and "
+            "2000000·(4/n)⁴ for n states beyond). The result depends on this budget only, "
+            "never on the machine's speed.")] = None,
         time_budget: Annotated[float | None, typer.Option(
             "--time-budget", help="Wall-clock limit in seconds for the whole command "
             "(loading the model included; default: the spec's time_budget option, else "

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import product
@@ -17,6 +16,7 @@ from ctrlcheck.spec.expr import as_expr
 from ctrlcheck.verify.bounds.results import DROP_MARGIN
 from ctrlcheck.verify.bounds.taylor import TWO_PI, Prepared
 from ctrlcheck.verify.rounded import up
+from ctrlcheck.verify.wallclock import WallClock
 
 Array = NDArray[np.float64]
 
@@ -110,12 +110,12 @@ def branch_and_bound(
         An integer per box passed back to ``evaluate`` (e.g. a sphere face).
     scales
         Weights making the widths of the coordinates comparable.
-    gap
-        Requested relative gap between the search value and the guaranteed bound.
-    max_nodes
-        Budget of boxes evaluated.
+    gap, max_nodes
+        Requested relative gap between the search value and the guaranteed bound, and
+        the budget (boxes evaluated).
     time_limit
-        Optional budget in seconds (makes the result load-dependent).
+        Optional wall-clock limit (s): reaching it raises `ctrlcheck.errors.WallClockLimit`
+        (no bound); it never shortens the search, which depends on ``max_nodes`` only.
     report
         Called as ``report(lower, upper)`` while refining, or None.
 
@@ -124,7 +124,7 @@ def branch_and_bound(
     SearchResult
         The best value found, the guaranteed bound and the boxes left.
     """
-    t0 = time.monotonic()
+    clock = WallClock(time_limit, what=f"time_limit = {time_limit} s of a model constant")
     ub, lb, pts = evaluate(centers, halfwidths, tags)
     nodes = len(ub)
     best = int(np.argmax(lb))
@@ -144,8 +144,9 @@ def branch_and_bound(
         if top - best_lb <= gap * max(abs(top), abs(best_lb)):
             converged = True
             break
-        if nodes >= max_nodes or (time_limit is not None and time.monotonic() - t0 > time_limit):
+        if nodes >= max_nodes:
             break
+        clock.check(f"{nodes} boxes")
         idx, cc, rr, tt = _split_top(C, R, T, U, scales)
         nub, nlb, npts = evaluate(cc, rr, tt)
         nodes += len(nub)

@@ -44,12 +44,20 @@ MAX_DIGITS = 4000
 #: symbol assumptions that may be stored
 ASSUMPTIONS = ("real", "positive", "nonnegative", "integer", "commutative")
 
+
+
+def _unevaluated(f: Callable[..., sp.Basic]) -> Callable[..., sp.Basic]:
+    """``f`` called with ``evaluate=False`` (the stored tree is rebuilt node for node)."""
+
+    def build(*a: sp.Basic) -> sp.Basic:
+        return f(*a, evaluate=False)
+
+    return build
+
+
 OPS: dict[str, Callable[..., sp.Basic]] = {
-    "Add": lambda *a: sp.Add(*a, evaluate=False),
-    "Mul": lambda *a: sp.Mul(*a, evaluate=False),
-    "Pow": lambda b, e: sp.Pow(b, e, evaluate=False),
-    **{name: (lambda f: (lambda *a: f(*a, evaluate=False)))(getattr(sp, name))
-       for name in ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
+    **{name: _unevaluated(getattr(sp, name))
+       for name in ("Add", "Mul", "Pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
                     "tanh", "exp", "log", "Abs", "sign")},
 }
 _ARITY = {"Pow": 2, "atan2": 2, "Add": None, "Mul": None}

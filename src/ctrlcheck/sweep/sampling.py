@@ -55,8 +55,10 @@ class Draw:
             llo, lhi, m, s = math.log(self.lo), math.log(self.hi), self.a, self.b
             x = np.exp(np.asarray(truncnorm.ppf(u, (llo - m) / s, (lhi - m) / s, loc=m,
                                                 scale=s), float))
-            out = np.clip(x, self.lo, self.hi)
-            return out
+            # a new name, not `out` again: mypy >= 2 gives a re-assigned name the new value's
+            # type (Any from np.clip), whatever the first annotation said
+            clipped: Array = np.clip(x, self.lo, self.hi)
+            return clipped
         raise ValueError(f"unknown distribution {self.kind!r}")
 
     def describe(self) -> dict[str, object]:

@@ -103,7 +103,8 @@ class FloatBoxes:
 
     def __truediv__(self, o: Any) -> FloatBoxes:
         if not isinstance(o, FloatBoxes):
-            return self * (1.0 / np.asarray(o, dtype=float))
+            # __mul__ by name: for `self * ndarray` mypy may pick ndarray.__rmul__ (Any)
+            return self.__mul__(1.0 / np.asarray(o, dtype=float))
         return self * o.pow_int(-1)
 
     def __rtruediv__(self, o: Any) -> FloatBoxes:

@@ -56,9 +56,9 @@ def _unevaluated(f: Callable[..., sp.Basic]) -> Callable[..., sp.Basic]:
 
 
 OPS: dict[str, Callable[..., sp.Basic]] = {
-    **{name: _unevaluated(getattr(sp, name))
-       for name in ("Add", "Mul", "Pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
-                    "tanh", "exp", "log", "Abs", "sign")},
+    name: _unevaluated(getattr(sp, name))
+    for name in ("Add", "Mul", "Pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2",
+                 "sinh", "cosh", "tanh", "exp", "log", "Abs", "sign")
 }
 _ARITY = {"Pow": 2, "atan2": 2, "Add": None, "Mul": None}
 _CONSTANTS: dict[str, sp.Basic] = {"pi": sp.pi, "E": sp.E}

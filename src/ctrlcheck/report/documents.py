@@ -10,6 +10,7 @@ from typing import Any
 
 import ctrlcheck
 from ctrlcheck.verify.outcome import RunRecord, Status, versions
+from ctrlcheck.verify.precision import rounded_result, text
 
 
 def json_document(records: Sequence[RunRecord], *, command: str,
@@ -39,7 +40,8 @@ def overall_exit_code(records: Sequence[RunRecord], errors: Sequence[Any] = ()) 
 
 
 def _fmt(x: float) -> str:
-    return "nan" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.6g}"
+    """Write an already rounded number (`ctrlcheck.verify.precision`) as its shortest text."""
+    return "nan" if x is None or (isinstance(x, float) and math.isnan(x)) else text(x)
 
 
 def junit_xml(records: Sequence[RunRecord], errors: Sequence[dict[str, str]] = ()) -> str:
@@ -62,7 +64,7 @@ def junit_xml(records: Sequence[RunRecord], errors: Sequence[dict[str, str]] = (
         for k, v in rec.versions.items():
             ET.SubElement(props, "property", name=f"version.{k}", value=v)
         for o in rec.outcomes:
-            r = o.result
+            r = rounded_result(o.result)  # the digits its computation guarantees
             case = ET.SubElement(suite, "testcase", classname=rec.spec_name, name=r.check_id,
                                  time="0")
             text = (f"measured {_fmt(r.measured)} {r.sense} bound {_fmt(r.bound)}, margin "

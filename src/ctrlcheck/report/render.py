@@ -28,6 +28,7 @@ from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
 from ctrlcheck.verify.outcome import TIMING_DETAILS, Outcome, RunRecord, Status
+from ctrlcheck.verify.precision import rounded_result
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
 
@@ -262,7 +263,7 @@ def _cert_states(o: Any, outcomes: Sequence[Any]) -> list[str]:
 def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
                 with_details: bool = False, states: Sequence[str] | None = None
                 ) -> dict[str, Any]:
-    r = o.result
+    r = rounded_result(o.result)  # numbers at the precision their computation guarantees
     label, css = _status(o)
     row: dict[str, Any] = {
         "id": r.check_id, "anchor": _anchor("check-", r.check_id),
@@ -291,7 +292,7 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
 
 def _statement(o: Any) -> str:
     """One sentence: what the certificate proves (or why it does not)."""
-    r = o.result
+    r = rounded_result(o.result)
     claim = r.equation.rstrip(".")
     nums = f"measured {_num(r.measured)} {r.sense} {_num(r.bound)}, margin {_num(r.margin)}"
     if r.verdict is Verdict.PASS:
@@ -590,7 +591,7 @@ def _ellipsoid_slice(outcomes: list[Any]) -> dict[str, Any] | None:
     and its rate when the state has one, else the first two states.
     """
     for o in outcomes:
-        r = o.result
+        r = rounded_result(o.result)  # the plotted P at its precision, as in the tables
         d = r.details
         if not r.check_id.endswith(".saturated") or "P" not in d or "states" not in d:
             continue

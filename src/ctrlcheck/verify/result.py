@@ -135,7 +135,16 @@ class CheckResult:
         return self.verdict is Verdict.PASS
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form: NaN becomes None, ±inf the strings "inf" / "-inf"."""
+        """JSON-ready form: NaN becomes None, ±inf the strings "inf" / "-inf".
+
+        Every number is written at the precision its computation guarantees
+        (`ctrlcheck.verify.precision`); ``precision`` states the rule used: the relative
+        precision ``rel``, the absolute tolerance ``abs`` and the grid ``step`` of
+        measured and margin.
+        """
+        from ctrlcheck.verify.precision import rounded_fields
+
+        f = rounded_fields(self)
 
         def num(x: float) -> float | str | None:
             if math.isnan(x):
@@ -147,12 +156,13 @@ class CheckResult:
         return {
             "check_id": self.check_id,
             "verdict": self.verdict.value,
-            "measured": num(self.measured),
-            "bound": num(self.bound),
+            "measured": num(f["measured"]),
+            "bound": num(f["bound"]),
             "sense": self.sense,
-            "margin": num(self.margin),
+            "margin": num(f["margin"]),
             "equation": self.equation,
-            "details": jsonable(self.details),
+            "details": jsonable(f["details"]),
+            "precision": f["precision"],
         }
 
     @classmethod

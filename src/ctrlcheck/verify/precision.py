@@ -1,0 +1,249 @@
+"""Numbers written at the precision their computation guarantees (the one rounding rule).
+
+Every value ctrlcheck writes (JSON, JUnit, HTML and Markdown reports) goes through `rounded`
+or `rounded_result` first, so that the written digits are the ones the computation
+guarantees and nothing below them: the committed reports are then the same under another
+BLAS kernel or CPU, which sums in another order.
+
+The rule
+--------
+A value known to relative precision ``p`` (and to an absolute tolerance ``t``) with scale
+``s`` is written on the decimal grid ``10**e``, the finest with ``10**e >= 2 max(p s, t)``:
+
+- half a unit in the last written digit covers the uncertainty, so no digit is written that
+  the computation does not guarantee (``0.807551`` with ``p = 5e-3`` is written ``0.81``);
+- the written value is within half a grid step of the computed one, and that step is less
+  than ten times the uncertainty (never more than one digit coarser than needed);
+- ``s = |x|``; in a vector or matrix each entry is rounded on its own grid, with ``t`` at
+  least `NOISE_FLOOR` times the largest entry: an entry 1e-19 in a matrix of norm 100 is
+  rounding noise (``cos(π/2)``, a product with an exact zero) and is written as 0.
+
+The relative precision comes from the result: ``details.precision_rel`` (an SDP's bisection
+bracket or solver accuracy, `ctrlcheck.verify.lyapunov`), else `DEFAULT_REL` (closed forms in
+double precision; simulations, whose step-halving error the ``integration_error`` check
+bounds by 1e-6). The absolute tolerance is ``details.tolerance``, the margin inside which
+the verdict is too close to call. The SDP's own inputs (the closed loop's matrices, the
+operating point: `EXACT_KEYS`) are exact and keep `DEFAULT_REL`.
+
+The boundary problem
+--------------------
+No rounding rule makes two nearby values always print alike: any map onto a grid has steps,
+and two values on either side of a midpoint print one step apart however close they are. The
+grid only makes it rare: values ``δ`` apart straddle a midpoint with probability
+``δ / 10**e <= δ / (2 p s)``. Differences between BLAS kernels are far below the stated
+precision (measured: 4e-6 relative on SDP values stated to 5e-3, 1e-13 on closed forms stated
+to 1e-6), so a written value changes with probability of order 1e-3 to 1e-7. When one does, it
+changes by one unit in its last digit, never by more than the stated precision.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from contextvars import Token
+from decimal import ROUND_HALF_EVEN, Decimal
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from ctrlcheck.verify.result import CheckResult
+
+#: relative precision of a value whose result states none (double-precision closed forms,
+#: simulations; the bound `tests/regression/test_blas_kernels.py` holds them to)
+DEFAULT_REL = 1e-6
+#: entries of a vector or matrix below this share of its largest entry are rounding noise
+#: (far above double-precision round-off, far below any entry that carries information)
+NOISE_FLOOR = 1e-9
+#: details of an SDP result that are its exact inputs, not solver output (kept at DEFAULT_REL)
+EXACT_KEYS = frozenset({
+    "A", "B", "K", "A_cl", "A_d", "K_design", "K_spec", "Q", "u0", "u_star", "q_star", "q_d",
+    "x_star", "bounds", "directions", "input_limits", "v_limit", "abscissa", "best_rate",
+    "vertex_A_cl", "vertex_points", "vertices", "ranges", "tolerance", "precision_rel",
+    "eigenvalues", "samples", "seed", "sample_time", "inputs", "states"})
+
+
+def grid_exponent(scale: float, rel: float, tol: float = 0.0) -> int | None:
+    """Exponent ``e`` of the finest decimal grid ``10**e >= 2 max(rel·|scale|, tol)``.
+
+    None when there is nothing to round to (a zero or non-finite uncertainty).
+    """
+    u = 2.0 * max(rel * abs(scale), abs(tol))
+    if not (math.isfinite(u) and u > 0.0):
+        return None
+    e = math.ceil(math.log10(u))
+    # log10 is not exact at powers of ten: settle on the finest grid that satisfies the rule
+    while Decimal(10) ** (e - 1) >= Decimal(u):
+        e -= 1
+    while Decimal(10) ** e < Decimal(u):
+        e += 1
+    return e
+
+
+def on_grid(x: float, e: int | None) -> float:
+    """``x`` rounded to the nearest multiple of ``10**e`` (half to even), as the nearest float.
+
+    Exact: the binary value of ``x`` is rounded in decimal, so the same input always gives the
+    same output, and a value already on the grid is returned unchanged. ``-0.0`` becomes 0.0.
+    """
+    if e is None or not math.isfinite(x):
+        return x
+    q = Decimal(x).quantize(Decimal(1).scaleb(e), rounding=ROUND_HALF_EVEN)
+    return float(q) + 0.0
+
+
+def _leaves(x: Any) -> list[complex]:
+    """Return the numeric leaves of a nested array (None and non-numbers are skipped)."""
+    if isinstance(x, np.ndarray):
+        return _leaves(x.tolist())
+    if isinstance(x, list | tuple):
+        return [v for item in x for v in _leaves(item)]
+    if isinstance(x, int | float | complex | np.number) and not isinstance(x, bool):
+        return [complex(x)]
+    return []
+
+
+def _is_array(x: Any) -> bool:
+    """Tell a vector or matrix: an array, or a nested sequence of numbers, None, strings."""
+    if isinstance(x, np.ndarray):
+        return x.dtype.kind in "fc"
+    if not isinstance(x, list | tuple) or not x:
+        return False
+
+    def ok(v: Any) -> bool:
+        if isinstance(v, list | tuple):
+            return all(ok(w) for w in v)
+        return v is None or isinstance(v, str | int | float | complex | np.number)
+
+    return all(ok(v) for v in x) and any(isinstance(v, float | complex | np.floating
+                                                     | list | tuple) for v in x)
+
+
+def _scale(x: Any) -> float:
+    finite = [abs(v) for v in _leaves(x) if math.isfinite(abs(v))]
+    return max(finite, default=0.0)
+
+
+def _apply(x: Any, rel: float, tol: float) -> Any:
+    """Every float leaf of ``x`` on its own grid (ints, strings and None unchanged)."""
+    if isinstance(x, np.ndarray):
+        if x.dtype.kind not in "fc":
+            return x
+        return np.asarray(_apply(x.tolist(), rel, tol), dtype=x.dtype)
+    if isinstance(x, list):
+        return [_apply(v, rel, tol) for v in x]
+    if isinstance(x, tuple):
+        return tuple(_apply(v, rel, tol) for v in x)
+    if isinstance(x, bool | int | str) or x is None:
+        return x
+    if isinstance(x, complex | np.complexfloating):
+        # one grid for both parts, from the modulus (an eigenvalue is known to |λ|·rel)
+        e = stable_exponent(abs(complex(x)), rel, tol)
+        return complex(on_grid(float(x.real), e), on_grid(float(x.imag), e))
+    if isinstance(x, float | np.floating):
+        return on_grid(float(x), stable_exponent(float(x), rel, tol))
+    return x
+
+
+def stable_exponent(x: float, rel: float, tol: float = 0.0) -> int | None:
+    """Grid exponent for the number ``x`` such that rounding again changes nothing.
+
+    Rounding can raise the scale across a power of ten (0.0996 -> 0.1); then the coarser
+    grid of the rounded value is used, so that rounding is idempotent.
+    """
+    if not math.isfinite(x):
+        return None
+    e = grid_exponent(x, rel, tol)
+    for _ in range(4):
+        e2 = grid_exponent(on_grid(x, e), rel, tol)
+        if e is None or e2 is None or e2 <= e:
+            break
+        e = e2
+    return e
+
+
+def rounded(x: Any, rel: float = DEFAULT_REL, tol: float = 0.0) -> Any:
+    """``x`` with every number on the grid its precision allows (the module's rule).
+
+    Parameters
+    ----------
+    x
+        A number, a vector or matrix (numpy array or nested lists: each entry to ``rel``
+        of itself, and entries below `NOISE_FLOOR` of the largest one are rounding noise),
+        or mappings and lists of these. Strings, ints, bools and None are returned unchanged.
+    rel
+        Relative precision of the values.
+    tol
+        Absolute tolerance of the values (the grid is at least twice it).
+
+    Returns
+    -------
+    Any
+        The same structure and types, rounded.
+    """
+    if isinstance(x, Mapping):
+        return {k: rounded(v, rel, tol) for k, v in x.items()}
+    if _is_array(x):
+        return _apply(x, rel, max(tol, NOISE_FLOOR * _scale(x)))
+    if isinstance(x, float | complex | np.floating | np.complexfloating):
+        return _apply(x, rel, tol)
+    if isinstance(x, list | tuple):
+        out = [rounded(v, rel, tol) for v in x]
+        return out if isinstance(x, list) else tuple(out)
+    return x
+
+
+def _num(x: Any, default: float) -> float:
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        return default
+    return v if math.isfinite(v) and v >= 0.0 else default
+
+
+def result_precision(details: Mapping[str, Any]) -> tuple[float, float]:
+    """(relative precision, absolute tolerance) a result states for its number."""
+    return (max(_num(details.get("precision_rel"), DEFAULT_REL), DEFAULT_REL),
+            _num(details.get("tolerance"), 0.0))
+
+
+def rounded_fields(r: CheckResult) -> dict[str, Any]:
+    """Measured, bound, margin and details of ``r`` at their precision, plus the rule used.
+
+    measured and margin share one grid (from ``|measured|``, the relative precision and the
+    tolerance), so that the written margin is the written bound minus the written measured
+    value whenever the bound lies on that grid; the bound itself is an exact threshold
+    (`DEFAULT_REL`). Details use the result's relative precision, except its exact inputs
+    (`EXACT_KEYS`).
+    """
+    rel, tol = result_precision(r.details)
+    lead = r.measured if math.isfinite(r.measured) else r.margin
+    e = stable_exponent(lead, rel, tol) if math.isfinite(lead) else None
+    if e is None and math.isfinite(r.margin):
+        e = stable_exponent(r.margin, rel, tol)
+    details = {k: rounded(v, DEFAULT_REL if k in EXACT_KEYS else rel)
+               for k, v in r.details.items()}
+    return {"measured": on_grid(r.measured, e), "bound": rounded(float(r.bound)),
+            "margin": on_grid(r.margin, e), "details": details,
+            "precision": {"rel": rel, "abs": tol,
+                          "step": None if e is None else float(Decimal(1).scaleb(e))}}
+
+
+def rounded_result(r: CheckResult) -> CheckResult:
+    """``r`` with its numbers at their precision (`rounded_fields`): what reports show."""
+    from ctrlcheck.verify.result import RESULT_CREATED, CheckResult
+
+    f = rounded_fields(r)
+    token: Token[Any] = RESULT_CREATED.set(None)  # not a new result of the running check
+    try:
+        return CheckResult(r.check_id, r.verdict, f["measured"], f["bound"], r.sense,
+                           f["margin"], r.equation, f["details"])
+    finally:
+        RESULT_CREATED.reset(token)
+
+
+def text(x: float) -> str:
+    """Write an already rounded float as its shortest text (``0.81``, ``40``, ``1e-05``)."""
+    if math.isnan(x):
+        return "nan"
+    return f"{x:.15g}"

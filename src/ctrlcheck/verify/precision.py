@@ -41,7 +41,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from contextvars import Token
-from decimal import ROUND_HALF_EVEN, Decimal
+from decimal import Decimal
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -71,12 +71,15 @@ def grid_exponent(scale: float, rel: float, tol: float = 0.0) -> int | None:
     u = 2.0 * max(rel * abs(scale), abs(tol))
     if not (math.isfinite(u) and u > 0.0):
         return None
-    e = math.ceil(math.log10(u))
-    # log10 is not exact at powers of ten: settle on the finest grid that satisfies the rule
-    while Decimal(10) ** (e - 1) >= Decimal(u):
-        e -= 1
-    while Decimal(10) ** e < Decimal(u):
-        e += 1
+    lg = math.log10(u)
+    e = math.ceil(lg)
+    if abs(lg - round(lg)) < 1e-9:
+        # log10 is not exact near powers of ten: decide there in exact decimal arithmetic
+        e = round(lg)
+        while Decimal(10) ** (e - 1) >= Decimal(u):
+            e -= 1
+        while Decimal(10) ** e < Decimal(u):
+            e += 1
     return e
 
 
@@ -88,8 +91,9 @@ def on_grid(x: float, e: int | None) -> float:
     """
     if e is None or not math.isfinite(x):
         return x
-    q = Decimal(x).quantize(Decimal(1).scaleb(e), rounding=ROUND_HALF_EVEN)
-    return float(q) + 0.0
+    # CPython's round(float, n) rounds the exact binary value correctly (half to even), as
+    # Decimal(x).quantize(10**e, ROUND_HALF_EVEN) does (the unit test compares the two)
+    return round(x, -e) + 0.0
 
 
 def _leaves(x: Any) -> list[complex]:
@@ -155,8 +159,11 @@ def stable_exponent(x: float, rel: float, tol: float = 0.0) -> int | None:
         return None
     e = grid_exponent(x, rel, tol)
     for _ in range(4):
-        e2 = grid_exponent(on_grid(x, e), rel, tol)
-        if e is None or e2 is None or e2 <= e:
+        y = on_grid(x, e)
+        if e is None or abs(y) <= abs(x):
+            break  # the scale did not grow: the grid stays
+        e2 = grid_exponent(y, rel, tol)
+        if e2 is None or e2 <= e:
             break
         e = e2
     return e

@@ -41,7 +41,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from contextvars import Token
-from decimal import Decimal
+from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal, localcontext
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -55,6 +55,11 @@ DEFAULT_REL = 1e-6
 #: entries of a vector or matrix below this share of its largest entry are rounding noise
 #: (far above double-precision round-off, far below any entry that carries information)
 NOISE_FLOOR = 1e-9
+#: the data a reader re-checks a certificate with (`numpy.linalg.eigvalsh` of the LMI): the
+#: JSON writes them in full, since rounding an ill-conditioned P (condition number 1e6 for
+#: the cart-pole) at any stated precision breaks the proof; reports show them rounded
+CERTIFICATE_KEYS = frozenset({"P", "A_cl", "A", "B", "K", "A_d", "decay_rate", "G", "T",
+                              "vertex_A_cl", "u0", "level"})
 #: details of an SDP result that are its exact inputs, not solver output (kept at DEFAULT_REL)
 EXACT_KEYS = frozenset({
     "A", "B", "K", "A_cl", "A_d", "K_design", "K_spec", "Q", "u0", "u_star", "q_star", "q_d",
@@ -94,6 +99,20 @@ def on_grid(x: float, e: int | None) -> float:
     # CPython's round(float, n) rounds the exact binary value correctly (half to even), as
     # Decimal(x).quantize(10**e, ROUND_HALF_EVEN) does (the unit test compares the two)
     return round(x, -e) + 0.0
+
+
+def toward(x: float, e: int | None, target: float) -> float:
+    """``x`` on the grid ``10**e``, rounded toward ``target`` (exact decimal rounding).
+
+    A measured value rounded toward its bound never shows a larger margin than was computed
+    (a certified decay rate 0.807551 at step 0.01 is written 0.80, not 0.81).
+    """
+    if e is None or not math.isfinite(x):
+        return x
+    mode = ROUND_CEILING if target > x else ROUND_FLOOR
+    with localcontext() as ctx:
+        ctx.prec = 800
+        return float(Decimal(x).quantize(Decimal(1).scaleb(e), rounding=mode)) + 0.0
 
 
 def _leaves(x: Any) -> list[complex]:
@@ -214,33 +233,56 @@ def result_precision(details: Mapping[str, Any]) -> tuple[float, float]:
             _num(details.get("tolerance"), 0.0))
 
 
-def rounded_fields(r: CheckResult) -> dict[str, Any]:
+def _sorted_spectrum(v: Any) -> Any:
+    """Eigenvalues in one order (real part, then imaginary): LAPACK's order is not stable."""
+    items = list(v)
+
+    def key(z: Any) -> tuple[float, float]:
+        c = complex(z[0], z[1]) if isinstance(z, list | tuple) and len(z) == 2 else complex(z)
+        return (c.real, c.imag)
+
+    try:
+        return sorted(items, key=key)
+    except (TypeError, ValueError):
+        return v
+
+
+def rounded_fields(r: CheckResult, *, display: bool = False) -> dict[str, Any]:
     """Measured, bound, margin and details of ``r`` at their precision, plus the rule used.
 
     measured and margin share one grid (from ``|measured|``, the relative precision and the
-    tolerance), so that the written margin is the written bound minus the written measured
-    value whenever the bound lies on that grid; the bound itself is an exact threshold
-    (`DEFAULT_REL`). Details use the result's relative precision, except its exact inputs
-    (`EXACT_KEYS`).
+    tolerance) and are rounded toward the bound and toward 0 (`toward`), so that the written
+    margin is never larger than the computed one and equals the written bound minus the
+    written measured value whenever the bound lies on that grid; the bound itself is an exact
+    threshold (`DEFAULT_REL`). Details use the result's relative precision, except its exact
+    inputs (`EXACT_KEYS`, `DEFAULT_REL`) and, unless ``display``, the certificate's data
+    (`CERTIFICATE_KEYS`, written in full); eigenvalue lists are sorted.
     """
     rel, tol = result_precision(r.details)
     lead = r.measured if math.isfinite(r.measured) else r.margin
     e = stable_exponent(lead, rel, tol) if math.isfinite(lead) else None
     if e is None and math.isfinite(r.margin):
         e = stable_exponent(r.margin, rel, tol)
-    details = {k: rounded(v, DEFAULT_REL if k in EXACT_KEYS else rel)
-               for k, v in r.details.items()}
-    return {"measured": on_grid(r.measured, e), "bound": rounded(float(r.bound)),
-            "margin": on_grid(r.margin, e), "details": details,
+    details: dict[str, Any] = {}
+    for k, v in r.details.items():
+        if k in CERTIFICATE_KEYS and not display:
+            details[k] = v
+        elif k == "eigenvalues" and isinstance(v, list | tuple | np.ndarray):
+            details[k] = _sorted_spectrum(rounded(v, DEFAULT_REL))
+        else:
+            details[k] = rounded(v, DEFAULT_REL if k in EXACT_KEYS else rel)
+    bound = rounded(float(r.bound))
+    return {"measured": toward(r.measured, e, bound), "bound": bound,
+            "margin": toward(r.margin, e, 0.0), "details": details,
             "precision": {"rel": rel, "abs": tol,
                           "step": None if e is None else float(Decimal(1).scaleb(e))}}
 
 
 def rounded_result(r: CheckResult) -> CheckResult:
-    """``r`` with its numbers at their precision (`rounded_fields`): what reports show."""
+    """``r`` with its numbers at their precision (`rounded_fields`, certificates too): reports."""
     from ctrlcheck.verify.result import RESULT_CREATED, CheckResult
 
-    f = rounded_fields(r)
+    f = rounded_fields(r, display=True)
     token: Token[Any] = RESULT_CREATED.set(None)  # not a new result of the running check
     try:
         return CheckResult(r.check_id, r.verdict, f["measured"], f["bound"], r.sense,

@@ -124,14 +124,28 @@ def test_check_result_json_says_how_it_was_rounded_and_keeps_its_keys():
     d = r.to_dict()
     assert {"check_id", "verdict", "measured", "bound", "sense", "margin", "equation",
             "details"} <= set(d)
-    assert d["measured"] == d["margin"] == 0.81 and d["bound"] == 0.0
+    # toward the bound: a certified 0.807551 at step 0.01 is written 0.80, never 0.81
+    assert d["measured"] == d["margin"] == 0.8 and d["bound"] == 0.0
     assert d["precision"] == {"rel": 5e-3, "abs": 1e-9, "step": 0.01}
-    assert d["details"]["P"] == [[1.2, 0.1]]
-    # exact input: DEFAULT_REL, with the noise floor 2·1e-9·158 = 3.2e-7 -> step 1e-6
-    assert d["details"]["A_cl"] == [[0.003347, -158.0]]
+    # the certificate's data in full (a reader re-checks the LMI with them) ...
+    assert d["details"]["P"] == [[1.2345678, 0.1]]
+    assert d["details"]["A_cl"] == [[0.0033466893464725407, -158.0]]
     assert r.measured == 0.807551  # the result itself is not changed
     back = CheckResult.from_dict(d).to_dict()
     assert back == d
-    rr = rounded_result(r)
-    assert (rr.measured, rr.margin, rr.verdict) == (0.81, 0.81, r.verdict)
+    rr = rounded_result(r)  # ... and rounded where a report shows them
+    assert (rr.measured, rr.margin, rr.verdict) == (0.8, 0.8, r.verdict)
+    assert rr.details["P"] == [[1.2, 0.1]]
+    # an exact input: DEFAULT_REL, with the noise floor 2·1e-9·158 = 3.2e-7 -> step 1e-6
+    assert rr.details["A_cl"] == [[0.003347, -158.0]]
+    # a failing value rounds toward its bound too: 1.66402 <= 1 at p = 5e-3 -> 1.6
+    f = rounded_result(CheckResult.from_bound("x", measured=1.66402, bound=1.0, sense="<=",
+                                              equation="e", details={"precision_rel": 5e-3}))
+    assert (f.measured, f.margin) == (1.6, -0.6)
+    # eigenvalues in one order whatever order LAPACK gave them
+    e1 = CheckResult.from_bound("c", measured=-1.0, bound=0.0, sense="<=", equation="e",
+                                details={"eigenvalues": [complex(-1, 2), complex(-3, 0)]})
+    e2 = CheckResult.from_bound("c", measured=-1.0, bound=0.0, sense="<=", equation="e",
+                                details={"eigenvalues": [complex(-3, 0), complex(-1, 2)]})
+    assert e1.to_dict() == e2.to_dict()
     assert DEFAULT_REL == 1e-6

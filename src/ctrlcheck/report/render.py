@@ -591,7 +591,7 @@ def _ellipsoid_slice(outcomes: list[Any]) -> dict[str, Any] | None:
     and its rate when the state has one, else the first two states.
     """
     for o in outcomes:
-        r = rounded_result(o.result)  # the plotted P at its precision, as in the tables
+        r = o.result  # the full P: rounding its entries can make a thin slice indefinite
         d = r.details
         if not r.check_id.endswith(".saturated") or "P" not in d or "states" not in d:
             continue

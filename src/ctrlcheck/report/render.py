@@ -28,7 +28,7 @@ from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
 from ctrlcheck.verify.outcome import TIMING_DETAILS, Outcome, RunRecord, Status
-from ctrlcheck.verify.precision import rounded_result
+from ctrlcheck.verify.precision import result_precision, rounded, rounded_result
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
 
@@ -284,7 +284,9 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
             n = len(P)
             names = states if len(states) == n else [str(i + 1) for i in range(n)]
             row["P"] = _matrix(P, names, names, units)
-            w = np.linalg.eigvalsh(np.asarray(P, dtype=float))
+            # of the certified P itself (a rounded copy can have a negative eigenvalue)
+            w = rounded(np.linalg.eigvalsh(np.asarray(o.result.details["P"], dtype=float)),
+                        result_precision(o.result.details)[0])
             row["P_summary"] = f"{n}×{n}, eigenvalues in [{_num(w[0], 4)}, {_num(w[-1], 4)}]"
             row["P_folded"] = n > 4  # large certificates stay one click away
     return row

@@ -10,7 +10,9 @@ Oracle: a mathematical property, not a stored output: two evaluations of one qua
 agree to the precision the method states in ``details.precision_rel`` (the final bisection
 bracket, or the solver's accuracy, `ctrlcheck.verify._lmi`), else to 1e-6 relative (exact
 routes: Schur / Lyapunov equations in double precision); and every outcome status (pass as
-expected, documented failure, ...) must be the same.
+expected, documented failure, ...) must be the same; written values (rounded by
+`ctrlcheck.verify.precision`, rounded toward the bound on the grid ``precision.step``) lie on
+their grid and differ by at most one step.
 """
 
 from __future__ import annotations
@@ -96,6 +98,17 @@ def test_values_agree_across_openblas_kernels(tmp_path):
         x, y = _num(ra["measured"]), _num(rb["measured"])
         rtol = max(EXACT_RTOL, float(ra["details"].get("precision_rel", 0.0)),
                    float(rb["details"].get("precision_rel", 0.0)))
-        if not (x == y or abs(x - y) <= rtol * max(abs(x), abs(y)) + 1e-12):
-            bad.append((key, "measured", x, y, f"rtol {rtol:g}"))
+        # written at its precision (ctrlcheck.verify.precision): values that agree to rtol
+        # are at most one grid step (>= 2 rtol |x|) apart once written, and no written
+        # digit is finer than the grid the result states
+        step = max(float(ra["precision"]["step"] or 0.0), float(rb["precision"]["step"] or 0.0))
+        if not (x == y or abs(x - y) <= max(step * (1 + 1e-9),
+                                            rtol * max(abs(x), abs(y)) + 1e-12)):
+            bad.append((key, "measured", x, y, f"rtol {rtol:g}, step {step:g}"))
+        for r in (ra, rb):
+            st = r["precision"]["step"]
+            if st and math.isfinite(_num(r["measured"])):
+                n = _num(r["measured"]) / float(st)
+                if abs(n - round(n)) > 1e-6:
+                    bad.append((key, "off its grid", r["measured"], st))
     assert not bad, f"{default} vs {other}: {bad}"

@@ -263,16 +263,19 @@ def rounded_fields(r: CheckResult, *, display: bool = False) -> dict[str, Any]:
     e = stable_exponent(lead, rel, tol) if math.isfinite(lead) else None
     if e is None and math.isfinite(r.margin):
         e = stable_exponent(r.margin, rel, tol)
+    bound = rounded(float(r.bound))
+    measured = toward(r.measured, e, bound)
     details: dict[str, Any] = {}
     for k, v in r.details.items():
         if k in CERTIFICATE_KEYS and not display:
             details[k] = v
+        elif isinstance(v, float) and v == r.measured and k not in EXACT_KEYS:
+            details[k] = measured  # the measured value under another name: written alike
         elif k == "eigenvalues" and isinstance(v, list | tuple | np.ndarray):
             details[k] = _sorted_spectrum(rounded(v, DEFAULT_REL))
         else:
             details[k] = rounded(v, DEFAULT_REL if k in EXACT_KEYS else rel)
-    bound = rounded(float(r.bound))
-    return {"measured": toward(r.measured, e, bound), "bound": bound,
+    return {"measured": measured, "bound": bound,
             "margin": toward(r.margin, e, 0.0), "details": details,
             "precision": {"rel": rel, "abs": tol,
                           "step": None if e is None else float(Decimal(1).scaleb(e))}}

@@ -148,4 +148,8 @@ def test_check_result_json_says_how_it_was_rounded_and_keeps_its_keys():
     e2 = CheckResult.from_bound("c", measured=-1.0, bound=0.0, sense="<=", equation="e",
                                 details={"eigenvalues": [complex(-3, 0), complex(-1, 2)]})
     assert e1.to_dict() == e2.to_dict()
+    # a detail holding the measured value (the certified tilt) is written like measured
+    t = CheckResult.from_bound("s", measured=39.0192, bound=0.0, sense=">=", equation="e",
+                               details={"precision_rel": 0.1, "tilt_deg": 39.0192})
+    assert t.to_dict()["details"]["tilt_deg"] == t.to_dict()["measured"] == 30.0
     assert DEFAULT_REL == 1e-6

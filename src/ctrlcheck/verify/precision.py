@@ -52,6 +52,8 @@ if TYPE_CHECKING:
 #: relative precision of a value whose result states none (double-precision closed forms,
 #: simulations; the bound `tests/regression/test_blas_kernels.py` holds them to)
 DEFAULT_REL = 1e-6
+#: digits below the grid at which a value rounded toward its bound is first rounded to nearest
+GUARD_DIGITS = 6
 #: entries of a vector or matrix below this share of its largest entry are rounding noise
 #: (far above double-precision round-off, far below any entry that carries information)
 NOISE_FLOOR = 1e-9
@@ -109,6 +111,9 @@ def toward(x: float, e: int | None, target: float) -> float:
     """
     if e is None or not math.isfinite(x):
         return x
+    # first to the nearest point of a grid a million times finer: a value a few ulps off a
+    # grid point (0.9999999999999996 for an exact 1) must not drop a whole step
+    x = on_grid(x, e - GUARD_DIGITS)
     mode = ROUND_CEILING if target > x else ROUND_FLOOR
     with localcontext() as ctx:
         ctx.prec = 800

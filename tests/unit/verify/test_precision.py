@@ -142,6 +142,10 @@ def test_check_result_json_says_how_it_was_rounded_and_keeps_its_keys():
     f = rounded_result(CheckResult.from_bound("x", measured=1.66402, bound=1.0, sense="<=",
                                               equation="e", details={"precision_rel": 5e-3}))
     assert (f.measured, f.margin) == (1.6, -0.6)
+    # a value a few ulps below an exact grid point keeps it (1 − 4e-16 >= 1e-9 is 1)
+    o = rounded_result(CheckResult.from_bound("o", measured=0.9999999999999996, bound=1e-9,
+                                              sense=">=", equation="e"))
+    assert o.measured == 1.0
     # eigenvalues in one order whatever order LAPACK gave them
     e1 = CheckResult.from_bound("c", measured=-1.0, bound=0.0, sense="<=", equation="e",
                                 details={"eigenvalues": [complex(-1, 2), complex(-3, 0)]})

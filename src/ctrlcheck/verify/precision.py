@@ -8,7 +8,8 @@ BLAS kernel or CPU, which sums in another order.
 The rule
 --------
 A value known to relative precision ``p`` (and to an absolute tolerance ``t``) with scale
-``s`` is written on the decimal grid ``10**e``, the finest with ``10**e >= 2 max(p s, t)``:
+``s`` is written on the decimal grid ``10**e``, the finest with ``10**e >= 2 max(p s, t)``
+(for the ``p s`` part never coarser than the leading digit of ``s``: 5.2 at 10 % is 5):
 
 - half a unit in the last written digit covers the uncertainty, so no digit is written that
   the computation does not guarantee (``0.807551`` with ``p = 5e-3`` is written ``0.81``);
@@ -70,12 +71,8 @@ EXACT_KEYS = frozenset({
     "eigenvalues", "samples", "seed", "sample_time", "inputs", "states"})
 
 
-def grid_exponent(scale: float, rel: float, tol: float = 0.0) -> int | None:
-    """Exponent ``e`` of the finest decimal grid ``10**e >= 2 max(rel·|scale|, tol)``.
-
-    None when there is nothing to round to (a zero or non-finite uncertainty).
-    """
-    u = 2.0 * max(rel * abs(scale), abs(tol))
+def _pow10_at_least(u: float) -> int | None:
+    """Smallest ``e`` with ``10**e >= u`` (None for a zero or non-finite ``u``)."""
     if not (math.isfinite(u) and u > 0.0):
         return None
     lg = math.log10(u)
@@ -88,6 +85,24 @@ def grid_exponent(scale: float, rel: float, tol: float = 0.0) -> int | None:
         while Decimal(10) ** e < Decimal(u):
             e += 1
     return e
+
+
+def grid_exponent(scale: float, rel: float, tol: float = 0.0) -> int | None:
+    """Exponent ``e`` of the finest decimal grid ``10**e >= 2 max(rel·|scale|, tol)``.
+
+    The relative part keeps at least the leading digit (``e <= floor(log10 |scale|)``: 5.2
+    known to 10 % is written 5, not 0 or 10); the absolute tolerance is not capped. None when
+    there is nothing to round to (a zero or non-finite uncertainty).
+    """
+    e_rel = _pow10_at_least(2.0 * rel * abs(scale))
+    if e_rel is not None:
+        lead = _pow10_at_least(abs(scale))
+        if lead is not None:
+            lead -= 1 if Decimal(10) ** lead > Decimal(abs(scale)) else 0
+            e_rel = min(e_rel, lead)
+    e_tol = _pow10_at_least(2.0 * abs(tol))
+    cands = [e for e in (e_rel, e_tol) if e is not None]
+    return max(cands) if cands else None
 
 
 def on_grid(x: float, e: int | None) -> float:

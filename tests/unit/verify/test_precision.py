@@ -49,7 +49,9 @@ def test_never_more_digits_than_the_precision_and_within_the_grid(x, p):
     y = rounded(x, p)
     e = _required_exponent(x, p)
     last = Decimal(text(y)).normalize().as_tuple().exponent  # position of the last digit
-    assert isinstance(last, int) and last >= e  # half a unit there covers p |x|
+    lead = math.floor(math.log10(abs(x)))  # the leading digit is always kept
+    assert isinstance(last, int) and last >= min(e, lead)  # half a unit there covers p |x|
+    e = min(e, lead + 1)
     # the written value is within half a grid step of the computed one (one step coarser
     # when rounding crossed a power of ten, 0.0996 -> 0.1): under ten times the precision
     err = abs(Fraction(text(y)) - Fraction(x))
@@ -88,6 +90,15 @@ def test_on_grid_is_the_exact_decimal_rounding(x, e):
         want = float(Decimal(x).quantize(Decimal(1).scaleb(e), rounding=ROUND_HALF_EVEN))
     if math.isfinite(want):
         assert on_grid(x, e) == want + 0.0
+
+
+def test_the_leading_digit_is_kept():
+    # 2·0.1·5.2 = 1.04 would ask for a step of 10: the leading digit's step 1 is used
+    assert rounded(5.2, 0.1) == 5.0
+    assert rounded(0.681, 0.1) == 0.7
+    r = rounded_result(CheckResult.from_bound("s", measured=5.2, bound=0.0, sense=">=",
+                                              equation="e", details={"precision_rel": 0.1}))
+    assert r.measured == 5.0
 
 
 def test_published_examples_of_the_issue():

@@ -67,7 +67,8 @@ CERTIFICATE_KEYS = frozenset({"P", "A_cl", "A", "B", "K", "A_d", "decay_rate", "
 EXACT_KEYS = frozenset({
     "A", "B", "K", "A_cl", "A_d", "K_design", "K_spec", "Q", "u0", "u_star", "q_star", "q_d",
     "x_star", "bounds", "directions", "input_limits", "v_limit", "abscissa", "best_rate",
-    "vertex_A_cl", "vertex_points", "vertices", "ranges", "tolerance", "precision_rel",
+    "vertex_A_cl", "vertex_points", "vertices", "binding_vertex", "binding_vertex_index",
+    "worst_sampled_point", "ranges", "tolerance", "precision_rel",
     "eigenvalues", "samples", "seed", "sample_time", "inputs", "states"})
 
 

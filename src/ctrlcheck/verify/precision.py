@@ -42,7 +42,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from contextvars import Token
-from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal, localcontext
+from decimal import ROUND_CEILING, ROUND_FLOOR, ROUND_HALF_EVEN, Decimal, localcontext
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -52,7 +52,7 @@ if TYPE_CHECKING:
 
 #: relative precision of a value whose result states none (double-precision closed forms,
 #: simulations; the bound `tests/regression/test_blas_kernels.py` holds them to)
-DEFAULT_REL = 1e-6
+DEFAULT_REL = 1e-9
 #: digits below the grid at which a value rounded toward its bound is first rounded to nearest
 GUARD_DIGITS = 6
 #: entries of a vector or matrix below this share of its largest entry are rounding noise
@@ -129,11 +129,12 @@ def toward(x: float, e: int | None, target: float) -> float:
         return x
     # first to the nearest point of a grid a million times finer: a value a few ulps off a
     # grid point (0.9999999999999996 for an exact 1) must not drop a whole step
-    x = on_grid(x, e - GUARD_DIGITS)
+    # (in decimal: a float is rarely the decimal it prints as, 0.99899999 is 0.9989999899...)
     mode = ROUND_CEILING if target > x else ROUND_FLOOR
     with localcontext() as ctx:
         ctx.prec = 800
-        return float(Decimal(x).quantize(Decimal(1).scaleb(e), rounding=mode)) + 0.0
+        fine = Decimal(x).quantize(Decimal(1).scaleb(e - GUARD_DIGITS), rounding=ROUND_HALF_EVEN)
+        return float(fine.quantize(Decimal(1).scaleb(e), rounding=mode)) + 0.0
 
 
 def _leaves(x: Any) -> list[complex]:
@@ -271,21 +272,24 @@ def _sorted_spectrum(v: Any) -> Any:
 def rounded_fields(r: CheckResult, *, display: bool = False) -> dict[str, Any]:
     """Measured, bound, margin and details of ``r`` at their precision, plus the rule used.
 
-    measured and margin share one grid (from ``|measured|``, the relative precision and the
-    tolerance) and are rounded toward the bound and toward 0 (`toward`), so that the written
-    margin is never larger than the computed one and equals the written bound minus the
-    written measured value whenever the bound lies on that grid; the bound itself is an exact
-    threshold (`DEFAULT_REL`). Details use the result's relative precision, except its exact
-    inputs (`EXACT_KEYS`, `DEFAULT_REL`) and, unless ``display``, the certificate's data
-    (`CERTIFICATE_KEYS`, written in full); eigenvalue lists are sorted.
+    measured is rounded on the grid of its relative precision, toward the bound (`toward`);
+    the bound is an exact threshold (`DEFAULT_REL`); the margin is computed from these two
+    written numbers (``bound − measured`` or ``measured − bound``, exactly what a reader
+    gets), so it is never larger than the computed one. ``precision.abs`` states the check's
+    tolerance: a margin within it is too close to call (the verdict says inconclusive).
+    Details use the result's relative precision, except its exact inputs (`EXACT_KEYS`,
+    `DEFAULT_REL`) and, unless ``display``, the certificate's data (`CERTIFICATE_KEYS`,
+    written in full); eigenvalue lists are sorted.
     """
     rel, tol = result_precision(r.details)
     lead = r.measured if math.isfinite(r.measured) else r.margin
-    e = stable_exponent(lead, rel, tol) if math.isfinite(lead) else None
-    if e is None and math.isfinite(r.margin):
-        e = stable_exponent(r.margin, rel, tol)
+    e = grid_exponent(lead, rel) if math.isfinite(lead) else None
     bound = rounded(float(r.bound))
     measured = toward(r.measured, e, bound)
+    if e is not None and math.isfinite(measured) and measured != 0.0:
+        # the grid of the written value (rounding may cross a power of ten, 1.00000000001e11
+        # -> 1e11): what reading it back gives, so that a written result is a fixed point
+        e = grid_exponent(measured, rel)
     details: dict[str, Any] = {}
     for k, v in r.details.items():
         if k in CERTIFICATE_KEYS and not display:
@@ -296,10 +300,20 @@ def rounded_fields(r: CheckResult, *, display: bool = False) -> dict[str, Any]:
             details[k] = _sorted_spectrum(rounded(v, DEFAULT_REL))
         else:
             details[k] = rounded(v, DEFAULT_REL if k in EXACT_KEYS else rel)
-    return {"measured": measured, "bound": bound,
-            "margin": toward(r.margin, e, 0.0), "details": details,
-            "precision": {"rel": rel, "abs": tol,
-                          "step": None if e is None else float(Decimal(1).scaleb(e))}}
+    if math.isfinite(measured) and math.isfinite(bound):
+        # from the written numbers (what a reader's bound − measured gives), on the finer
+        # of their two grids so that float noise (1 − 1.6 = −0.6000000000000001) goes
+        diff = (bound - measured) if r.sense == "<=" else (measured - bound)
+        grids = [g for g in (e, stable_exponent(bound, DEFAULT_REL)) if g is not None]
+        margin = on_grid(diff, min(grids)) if grids else diff
+    else:
+        margin = toward(r.margin, e, 0.0)
+    return {"measured": measured, "bound": bound, "margin": margin, "details": details,
+            "precision": {"rel": rel, "abs": tol, "step": _step(e)}}
+
+
+def _step(e: int | None) -> float | None:
+    return None if e is None else float(Decimal(1).scaleb(e))
 
 
 def rounded_result(r: CheckResult) -> CheckResult:

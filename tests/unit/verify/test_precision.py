@@ -60,6 +60,17 @@ def test_never_more_digits_than_the_precision_and_within_the_grid(x, p):
 
 
 @settings(max_examples=200, deadline=None)
+@given(values, precisions, st.sampled_from([0.0, 1.0, -1e-3]), st.sampled_from(["<=", ">="]))
+def test_a_written_result_reads_back_to_itself(x, p, bound, sense):
+    r = CheckResult.from_bound("x", measured=x, bound=bound, sense=sense, equation="e",
+                               details={"precision_rel": p})
+    d = r.to_dict()
+    assert CheckResult.from_dict(d).to_dict() == d
+    # never a larger margin (but for the guard: a millionth of a step, see `toward`)
+    assert abs(d["margin"]) <= abs(r.margin) + 1e-6 * d["precision"]["step"]
+
+
+@settings(max_examples=200, deadline=None)
 @given(values, precisions)
 def test_rounding_is_idempotent_and_json_exact(x, p):
     y = rounded(x, p)
@@ -106,8 +117,8 @@ def test_published_examples_of_the_issue():
     assert rounded(0.807551, 5e-3) == rounded(0.807554, 5e-3) == 0.81
     # saturated tilt 39.0192 vs 39.022 with precision_rel 0.1: 7.8 -> step 10
     assert rounded(39.0192, 0.1) == rounded(39.022, 0.1) == 40.0
-    # a closed form at DEFAULT_REL keeps six digits: 2e-6·15.7756 = 3.2e-5 -> step 1e-4
-    assert rounded(15.775609756097563) == 15.7756
+    # a closed form at DEFAULT_REL 1e-9: 2e-9·15.7756 = 3.2e-8 -> step 1e-7
+    assert rounded(15.775609756097563) == 15.7756098
 
 
 def test_matrix_entries_round_on_their_own_grid_above_the_noise_floor():
@@ -149,6 +160,11 @@ def test_check_result_json_says_how_it_was_rounded_and_keeps_its_keys():
     assert rr.details["P"] == [[1.2, 0.1]]
     # an exact input: DEFAULT_REL, with the noise floor 2·1e-9·158 = 3.2e-7 -> step 1e-6
     assert rr.details["A_cl"] == [[0.003347, -158.0]]
+    # the margin is the written bound minus the written measured value, exactly
+    m = CheckResult.from_bound("m", measured=0.015835966544241183, bound=1.0, sense="<=",
+                               equation="e", tolerance=1e-6).to_dict()
+    assert m["measured"] == 0.0158359666  # 2e-9·0.0158 -> step 1e-10, toward the bound 1
+    assert m["margin"] == m["bound"] - m["measured"]
     # a failing value rounds toward its bound too: 1.66402 <= 1 at p = 5e-3 -> 1.6
     f = rounded_result(CheckResult.from_bound("x", measured=1.66402, bound=1.0, sense="<=",
                                               equation="e", details={"precision_rel": 5e-3}))
@@ -167,4 +183,4 @@ def test_check_result_json_says_how_it_was_rounded_and_keeps_its_keys():
     t = CheckResult.from_bound("s", measured=39.0192, bound=0.0, sense=">=", equation="e",
                                details={"precision_rel": 0.1, "tilt_deg": 39.0192})
     assert t.to_dict()["details"]["tilt_deg"] == t.to_dict()["measured"] == 30.0
-    assert DEFAULT_REL == 1e-6
+    assert DEFAULT_REL == 1e-9

@@ -20,11 +20,14 @@ A value known to relative precision ``p`` (and to an absolute tolerance ``t``) w
   rounding noise (``cos(π/2)``, a product with an exact zero) and is written as 0.
 
 The relative precision comes from the result: ``details.precision_rel`` (an SDP's bisection
-bracket or solver accuracy, `ctrlcheck.verify.lyapunov`), else `DEFAULT_REL` (closed forms in
-double precision; simulations, whose step-halving error the ``integration_error`` check
-bounds by 1e-6). The absolute tolerance is ``details.tolerance``, the margin inside which
-the verdict is too close to call. The SDP's own inputs (the closed loop's matrices, the
-operating point: `EXACT_KEYS`) are exact and keep `DEFAULT_REL`.
+bracket or solver accuracy, `ctrlcheck.verify.lyapunov`), else `SIMULATION_REL` for a
+simulated metric (the ``integration_error`` check bounds RK4's step-halving error by 1e-6),
+else `DEFAULT_REL` (closed forms in double precision). ``measured`` is rounded toward the
+bound, and the margin is the written bound minus the written measured value, so no written
+margin is larger than the computed one. The SDP's own inputs (the closed loop's matrices,
+the operating point: `EXACT_KEYS`) are exact and keep `DEFAULT_REL`; the certificate's data
+(`CERTIFICATE_KEYS`) are written in full in the JSON, since a reader re-checks the proof
+with them.
 
 The boundary problem
 --------------------
@@ -32,9 +35,10 @@ No rounding rule makes two nearby values always print alike: any map onto a grid
 and two values on either side of a midpoint print one step apart however close they are. The
 grid only makes it rare: values ``δ`` apart straddle a midpoint with probability
 ``δ / 10**e <= δ / (2 p s)``. Differences between BLAS kernels are far below the stated
-precision (measured: 4e-6 relative on SDP values stated to 5e-3, 1e-13 on closed forms stated
-to 1e-6), so a written value changes with probability of order 1e-3 to 1e-7. When one does, it
-changes by one unit in its last digit, never by more than the stated precision.
+precision (measured: 1e-5 relative on SDP values stated to 5e-3, 1e-11 to 1e-13 on closed
+forms stated to 1e-9), so a written value changes with probability of order 1e-3 to 1e-4. When
+one does, it changes by one unit in its last digit. A stated precision that itself changes
+with the kernel (an SDP that needed the SCS fallback under one kernel only) changes the grid.
 """
 
 from __future__ import annotations
@@ -50,9 +54,12 @@ import numpy as np
 if TYPE_CHECKING:
     from ctrlcheck.verify.result import CheckResult
 
-#: relative precision of a value whose result states none (double-precision closed forms,
-#: simulations; the bound `tests/regression/test_blas_kernels.py` holds them to)
+#: relative precision of a value whose result states none (double-precision closed forms:
+#: eigenvalues and Lyapunov equations agree to about 1e-9 across BLAS kernels, docs/ci.md)
 DEFAULT_REL = 1e-9
+#: relative precision of a simulated metric (``simulate.*``): the bound 1e-6 that
+#: ``simulate.<c>.integration_error`` holds RK4's step-halving difference to
+SIMULATION_REL = 1e-6
 #: digits below the grid at which a value rounded toward its bound is first rounded to nearest
 GUARD_DIGITS = 6
 #: entries of a vector or matrix below this share of its largest entry are rounding noise
@@ -249,9 +256,15 @@ def _num(x: Any, default: float) -> float:
     return v if math.isfinite(v) and v >= 0.0 else default
 
 
-def result_precision(details: Mapping[str, Any]) -> tuple[float, float]:
-    """(relative precision, absolute tolerance) a result states for its number."""
-    return (max(_num(details.get("precision_rel"), DEFAULT_REL), DEFAULT_REL),
+def result_precision(details: Mapping[str, Any], check_id: str = "") -> tuple[float, float]:
+    """(relative precision, absolute tolerance) a result states for its number.
+
+    ``details.precision_rel`` when given; `SIMULATION_REL` for a simulated metric
+    (``simulate.*``: RK4 with the step-halving bound of ``simulate.<c>.integration_error``);
+    else `DEFAULT_REL`.
+    """
+    default = SIMULATION_REL if check_id.startswith("simulate.") else DEFAULT_REL
+    return (max(_num(details.get("precision_rel"), default), DEFAULT_REL),
             _num(details.get("tolerance"), 0.0))
 
 
@@ -281,7 +294,7 @@ def rounded_fields(r: CheckResult, *, display: bool = False) -> dict[str, Any]:
     `DEFAULT_REL`) and, unless ``display``, the certificate's data (`CERTIFICATE_KEYS`,
     written in full); eigenvalue lists are sorted.
     """
-    rel, tol = result_precision(r.details)
+    rel, tol = result_precision(r.details, r.check_id)
     lead = r.measured if math.isfinite(r.measured) else r.margin
     e = grid_exponent(lead, rel) if math.isfinite(lead) else None
     bound = rounded(float(r.bound))

@@ -112,6 +112,14 @@ def test_the_leading_digit_is_kept():
     assert r.measured == 5.0
 
 
+def test_a_simulated_metric_is_written_to_the_integration_bound():
+    # simulate.*: SIMULATION_REL 1e-6 (RK4 step halving held to 1e-6); 2e-6·9.53991 -> 1e-4,
+    # toward the bound 15
+    r = CheckResult.from_bound("simulate.lqr.l2_deg", measured=9.539912345, bound=15.0,
+                               sense="<=", equation="e").to_dict()
+    assert (r["measured"], r["margin"], r["precision"]["rel"]) == (9.54, 5.46, 1e-6)
+
+
 def test_published_examples_of_the_issue():
     # decay_sdp 0.807551 with precision_rel 5e-3: 2·5e-3·0.807551 = 0.00808 -> step 0.01
     assert rounded(0.807551, 5e-3) == rounded(0.807554, 5e-3) == 0.81

@@ -28,6 +28,7 @@ from ctrlcheck.report.bibliography import cited
 from ctrlcheck.spec import Spec
 from ctrlcheck.spec.schema import StateFeedback, UncertainParameter
 from ctrlcheck.verify.outcome import TIMING_DETAILS, Outcome, RunRecord, Status
+from ctrlcheck.verify.precision import result_precision, rounded, rounded_result
 from ctrlcheck.verify.registry import CheckContext
 from ctrlcheck.verify.result import Verdict
 
@@ -229,7 +230,7 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
                 with_details: bool = False, states: Sequence[str] | None = None,
                 lines: Mapping[str, int] | None = None,
                 refuted: Mapping[str, str] | None = None) -> dict[str, Any]:
-    r = o.result
+    r = rounded_result(o.result)  # numbers at the precision their computation guarantees
     why = (refuted or {}).get(r.check_id)
     label, css = summary.row_verdict(o, line=(lines or {}).get(r.check_id), refuted=why)
     row: dict[str, Any] = {
@@ -253,7 +254,9 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
             n = len(P)
             names = states if len(states) == n else [str(i + 1) for i in range(n)]
             row["P"] = _matrix(P, names, names, units)
-            w = np.linalg.eigvalsh(np.asarray(P, dtype=float))
+            # of the certified P itself (a rounded copy can have a negative eigenvalue)
+            w = rounded(np.linalg.eigvalsh(np.asarray(o.result.details["P"], dtype=float)),
+                        result_precision(o.result.details)[0])
             row["P_summary"] = f"{n}×{n}, eigenvalues in [{_num(w[0], 4)}, {_num(w[-1], 4)}]"
             row["P_folded"] = n > 4  # large certificates stay one click away
     return row
@@ -261,7 +264,7 @@ def _result_row(o: Any, *, units: Mapping[str, str] | None = None,
 
 def _statement(o: Any, refuted: str | None = None) -> str:
     """One sentence: what the certificate proves (or why it does not)."""
-    r = o.result
+    r = rounded_result(o.result)
     claim = r.equation.rstrip(".")
     scope = " for the linearized loop" if summary.linearized(r.check_id) else ""
     nums = summary.result_text(r, _num)
@@ -542,7 +545,7 @@ def _ellipsoid_slice(outcomes: list[Any]) -> dict[str, Any] | None:
     and its rate when the state has one, else the first two states.
     """
     for o in outcomes:
-        r = o.result
+        r = o.result  # the full P: rounding its entries can make a thin slice indefinite
         d = r.details
         if not r.check_id.endswith(".saturated") or "P" not in d or "states" not in d:
             continue

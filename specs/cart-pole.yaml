@@ -72,6 +72,13 @@ verify:
   simulate.lqr.settling_time.theta:
     expect: fail
     note: "enters the 2 % band of the 5° step at 5.5 s, after the 5 s task"
+  # lyapunov.lqr.saturated certifies its ellipsoid for the *linearized* saturated loop only.
+  # On the nonlinear cart-pole about 4 % of its boundary diverges (the cart runs off): 28 of
+  # the 688 seeded boundary starts and the pattern search's worst start, e.g.
+  # x - x* = [-1.016 m, 0.507 rad, -3.492 m/s, 1.328 rad/s].
+  lyapunov.lqr.saturated_simulation:
+    expect: fail
+    note: "the ellipsoid is certified for the linearized loop; on the nonlinear plant ~4 % of its boundary diverges (28 of 688 seeded starts; worst start in details.worst_start)"
   montecarlo.lqr.success_rate:
     min: 0.99
     samples: 2000

@@ -200,6 +200,8 @@ def _parameter_rows(plant: Plant, setup: Setup, psets: Sequence[Mapping[str, flo
         # a rigid-body tree: each parameter set is its plant packed (`rigidbody.pack_plant`)
         from ctrlcheck.simulate.rigidbody import pack_plant
 
+        if not any(psets):  # the nominal plant only: pack it once
+            return np.tile(pack_plant(plant), (len(psets), 1)).reshape(len(psets), -1)
         return np.array([pack_plant(plant.with_params(**{k: float(v) for k, v in ps.items()}))
                          for ps in psets]).reshape(len(psets), -1)
     order = [str(s) for s in plant.symbolic.params]
@@ -306,6 +308,8 @@ def _sampled_values(plant: Plant, spec: Spec, samples: Mapping[str, Sequence[flo
     """Return names and values (runs × parameters) of the batch's parameter samples."""
     if samples is None:
         return sample_parameters(plant, spec, count=count, seed=seed, ranges=ranges)
+    if not samples:  # ``samples={}``: ``count`` runs of the nominal plant
+        return (), np.zeros((count, 0))
     names = tuple(samples)
     unknown = set(names) - _base_parameters(plant)
     if unknown:
@@ -352,7 +356,8 @@ def simulate_batch(plant: Plant, spec: Spec, controller: str | AnyController | N
         ``count`` uniform samples over ``ranges`` (default: the spec's parameter ranges)
         drawn with ``seed``, unless ``samples`` is given.
     samples
-        Explicit values per parameter name (equal lengths).
+        Explicit values per parameter name (equal lengths); ``{}``: ``count`` runs of the
+        nominal plant (with ``initial_states``, one per start).
     duration, initial, target, sample_time, friction, measurement
         As in `ctrlcheck.simulate.simulate`.
     substeps, tol

@@ -19,6 +19,19 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ctrlcheck.errors import PkgError, SpecError
+from ctrlcheck.simulate.boundary_search import (
+    MISS_PROBABILITY,
+    MISS_SHARE,
+    PROBABILITY_FORMULA,
+    BatchOutcomes,
+    classify,
+    detectable_share,
+    pattern_search,
+    probability_statement,
+    sample_count,
+    sphere_directions,
+    whitening,
+)
 from ctrlcheck.verify.lyapunov import (
     ClosedLoop,
     SaturatedCertificate,
@@ -43,7 +56,9 @@ PID_MAX_HORIZON = 120.0
 #: V(T) below this (the start is V = 1) counts as convergence.
 V_CONVERGED = 5e-2
 EQ_SIMULATION = ("simulations of the nonlinear saturated closed loop from the boundary of the "
-                 "certified ellipsoid (direct test: a diverging run fails)")
+                 "ellipsoid certified for the linearized loop: seeded samples (N = ⌈ln p / "
+                 "ln(1 − s)⌉, s = 1 %, p = 10⁻³: 688) and a pattern search for the worst start "
+                 "(direct test: a diverging run fails)")
 
 
 def _verdict(check_id: str, outcomes: list[str], details: dict[str, Any]) -> CheckResult:
@@ -58,7 +73,113 @@ def _verdict(check_id: str, outcomes: list[str], details: dict[str, Any]) -> Che
                                     measured=float(diverged), bound=0.5, details=details)
 
 
-def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> list[Array]:
+class _BoundaryBatch:
+    """Starts relative to the equilibrium, run as one `ctrlcheck.simulate.simulate_batch`.
+
+    State feedback: x = x* + x₀, V(T) = eᵀPe of the final error. PD/PID (states ζ̃, q̃, q̇):
+    q = q* − q̃, integral from ζ = 0 as the single runs, viscous friction only, target q_d;
+    V(T) is that of the final (q̃, q̇) with the P₂₂ block (the batch does not return the
+    integral state; the single run of the worst start reports the full V).
+    """
+
+    def __init__(self, ctx: Any, cl: ClosedLoop, P: Array, T: float, z0: Array | None = None):
+        self.ctx, self.cl, self.P, self.T = ctx, cl, P, T
+        self.nq = ctx.model.n
+        self.z0 = z0
+        self.runs = 0
+        self.simulate_s = 0.0
+
+    def absolute(self, X: Array) -> Array:
+        """(q(0), q̇(0)) per row of relative starts."""
+        n = self.nq
+        if self.z0 is None:
+            assert self.cl.x0 is not None
+            out: Array = self.cl.x0[None, :] + X
+            return out
+        k = len(self.z0)
+        q_star = np.asarray(self.cl.info["q_star"], float)
+        return np.hstack([q_star[None, :] - X[:, k:k + n], X[:, k + n:]])
+
+    def run(self, X: Array) -> BatchOutcomes:
+        """Simulate every row; outcome and badness per row."""
+        from ctrlcheck.simulate.batch import simulate_batch
+
+        plant, n = self.ctx.model, self.nq
+        X = np.ascontiguousarray(np.atleast_2d(X), dtype=float)
+        extra: dict[str, Any] = {}
+        if self.z0 is not None:
+            q_d = np.asarray(self.cl.info["q_d"], float)
+            extra = {"target": dict(zip(plant.coordinates, q_d.tolist(), strict=True)),
+                     "friction": "viscous"}
+        res = simulate_batch(plant, self.ctx.spec, self.cl.name, samples={}, count=len(X),
+                             duration=self.T, substeps=SIM_SUBSTEPS,
+                             initial_states=self.absolute(X), **extra)
+        F = np.asarray(res.final_state, float)
+        if self.z0 is None:
+            assert self.cl.x0 is not None
+            E = F - self.cl.x0[None, :]
+            Pm = self.P
+        else:
+            k = len(self.z0)
+            q_star = np.asarray(self.cl.info["q_star"], float)
+            E = np.hstack([q_star[None, :] - F[:, :n], F[:, n:]])
+            Pm = self.P[k:, k:]
+        with np.errstate(over="ignore", invalid="ignore"):
+            V = np.einsum("bi,ij,bj->b", E, Pm, E)
+        self.runs += len(X)
+        self.simulate_s += res.simulate_s
+        return classify(V, tuple(str(st.value) for st in res.status), v_diverge=V_DIVERGE,
+                        v_converged=V_CONVERGED)
+
+
+def _sample_and_search(batch: _BoundaryBatch, to_points: Callable[[Array], Array], dim: int,
+                       count: int, seed: int) -> dict[str, Any]:
+    """``count`` seeded whitened boundary starts, then `pattern_search` from the worst."""
+    from ctrlcheck.simulate.boundary_search import SEARCH_STARTS
+
+    W = sphere_directions(dim, count, seed)
+    res = batch.run(to_points(W))
+    order = np.argsort(-res.badness, kind="stable")[:SEARCH_STARTS]
+    search = pattern_search(lambda C: batch.run(to_points(C)).badness, W[order],
+                            res.badness[order])
+    X = to_points(W)
+    div = [i for i, o in enumerate(res.outcome) if o == "diverged"]
+    return {"samples": count, "sampled": res, "worst": to_points(search.direction[None])[0],
+            "search": search, "first_diverged": X[div[0]] if div else None,
+            "sampled_diverged": len(div)}
+
+
+def _sampling_details(found: dict[str, Any], worst_run: Mapping[str, Any],
+                      batch: _BoundaryBatch) -> dict[str, Any]:
+    """The details every boundary-simulation result carries about its sampling and search."""
+    res: BatchOutcomes = found["sampled"]
+    n = found["samples"]
+    outs = list(res.outcome)
+    return {
+        "samples": n, "sampled_diverged": found["sampled_diverged"],
+        "sampled_converged": outs.count("converged"),
+        "sampled_undecided": outs.count("undecided"),
+        "sampled_integration_failed": outs.count("integration_failed"),
+        "probability": probability_statement(n, found["sampled_diverged"]),
+        "probability_formula": PROBABILITY_FORMULA,
+        "detectable_share": detectable_share(n), "miss_share": MISS_SHARE,
+        "miss_probability": MISS_PROBABILITY, "rule_samples": sample_count(),
+        "sampling": "seeded whitened directions x = L^-T w/|w|, P = L L^T, w ~ N(0, I)",
+        "search": f"pattern search: {found['search'].rounds} rounds of ± coordinate steps "
+                  "(whitened, re-projected on the boundary) from the worst samples, "
+                  "maximizing log10 V(T)",
+        "search_evaluations": found["search"].evaluations,
+        "worst_start": worst_run["x0"], "worst_start_max_V": worst_run.get("max_V"),
+        "worst_start_final_V": worst_run.get("final_V"),
+        "worst_start_outcome": worst_run["outcome"],
+        "diverging_start": found["first_diverged"] if found["first_diverged"] is not None
+        else (worst_run["x0"] if worst_run["outcome"] == "diverged" else None),
+        "batch_runs": batch.runs, "simulate_s": batch.simulate_s,
+    }
+
+
+def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int, *,
+                        directions: Array | None = None) -> list[Array]:
     """Points x = (z0, y) with xᵀPx = 1: y = t·(±q̃ᵢ direction) and random, t > 0 solved.
 
     The simulator starts the integral at ζ = 0, i.e. ζ̃ = z0 = −ζ* (zero with gravity
@@ -77,6 +198,8 @@ def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> 
         Number of points (at least 2·nq: ± each q̃ᵢ, q̇ᵢ direction come first).
     seed
         Seed of the random directions.
+    directions
+        Given directions y (rows) instead: one point along each, nothing else.
 
     Returns
     -------
@@ -87,15 +210,20 @@ def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> 
     k = len(z0)
     P11, P21, P22 = P[:k, :k], P[k:, :k], P[k:, k:]
     c = float(z0 @ P11 @ z0) if k else 0.0
-    dirs = []
-    for i in range(nq):
-        e = np.zeros(2 * nq)
-        e[i] = 1.0
-        dirs += [e, -e]
+    dirs: list[Array] = []
+    if directions is not None:
+        dirs = list(np.atleast_2d(np.asarray(directions, float)))
+        count = len(dirs)
+    else:
+        for i in range(nq):
+            e = np.zeros(2 * nq)
+            e[i] = 1.0
+            dirs += [e, -e]
+        count = max(count, 2 * nq)
     while len(dirs) < count:
         dirs.append(rng.normal(size=2 * nq))
     pts = []
-    for y in dirs[:max(count, 2 * nq)]:
+    for y in dirs[:count]:
         a = float(y @ P22 @ y)
         b = float(y @ P21 @ z0) if k else 0.0
         t = (-b + math.sqrt(b * b + a * (1 - c))) / a
@@ -171,7 +299,8 @@ def _pid_run(ctx: Any, cl: ClosedLoop, P: Array, x0: Array, z0: Array, T: float
 
 
 def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
-                           check_id: str, count: int = 8, horizon: float | None = None,
+                           check_id: str, count: int | None = None,
+                           horizon: float | None = None,
                            seed: int = 0, rate: float = 1.0) -> CheckResult:
     """Simulate the nonlinear saturated PD/PID loop from the ellipsoid's boundary (direct test).
 
@@ -195,7 +324,8 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     check_id
         Id of the result.
     count
-        Number of runs (at least 2 per joint).
+        Number of seeded boundary samples (default `sample_count`: 688), run as one batch
+        after one run along ±q̃ᵢ, q̇ᵢ each; then `pattern_search` for the worst start.
     horizon
         Duration of each run [s] (default 10/``rate`` within [5, `PID_MAX_HORIZON`]).
     seed
@@ -212,6 +342,7 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     P = np.asarray(cert["P"], dtype=float)
     nq = plant.n
     k = len(cl.states) - 2 * nq
+    count = sample_count() if count is None else count
     z_eq = cl.info.get("integrator_equilibrium")
     z0 = -np.asarray(z_eq, float) if (k and z_eq is not None) else np.zeros(k)
     # the compiled simulator runs a 100 s arm run in well under a second: allow slow
@@ -225,13 +356,26 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
             equation=EQ_SIMULATION, details={"P": P, "integrator_equilibrium": z_eq})
     t_start = time.perf_counter()
     runs = [_pid_run(ctx, cl, P, x0, z0, T)
-            for x0 in pid_boundary_points(P, z0, nq, count, seed)]
-    outcomes = [r["outcome"] for r in runs]
+            for x0 in pid_boundary_points(P, z0, nq, 2 * nq, seed)]
+    batch = _BoundaryBatch(ctx, cl, P, T, z0)
+    M22 = whitening(P[k:, k:])
+
+    def to_points(W: Array) -> Array:
+        return np.array(pid_boundary_points(P, z0, nq, 0, seed, directions=W @ M22.T))
+
+    found = _sample_and_search(batch, to_points, 2 * nq, count, seed)
+    worst = _pid_run(ctx, cl, P, found["worst"], z0, T)
+    outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
+        [worst["outcome"]]
+    runs.append({**worst, "where": "worst start of the search"})
     details = {"runs": runs, "horizon": T, "diverged": outcomes.count("diverged"),
                "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
                "integration_failed": outcomes.count("integration_failed"), "P": P,
                "initial_integral": z0,
-               "note": "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*",
+               **_sampling_details(found, worst, batch),
+               "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
+               "note": "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*; "
+                       "the batched samples judge V(T) of the final (q̃, q̇) (P₂₂ block)",
                "elapsed": time.perf_counter() - t_start}
     return _verdict(check_id, outcomes, details)
 
@@ -393,11 +537,17 @@ class _StateFeedbackRuns:
 
 
 def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, check_id: str,
-                       count: int = 8, horizon: float | None = None, seed: int = 0,
+                       count: int | None = None, horizon: float | None = None, seed: int = 0,
                        rate: float = 1.0) -> CheckResult:
     """Simulate the nonlinear saturated loop from the ellipsoid's boundary (direct test).
 
-    Each run starts at x* + x₀ with x₀ᵀPx₀ = 1 (`boundary_points`) and lasts
+    The certificate is for the *linearized* saturated loop; this is the direct test of
+    the nonlinear one. ±β dⱼ (`boundary_points`) are single runs; then ``count`` seeded
+    boundary starts (default `sample_count`, 688: a diverging share of 1 % is missed with
+    probability (0.99)⁶⁸⁸ < 10⁻³) run as one `ctrlcheck.simulate.simulate_batch`, and
+    `ctrlcheck.simulate.boundary_search.pattern_search` climbs log₁₀ V(T) from the worst of
+    them; the worst start found is run once more singly and reported (``worst_start``).
+    Each run starts at x* + x₀ with x₀ᵀPx₀ = 1 and lasts
     ``horizon`` seconds (default 10/σ*, within [5, 30] s). It uses
     `ctrlcheck.simulate.simulate` (the derived nonlinear model with the
     controller sampled, zero-order held and saturated as the hardware runs it);
@@ -420,7 +570,7 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
     check_id
         Id of the result.
     count
-        Number of runs (at least 2 per direction).
+        Number of seeded boundary samples (default `sample_count`).
     horizon
         Duration of each run [s].
     seed
@@ -443,15 +593,25 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
     T = float(horizon) if horizon else float(np.clip(10.0 / max(rate, 1e-9), 5.0, 30.0))
     t_start = time.perf_counter()
     sim = _StateFeedbackRuns(ctx, cl, P, T)
-    runs = [sim.run(x0) for x0 in boundary_points(P, cert["directions"], cert["beta"], count,
-                                                  seed)]
-    outcomes = [r["outcome"] for r in runs]
+    D = np.atleast_2d(cert["directions"])
+    runs = [sim.run(x0) for x0 in boundary_points(P, D, cert["beta"], 2 * len(D), seed)]
+    batch = _BoundaryBatch(ctx, cl, P, T)
+    M = whitening(P)
+    found = _sample_and_search(batch, lambda W: W @ M.T, P.shape[0],
+                               sample_count() if count is None else count, seed)
+    worst = sim.run(found["worst"])
+    outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
+        [worst["outcome"]]
+    runs.append({**worst, "where": "worst start of the search"})
     details = {"runs": runs, "horizon": T,
-               "simulators": sorted({str(r.get("simulator")) for r in runs}),
+               "simulators": sorted({str(r.get("simulator")) for r in runs}
+                                    | {"ctrlcheck.simulate.simulate_batch"}),
                "diverged": outcomes.count("diverged"), "converged": outcomes.count("converged"),
                "undecided": outcomes.count("undecided"),
                "integration_failed": outcomes.count("integration_failed"),
                "linear_max_V": max(r["linear_max_V"] for r in runs), "P": P,
+               **_sampling_details(found, worst, batch),
+               "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
                "elapsed": time.perf_counter() - t_start}
     return _verdict(check_id, outcomes, details)
 
@@ -498,7 +658,7 @@ def ellipsoid_simulations(ctx: Any, name: str) -> list[CheckResult]:
         certified no ellipsoid or the spec asks for ``simulations: 0``.
     """
     sat = saturated_certificate(ctx, name)
-    if sat is None or sat.simulations <= 0:
+    if sat is None or (sat.simulations is not None and sat.simulations <= 0):
         return []
     return [simulate_certificate(ctx, name, sat)]
 

@@ -88,7 +88,8 @@ def register(app: typer.Typer) -> None:
                 elif "tilt_deg" in d:
                     extra.append(f"certified tilt {d['tilt_deg']:.3g} deg")
                 if "diverged" in d:
-                    extra.append(f"{d['diverged']} of {len(d['runs'])} runs diverged")
+                    extra.append(f"{d['diverged']} of {d.get('samples', 0) + len(d['runs'])} "
+                                 "runs diverged")
                 if "reason" in d:
                     extra.append(str(d["reason"]))
                 if extra:

@@ -65,7 +65,8 @@ class SaturatedCertificate:
     rate
         σ* = −max Re λ(A_cl), which sets the default simulation horizon.
     simulations, horizon, seed
-        The spec's options (``simulations: 0`` asks for none).
+        The spec's options (``simulations: 0`` asks for none; None: the default number,
+        `ctrlcheck.simulate.boundary_search.sample_count`).
     common
         The details every result of the controller carries.
     """
@@ -75,7 +76,7 @@ class SaturatedCertificate:
     beta: float
     directions: Array
     rate: float
-    simulations: int
+    simulations: int | None
     horizon: float | None
     seed: int
     common: dict[str, Any] = field(default_factory=dict)
@@ -256,7 +257,8 @@ def _saturated_entry(ctx: Any, name: str
         return res, SaturatedCertificate(
             cl, np.asarray(cert["P"], dtype=float), float(cert["beta"]),
             np.asarray(cert["directions"], dtype=float), -_lmi.abscissa(cl.A_cl),
-            int(opts.get("simulations", 8)), opts.get("horizon"), int(opts.get("seed", 0)),
+            None if opts.get("simulations") is None else int(opts["simulations"]),
+            opts.get("horizon"), int(opts.get("seed", 0)),
             _common(cl, name))
 
     return ctx.memo(("lyapunov.saturated", name), compute)  # type: ignore[no-any-return]

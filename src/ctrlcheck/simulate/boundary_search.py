@@ -1,0 +1,220 @@
+"""Sample the boundary of a certified set, then search it for the worst start (direct tests).
+
+A simulation check that can refute a certificate on the nonlinear plant must look at enough
+of the boundary. With N independent starts drawn from a distribution on the boundary, a set
+of starts that diverge and has probability (share) s under that distribution is missed by
+all N with probability (1 − s)ᴺ. `sample_count` picks the smallest N with
+(1 − s)ᴺ < p: for s = 1 % and p = 10⁻³, N = ⌈ln p / ln(1 − s)⌉ = 688. The starts are
+whitened directions: with P = LLᵀ, x = L⁻ᵀw/‖w‖ for w standard normal (seeded), i.e. the
+uniform distribution on the unit sphere of the P-metric.
+
+After sampling, a deterministic pattern search (`pattern_search`, a fixed number of rounds
+of ± coordinate steps in the whitened coordinates, re-projected onto the boundary) climbs a
+*badness* measure (log₁₀ V(T) of the run, V = xᵀPx; a diverged run counts as the maximum)
+from the worst sampled starts, so a diverging start near a converging one is found even
+when its share is below 1 %. Every step is counted work, nothing depends on wall time.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+Array = NDArray[np.float64]
+
+#: The diverging share the default number of samples must not miss ...
+MISS_SHARE = 0.01
+#: ... except with this probability.
+MISS_PROBABILITY = 1e-3
+#: Badness of a diverged run (log₁₀ V is clipped below it).
+BADNESS_DIVERGED = 12.0
+#: Rounds of the pattern search, and how many of the worst samples it starts from.
+SEARCH_ROUNDS = 6
+SEARCH_STARTS = 3
+#: First step of the pattern search (whitened coordinates, the boundary has radius 1).
+SEARCH_STEP = 0.5
+PROBABILITY_FORMULA = ("N = ceil(ln p / ln(1 - s)): N seeded starts drawn uniformly on the "
+                       "P-unit sphere miss a diverging share s with probability (1 - s)^N < p")
+
+
+def sample_count(share: float = MISS_SHARE, probability: float = MISS_PROBABILITY) -> int:
+    """Smallest N with (1 − share)ᴺ < probability: N = ⌈ln p / ln(1 − s)⌉ (688 by default).
+
+    Parameters
+    ----------
+    share
+        The diverging share s ∈ (0, 1) not to miss.
+    probability
+        The allowed probability p ∈ (0, 1) of missing it.
+
+    Returns
+    -------
+    int
+        N.
+    """
+    n = math.ceil(math.log(probability) / math.log1p(-share))
+    while (1 - share) ** n >= probability:  # guard the ceiling against rounding
+        n += 1
+    return n
+
+
+def detectable_share(count: int, probability: float = MISS_PROBABILITY) -> float:
+    """Smallest share s that ``count`` samples miss with probability below p: 1 − p^(1/N)."""
+    return 1.0 - probability ** (1.0 / max(count, 1))
+
+
+def probability_statement(count: int, diverged: int,
+                          probability: float = MISS_PROBABILITY) -> str:
+    """The sampling's guarantee in words, for the result's details."""
+    s = detectable_share(count, probability)
+    if diverged:
+        return (f"{diverged} of {count} seeded boundary starts diverged: the certified set "
+                "contains starts of the nonlinear loop that do not converge")
+    weaker = "" if s <= MISS_SHARE + 1e-12 else (
+        f" (fewer than the {sample_count()} the {MISS_SHARE:.0%} / {MISS_PROBABILITY:g} rule "
+        "needs: a weaker statement)")
+    return (f"none of {count} seeded boundary starts diverged: if a share s ≥ {s:.3%} of the "
+            f"boundary (uniform on the P-unit sphere) diverged, all {count} would miss it with "
+            f"probability (1 − s)^{count} < {probability:g}{weaker}")
+
+
+def whitening(P: Array) -> Array:
+    """M with x = Mw ⇒ xᵀPx = wᵀw: M = L⁻ᵀ for the Cholesky factor P = LLᵀ."""
+    L = np.linalg.cholesky(np.asarray(P, float))
+    out: Array = np.linalg.inv(L).T
+    return out
+
+
+def sphere_directions(dim: int, count: int, seed: int) -> Array:
+    """``count`` seeded unit vectors uniform on the sphere of R^dim (normalized normals)."""
+    W = np.random.default_rng(seed).normal(size=(count, dim))
+    out: Array = W / np.linalg.norm(W, axis=1, keepdims=True)
+    return out
+
+
+@dataclass(frozen=True)
+class SearchResult:
+    """Outcome of `pattern_search`.
+
+    Attributes
+    ----------
+    direction
+        The worst direction found (unit, whitened coordinates).
+    badness
+        Its badness.
+    evaluations
+        Number of simulated starts the search used.
+    rounds
+        Rounds run (fewer than asked when a diverging start was found).
+    """
+
+    direction: Array
+    badness: float
+    evaluations: int
+    rounds: int
+
+
+def pattern_search(evaluate: Callable[[Array], Array], starts: Array, badness: Array, *,
+                   rounds: int = SEARCH_ROUNDS, step: float = SEARCH_STEP) -> SearchResult:
+    """Maximize ``evaluate`` over unit directions by compass steps (deterministic, budgeted).
+
+    Each round tries w ± step·eᵢ (renormalized) around every current point, in one call of
+    ``evaluate`` (one batch); a point moves to its best candidate if that is worse
+    (higher badness), and the step halves for the points that did not move. Work: at most
+    ``rounds`` × 2·dim × len(starts) evaluations; it stops once a start diverges (nothing
+    is worse).
+
+    Parameters
+    ----------
+    evaluate
+        Rows of unit directions → badness per row.
+    starts
+        The directions to start from (rows, unit).
+    badness
+        Their badness.
+    rounds, step
+        Number of rounds and the first step.
+
+    Returns
+    -------
+    SearchResult
+        The worst direction seen (the starts included).
+    """
+    W = np.array(starts, float, ndmin=2)
+    b = np.array(badness, float).reshape(-1)
+    k, dim = W.shape
+    steps = np.full(k, float(step))
+    E = np.vstack([np.eye(dim), -np.eye(dim)])
+    evals = 0
+    done = 0
+    for _ in range(rounds):
+        if b.max() >= BADNESS_DIVERGED:  # a diverging start: nothing is worse
+            break
+        done += 1
+        C = (W[:, None, :] + steps[:, None, None] * E[None, :, :]).reshape(-1, dim)
+        C /= np.linalg.norm(C, axis=1, keepdims=True)
+        bc = np.asarray(evaluate(C), float).reshape(k, 2 * dim)
+        evals += len(C)
+        best = np.argmax(bc, axis=1)  # first maximum: deterministic ties
+        for i in range(k):
+            if bc[i, best[i]] > b[i]:
+                W[i] = C[i * 2 * dim + best[i]]
+                b[i] = bc[i, best[i]]
+            else:
+                steps[i] *= 0.5
+    j = int(np.argmax(b))
+    return SearchResult(W[j].copy(), float(b[j]), evals, done)
+
+
+def badness_of(V_final: Array, diverged: NDArray[np.bool_]) -> Array:
+    """log₁₀ V(T) clipped to [−300, `BADNESS_DIVERGED`]; a diverged run is the maximum."""
+    V = np.asarray(V_final, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        b = np.log10(np.where(np.isfinite(V), np.maximum(V, 1e-300), np.inf))
+    b = np.minimum(b, BADNESS_DIVERGED)
+    out: Array = np.where(diverged, BADNESS_DIVERGED, b)
+    return out
+
+
+@dataclass(frozen=True)
+class BatchOutcomes:
+    """Outcomes of a batch of starts (rows follow the starts).
+
+    Attributes
+    ----------
+    outcome
+        ``diverged``, ``converged``, ``undecided`` or ``integration_failed`` per start.
+    V_final
+        V at the end of each run (for a PD/PID loop, of its (q̃, q̇) part).
+    badness
+        `badness_of` per run.
+    simulate_s
+        Wall time of the batch [s] (reported, never judged).
+    """
+
+    outcome: tuple[str, ...]
+    V_final: Array
+    badness: Array
+    simulate_s: float
+
+
+def classify(V_final: Array, status: tuple[str, ...], *, v_diverge: float,
+             v_converged: float, simulate_s: float = 0.0) -> BatchOutcomes:
+    """Outcome per run from V(T) and the simulator's status (as the single runs decide)."""
+    V = np.asarray(V_final, float)
+    out = []
+    for v, st in zip(V, status, strict=True):
+        if st == "diverged" or not math.isfinite(v) or v >= v_diverge:
+            out.append("diverged")
+        elif st == "singular":
+            out.append("integration_failed")
+        elif v < v_converged:
+            out.append("converged")
+        else:
+            out.append("undecided")
+    div = np.array([o == "diverged" for o in out], dtype=bool)
+    return BatchOutcomes(tuple(out), V, badness_of(V, div), simulate_s)

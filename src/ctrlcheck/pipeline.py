@@ -33,7 +33,7 @@ from ctrlcheck.verify.outcome import (
 )
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
 from ctrlcheck.verify.result import RESULT_CREATED, CheckResult
-from ctrlcheck.verify.semantics import unmatched_keys, validate
+from ctrlcheck.verify.semantics import loosened_thresholds, unmatched_keys, validate
 
 __all__ = ["FAMILY_MODULES", "Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations",
            "discover",
@@ -113,6 +113,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     rec = RunRecord(str(spec_path), spec.sha256, spec.name, versions(), opts.command,
                     spec=spec, context=ctx, spec_title=spec.model.title or spec.name)
     produced: list[str] = []
+    raw: list[CheckResult] = []
     with warnings.catch_warnings(record=True) as caught:
         # numerical warnings become part of the check they occur in (see `_run_family`)
         warnings.simplefilter("always")
@@ -124,11 +125,13 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
             ctx.entries = entries_by_family[f.name]
             for r in _run_family(f, ctx, rec, log):
                 produced.append(r.check_id)
+                raw.append(r)
                 if opts.only and not any(id_matches(r.check_id, p) for p in opts.only):
                     continue
                 place_outcome(rec.outcomes, apply_entries(spec, r), f.after)
     unmatched = unmatched_keys(spec, produced,
                                [f for f in fams if f.name not in rec.family_errors])
+    unmatched += loosened_thresholds(spec, raw)  # mathematics only tightens
     if unmatched:
         raise SpecError(unmatched)
     if opts.progress:

@@ -18,13 +18,26 @@ when its share is below 1 %. Every step is counted work, nothing depends on wall
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+import time
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ctrlcheck.errors import SimulationError
+from ctrlcheck.verify.lyapunov import ClosedLoop
+
 Array = NDArray[np.float64]
+
+#: V = xᵀPx above this along a simulated trajectory counts as divergence.
+V_DIVERGE = 1e3
+#: RK4 substeps per controller period in the boundary simulations (fixed: the simulator's
+#: automatic step halving repeats diverging runs up to its cap, minutes per run).
+SIM_SUBSTEPS = 4
+#: V(T) below this (the start is V = 1) counts as convergence.
+V_CONVERGED = 5e-2
 
 #: The diverging share the default number of samples must not miss ...
 MISS_SHARE = 0.01
@@ -63,13 +76,13 @@ def sample_count(share: float = MISS_SHARE, probability: float = MISS_PROBABILIT
 
 
 def detectable_share(count: int, probability: float = MISS_PROBABILITY) -> float:
-    """Smallest share s that ``count`` samples miss with probability below p: 1 − p^(1/N)."""
-    return 1.0 - probability ** (1.0 / max(count, 1))
+    """Return the least share s that N samples miss with probability below p: 1 − p^(1/N)."""
+    return 1.0 - float(probability ** (1.0 / max(count, 1)))
 
 
 def probability_statement(count: int, diverged: int,
                           probability: float = MISS_PROBABILITY) -> str:
-    """The sampling's guarantee in words, for the result's details."""
+    """State the sampling's guarantee in words, for the result's details."""
     s = detectable_share(count, probability)
     if diverged:
         return (f"{diverged} of {count} seeded boundary starts diverged: the certified set "
@@ -218,3 +231,139 @@ def classify(V_final: Array, status: tuple[str, ...], *, v_diverge: float,
             out.append("undecided")
     div = np.array([o == "diverged" for o in out], dtype=bool)
     return BatchOutcomes(tuple(out), V, badness_of(V, div), simulate_s)
+
+
+class BoundaryBatch:
+    """Starts relative to the equilibrium, run as one `ctrlcheck.simulate.simulate_batch`.
+
+    State feedback: x = x* + x₀, V(T) = eᵀPe of the final error. PD/PID (states ζ̃, q̃, q̇):
+    q = q* − q̃, integral from ζ = 0 as the single runs, viscous friction only, target q_d;
+    V(T) is that of the final (q̃, q̇) with the P₂₂ block (the batch does not return the
+    integral state; the single run of the worst start reports the full V).
+    """
+
+    def __init__(self, ctx: Any, cl: ClosedLoop, P: Array, T: float,
+                 single: Callable[[Array], dict[str, Any]], z0: Array | None = None):
+        self.ctx, self.cl, self.P, self.T = ctx, cl, P, T
+        self.nq = ctx.model.n
+        self.z0 = z0
+        self.single = single
+        self.runs = 0
+        self.simulate_s = 0.0
+        #: why the starts run one by one (a constrained plant), None when batched
+        self.fallback: str | None = None
+
+    def one_by_one(self, X: Array) -> BatchOutcomes:
+        """Run ``single`` on each row in order, until one diverges (the rest: skipped)."""
+        V, status = np.full(len(X), -np.inf), ["skipped"] * len(X)
+        t0 = time.perf_counter()
+        for i, x0 in enumerate(X):
+            r = self.single(x0)
+            self.runs += 1
+            V[i] = float(r.get("final_V", math.nan))
+            status[i] = {"diverged": "diverged", "integration_failed": "singular"}.get(
+                r["outcome"], "ok")
+            if r["outcome"] == "diverged":
+                break
+        self.simulate_s += time.perf_counter() - t0
+        out = classify(np.where(np.isfinite(V) | (V > 0), V, 0.0), tuple(status),
+                       v_diverge=V_DIVERGE, v_converged=V_CONVERGED)
+        marks = tuple("skipped" if st == "skipped" else o
+                      for o, st in zip(out.outcome, status, strict=True))
+        return BatchOutcomes(marks, V, np.where(np.array(status) == "skipped", -np.inf,
+                                                out.badness), out.simulate_s)
+
+    def absolute(self, X: Array) -> Array:
+        """(q(0), q̇(0)) per row of relative starts."""
+        n = self.nq
+        if self.z0 is None:
+            assert self.cl.x0 is not None
+            out: Array = self.cl.x0[None, :] + X
+            return out
+        k = len(self.z0)
+        q_star = np.asarray(self.cl.info["q_star"], float)
+        return np.hstack([q_star[None, :] - X[:, k:k + n], X[:, k + n:]])
+
+    def run(self, X: Array) -> BatchOutcomes:
+        """Simulate every row; outcome and badness per row."""
+        from ctrlcheck.simulate.batch import simulate_batch
+
+        plant, n = self.ctx.model, self.nq
+        X = np.ascontiguousarray(np.atleast_2d(X), dtype=float)
+        extra: dict[str, Any] = {}
+        if self.z0 is not None:
+            q_d = np.asarray(self.cl.info["q_d"], float)
+            extra = {"target": dict(zip(plant.coordinates, q_d.tolist(), strict=True)),
+                     "friction": "viscous"}
+        if self.fallback is not None:
+            return self.one_by_one(X)
+        try:
+            res = simulate_batch(plant, self.ctx.spec, self.cl.name, samples={},
+                                 count=len(X), duration=self.T, substeps=SIM_SUBSTEPS,
+                                 initial_states=self.absolute(X), **extra)
+        except SimulationError as exc:  # e.g. a constrained plant: per-run starts refused
+            self.fallback = str(exc)
+            return self.one_by_one(X)
+        F = np.asarray(res.final_state, float)
+        if self.z0 is None:
+            assert self.cl.x0 is not None
+            E = F - self.cl.x0[None, :]
+            Pm = self.P
+        else:
+            k = len(self.z0)
+            q_star = np.asarray(self.cl.info["q_star"], float)
+            E = np.hstack([q_star[None, :] - F[:, :n], F[:, n:]])
+            Pm = self.P[k:, k:]
+        with np.errstate(over="ignore", invalid="ignore"):
+            V = np.einsum("bi,ij,bj->b", E, Pm, E)
+        self.runs += len(X)
+        self.simulate_s += res.simulate_s
+        return classify(V, tuple(str(st.value) for st in res.status), v_diverge=V_DIVERGE,
+                        v_converged=V_CONVERGED)
+
+
+def sample_and_search(batch: BoundaryBatch, to_points: Callable[[Array], Array], dim: int,
+                       count: int, seed: int) -> dict[str, Any]:
+    """``count`` seeded whitened boundary starts, then `pattern_search` from the worst."""
+    W = sphere_directions(dim, count, seed)
+    res = batch.run(to_points(W))
+    order = np.argsort(-res.badness, kind="stable")[:SEARCH_STARTS]
+    search = pattern_search(lambda C: batch.run(to_points(C)).badness, W[order],
+                            res.badness[order])
+    X = to_points(W)
+    div = [i for i, o in enumerate(res.outcome) if o == "diverged"]
+    return {"samples": count, "sampled": res, "worst": to_points(search.direction[None])[0],
+            "search": search, "first_diverged": X[div[0]] if div else None,
+            "sampled_diverged": len(div)}
+
+
+def sampling_details(found: dict[str, Any], worst_run: Mapping[str, Any],
+                      batch: BoundaryBatch) -> dict[str, Any]:
+    """Collect the details of a boundary-simulation result about its sampling and search."""
+    res: BatchOutcomes = found["sampled"]
+    n = found["samples"]
+    outs = list(res.outcome)
+    return {
+        "samples": n, "sampled_diverged": found["sampled_diverged"],
+        "sampled_converged": outs.count("converged"),
+        "sampled_undecided": outs.count("undecided"),
+        "sampled_integration_failed": outs.count("integration_failed"),
+        "probability": probability_statement(n, found["sampled_diverged"]),
+        "probability_formula": PROBABILITY_FORMULA,
+        "detectable_share": detectable_share(n), "miss_share": MISS_SHARE,
+        "miss_probability": MISS_PROBABILITY, "rule_samples": sample_count(),
+        "sampling": "seeded whitened directions x = L^-T w/|w|, P = L L^T, w ~ N(0, I)",
+        "search": f"pattern search: {found['search'].rounds} rounds of ± coordinate steps "
+                  "(whitened, re-projected on the boundary) from the worst samples, "
+                  "maximizing log10 V(T)",
+        "search_evaluations": found["search"].evaluations,
+        "worst_start": worst_run["x0"], "worst_start_max_V": worst_run.get("max_V"),
+        "worst_start_final_V": worst_run.get("final_V"),
+        "worst_start_outcome": worst_run["outcome"],
+        "diverging_start": found["first_diverged"] if found["first_diverged"] is not None
+        else (worst_run["x0"] if worst_run["outcome"] == "diverged" else None),
+        "batch_runs": batch.runs, "simulate_s": batch.simulate_s,
+        **({"one_by_one": f"the batch refused ({batch.fallback}): single runs in order, "
+                          "stopped at the first diverging start",
+            "sampled_skipped": outs.count("skipped")} if batch.fallback else {}),
+    }

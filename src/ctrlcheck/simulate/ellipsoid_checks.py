@@ -20,16 +20,13 @@ from numpy.typing import NDArray
 
 from ctrlcheck.errors import PkgError, SpecError
 from ctrlcheck.simulate.boundary_search import (
-    MISS_PROBABILITY,
-    MISS_SHARE,
-    PROBABILITY_FORMULA,
-    BatchOutcomes,
-    classify,
-    detectable_share,
-    pattern_search,
-    probability_statement,
+    SIM_SUBSTEPS,
+    V_CONVERGED,
+    V_DIVERGE,
+    BoundaryBatch,
+    sample_and_search,
     sample_count,
-    sphere_directions,
+    sampling_details,
     whitening,
 )
 from ctrlcheck.verify.lyapunov import (
@@ -46,15 +43,8 @@ from ctrlcheck.verify.sdp_cache import memoize_value
 
 Array = NDArray[np.float64]
 
-#: V = xᵀPx above this along a simulated trajectory counts as divergence.
-V_DIVERGE = 1e3
-#: RK4 substeps per controller period in the boundary simulations (fixed: the simulator's
-#: automatic step halving repeats diverging runs up to its cap, minutes per run).
-SIM_SUBSTEPS = 4
 #: Longest default horizon [s] of the PD/PID boundary simulations (10/σ* otherwise).
 PID_MAX_HORIZON = 120.0
-#: V(T) below this (the start is V = 1) counts as convergence.
-V_CONVERGED = 5e-2
 EQ_SIMULATION = ("simulations of the nonlinear saturated closed loop from the boundary of the "
                  "ellipsoid certified for the linearized loop: seeded samples (N = ⌈ln p / "
                  "ln(1 − s)⌉, s = 1 %, p = 10⁻³: 688) and a pattern search for the worst start "
@@ -71,111 +61,6 @@ def _verdict(check_id: str, outcomes: list[str], details: dict[str, Any]) -> Che
     return CheckResult.inconclusive(check_id, reason="no run diverged, but not every run "
                                     "converged within the horizon", equation=EQ_SIMULATION,
                                     measured=float(diverged), bound=0.5, details=details)
-
-
-class _BoundaryBatch:
-    """Starts relative to the equilibrium, run as one `ctrlcheck.simulate.simulate_batch`.
-
-    State feedback: x = x* + x₀, V(T) = eᵀPe of the final error. PD/PID (states ζ̃, q̃, q̇):
-    q = q* − q̃, integral from ζ = 0 as the single runs, viscous friction only, target q_d;
-    V(T) is that of the final (q̃, q̇) with the P₂₂ block (the batch does not return the
-    integral state; the single run of the worst start reports the full V).
-    """
-
-    def __init__(self, ctx: Any, cl: ClosedLoop, P: Array, T: float, z0: Array | None = None):
-        self.ctx, self.cl, self.P, self.T = ctx, cl, P, T
-        self.nq = ctx.model.n
-        self.z0 = z0
-        self.runs = 0
-        self.simulate_s = 0.0
-
-    def absolute(self, X: Array) -> Array:
-        """(q(0), q̇(0)) per row of relative starts."""
-        n = self.nq
-        if self.z0 is None:
-            assert self.cl.x0 is not None
-            out: Array = self.cl.x0[None, :] + X
-            return out
-        k = len(self.z0)
-        q_star = np.asarray(self.cl.info["q_star"], float)
-        return np.hstack([q_star[None, :] - X[:, k:k + n], X[:, k + n:]])
-
-    def run(self, X: Array) -> BatchOutcomes:
-        """Simulate every row; outcome and badness per row."""
-        from ctrlcheck.simulate.batch import simulate_batch
-
-        plant, n = self.ctx.model, self.nq
-        X = np.ascontiguousarray(np.atleast_2d(X), dtype=float)
-        extra: dict[str, Any] = {}
-        if self.z0 is not None:
-            q_d = np.asarray(self.cl.info["q_d"], float)
-            extra = {"target": dict(zip(plant.coordinates, q_d.tolist(), strict=True)),
-                     "friction": "viscous"}
-        res = simulate_batch(plant, self.ctx.spec, self.cl.name, samples={}, count=len(X),
-                             duration=self.T, substeps=SIM_SUBSTEPS,
-                             initial_states=self.absolute(X), **extra)
-        F = np.asarray(res.final_state, float)
-        if self.z0 is None:
-            assert self.cl.x0 is not None
-            E = F - self.cl.x0[None, :]
-            Pm = self.P
-        else:
-            k = len(self.z0)
-            q_star = np.asarray(self.cl.info["q_star"], float)
-            E = np.hstack([q_star[None, :] - F[:, :n], F[:, n:]])
-            Pm = self.P[k:, k:]
-        with np.errstate(over="ignore", invalid="ignore"):
-            V = np.einsum("bi,ij,bj->b", E, Pm, E)
-        self.runs += len(X)
-        self.simulate_s += res.simulate_s
-        return classify(V, tuple(str(st.value) for st in res.status), v_diverge=V_DIVERGE,
-                        v_converged=V_CONVERGED)
-
-
-def _sample_and_search(batch: _BoundaryBatch, to_points: Callable[[Array], Array], dim: int,
-                       count: int, seed: int) -> dict[str, Any]:
-    """``count`` seeded whitened boundary starts, then `pattern_search` from the worst."""
-    from ctrlcheck.simulate.boundary_search import SEARCH_STARTS
-
-    W = sphere_directions(dim, count, seed)
-    res = batch.run(to_points(W))
-    order = np.argsort(-res.badness, kind="stable")[:SEARCH_STARTS]
-    search = pattern_search(lambda C: batch.run(to_points(C)).badness, W[order],
-                            res.badness[order])
-    X = to_points(W)
-    div = [i for i, o in enumerate(res.outcome) if o == "diverged"]
-    return {"samples": count, "sampled": res, "worst": to_points(search.direction[None])[0],
-            "search": search, "first_diverged": X[div[0]] if div else None,
-            "sampled_diverged": len(div)}
-
-
-def _sampling_details(found: dict[str, Any], worst_run: Mapping[str, Any],
-                      batch: _BoundaryBatch) -> dict[str, Any]:
-    """The details every boundary-simulation result carries about its sampling and search."""
-    res: BatchOutcomes = found["sampled"]
-    n = found["samples"]
-    outs = list(res.outcome)
-    return {
-        "samples": n, "sampled_diverged": found["sampled_diverged"],
-        "sampled_converged": outs.count("converged"),
-        "sampled_undecided": outs.count("undecided"),
-        "sampled_integration_failed": outs.count("integration_failed"),
-        "probability": probability_statement(n, found["sampled_diverged"]),
-        "probability_formula": PROBABILITY_FORMULA,
-        "detectable_share": detectable_share(n), "miss_share": MISS_SHARE,
-        "miss_probability": MISS_PROBABILITY, "rule_samples": sample_count(),
-        "sampling": "seeded whitened directions x = L^-T w/|w|, P = L L^T, w ~ N(0, I)",
-        "search": f"pattern search: {found['search'].rounds} rounds of ± coordinate steps "
-                  "(whitened, re-projected on the boundary) from the worst samples, "
-                  "maximizing log10 V(T)",
-        "search_evaluations": found["search"].evaluations,
-        "worst_start": worst_run["x0"], "worst_start_max_V": worst_run.get("max_V"),
-        "worst_start_final_V": worst_run.get("final_V"),
-        "worst_start_outcome": worst_run["outcome"],
-        "diverging_start": found["first_diverged"] if found["first_diverged"] is not None
-        else (worst_run["x0"] if worst_run["outcome"] == "diverged" else None),
-        "batch_runs": batch.runs, "simulate_s": batch.simulate_s,
-    }
 
 
 def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int, *,
@@ -357,13 +242,13 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     t_start = time.perf_counter()
     runs = [_pid_run(ctx, cl, P, x0, z0, T)
             for x0 in pid_boundary_points(P, z0, nq, 2 * nq, seed)]
-    batch = _BoundaryBatch(ctx, cl, P, T, z0)
+    batch = BoundaryBatch(ctx, cl, P, T, lambda x0: _pid_run(ctx, cl, P, x0, z0, T), z0)
     M22 = whitening(P[k:, k:])
 
     def to_points(W: Array) -> Array:
         return np.array(pid_boundary_points(P, z0, nq, 0, seed, directions=W @ M22.T))
 
-    found = _sample_and_search(batch, to_points, 2 * nq, count, seed)
+    found = sample_and_search(batch, to_points, 2 * nq, count, seed)
     worst = _pid_run(ctx, cl, P, found["worst"], z0, T)
     outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
         [worst["outcome"]]
@@ -372,7 +257,7 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
                "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
                "integration_failed": outcomes.count("integration_failed"), "P": P,
                "initial_integral": z0,
-               **_sampling_details(found, worst, batch),
+               **sampling_details(found, worst, batch),
                "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
                "note": "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*; "
                        "the batched samples judge V(T) of the final (q̃, q̇) (P₂₂ block)",
@@ -511,6 +396,12 @@ class _StateFeedbackRuns:
                 "failed": not sol.success}
 
     def run(self, x0: Array) -> dict[str, Any]:
+        run = self.run_nonlinear(x0)
+        run["linear_max_V"] = linear_saturated_max_v(self.A, self.B, self.K, self.u_eq,
+                                                     self.umax, self.P, x0, self.T)
+        return run
+
+    def run_nonlinear(self, x0: Array) -> dict[str, Any]:
         run: dict[str, Any] = {"x0": x0, "V0": float(x0 @ self.P @ x0)}
         try:
             try:
@@ -531,8 +422,6 @@ class _StateFeedbackRuns:
                         "error": f"{type(exc).__name__}: {exc}"})
         run.pop("escaped", None)
         run.pop("failed", None)
-        run["linear_max_V"] = linear_saturated_max_v(self.A, self.B, self.K, self.u_eq,
-                                                     self.umax, self.P, x0, self.T)
         return run
 
 
@@ -595,9 +484,9 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
     sim = _StateFeedbackRuns(ctx, cl, P, T)
     D = np.atleast_2d(cert["directions"])
     runs = [sim.run(x0) for x0 in boundary_points(P, D, cert["beta"], 2 * len(D), seed)]
-    batch = _BoundaryBatch(ctx, cl, P, T)
+    batch = BoundaryBatch(ctx, cl, P, T, sim.run_nonlinear)
     M = whitening(P)
-    found = _sample_and_search(batch, lambda W: W @ M.T, P.shape[0],
+    found = sample_and_search(batch, lambda W: W @ M.T, P.shape[0],
                                sample_count() if count is None else count, seed)
     worst = sim.run(found["worst"])
     outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
@@ -610,7 +499,7 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
                "undecided": outcomes.count("undecided"),
                "integration_failed": outcomes.count("integration_failed"),
                "linear_max_V": max(r["linear_max_V"] for r in runs), "P": P,
-               **_sampling_details(found, worst, batch),
+               **sampling_details(found, worst, batch),
                "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
                "elapsed": time.perf_counter() - t_start}
     return _verdict(check_id, outcomes, details)

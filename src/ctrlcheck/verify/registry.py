@@ -14,8 +14,10 @@ get their spec-level options (thresholds, controller names) from
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+import fnmatch
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
@@ -63,6 +65,39 @@ class CheckContext:
         return self._cache[key]
 
 
+class CheckKind(StrEnum):
+    """What a check asserts, which decides how far a spec may move its threshold.
+
+    A *mathematical* check is a condition of a theorem or a property of the model
+    (stability, a Lyapunov certificate, a region of attraction, the PID conditions, the
+    model's identities, the accuracy of the simulation that judges): a ``verify:``
+    threshold may make it stricter, never looser (`ctrlcheck.verify.semantics`). A
+    *performance* check measures a requirement the user chooses (settling, L2, peak,
+    overshoot, success rate): its threshold is free.
+    """
+
+    MATHEMATICAL = "mathematical"
+    PERFORMANCE = "performance"
+
+
+#: the kind of each family's checks, for families whose `register` call does not give one
+FAMILY_KINDS: dict[str, CheckKind] = {
+    "model": CheckKind.MATHEMATICAL, "linear": CheckKind.MATHEMATICAL,
+    "closed_loop": CheckKind.MATHEMATICAL, "design": CheckKind.MATHEMATICAL,
+    "pid": CheckKind.MATHEMATICAL, "lyapunov": CheckKind.MATHEMATICAL,
+    "lyapunov_simulated": CheckKind.MATHEMATICAL, "roa": CheckKind.MATHEMATICAL,
+    "roa_simulated": CheckKind.MATHEMATICAL, "audit": CheckKind.MATHEMATICAL,
+    "simulate": CheckKind.PERFORMANCE, "montecarlo": CheckKind.PERFORMANCE,
+}
+#: check-id globs whose kind differs from their family's: whether the simulation that judges
+#: the performance ran to the end and can be trusted is not a requirement to relax
+CHECK_KINDS: dict[str, CheckKind] = {
+    "simulate.*.completed": CheckKind.MATHEMATICAL,
+    "simulate.*.integration_error": CheckKind.MATHEMATICAL,
+    "simulate.*.constraint_residual": CheckKind.MATHEMATICAL,
+}
+
+
 #: a family returns its results, or yields them one by one (then a numerical warning is
 #: attributed to the check it occurred in, see `ctrlcheck.pipeline`)
 Family = Callable[[CheckContext], Iterable[CheckResult]]
@@ -81,6 +116,15 @@ class FamilyInfo:
     description: str
     #: check id -> the id of an earlier family's result it is listed after (None: at the end)
     after: Callable[[str], str | None] | None = None
+    #: what its checks assert (`CheckKind`; None: from `FAMILY_KINDS`)
+    kind: CheckKind | None = None
+    #: check-id globs of this family whose kind differs from ``kind``
+    check_kinds: Mapping[str, CheckKind] = field(default_factory=dict)
+
+    @property
+    def check_kind(self) -> CheckKind | None:
+        """The kind of the family's checks (None: unclassified, a test refuses that)."""
+        return self.kind or FAMILY_KINDS.get(self.name)
 
 
 _FAMILIES: dict[str, FamilyInfo] = {}
@@ -94,6 +138,8 @@ def register(
     default: bool = True,
     order: int = 100,
     after: Callable[[str], str | None] | None = None,
+    kind: CheckKind | None = None,
+    check_kinds: Mapping[str, CheckKind] | None = None,
 ) -> Callable[[Family], Family]:
     """Register a check family.
 
@@ -114,12 +160,17 @@ def register(
         For a family that completes an earlier one (e.g. simulations of its certificates):
         maps a result's check id to the id it is listed right after in the output, so the
         output order is that of one family (None, or an id not produced: at the end).
+    kind
+        Mathematical or performance (`CheckKind`); default: `FAMILY_KINDS` [name].
+    check_kinds
+        Check-id globs of the family with the other kind.
     """
 
     def deco(fn: Family) -> Family:
         _FAMILIES[name] = FamilyInfo(name, fn, prefixes or (name + ".",), applies, default,
                                      order, (fn.__doc__ or "").strip().splitlines()[0]
-                                     if fn.__doc__ else "", after)
+                                     if fn.__doc__ else "", after, kind,
+                                     dict(check_kinds or {}))
         return fn
 
     return deco
@@ -128,3 +179,27 @@ def register(
 def families() -> list[FamilyInfo]:
     """Every registered family, in run order."""
     return sorted(_FAMILIES.values(), key=lambda f: (f.order, f.name))
+
+
+def check_kind(check_id: str) -> CheckKind | None:
+    """Return the kind of check ``check_id`` (None when no registered family produces it).
+
+    Parameters
+    ----------
+    check_id
+        A dotted check id, e.g. ``closed_loop.lqr.stable``.
+
+    Returns
+    -------
+    CheckKind or None
+        A glob of `CHECK_KINDS` or of the family's ``check_kinds`` first, else the kind
+        of the family whose prefix the id starts with.
+    """
+    for f in families():
+        if not any(check_id.startswith(p) for p in f.prefixes):
+            continue
+        for pat, k in {**CHECK_KINDS, **f.check_kinds}.items():
+            if fnmatch.fnmatchcase(check_id, pat):
+                return k
+        return f.check_kind
+    return None

@@ -16,19 +16,42 @@ Two passes:
   task's coordinates.
 - `unmatched_keys` (after the checks ran): keys that matched no produced check
   id, e.g. ``closed_loop.lqr.stabel``.
+
+Mathematics only tightens: a ``min``/``max`` on a *mathematical* check
+(`ctrlcheck.verify.registry.CheckKind`) may be stricter than its default bound, never
+looser nor of the other sense; a looser one is a bad spec whose hint names ``expect:
+fail`` with a ``note:`` as the way to document a known failure. `validate` rejects it
+for the checks whose default bound is known before computing (`STATIC_BOUNDS`, so
+``check-spec`` does too); `loosened_thresholds` judges every other one against the
+bound its result carries.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
+from typing import Literal
 
 from ctrlcheck.errors import LinearizationError, ModelError, PkgError, SpecError, SpecIssue
 from ctrlcheck.spec import Spec
 from ctrlcheck.verify.outcome import id_matches, prefix_may_match
-from ctrlcheck.verify.registry import CheckContext, FamilyInfo
+from ctrlcheck.verify.registry import CheckContext, CheckKind, FamilyInfo, check_kind
+from ctrlcheck.verify.result import CheckResult
 
-__all__ = ["PER_CONTROLLER", "id_matches", "key_families", "prefix_may_match", "unmatched_keys",
+__all__ = ["PER_CONTROLLER", "STATIC_BOUNDS", "id_matches", "key_families",
+           "loosened_thresholds", "prefix_may_match", "threshold_issue", "unmatched_keys",
            "validate"]
+
+Sense = Literal["<=", ">="]
+#: (sense, default bound) of mathematical checks whose bound is a constant, by check-id
+#: glob with ``*`` the controller: a looser spec threshold on them is refused before
+#: computing (tests compare these with the results' bounds)
+STATIC_BOUNDS: dict[str, tuple[Sense, float]] = {
+    "closed_loop.*.stable": ("<=", 0.0),
+    "closed_loop.*.discrete_stable": ("<=", 1.0),
+    "lyapunov.*.saturated_simulation": ("<=", 0.5),
+    "roa.*.simulated": ("<=", 0.0),
+}
 
 #: families whose check ids read ``<family>.<controller>.<check>``
 PER_CONTROLLER = frozenset({"closed_loop", "lyapunov", "lyapunov_simulated", "pid", "simulate"})
@@ -89,10 +112,95 @@ def validate(ctx: CheckContext, fams: Sequence[FamilyInfo], *, deep: bool = True
         if entry.point is not None and entry.point not in points:
             issues.append(spec.issue(base + ("point",), f"no operating point {entry.point!r}; "
                                      f"the spec has {points}"))
+        issues += _static_threshold_issues(spec, key, controllers)
     if deep:
         issues += _model_issues(ctx)
     if issues:
         raise SpecError(issues)
+
+
+def threshold_issue(spec: Spec, key: str, check_id: str, sense: str, bound: float
+                    ) -> SpecIssue | None:
+    """Return the issue of ``verify.<key>`` if its min/max relaxes the check ``check_id``.
+
+    Parameters
+    ----------
+    spec
+        The spec.
+    key
+        A ``verify:`` key matching ``check_id``.
+    check_id
+        A mathematical check (`ctrlcheck.verify.registry.CheckKind`).
+    sense, bound
+        The check's own condition: pass when measured ``sense`` ``bound``.
+
+    Returns
+    -------
+    SpecIssue or None
+        None when the entry gives no threshold or a stricter (or equal) one of the same
+        sense.
+    """
+    e = spec.model.verify[key]
+    if e.min is None and e.max is None:
+        return None
+    field = "min" if e.min is not None else "max"
+    base = ("verify", key, field)
+    value = spec.value(base, e.min if e.min is not None else e.max)
+    own = "<=" if field == "max" else ">="
+    if own == sense and (value <= bound if sense == "<=" else value >= bound):
+        return None
+    why = (f"`{field}:` turns the condition around" if own != sense else
+           f"{field}: {value:g} is looser than the check's own bound {bound:g}")
+    return spec.issue(
+        ("verify", key),
+        f"relaxes the mathematical condition {check_id} (it holds when measured {sense} "
+        f"{bound:g}; {why}): a spec may make a mathematical check stricter, never looser",
+        hint=f"to document a known failure, drop the `{field}:` and write `{key}: "
+             "{expect: fail, note: \"why it fails\"}`; thresholds are free on performance "
+             "checks (simulate.*, montecarlo.*)")
+
+
+def _static_threshold_issues(spec: Spec, key: str, controllers: list[str]) -> list[SpecIssue]:
+    """`threshold_issue` for the checks of `STATIC_BOUNDS` the key matches (first one)."""
+    e = spec.model.verify[key]
+    if e.min is None and e.max is None:
+        return []
+    for pat, (sense, bound) in STATIC_BOUNDS.items():
+        for c in controllers:
+            cid = pat.replace("*", c)
+            if id_matches(cid, key):
+                issue = threshold_issue(spec, key, cid, sense, bound)
+                if issue is not None:
+                    return [issue]
+    return []
+
+
+def loosened_thresholds(spec: Spec, results: Iterable[CheckResult]) -> list[SpecIssue]:
+    """``verify:`` thresholds that relax a mathematical check, judged on its results.
+
+    Parameters
+    ----------
+    spec
+        The spec.
+    results
+        The results as the families computed them (their own bound and sense).
+
+    Returns
+    -------
+    list of SpecIssue
+        One per offending key (the first check it relaxes).
+    """
+    out: dict[str, SpecIssue] = {}
+    for r in results:
+        if check_kind(r.check_id) is not CheckKind.MATHEMATICAL or not math.isfinite(r.bound):
+            continue
+        for key in spec.model.verify:
+            if key in out or not id_matches(r.check_id, key):
+                continue
+            issue = threshold_issue(spec, key, r.check_id, r.sense, float(r.bound))
+            if issue is not None:
+                out[key] = issue
+    return list(out.values())
 
 
 def _model_issues(ctx: CheckContext) -> list[SpecIssue]:

@@ -91,8 +91,12 @@ def _family_wanted(fam: FamilyInfo, spec: Spec, only: tuple[str, ...]) -> bool:
     return fam.default or named
 
 
-def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
+def run(spec_path: str | Path, opts: RunOptions | None = None, *,
+        spec: Spec | None = None) -> RunRecord:
     """Run every applicable check family on one spec.
+
+    ``spec``, when given, is used instead of loading ``spec_path`` (``tune`` verifies the
+    text it is about to write, `ctrlcheck.cli.tune_verify`).
 
     Raises
     ------
@@ -102,7 +106,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     opts = opts or RunOptions()
     discover()
     t0 = time.perf_counter()
-    spec = load_spec(spec_path)
+    spec = load_spec(spec_path) if spec is None else spec
     entries_by_family: dict[str, list[dict[str, Any]]] = {}
     fams = [f for f in families() if _family_wanted(f, spec, opts.only)]
     for f in fams:

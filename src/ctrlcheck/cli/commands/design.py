@@ -16,6 +16,14 @@ import ctrlcheck
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import atomic_write, handles_errors, matrix_list
 from ctrlcheck.cli.spec_edit import spec_diff, write_controller
+from ctrlcheck.cli.tune_verify import (
+    failing,
+    fails_text,
+    peak_commands,
+    print_simulation,
+    simulate_design,
+    verify_candidate,
+)
 from ctrlcheck.errors import UsageError
 from ctrlcheck.linearize import StateSpace, controller_gain, decouple, linearize
 from ctrlcheck.model import derive_plant
@@ -138,10 +146,11 @@ def _design_summary(d: StateFeedbackDesign, ss: StateSpace) -> dict[str, Any]:
 
 def _write_controller(spec: Spec, name: str, summary: dict[str, Any],
                       provenance: dict[str, Any] | None = None, *,
-                      dry_run: bool = False) -> str | None:
+                      dry_run: bool = False, text_only: bool = False) -> str | None:
     """Store the gains (and how they were made, in ``design:``) in the spec's ``controllers:``.
 
-    Only that entry's lines change. With ``dry_run`` the unified diff is returned instead.
+    Only that entry's lines change. With ``dry_run`` the unified diff is returned instead
+    (with ``text_only`` too, the new spec text).
     """
     c = summary["controller"]
     fields: dict[str, Any] = {"kind": "state_feedback",
@@ -153,8 +162,8 @@ def _write_controller(spec: Spec, name: str, summary: dict[str, Any],
         fields["point"] = summary["point"]
     if provenance:
         fields["design"] = provenance
-    text = write_controller(spec, name, fields, dry_run=dry_run)
-    return spec_diff(spec, text) if dry_run else None
+    text = write_controller(spec, name, fields, dry_run=dry_run or text_only)
+    return text if text_only else spec_diff(spec, text) if dry_run else None
 
 
 def _provenance_weights(text: str | None, value: Any) -> Any:
@@ -172,44 +181,6 @@ def _provenance_weights(text: str | None, value: Any) -> Any:
     if np.allclose(a, np.diag(np.diag(a))):
         return [num(v) for v in np.diag(a)]
     return [[num(v) for v in row] for row in a]
-
-
-def _simulate_design(spec: Spec, name: str, d: StateFeedbackDesign, ss: StateSpace,
-                     entry: Any) -> dict[str, Any] | None:
-    """Simulate the spec's task on the nonlinear plant with the new gain (None without task)."""
-    from ctrlcheck.simulate import simulate
-
-    if spec.model.task is None:
-        return None
-    plant = derive_plant(spec)
-    h = d.sample_time
-    if h is None and isinstance(entry, StateFeedback) and entry.sample_time is not None:
-        h = spec.value(("controllers", name, "sample_time"), entry.sample_time)
-    ctrl = StateFeedback(kind="state_feedback", K=[[float(v) for v in row] for row in d.K],
-                         states=list(d.states), sample_time=h,
-                         point=None if ss.point == "home" else ss.point)
-    tr = simulate(plant, spec, ctrl)
-    return {"status": str(tr.status), "metrics": tr.metrics.to_dict(),
-            "sample_time": tr.sample_time, "coordinates": list(tr.coordinates),
-            "inputs": list(tr.inputs)}
-
-
-def _print_simulation(sim: dict[str, Any]) -> None:
-    m = sim["metrics"]
-    t = Table(title=f"nonlinear simulation of the task with the new gain ({sim['status']}, "
-                    f"h = {sim['sample_time']:g} s)")
-    for col in ("coordinate", "settling 2 % (s)", "overshoot (%)", "q̃(T)"):
-        t.add_column(col, justify="right" if col != "coordinate" else "left")
-    for i, c in enumerate(sim["coordinates"]):
-        def at(key: str, i: int = i) -> str:
-            v = m.get(key)
-            return console.fmt(v[i], 4) if isinstance(v, list | tuple) and i < len(v) \
-                and v[i] is not None else "—"
-        t.add_row(c, at("settling_time"), at("overshoot"), at("steady_state_error"))
-    console.out.print(t)
-    pk = m.get("peak_effort") or []
-    console.out.print("peak input: " + ", ".join(f"{u} {console.fmt(v, 4)}" for u, v in
-                                                 zip(sim["inputs"], pk, strict=False)))
 
 
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON to stdout.")]
@@ -264,6 +235,8 @@ DryRunOpt = Annotated[bool, typer.Option("--dry-run", help="Print the unified di
                                          "--write would make; write nothing.")]
 AgainstOpt = Annotated[Path, typer.Option("--against", help="A `linear` spec of the "
                                           "printed model to compare with.")]
+ForceOpt = Annotated[bool, typer.Option("--force", help="--write even when a check verify "
+                                        "will run on the written spec fails.")]
 RtolOpt = Annotated[float, typer.Option(help="Relative tolerance per entry.")]
 
 
@@ -294,6 +267,7 @@ class TuneOptions:
     zeta: float | None = None
     bandwidth: float | None = None
     dry_run: bool = False
+    force: bool = False
 
 
 def register(app: typer.Typer) -> None:
@@ -351,6 +325,7 @@ def _register_tune(app: typer.Typer) -> None:
         zeta: DampingOpt = None,
         bandwidth: BandwidthOpt = None,
         dry_run: DryRunOpt = False,
+        force: ForceOpt = False,
     ) -> None:
         """Design a controller: state feedback (lqr, dlqr, place; per decoupled block) or PD/PID."""
         run_tune(spec_path, TuneOptions(
@@ -358,7 +333,7 @@ def _register_tune(app: typer.Typer) -> None:
             sample_time=sample_time, controller=controller, no_blocks=no_blocks, rule=rule,
             write=write, as_json=as_json, objective=objective, constraints=constraints,
             robust=robust, seed=seed, maxiter=maxiter, popsize=popsize, pareto=pareto,
-            plot=plot, zeta=zeta, bandwidth=bandwidth, dry_run=dry_run))
+            plot=plot, zeta=zeta, bandwidth=bandwidth, dry_run=dry_run, force=force))
 
 
 def run_linearize(spec_path: Path, *, point: str, coordinates: str, as_json: bool,
@@ -613,22 +588,37 @@ def _tune_state_feedback(spec: Spec, opts: TuneOptions) -> None:
     checks = check_closed_loop(ss, d.K, name=name, sample_time=d.sample_time)
     summary["results"] = [r.to_dict() for r in checks]
     provenance["ctrlcheck"] = ctrlcheck.__version__
-    sim = _simulate_design(spec, name, d, ss, plan.entry)
+    sim = simulate_design(spec, name, d, ss, plan.entry)
+    outcomes = verify_candidate(spec, name, str(_write_controller(
+        spec, name, summary, provenance, text_only=True)))  # tune = verify
+    bad = failing(outcomes)
+    summary["verify"] = {"results": [o.to_dict() for o in outcomes],
+                         "failing": [o.result.check_id for o in bad]}
     if sim is not None:
+        sim["peak_command"] = peak_commands(outcomes)
         summary["simulation"] = sim
+    refuse = bool(opts.write and not opts.dry_run and bad and not opts.force)
     diff = None
     if opts.dry_run:
         diff = _write_controller(spec, name, summary, provenance, dry_run=True)
         summary["diff"] = diff
-    elif opts.write:
+    elif opts.write and not refuse:
         _write_controller(spec, name, summary, provenance)
         summary["written"] = {"spec": str(spec.path), "controller": name}
     if opts.as_json:
         console.print_json(summary)
+        if refuse:
+            raise typer.Exit(code=1)
         return
     _print_design(spec, d, ss, summary, checks)
     if sim is not None:
-        _print_simulation(sim)
+        print_simulation(sim)
+    for o in bad:
+        console.out.print(f"verify will fail {o.result.check_id}: {fails_text(o.result)}")
+    if refuse:
+        console.err.print(f"not written: {len(bad)} check(s) verify runs on the written spec "
+                          "fail (see above); --force writes anyway")
+        raise typer.Exit(code=1)
     if diff is not None:
         console.out.print(diff or "(no change)", end="" if diff else "\n")
     if opts.write and not opts.dry_run:

@@ -129,3 +129,20 @@ def print_simulation(sim: dict[str, Any]) -> None:
     pk.update(sim.get("peak_command") or {})
     console.out.print("peak input (command before saturation): " + ", ".join(
         f"{u} {console.fmt(v, 4)}" for u, v in pk.items()))
+
+
+def print_failures(bad: Sequence[Outcome], *, refused: bool) -> None:
+    """Print each check verify will fail (``fails: 1.664 > 1 (limit)``) and why nothing is written.
+
+    Parameters
+    ----------
+    bad
+        The failing outcomes (`failing`).
+    refused
+        ``--write`` was asked and refused.
+    """
+    for o in bad:
+        console.out.print(f"verify will fail {o.result.check_id}: {fails_text(o.result)}")
+    if refused:
+        console.err.print(f"not written: {len(bad)} check(s) verify runs on the written spec "
+                          "fail (see above); --force writes anyway")

@@ -6,9 +6,13 @@ a 2-D slice, and on a grid of the slice reaching twice the certified extent.
 Every run is the nonlinear plant under the controller as the simulator runs it
 (`ctrlcheck.simulate.simulate`, sampled at 1 ms unless the controller has its own
 period, saturated). A start *converges* when the final error state has
-V ≤ 10⁻³ρ (or |e| ≤ 10⁻⁶). measured = the number of starts inside Ω_ρ that do
-not converge, bound 0: the certificate predicts none. Starts beyond Ω_ρ are
-reported (converged or not) and plotted, not judged.
+V ≤ 10⁻³ρ (or |e| ≤ 10⁻⁶). Besides those (plotted) starts, N = 688 seeded starts on the
+boundary of Ω_ρ (`ctrlcheck.simulate.boundary_search.sample_count`: a share of 1 % that
+does not converge is missed with probability (0.99)⁶⁸⁸ < 10⁻³) run as one
+`ctrlcheck.simulate.simulate_batch`, then a pattern search from the worst of them
+maximizes log₁₀ V(T)/ρ; the worst start found is reported. measured = the number of
+starts inside Ω_ρ that do not converge, bound 0: the certificate predicts none. Starts
+beyond Ω_ρ are reported (converged or not) and plotted, not judged.
 
 For a PID loop the integral state starts at its equilibrium (the simulator
 starts the integral at zero, which is the equilibrium with gravity
@@ -171,6 +175,95 @@ def simulate_certificate(ctx: CheckContext, name: str, cert: Any, *, seed: int =
             "duration": T, "sample_time": h or c.sample_time}
 
 
+def _searched_boundary(ctx: CheckContext, name: str, cert: Any, kind: str, T: float,
+                       h: float | None, seed: int = 0) -> dict[str, Any]:
+    """``sample_count()`` seeded starts on ∂Ω_ρ (batched), then a pattern search for the worst.
+
+    State-feedback certificates only (the caller keeps the single runs for PD/PID). The
+    starts are whitened directions of P scaled onto V = ρ (times 1 − 10⁻⁶, inside).
+    """
+    from ctrlcheck.model import Plant
+    from ctrlcheck.simulate.batch import simulate_batch
+    from ctrlcheck.simulate.boundary_search import (
+        PROBABILITY_FORMULA,
+        badness_of,
+        pattern_search,
+        probability_statement,
+        sample_count,
+        sphere_directions,
+        whitening,
+    )
+
+    plant = ctx.model
+    assert isinstance(plant, Plant)  # loop_of refuses linear models
+    n = plant.n
+    P = np.asarray(cert.P, float)
+    nx = len(cert.states)
+    n_int = nx - 2 * n
+    M = whitening(P[n_int:, n_int:]) * math.sqrt(cert.level) * (1 - 1e-6)
+    x_star = np.asarray(cert.x_star, float)
+    target = dict(zip(plant.coordinates, map(float, x_star[:n]), strict=True))
+    runs = {"count": 0}
+
+    def errors(W: Array) -> Array:
+        E = np.zeros((len(W), nx))
+        E[:, n_int:] = W @ M.T
+        return E
+
+    def evaluate(W: Array) -> tuple[Array, NDArray[np.bool_]]:
+        E = errors(W)
+        X0 = np.array([np.concatenate(_to_qqd(cert, e, kind, n)) for e in E])
+        res = simulate_batch(plant, ctx.spec, name, samples={}, count=len(W), duration=T,
+                             sample_time=h, substeps=4, friction="viscous", target=target,
+                             initial_states=X0)
+        runs["count"] += len(W)
+        F = np.asarray(res.final_state, float)
+        Ef = F - x_star[None, :]  # state feedback: the state is (q, q̇)
+        ok = np.array([st.value == "ok" and _converged(cert, P, e)
+                       for st, e in zip(res.status, Ef, strict=True)], dtype=bool)
+        with np.errstate(over="ignore", invalid="ignore"):
+            V = np.einsum("bi,ij,bj->b", Ef, P, Ef) / cert.level
+        bad = np.array([st.value in ("diverged", "singular") for st in res.status])
+        return badness_of(np.where(ok, np.minimum(V, 1e-3), np.maximum(V, 1e-3)), bad), ok
+
+    N = sample_count()
+    W = sphere_directions(nx - n_int, N, seed)
+    b, ok = evaluate(W)
+    order = np.argsort(-b, kind="stable")[:3]
+    search = pattern_search(lambda C: evaluate(C)[0], W[order], b[order])
+    _, ok_w = evaluate(search.direction[None])
+    worst = (errors(search.direction[None])[0] + x_star).tolist()
+    failed = [i for i in range(N) if not ok[i]]
+    return {"samples": N, "sampled_not_converged": len(failed),
+            "first_failure_start": (errors(W[failed[:1]])[0] + x_star).tolist()
+            if failed else None,
+            "worst_start": worst, "worst_start_converged": bool(ok_w[0]),
+            "worst_start_badness": search.badness, "search_evaluations": search.evaluations,
+            "batch_runs": runs["count"],
+            "probability": probability_statement(N, len(failed)),
+            "probability_formula": PROBABILITY_FORMULA}
+
+
+def _search_if_batched(ctx: CheckContext, name: str, cert: Any, sim: dict[str, Any]
+                       ) -> dict[str, Any]:
+    """`_searched_boundary` for a state-feedback certificate ({} otherwise, with the reason)."""
+    from ctrlcheck.errors import SimulationError
+    from ctrlcheck.verify.roa import loop_of, options_for
+
+    kind = loop_of(ctx, name, coulomb=str(options_for(ctx, name).get("coulomb",
+                                                                     "refuse"))).kind
+    if kind != "state_feedback":
+        return {"sampling": f"{BOUNDARY_STARTS} seeded boundary starts only (the batched "
+                "sampling covers state-feedback certificates): a weaker statement than the "
+                "1 % / 10⁻³ rule"}
+    c = ctx.spec.model.controllers[name]
+    try:
+        return _searched_boundary(ctx, name, cert, kind, sim["duration"],
+                                  1e-3 if c.sample_time is None else None)
+    except SimulationError as exc:  # a constrained plant: per-run starts refused
+        return {"sampling": f"{BOUNDARY_STARTS} seeded boundary starts only ({exc})"}
+
+
 @register("roa_simulated", prefixes=("roa.",), applies=_asked, default=False, order=85)
 def roa_simulated_family(ctx: CheckContext) -> list[CheckResult]:
     """Run the simulated starts on and beyond the certified regions of attraction.
@@ -203,13 +296,17 @@ def roa_simulated_family(ctx: CheckContext) -> list[CheckResult]:
         sim = simulate_certificate(ctx, name, cert)
         inside = [r for r in sim["runs"] if r["where"] != "beyond"]
         bad = [r for r in inside if not r["converged"]]
+        searched = _search_if_batched(ctx, name, cert, sim)
+        n_bad = len(bad) + searched.get("sampled_not_converged", 0) + int(
+            searched.get("worst_start_converged") is False
+            and not searched.get("sampled_not_converged"))
         beyond = [r for r in sim["runs"] if r["where"] == "beyond"]
         details = {"inside": len(inside), "inside_diverged": len(bad),
                    "beyond": len(beyond),
                    "beyond_converged": sum(r["converged"] for r in beyond),
                    "first_failure": bad[0] if bad else None, "duration": sim["duration"],
-                   "slice": sim["slice"], "level": cert.level}
-        out.append(CheckResult.from_bound(cid, measured=float(len(bad)), bound=0.0, sense="<=",
+                   "slice": sim["slice"], "level": cert.level, **searched}
+        out.append(CheckResult.from_bound(cid, measured=float(n_bad), bound=0.0, sense="<=",
                                           equation=EQUATION, details=details))
         ctx.artifacts.setdefault("roa_slices", {})[name] = sim
     return out

@@ -18,8 +18,8 @@ from ctrlcheck.cli.common import atomic_write, handles_errors, matrix_list
 from ctrlcheck.cli.spec_edit import spec_diff, write_controller
 from ctrlcheck.cli.tune_verify import (
     failing,
-    fails_text,
     peak_commands,
+    print_failures,
     print_simulation,
     simulate_design,
     verify_candidate,
@@ -452,7 +452,8 @@ def run_tune(spec_path: Path, opts: TuneOptions) -> None:
                              objective=opts.objective, constraints=opts.constraints,
                              robust=opts.robust, seed=opts.seed, maxiter=opts.maxiter,
                              popsize=opts.popsize, pareto=opts.pareto, plot=opts.plot,
-                             write=opts.write, dry_run=opts.dry_run, as_json=opts.as_json)
+                             write=opts.write, dry_run=opts.dry_run, as_json=opts.as_json,
+                             force=opts.force)
         return
     if method in ("pd", "pid"):
         try:
@@ -613,11 +614,8 @@ def _tune_state_feedback(spec: Spec, opts: TuneOptions) -> None:
     _print_design(spec, d, ss, summary, checks)
     if sim is not None:
         print_simulation(sim)
-    for o in bad:
-        console.out.print(f"verify will fail {o.result.check_id}: {fails_text(o.result)}")
+    print_failures(bad, refused=refuse)
     if refuse:
-        console.err.print(f"not written: {len(bad)} check(s) verify runs on the written spec "
-                          "fail (see above); --force writes anyway")
         raise typer.Exit(code=1)
     if diff is not None:
         console.out.print(diff or "(no change)", end="" if diff else "\n")

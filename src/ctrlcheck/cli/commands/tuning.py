@@ -20,6 +20,7 @@ import ctrlcheck
 from ctrlcheck.cli import console
 from ctrlcheck.cli.common import atomic_write
 from ctrlcheck.cli.spec_edit import spec_diff, update_controller, write_spec_text
+from ctrlcheck.cli.tune_verify import failing, print_failures, verify_candidate
 from ctrlcheck.cli.verify_edit import StaleEntry, narrow_expectations, stale_expectations
 from ctrlcheck.errors import UsageError
 from ctrlcheck.model import Plant, derive_plant
@@ -75,10 +76,13 @@ def provenance(d: PerformanceDesign) -> dict[str, Any]:
 def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
                          objective: str | None, constraints: str, robust: bool, seed: int,
                          maxiter: int, popsize: int, pareto: int | None, plot: Path | None,
-                         write: bool, dry_run: bool, as_json: bool) -> None:
+                         write: bool, dry_run: bool, as_json: bool, force: bool = False
+                         ) -> None:
     """Body of ``ctrlcheck tune --method pd|pid|pid_tanh`` (performance tuning).
 
-    Exit code 1 when no gain set satisfies every constraint, 0 otherwise.
+    Exit code 1 when no gain set satisfies every constraint, or when ``--write`` is refused
+    because a check ``verify`` runs on the written spec fails (`ctrlcheck.cli.tune_verify`;
+    ``force`` writes anyway), 0 otherwise.
 
     Parameters
     ----------
@@ -88,8 +92,8 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
         As `ctrlcheck.tune.tune_performance` (``objective`` as text).
     pareto, plot
         Number of ε-constraint runs of the front (None: none) and where its SVG goes.
-    write, dry_run, as_json
-        Write the spec; print the diff instead; print JSON.
+    write, dry_run, as_json, force
+        Write the spec; print the diff instead; print JSON; write even when verify fails.
     """
     _check_options(kind, constraints, maxiter, popsize, pareto)
     obj = parse_objective(objective or DEFAULT_OBJECTIVE)
@@ -118,8 +122,13 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
               "design": provenance(d)}
     diff: str | None = None
     stale: list[StaleEntry] = []
-    if dry_run or (write and d.best.feasible):
-        text, stale = _new_text(spec, name, fields)
+    text, stale = _new_text(spec, name, fields)
+    outcomes = verify_candidate(spec, name, text)  # tune = verify
+    bad = failing(outcomes)
+    data["verify"] = {"results": [o.to_dict() for o in outcomes],
+                      "failing": [o.result.check_id for o in bad]}
+    refuse = bool(write and not dry_run and d.best.feasible and bad and not force)
+    if dry_run or (write and d.best.feasible and not refuse):
         data["expectations"] = [{"key": s.key, "now_passing": list(s.passing),
                                  "replaced_by": list(s.replacement)} for s in stale]
         if dry_run:
@@ -134,6 +143,9 @@ def run_tune_performance(spec_path: Path, *, kind: str, controller: str | None,
     else:
         _print(d, plant, data)
         _print_outcome(data, diff, stale, front is not None, name)
+        print_failures(bad, refused=refuse)
+    if refuse:
+        raise typer.Exit(code=1)
     if not d.best.feasible:
         if not as_json:
             console.err.print("no gain set satisfies every constraint (the least infeasible "

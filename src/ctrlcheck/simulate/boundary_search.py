@@ -38,6 +38,12 @@ V_DIVERGE = 1e3
 SIM_SUBSTEPS = 4
 #: V(T) below this (the start is V = 1) counts as convergence.
 V_CONVERGED = 5e-2
+#: Shortest first horizon [s] of the staged batches (`BoundaryBatch.run`).
+STAGE_MIN = 2.0
+#: Simulated seconds of the samples of a loop with an integral state, whose runs cannot be
+#: staged (the batch does not return the integral): 688 runs of the longest (30 s)
+#: state-feedback horizon. N = this / T, at most 688; fewer says the weaker statement.
+INTEGRAL_SIM_BUDGET = 688 * 30.0
 
 #: The diverging share the default number of samples must not miss ...
 MISS_SHARE = 0.01
@@ -284,26 +290,60 @@ class BoundaryBatch:
         q_star = np.asarray(self.cl.info["q_star"], float)
         return np.hstack([q_star[None, :] - X[:, k:k + n], X[:, k + n:]])
 
+    @property
+    def stages(self) -> list[float]:
+        """Horizons of the staged batches: T₀ = max(`STAGE_MIN`, T/8), doubling, then T.
+
+        A run that converges (or diverges) by a stage is decided there; only the undecided
+        rows go on to the next, longer horizon. Sound when the final state is the whole
+        state (state feedback, PD); a PID loop's integral is not returned, so its runs
+        use T alone.
+        """
+        if self.z0 is not None and len(self.z0):
+            return [self.T]
+        out, t = [], max(STAGE_MIN, self.T / 8)
+        while t < self.T:
+            out.append(t)
+            t *= 2
+        return [*out, self.T]
+
     def run(self, X: Array) -> BatchOutcomes:
-        """Simulate every row; outcome and badness per row."""
+        """Simulate every row (staged horizons, `stages`); outcome and badness per row."""
+        X = np.ascontiguousarray(np.atleast_2d(X), dtype=float)
+        if self.fallback is not None:
+            return self.one_by_one(X)
+        outcome = ["undecided"] * len(X)
+        V = np.full(len(X), np.nan)
+        badness = np.full(len(X), np.nan)
+        pending = np.arange(len(X))
+        for T in self.stages:
+            part = self.run_for(X[pending], T)
+            if part is None:
+                return self.one_by_one(X)
+            for j, i in enumerate(pending):
+                outcome[i], V[i], badness[i] = part.outcome[j], part.V_final[j], part.badness[j]
+            pending = np.array([i for i in pending if outcome[i] == "undecided"], dtype=int)
+            if not len(pending):
+                break
+        return BatchOutcomes(tuple(outcome), V, badness, 0.0)
+
+    def run_for(self, X: Array, T: float) -> BatchOutcomes | None:
+        """One batch of the rows ``X`` over ``T`` seconds (None: the batch refused them)."""
         from ctrlcheck.simulate.batch import simulate_batch
 
         plant, n = self.ctx.model, self.nq
-        X = np.ascontiguousarray(np.atleast_2d(X), dtype=float)
         extra: dict[str, Any] = {}
         if self.z0 is not None:
             q_d = np.asarray(self.cl.info["q_d"], float)
             extra = {"target": dict(zip(plant.coordinates, q_d.tolist(), strict=True)),
                      "friction": "viscous"}
-        if self.fallback is not None:
-            return self.one_by_one(X)
         try:
             res = simulate_batch(plant, self.ctx.spec, self.cl.name, samples={},
-                                 count=len(X), duration=self.T, substeps=SIM_SUBSTEPS,
+                                 count=len(X), duration=T, substeps=SIM_SUBSTEPS,
                                  initial_states=self.absolute(X), **extra)
         except SimulationError as exc:  # e.g. a constrained plant: per-run starts refused
             self.fallback = str(exc)
-            return self.one_by_one(X)
+            return None
         F = np.asarray(res.final_state, float)
         if self.z0 is None:
             assert self.cl.x0 is not None
@@ -323,13 +363,23 @@ class BoundaryBatch:
 
 
 def sample_and_search(batch: BoundaryBatch, to_points: Callable[[Array], Array], dim: int,
-                       count: int, seed: int) -> dict[str, Any]:
-    """``count`` seeded whitened boundary starts, then `pattern_search` from the worst."""
+                      count: int | None, seed: int) -> dict[str, Any]:
+    """``count`` seeded whitened boundary starts, then `pattern_search` from the worst.
+
+    Default count: `sample_count` (688); a loop with an integral state (one horizon, no
+    stages) gets ⌊`INTEGRAL_SIM_BUDGET` / T⌋ (at least 2·dim, at most 688) and a search of
+    3 rounds from the single worst sample; the result states the weaker guarantee.
+    """
+    staged = len(batch.stages) > 1 or batch.z0 is None or not len(batch.z0)
+    if count is None:
+        count = sample_count() if staged else int(np.clip(
+            INTEGRAL_SIM_BUDGET // batch.T, 2 * dim, sample_count()))
     W = sphere_directions(dim, count, seed)
     res = batch.run(to_points(W))
-    order = np.argsort(-res.badness, kind="stable")[:SEARCH_STARTS]
+    starts, rounds = (SEARCH_STARTS, SEARCH_ROUNDS) if staged else (1, 3)
+    order = np.argsort(-res.badness, kind="stable")[:starts]
     search = pattern_search(lambda C: batch.run(to_points(C)).badness, W[order],
-                            res.badness[order])
+                            res.badness[order], rounds=rounds)
     X = to_points(W)
     div = [i for i, o in enumerate(res.outcome) if o == "diverged"]
     return {"samples": count, "sampled": res, "worst": to_points(search.direction[None])[0],
@@ -362,8 +412,22 @@ def sampling_details(found: dict[str, Any], worst_run: Mapping[str, Any],
         "worst_start_outcome": worst_run["outcome"],
         "diverging_start": found["first_diverged"] if found["first_diverged"] is not None
         else (worst_run["x0"] if worst_run["outcome"] == "diverged" else None),
-        "batch_runs": batch.runs, "simulate_s": batch.simulate_s,
+        "batch_runs": batch.runs, "horizons": batch.stages, "simulate_s": batch.simulate_s,
         **({"one_by_one": f"the batch refused ({batch.fallback}): single runs in order, "
                           "stopped at the first diverging start",
             "sampled_skipped": outs.count("skipped")} if batch.fallback else {}),
     }
+
+
+def extend_undecided(run: Callable[[Array, float], dict[str, Any]], x0: Array, T: float,
+                     outcome: dict[str, Any]) -> dict[str, Any]:
+    """Run an undecided start again over 2T, then 4T (its run is returned, marked so).
+
+    The search maximizes V(T), so its worst start is often one that converges slowly;
+    a longer single run decides it (one or two runs, deterministic).
+    """
+    for f in (2.0, 4.0):
+        if outcome["outcome"] != "undecided":
+            break
+        outcome = {**run(x0, f * T), "horizon_extended": f * T}
+    return outcome

@@ -24,8 +24,8 @@ from ctrlcheck.simulate.boundary_search import (
     V_CONVERGED,
     V_DIVERGE,
     BoundaryBatch,
+    extend_undecided,
     sample_and_search,
-    sample_count,
     sampling_details,
     whitening,
 )
@@ -209,8 +209,10 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     check_id
         Id of the result.
     count
-        Number of seeded boundary samples (default `sample_count`: 688), run as one batch
-        after one run along ±q̃ᵢ, q̇ᵢ each; then `pattern_search` for the worst start.
+        Number of seeded boundary samples (default `sample_count`: 688; with an integral
+        state ⌊`INTEGRAL_SIM_BUDGET` / T⌋, the weaker guarantee stated), run as batches
+        after one run along ±q̃ᵢ, q̇ᵢ each; then `pattern_search` for the worst start (run
+        again over 2T, 4T while undecided).
     horizon
         Duration of each run [s] (default 10/``rate`` within [5, `PID_MAX_HORIZON`]).
     seed
@@ -227,7 +229,6 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     P = np.asarray(cert["P"], dtype=float)
     nq = plant.n
     k = len(cl.states) - 2 * nq
-    count = sample_count() if count is None else count
     z_eq = cl.info.get("integrator_equilibrium")
     z0 = -np.asarray(z_eq, float) if (k and z_eq is not None) else np.zeros(k)
     # the compiled simulator runs a 100 s arm run in well under a second: allow slow
@@ -249,7 +250,8 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
         return np.array(pid_boundary_points(P, z0, nq, 0, seed, directions=W @ M22.T))
 
     found = sample_and_search(batch, to_points, 2 * nq, count, seed)
-    worst = _pid_run(ctx, cl, P, found["worst"], z0, T)
+    worst = extend_undecided(lambda x0, t: _pid_run(ctx, cl, P, x0, z0, t), found["worst"], T,
+                             _pid_run(ctx, cl, P, found["worst"], z0, T))
     outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
         [worst["outcome"]]
     runs.append({**worst, "where": "worst start of the search"})
@@ -486,9 +488,9 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
     runs = [sim.run(x0) for x0 in boundary_points(P, D, cert["beta"], 2 * len(D), seed)]
     batch = BoundaryBatch(ctx, cl, P, T, sim.run_nonlinear)
     M = whitening(P)
-    found = sample_and_search(batch, lambda W: W @ M.T, P.shape[0],
-                               sample_count() if count is None else count, seed)
-    worst = sim.run(found["worst"])
+    found = sample_and_search(batch, lambda W: W @ M.T, P.shape[0], count, seed)
+    worst = extend_undecided(lambda x0, t: _StateFeedbackRuns(ctx, cl, P, t).run(x0),
+                             found["worst"], T, sim.run(found["worst"]))
     outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
         [worst["outcome"]]
     runs.append({**worst, "where": "worst start of the search"})

@@ -1,4 +1,4 @@
-"""The cart-pole's saturated ellipsoid (certified for the linearized loop) fails on the nonlinear plant.
+"""The cart-pole's saturated ellipsoid (certified for the linearized loop) fails nonlinear.
 
 Barto, Sutton & Anderson (1983) cart-pole (mc = 1 kg, mp = 0.1 kg, l = 0.5 m, |F| ≤ 10 N),
 the spec's LQR K. `lyapunov.lqr.saturated_simulation` must FAIL and name a diverging
@@ -27,7 +27,7 @@ K = np.array([-1.0, -31.8681, -2.30297, -8.17507])
 
 
 def _rhs(_t: float, s: np.ndarray) -> np.ndarray:
-    x, th, xd, thd = s
+    _x, th, xd, thd = s
     F = float(np.clip(-K @ s, -10.0, 10.0))
     # M [ẍ, θ̈] = [F + mp l sinθ θ̇², mp g l sinθ] from the Lagrangian of the spec
     M = np.array([[mc + mp, mp * l * math.cos(th)], [mp * l * math.cos(th), mp * l ** 2 + J]])

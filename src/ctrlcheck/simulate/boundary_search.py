@@ -227,10 +227,10 @@ def classify(V_final: Array, status: tuple[str, ...], *, v_diverge: float,
     V = np.asarray(V_final, float)
     out = []
     for v, st in zip(V, status, strict=True):
-        if st == "diverged" or not math.isfinite(v) or v >= v_diverge:
-            out.append("diverged")
-        elif st == "singular":
+        if st == "singular":  # the model cannot be evaluated: not a divergence by itself
             out.append("integration_failed")
+        elif st == "diverged" or not math.isfinite(v) or v >= v_diverge:
+            out.append("diverged")
         elif v < v_converged:
             out.append("converged")
         else:

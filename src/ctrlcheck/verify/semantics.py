@@ -161,14 +161,14 @@ def threshold_issue(spec: Spec, key: str, check_id: str, sense: str, bound: floa
 
 
 def _static_threshold_issues(spec: Spec, key: str, controllers: list[str]) -> list[SpecIssue]:
-    """`threshold_issue` for the checks of `STATIC_BOUNDS` the key matches (first one)."""
+    """`threshold_issue` for a key that names a check of `STATIC_BOUNDS` exactly."""
     e = spec.model.verify[key]
     if e.min is None and e.max is None:
         return []
     for pat, (sense, bound) in STATIC_BOUNDS.items():
         for c in controllers:
             cid = pat.replace("*", c)
-            if id_matches(cid, key):
+            if key == cid:  # a glob may cover checks this spec does not produce: at run time
                 issue = threshold_issue(spec, key, cid, sense, bound)
                 if issue is not None:
                     return [issue]

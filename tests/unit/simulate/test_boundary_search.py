@@ -70,3 +70,42 @@ def test_classify_and_badness():
     assert out.outcome == ("converged", "undecided", "diverged", "diverged")
     np.testing.assert_allclose(out.badness[:2], [-3.0, math.log10(0.5)])
     assert out.badness[2] == out.badness[3] == S.BADNESS_DIVERGED
+
+
+def _batch(T, z0):
+    from types import SimpleNamespace
+
+    ctx = SimpleNamespace(model=SimpleNamespace(n=1))
+    return S.BoundaryBatch(ctx, None, np.eye(2), T, lambda x0: {}, z0)  # type: ignore[arg-type]
+
+
+def test_stages_double_from_t_over_8_and_an_integral_loop_runs_one_horizon():
+    assert _batch(12.0, None).stages == [2.0, 4.0, 8.0, 12.0]
+    assert _batch(40.0, np.zeros(0)).stages == [5.0, 10.0, 20.0, 40.0]  # PD: no integral
+    assert _batch(1.5, None).stages == [1.5]
+    assert _batch(120.0, np.zeros(2)).stages == [120.0]
+
+
+def test_one_by_one_stops_at_the_first_diverging_start():
+    b = _batch(5.0, None)
+    seen = []
+
+    def single(x0):
+        seen.append(float(x0[0]))
+        return {"outcome": "diverged" if x0[0] == 2 else "converged", "final_V": 1e-3}
+
+    b.single = single
+    out = b.one_by_one(np.arange(5.0)[:, None] * np.ones((1, 2)))
+    assert seen == [0.0, 1.0, 2.0]
+    assert out.outcome == ("converged", "converged", "diverged", "skipped", "skipped")
+
+
+def test_an_integral_loop_samples_its_simulated_time_budget_and_says_the_weaker_share():
+    b = _batch(120.0, np.zeros(2))
+    b.run = lambda X: S.classify(np.full(len(X), 1e-3), ("ok",) * len(X),  # type: ignore
+                                 v_diverge=1e3, v_converged=5e-2)
+    found = S.sample_and_search(b, lambda W: W, 2, None, seed=0)
+    assert found["samples"] == math.floor(688 * 30.0 / 120.0) == 172
+    assert found["search"].evaluations == 3 * 2 * 2  # 3 rounds, 1 start, ± 2 directions
+    s = S.detectable_share(172)
+    assert 0.99 ** 688 < 1e-3 and (1 - s) ** 172 == pytest.approx(1e-3)

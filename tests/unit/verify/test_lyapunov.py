@@ -495,7 +495,9 @@ def test_saturated_pd_pendulum_certificate_rechecks_and_simulations_converge(tmp
     assert sat.measured == pytest.approx(deg, rel=1e-9)
     assert sim.verdict is Verdict.PASS
     runs = sim.details["runs"]
-    assert len(runs) == 8 and all(r["outcome"] == "converged" for r in runs)
+    # ±q̃ single runs and the search's worst start; 688 batched samples (0.99^688 < 1e-3)
+    assert len(runs) == 3 and all(r["outcome"] == "converged" for r in runs)
+    assert sim.details["samples"] == 688 and sim.details["sampled_converged"] == 688
     for r in runs:  # every start is on the boundary
         x0 = np.asarray(r["x0"], float)
         assert float(x0 @ P @ x0) == pytest.approx(1.0, rel=1e-9)

@@ -61,3 +61,12 @@ controllers:
     K:
       - [-246.716, -98.784, -106.511, -50.1602]
     states: [q1, q2, q1_dot, q2_dot]
+
+verify:
+  # lyapunov.lqr.saturated certifies its ellipsoid for the *linearized* saturated loop only.
+  # On the nonlinear acrobot 130 of the 688 seeded boundary starts diverge (~19 %), e.g.
+  # x - x* = [0.295, 0.263, -0.264, -1.588] (rad, rad/s); scipy solve_ivp on the derived
+  # model with continuous saturated control agrees (V passes 10^3 at 1.5 s).
+  lyapunov.lqr.saturated_simulation:
+    expect: fail
+    note: "the ellipsoid is certified for the linearized loop; on the nonlinear plant ~19 % of its boundary diverges (130 of 688 seeded starts; worst start in details.worst_start)"

@@ -67,3 +67,12 @@ controllers:
     K:
       - [-1.0, -26.2131, -1.20559, -2.64728]
     states: [theta, alpha, theta_dot, alpha_dot]
+
+verify:
+  # lyapunov.lqr.saturated certifies its ellipsoid for the *linearized* saturated loop only
+  # (it reaches arm speeds of ~10 rad/s). On the nonlinear pendulum 99 of the 688 seeded
+  # boundary starts diverge (~14 %), e.g. x - x* = [1.115, -0.678, 10.52, 1.706] (rad,
+  # rad/s); scipy solve_ivp on the derived model with continuous saturated control agrees.
+  lyapunov.lqr.saturated_simulation:
+    expect: fail
+    note: "the ellipsoid is certified for the linearized loop; on the nonlinear plant ~14 % of its boundary diverges (99 of 688 seeded starts; worst start in details.worst_start)"

@@ -412,7 +412,8 @@ def sampling_details(found: dict[str, Any], worst_run: Mapping[str, Any],
         "worst_start_outcome": worst_run["outcome"],
         "diverging_start": found["first_diverged"] if found["first_diverged"] is not None
         else (worst_run["x0"] if worst_run["outcome"] == "diverged" else None),
-        "batch_runs": batch.runs, "horizons": batch.stages, "simulate_s": batch.simulate_s,
+        "batch_runs": batch.runs, "horizons": [batch.T] if batch.fallback else batch.stages,
+        "simulate_s": batch.simulate_s,
         **({"one_by_one": f"the batch refused ({batch.fallback}): single runs in order, "
                           "stopped at the first diverging start",
             "sampled_skipped": outs.count("skipped")} if batch.fallback else {}),

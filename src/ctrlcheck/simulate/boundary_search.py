@@ -54,6 +54,9 @@ BADNESS_DIVERGED = 12.0
 #: Rounds of the pattern search, and how many of the worst samples it starts from.
 SEARCH_ROUNDS = 6
 SEARCH_STARTS = 3
+#: At most this many runs for the search (a quarter of the 688 samples): fewer rounds on
+#: big loops (2·dim candidates per start and round).
+SEARCH_BUDGET = 172
 #: First step of the pattern search (whitened coordinates, the boundary has radius 1).
 SEARCH_STEP = 0.5
 PROBABILITY_FORMULA = ("N = ceil(ln p / ln(1 - s)): N seeded starts drawn uniformly on the "
@@ -368,7 +371,8 @@ def sample_and_search(batch: BoundaryBatch, to_points: Callable[[Array], Array],
 
     Default count: `sample_count` (688); a loop with an integral state (one horizon, no
     stages) gets ⌊`INTEGRAL_SIM_BUDGET` / T⌋ (at least 2·dim, at most 688) and a search of
-    3 rounds from the single worst sample; the result states the weaker guarantee.
+    3 rounds from the single worst sample; the result states the weaker guarantee. The
+    search runs at most `SEARCH_BUDGET` starts (fewer rounds for big loops, at least one).
     """
     staged = len(batch.stages) > 1 or batch.z0 is None or not len(batch.z0)
     if count is None:
@@ -377,6 +381,7 @@ def sample_and_search(batch: BoundaryBatch, to_points: Callable[[Array], Array],
     W = sphere_directions(dim, count, seed)
     res = batch.run(to_points(W))
     starts, rounds = (SEARCH_STARTS, SEARCH_ROUNDS) if staged else (1, 3)
+    rounds = max(1, min(rounds, SEARCH_BUDGET // (starts * 2 * dim)))
     order = np.argsort(-res.badness, kind="stable")[:starts]
     search = pattern_search(lambda C: batch.run(to_points(C)).badness, W[order],
                             res.badness[order], rounds=rounds)

@@ -107,5 +107,6 @@ def test_an_integral_loop_samples_its_simulated_time_budget_and_says_the_weaker_
     found = S.sample_and_search(b, lambda W: W, 2, None, seed=0)
     assert found["samples"] == math.floor(688 * 30.0 / 120.0) == 172
     assert found["search"].evaluations == 3 * 2 * 2  # 3 rounds, 1 start, ± 2 directions
+    assert S.SEARCH_BUDGET // (3 * 2 * 12) == 2  # a 12-state loop: 2 rounds of 72
     s = S.detectable_share(172)
     assert 0.99 ** 688 < 1e-3 and (1 - s) ** 172 == pytest.approx(1e-3)

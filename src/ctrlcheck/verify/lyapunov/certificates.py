@@ -51,7 +51,8 @@ EQ_DISCRETE = ("discrete Lyapunov inequality A_dᵀPA_d − P ⪯ −εP, A_d = 
 EQ_ROBUST = ("quadratic stability: one P with A_vᵀP + PA_v + 2σP ≺ 0 at every vertex v of the "
              "parameter box (Boyd et al. 1994, sec. 5.1.2), re-checked with eigvalsh at the "
              "vertices and the sampled interior")
-EQ_SATURATED = ("invariant ellipsoid {xᵀPx ≤ 1} of ẋ = Ax + B sat(−Kx): generalized sector "
+EQ_SATURATED = ("invariant ellipsoid {xᵀPx ≤ 1} of the linearized loop ẋ = Ax + B sat(−Kx) "
+                "(the nonlinear loop: saturated_simulation): generalized sector "
                 "condition (Tarbouriech et al. 2011, Lemma 1.6, Prop. 3.1), re-checked with "
                 "eigvalsh")
 EQ_DIRECT = "max Re λ(A_cl) < 0 is necessary for every Lyapunov certificate (direct test)"
@@ -363,7 +364,9 @@ def certify_saturated(A: Array, B: Array, K: Array, u0: Array, directions: Array
     details: dict[str, Any] = {"A": A, "B": B, "K": K, "A_cl": Acl, "u0": u0,
                                "states": list(states) if states else None,
                                "directions": D, "direction_names": list(direction_names or []),
-                               "bounds": bounds, "abscissa": alpha}
+                               "bounds": bounds, "abscissa": alpha,
+                               "certifies": "the linearized saturated loop (the nonlinear "
+                                            "one is tested by saturated_simulation)"}
     direct = _direct(check_id, alpha, details)
     if direct is not None:
         return direct, None

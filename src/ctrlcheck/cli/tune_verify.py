@@ -56,8 +56,17 @@ def verify_candidate(spec: Spec, name: str, text: str) -> list[Outcome]:
 
 
 def failing(outcomes: Sequence[Outcome]) -> list[Outcome]:
-    """Return the outcomes ``verify`` counts as failures (exit code 1)."""
-    return [o for o in outcomes if o.status in (Status.FAILED, Status.XPASS)]
+    """Return the checks the gains fail (``verify`` exit 1), those ``--write`` refuses."""
+    return [o for o in outcomes if o.status is Status.FAILED]
+
+
+def now_passing(outcomes: Sequence[Outcome]) -> list[Outcome]:
+    """Return the documented failures (``expect: fail``) the new gains pass (XPASS).
+
+    ``verify`` reports them (exit 1) until the spec's entry is updated; the gains fail
+    nothing, so ``--write`` is not refused for them.
+    """
+    return [o for o in outcomes if o.status is Status.XPASS]
 
 
 def fails_text(r: CheckResult) -> str:
@@ -131,7 +140,8 @@ def print_simulation(sim: dict[str, Any]) -> None:
         f"{u} {console.fmt(v, 4)}" for u, v in pk.items()))
 
 
-def print_failures(bad: Sequence[Outcome], *, refused: bool) -> None:
+def print_failures(bad: Sequence[Outcome], *, refused: bool,
+                   passing: Sequence[Outcome] = ()) -> None:
     """Print each check verify will fail (``fails: 1.664 > 1 (limit)``) and why nothing is written.
 
     Parameters
@@ -140,7 +150,12 @@ def print_failures(bad: Sequence[Outcome], *, refused: bool) -> None:
         The failing outcomes (`failing`).
     refused
         ``--write`` was asked and refused.
+    passing
+        Documented failures the gains now pass (`now_passing`).
     """
+    for o in passing:
+        console.out.print(f"verify will report {o.result.check_id} passing although the spec "
+                          "documents it as `expect: fail`: update that verify: entry")
     for o in bad:
         console.out.print(f"verify will fail {o.result.check_id}: {fails_text(o.result)}")
     if refused:

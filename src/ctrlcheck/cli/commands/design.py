@@ -18,6 +18,7 @@ from ctrlcheck.cli.common import atomic_write, handles_errors, matrix_list
 from ctrlcheck.cli.spec_edit import spec_diff, write_controller
 from ctrlcheck.cli.tune_verify import (
     failing,
+    now_passing,
     peak_commands,
     print_failures,
     print_simulation,
@@ -594,7 +595,8 @@ def _tune_state_feedback(spec: Spec, opts: TuneOptions) -> None:
         spec, name, summary, provenance, text_only=True)))  # tune = verify
     bad = failing(outcomes)
     summary["verify"] = {"results": [o.to_dict() for o in outcomes],
-                         "failing": [o.result.check_id for o in bad]}
+                         "failing": [o.result.check_id for o in bad],
+                         "now_passing": [o.result.check_id for o in now_passing(outcomes)]}
     if sim is not None:
         sim["peak_command"] = peak_commands(outcomes)
         summary["simulation"] = sim
@@ -614,7 +616,7 @@ def _tune_state_feedback(spec: Spec, opts: TuneOptions) -> None:
     _print_design(spec, d, ss, summary, checks)
     if sim is not None:
         print_simulation(sim)
-    print_failures(bad, refused=refuse)
+    print_failures(bad, refused=refuse, passing=now_passing(outcomes))
     if refuse:
         raise typer.Exit(code=1)
     if diff is not None:

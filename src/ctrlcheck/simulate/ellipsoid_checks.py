@@ -261,9 +261,11 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
                "initial_integral": z0,
                **sampling_details(found, worst, batch),
                "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
-               "note": "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*; "
-                       "the batched samples judge V(T) of the final (q̃, q̇) (P₂₂ block)",
                "elapsed": time.perf_counter() - t_start}
+    if k:  # a PD has no integral state to start anywhere
+        details["note"] = ("starts at integral state 0 (the simulator cannot set it): ζ̃(0) = "
+                           "−ζ*; the batched samples judge V(T) of the final (q̃, q̇) (P₂₂ "
+                           "block)")
     return _verdict(check_id, outcomes, details)
 
 

@@ -80,13 +80,11 @@ def fails_text(r: CheckResult) -> str:
     Returns
     -------
     str
-        The measured value, the violated relation and the bound (an effort check's bound
-        is the actuator limit).
+        The measured value, the violated relation and the check's limit.
     """
     op = ">" if r.sense == "<=" else "<"
-    what = "limit" if ".peak_" in r.check_id or ".time_in_saturation." in r.check_id \
-        else "bound"
-    return f"fails: {r.measured:.4g} {op} {r.bound:.4g} ({what})"
+    # the wording of the reports' failing rows (the lead's `report.summary.result_text`)
+    return f"fails: {r.measured:.4g} {op} {r.bound:.4g} (limit)"
 
 
 def peak_commands(outcomes: Sequence[Outcome]) -> dict[str, float]:

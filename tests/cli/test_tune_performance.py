@@ -94,11 +94,15 @@ def settling_time(t: np.ndarray, q: np.ndarray, i: int) -> float:
 def test_tuned_pid_meets_the_response_and_verify_passes(tmp_path: Path) -> None:
     spec = tmp_path / ARM.name
     shutil.copy(ARM, spec)
+    # --constraints local leaves the certified PID conditions out, and verify of the written
+    # spec fails some of them: tune = verify refuses to write such gains unless --force
     r = CliRunner().invoke(app, ["tune", str(spec), "--method", "pid", "--objective",
                                  "settling+0.2*overshoot+1000*sse", "--constraints", "local",
-                                 "--json", "--write"])
+                                 "--json", "--write", "--force"])
     assert r.exit_code == 0, (r.stdout, r.stderr, r.exception)
     data = json.loads(r.stdout)
+    assert data["verify"]["failing"] and all(c.startswith("pid.pid.")
+                                             for c in data["verify"]["failing"])
     tuned = data["tuned"]
     c = load_spec(spec).model.controllers["pid"]
     assert c.design is not None and c.design.method == "performance"

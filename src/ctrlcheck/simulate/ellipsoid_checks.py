@@ -252,21 +252,28 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     found = sample_and_search(batch, to_points, 2 * nq, count, seed)
     worst = extend_undecided(lambda x0, t: _pid_run(ctx, cl, P, x0, z0, t), found["worst"], T,
                              _pid_run(ctx, cl, P, found["worst"], z0, T))
-    outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
-        [worst["outcome"]]
-    runs.append({**worst, "where": "worst start of the search"})
-    details = {"runs": runs, "horizon": T, "diverged": outcomes.count("diverged"),
-               "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
-               "integration_failed": outcomes.count("integration_failed"), "P": P,
-               "initial_integral": z0,
-               **sampling_details(found, worst, batch),
-               "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
-               "elapsed": time.perf_counter() - t_start}
+    outcomes, details = _run_details(runs, found, worst, batch, t_start)
+    details.update({"P": P, "initial_integral": z0})
     if k:  # a PD has no integral state to start anywhere
         details["note"] = ("starts at integral state 0 (the simulator cannot set it): ζ̃(0) = "
                            "−ζ*; the batched samples judge V(T) of the final (q̃, q̇) (P₂₂ "
                            "block)")
     return _verdict(check_id, outcomes, details)
+
+
+def _run_details(runs: list[dict[str, Any]], found: dict[str, Any], worst: dict[str, Any],
+                 batch: BoundaryBatch, t_start: float) -> tuple[list[str], dict[str, Any]]:
+    """Outcomes of the single runs, the samples and the worst start, and their details."""
+    outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
+        [worst["outcome"]]
+    runs.append({**worst, "where": "worst start of the search"})
+    return outcomes, {
+        "runs": runs, "horizon": batch.T, "diverged": outcomes.count("diverged"),
+        "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
+        "integration_failed": outcomes.count("integration_failed"),
+        **sampling_details(found, worst, batch),
+        "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
+        "elapsed": time.perf_counter() - t_start}
 
 
 def boundary_points(P: Array, directions: Array, beta: float, count: int, seed: int

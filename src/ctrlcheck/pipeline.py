@@ -40,7 +40,7 @@ from ctrlcheck.verify.outcome import (
 )
 from ctrlcheck.verify.registry import CheckContext, FamilyInfo, families
 from ctrlcheck.verify.result import RESULT_CREATED, CheckResult
-from ctrlcheck.verify.semantics import unmatched_keys, validate
+from ctrlcheck.verify.semantics import loosened_thresholds, unmatched_keys, validate
 
 __all__ = ["FAMILY_MODULES", "Outcome", "RunOptions", "RunRecord", "Status", "apply_expectations",
            "discover",
@@ -98,8 +98,12 @@ def _family_wanted(fam: FamilyInfo, spec: Spec, only: tuple[str, ...]) -> bool:
     return fam.default or named
 
 
-def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
+def run(spec_path: str | Path, opts: RunOptions | None = None, *,
+        spec: Spec | None = None) -> RunRecord:
     """Run every applicable check family on one spec.
+
+    ``spec``, when given, is used instead of loading ``spec_path`` (``tune`` verifies the
+    text it is about to write, `ctrlcheck.cli.tune_verify`).
 
     Raises
     ------
@@ -109,7 +113,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     opts = opts or RunOptions()
     discover()
     t0 = time.perf_counter()
-    spec = load_spec(spec_path)
+    spec = load_spec(spec_path) if spec is None else spec
     entries_by_family: dict[str, list[dict[str, Any]]] = {}
     fams = [f for f in families() if _family_wanted(f, spec, opts.only)]
     for f in fams:
@@ -120,6 +124,7 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
     rec = RunRecord(str(spec_path), spec.sha256, spec.name, versions(), opts.command,
                     spec=spec, context=ctx, spec_title=spec.model.title or spec.name)
     produced: list[str] = []
+    raw: list[CheckResult] = []
     with warnings.catch_warnings(record=True) as caught:
         # numerical warnings become part of the check they occur in (see `_run_family`)
         warnings.simplefilter("always")
@@ -131,11 +136,13 @@ def run(spec_path: str | Path, opts: RunOptions | None = None) -> RunRecord:
             ctx.entries = entries_by_family[f.name]
             for r in _run_family(f, ctx, rec, log):
                 produced.append(r.check_id)
+                raw.append(r)
                 if opts.only and not any(id_matches(r.check_id, p) for p in opts.only):
                     continue
                 place_outcome(rec.outcomes, apply_entries(spec, r), f.after)
     unmatched = unmatched_keys(spec, produced,
                                [f for f in fams if f.name not in rec.family_errors])
+    unmatched += loosened_thresholds(spec, raw)  # mathematics only tightens
     if unmatched:
         raise SpecError(unmatched)
     if opts.progress:

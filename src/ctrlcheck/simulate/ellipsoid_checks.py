@@ -19,6 +19,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ctrlcheck.errors import PkgError, SpecError
+from ctrlcheck.simulate.boundary_search import (
+    SIM_SUBSTEPS,
+    V_CONVERGED,
+    V_DIVERGE,
+    BoundaryBatch,
+    extend_undecided,
+    sample_and_search,
+    sampling_details,
+    whitening,
+)
 from ctrlcheck.verify.lyapunov import (
     ClosedLoop,
     SaturatedCertificate,
@@ -33,17 +43,12 @@ from ctrlcheck.verify.sdp_cache import memoize_value
 
 Array = NDArray[np.float64]
 
-#: V = xᵀPx above this along a simulated trajectory counts as divergence.
-V_DIVERGE = 1e3
-#: RK4 substeps per controller period in the boundary simulations (fixed: the simulator's
-#: automatic step halving repeats diverging runs up to its cap, minutes per run).
-SIM_SUBSTEPS = 4
 #: Longest default horizon [s] of the PD/PID boundary simulations (10/σ* otherwise).
 PID_MAX_HORIZON = 120.0
-#: V(T) below this (the start is V = 1) counts as convergence.
-V_CONVERGED = 5e-2
 EQ_SIMULATION = ("simulations of the nonlinear saturated closed loop from the boundary of the "
-                 "certified ellipsoid (direct test: a diverging run fails)")
+                 "ellipsoid certified for the linearized loop: seeded samples (N = ⌈ln p / "
+                 "ln(1 − s)⌉, s = 1 %, p = 10⁻³: 688) and a pattern search for the worst start "
+                 "(direct test: a diverging run fails)")
 
 
 def _verdict(check_id: str, outcomes: list[str], details: dict[str, Any]) -> CheckResult:
@@ -58,7 +63,8 @@ def _verdict(check_id: str, outcomes: list[str], details: dict[str, Any]) -> Che
                                     measured=float(diverged), bound=0.5, details=details)
 
 
-def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> list[Array]:
+def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int, *,
+                        directions: Array | None = None) -> list[Array]:
     """Points x = (z0, y) with xᵀPx = 1: y = t·(±q̃ᵢ direction) and random, t > 0 solved.
 
     The simulator starts the integral at ζ = 0, i.e. ζ̃ = z0 = −ζ* (zero with gravity
@@ -77,6 +83,8 @@ def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> 
         Number of points (at least 2·nq: ± each q̃ᵢ, q̇ᵢ direction come first).
     seed
         Seed of the random directions.
+    directions
+        Given directions y (rows) instead: one point along each, nothing else.
 
     Returns
     -------
@@ -87,15 +95,20 @@ def pid_boundary_points(P: Array, z0: Array, nq: int, count: int, seed: int) -> 
     k = len(z0)
     P11, P21, P22 = P[:k, :k], P[k:, :k], P[k:, k:]
     c = float(z0 @ P11 @ z0) if k else 0.0
-    dirs = []
-    for i in range(nq):
-        e = np.zeros(2 * nq)
-        e[i] = 1.0
-        dirs += [e, -e]
+    dirs: list[Array] = []
+    if directions is not None:
+        dirs = list(np.atleast_2d(np.asarray(directions, float)))
+        count = len(dirs)
+    else:
+        for i in range(nq):
+            e = np.zeros(2 * nq)
+            e[i] = 1.0
+            dirs += [e, -e]
+        count = max(count, 2 * nq)
     while len(dirs) < count:
         dirs.append(rng.normal(size=2 * nq))
     pts = []
-    for y in dirs[:max(count, 2 * nq)]:
+    for y in dirs[:count]:
         a = float(y @ P22 @ y)
         b = float(y @ P21 @ z0) if k else 0.0
         t = (-b + math.sqrt(b * b + a * (1 - c))) / a
@@ -171,7 +184,8 @@ def _pid_run(ctx: Any, cl: ClosedLoop, P: Array, x0: Array, z0: Array, T: float
 
 
 def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
-                           check_id: str, count: int = 8, horizon: float | None = None,
+                           check_id: str, count: int | None = None,
+                           horizon: float | None = None,
                            seed: int = 0, rate: float = 1.0) -> CheckResult:
     """Simulate the nonlinear saturated PD/PID loop from the ellipsoid's boundary (direct test).
 
@@ -195,7 +209,10 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
     check_id
         Id of the result.
     count
-        Number of runs (at least 2 per joint).
+        Number of seeded boundary samples (default `sample_count`: 688; with an integral
+        state ⌊`INTEGRAL_SIM_BUDGET` / T⌋, the weaker guarantee stated), run as batches
+        after one run along ±q̃ᵢ, q̇ᵢ each; then `pattern_search` for the worst start (run
+        again over 2T, 4T while undecided).
     horizon
         Duration of each run [s] (default 10/``rate`` within [5, `PID_MAX_HORIZON`]).
     seed
@@ -225,16 +242,38 @@ def simulate_pid_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *,
             equation=EQ_SIMULATION, details={"P": P, "integrator_equilibrium": z_eq})
     t_start = time.perf_counter()
     runs = [_pid_run(ctx, cl, P, x0, z0, T)
-            for x0 in pid_boundary_points(P, z0, nq, count, seed)]
-    outcomes = [r["outcome"] for r in runs]
-    details = {"runs": runs, "horizon": T, "diverged": outcomes.count("diverged"),
-               "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
-               "integration_failed": outcomes.count("integration_failed"), "P": P,
-               "initial_integral": z0,
-               "elapsed": time.perf_counter() - t_start}
+            for x0 in pid_boundary_points(P, z0, nq, 2 * nq, seed)]
+    batch = BoundaryBatch(ctx, cl, P, T, lambda x0: _pid_run(ctx, cl, P, x0, z0, T), z0)
+    M22 = whitening(P[k:, k:])
+
+    def to_points(W: Array) -> Array:
+        return np.array(pid_boundary_points(P, z0, nq, 0, seed, directions=W @ M22.T))
+
+    found = sample_and_search(batch, to_points, 2 * nq, count, seed)
+    worst = extend_undecided(lambda x0, t: _pid_run(ctx, cl, P, x0, z0, t), found["worst"], T,
+                             _pid_run(ctx, cl, P, found["worst"], z0, T))
+    outcomes, details = _run_details(runs, found, worst, batch, t_start)
+    details.update({"P": P, "initial_integral": z0})
     if k:  # a PD has no integral state to start anywhere
-        details["note"] = "starts at integral state 0 (the simulator cannot set it): ζ̃(0) = −ζ*"
+        details["note"] = ("starts at integral state 0 (the simulator cannot set it): ζ̃(0) = "
+                           "−ζ*; the batched samples judge V(T) of the final (q̃, q̇) (P₂₂ "
+                           "block)")
     return _verdict(check_id, outcomes, details)
+
+
+def _run_details(runs: list[dict[str, Any]], found: dict[str, Any], worst: dict[str, Any],
+                 batch: BoundaryBatch, t_start: float) -> tuple[list[str], dict[str, Any]]:
+    """Outcomes of the single runs, the samples and the worst start, and their details."""
+    outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
+        [worst["outcome"]]
+    runs.append({**worst, "where": "worst start of the search"})
+    return outcomes, {
+        "runs": runs, "horizon": batch.T, "diverged": outcomes.count("diverged"),
+        "converged": outcomes.count("converged"), "undecided": outcomes.count("undecided"),
+        "integration_failed": outcomes.count("integration_failed"),
+        **sampling_details(found, worst, batch),
+        "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
+        "elapsed": time.perf_counter() - t_start}
 
 
 def boundary_points(P: Array, directions: Array, beta: float, count: int, seed: int
@@ -368,6 +407,12 @@ class _StateFeedbackRuns:
                 "failed": not sol.success}
 
     def run(self, x0: Array) -> dict[str, Any]:
+        run = self.run_nonlinear(x0)
+        run["linear_max_V"] = linear_saturated_max_v(self.A, self.B, self.K, self.u_eq,
+                                                     self.umax, self.P, x0, self.T)
+        return run
+
+    def run_nonlinear(self, x0: Array) -> dict[str, Any]:
         run: dict[str, Any] = {"x0": x0, "V0": float(x0 @ self.P @ x0)}
         try:
             try:
@@ -388,17 +433,21 @@ class _StateFeedbackRuns:
                         "error": f"{type(exc).__name__}: {exc}"})
         run.pop("escaped", None)
         run.pop("failed", None)
-        run["linear_max_V"] = linear_saturated_max_v(self.A, self.B, self.K, self.u_eq,
-                                                     self.umax, self.P, x0, self.T)
         return run
 
 
 def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, check_id: str,
-                       count: int = 8, horizon: float | None = None, seed: int = 0,
+                       count: int | None = None, horizon: float | None = None, seed: int = 0,
                        rate: float = 1.0) -> CheckResult:
     """Simulate the nonlinear saturated loop from the ellipsoid's boundary (direct test).
 
-    Each run starts at x* + x₀ with x₀ᵀPx₀ = 1 (`boundary_points`) and lasts
+    The certificate is for the *linearized* saturated loop; this is the direct test of
+    the nonlinear one. ±β dⱼ (`boundary_points`) are single runs; then ``count`` seeded
+    boundary starts (default `sample_count`, 688: a diverging share of 1 % is missed with
+    probability (0.99)⁶⁸⁸ < 10⁻³) run as one `ctrlcheck.simulate.simulate_batch`, and
+    `ctrlcheck.simulate.boundary_search.pattern_search` climbs log₁₀ V(T) from the worst of
+    them; the worst start found is run once more singly and reported (``worst_start``).
+    Each run starts at x* + x₀ with x₀ᵀPx₀ = 1 and lasts
     ``horizon`` seconds (default 10/σ*, within [5, 30] s). It uses
     `ctrlcheck.simulate.simulate` (the derived nonlinear model with the
     controller sampled, zero-order held and saturated as the hardware runs it);
@@ -421,7 +470,7 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
     check_id
         Id of the result.
     count
-        Number of runs (at least 2 per direction).
+        Number of seeded boundary samples (default `sample_count`).
     horizon
         Duration of each run [s].
     seed
@@ -444,15 +493,25 @@ def simulate_ellipsoid(ctx: Any, cl: ClosedLoop, cert: Mapping[str, Any], *, che
     T = float(horizon) if horizon else float(np.clip(10.0 / max(rate, 1e-9), 5.0, 30.0))
     t_start = time.perf_counter()
     sim = _StateFeedbackRuns(ctx, cl, P, T)
-    runs = [sim.run(x0) for x0 in boundary_points(P, cert["directions"], cert["beta"], count,
-                                                  seed)]
-    outcomes = [r["outcome"] for r in runs]
+    D = np.atleast_2d(cert["directions"])
+    runs = [sim.run(x0) for x0 in boundary_points(P, D, cert["beta"], 2 * len(D), seed)]
+    batch = BoundaryBatch(ctx, cl, P, T, sim.run_nonlinear)
+    M = whitening(P)
+    found = sample_and_search(batch, lambda W: W @ M.T, P.shape[0], count, seed)
+    worst = extend_undecided(lambda x0, t: _StateFeedbackRuns(ctx, cl, P, t).run(x0),
+                             found["worst"], T, sim.run(found["worst"]))
+    outcomes = [r["outcome"] for r in runs] + list(found["sampled"].outcome) + \
+        [worst["outcome"]]
+    runs.append({**worst, "where": "worst start of the search"})
     details = {"runs": runs, "horizon": T,
-               "simulators": sorted({str(r.get("simulator")) for r in runs}),
+               "simulators": sorted({str(r.get("simulator")) for r in runs}
+                                    | {"ctrlcheck.simulate.simulate_batch"}),
                "diverged": outcomes.count("diverged"), "converged": outcomes.count("converged"),
                "undecided": outcomes.count("undecided"),
                "integration_failed": outcomes.count("integration_failed"),
                "linear_max_V": max(r["linear_max_V"] for r in runs), "P": P,
+               **sampling_details(found, worst, batch),
+               "certifies": "the linearized saturated loop (this check tests the nonlinear one)",
                "elapsed": time.perf_counter() - t_start}
     return _verdict(check_id, outcomes, details)
 
@@ -499,7 +558,7 @@ def ellipsoid_simulations(ctx: Any, name: str) -> list[CheckResult]:
         certified no ellipsoid or the spec asks for ``simulations: 0``.
     """
     sat = saturated_certificate(ctx, name)
-    if sat is None or sat.simulations <= 0:
+    if sat is None or (sat.simulations is not None and sat.simulations <= 0):
         return []
     return [simulate_certificate(ctx, name, sat)]
 

@@ -92,7 +92,8 @@ def test_printed_2_128_fails_a_check_exit_1(tmp_path):
     result = CliRunner().invoke(app, ["check-spec", str(spec)])
     assert result.exit_code == 1, (result.stdout, result.stderr)
     assert "model.skew_symmetry" in result.stdout
-    documented = CliRunner().invoke(app, ["check-spec", str(bundled)])
+    documented = CliRunner().invoke(app, ["check-spec", str(bundled)],
+                                    env={"COLUMNS": "200"})  # the verdict column unfolded
     assert documented.exit_code == 0, (documented.stdout, documented.stderr)
     assert "FAIL (expected)" in documented.stdout
 

@@ -102,7 +102,9 @@ def test_new_controller_in_an_existing_section_keeps_every_line_once(runner, tmp
     spec = tmp_path / "pendulum-1dof.yaml"
     shutil.copy(SPECS / "pendulum-1dof.yaml", spec)
     before = spec.read_text().splitlines()
-    res = runner.invoke(app, ["tune", str(spec), "--write"])
+    # --force: the LQR about 'home' leaves the 90° task's steady-state error (verify would
+    # fail it, so tune refuses without it); this test is about the lines kept
+    res = runner.invoke(app, ["tune", str(spec), "--write", "--force"])
     assert res.exit_code == 0, res.stdout + res.stderr
     after = spec.read_text().splitlines()
     # every original line is still there in order, and nothing else is duplicated

@@ -49,7 +49,7 @@ def verify_candidate(spec: Spec, name: str, text: str) -> list[Outcome]:
     from ctrlcheck.pipeline import RunOptions, run
 
     candidate = load_spec_text(text, path=spec.path)
-    rec = run(spec.path, RunOptions(only=tuple(f"{f}.{name}" for f in FAMILIES),
+    rec = run(spec.path, RunOptions(only=tuple(f"{f}.{name}.*" for f in FAMILIES),
                                     command="tune (verify of the gains to write)"),
               spec=candidate)
     return list(rec.outcomes)

@@ -558,7 +558,17 @@ def ellipsoid_simulations(ctx: Any, name: str) -> list[CheckResult]:
         certified no ellipsoid or the spec asks for ``simulations: 0``.
     """
     sat = saturated_certificate(ctx, name)
-    if sat is None or (sat.simulations is not None and sat.simulations <= 0):
+    if sat is None:
+        cid = f"lyapunov.{name}.saturated_simulation"
+        if any(e.get("key") == cid for e in (getattr(ctx, "entries", None) or [])):
+            # the spec documents this check: say why it did not run instead of leaving its
+            # `verify:` key unmatched (a bad spec)
+            return [CheckResult.inconclusive(
+                cid, reason=f"not run: lyapunov.{name}.saturated certified no ellipsoid to "
+                "simulate from", equation="simulations of the nonlinear loop from the "
+                "boundary of the certified ellipsoid")]
+        return []
+    if sat.simulations is not None and sat.simulations <= 0:
         return []
     return [simulate_certificate(ctx, name, sat)]
 

@@ -168,7 +168,10 @@ def test_planted_checksummed_entry_with_a_wrong_A_does_not_decide_the_verdict(
     r = {x["check_id"]: x for x in json.loads(res.stdout)["specs"][0]["results"]}
     root = (-1 + math.sqrt(5)) / 2  # s² + s − 1, closed form
     assert r["closed_loop.k.stable"]["verdict"] == "fail"
-    assert r["closed_loop.k.stable"]["measured"] == pytest.approx(root, abs=1e-9)
+    # written at its stated precision: within one step of its grid of the closed form
+    step = r["closed_loop.k.stable"]["precision"]["step"]
+    assert step <= 1e-7
+    assert r["closed_loop.k.stable"]["measured"] == pytest.approx(root, abs=step)
     msgs = _cache_warnings(caplog)
     assert len(msgs) == 1 and "\n" not in msgs[0]
     assert ("not authenticated" in msgs[0]) if form == 1 else ("this version" in msgs[0])

@@ -45,6 +45,8 @@ ALLOWED = {
     ("simulate/codes.py", "run_kernel"): _REPORT + ": a trajectory's simulate_s",
     ("simulate/linear.py", "simulate_linear"): _REPORT + ": a trajectory's simulate_s",
     ("simulate/ellipsoid_checks.py", "simulate_ellipsoid"): _REPORT + ": elapsed",
+    ("simulate/ellipsoid_checks.py", "_run_details"): _REPORT + ": elapsed",
+    ("simulate/boundary_search.py", "BoundaryBatch.one_by_one"): _REPORT + ": simulate_s",
     ("simulate/ellipsoid_checks.py", "simulate_pid_ellipsoid"): _REPORT + ": elapsed",
 }
 

@@ -193,9 +193,18 @@ verify:
   "lyapunov.paper_pd*":
     expect: fail
     note: "no Lyapunov certificate can exist: the closed loop has an unstable eigenvalue (direct test)"
+  # The saturated-sector SDP of this 8-state loop is ill-conditioned (eigenvalues of P from
+  # 1e-2 to 2e5): Clarabel stops at optimal_inaccurate and its P misses the numpy re-check of
+  # the sector LMI by 1e-6 (scaled) with the pinned BLAS kernel; under other kernels it passed
+  # with 0.145 deg of tilt, an ellipsoid that stretched to radians along q1, q2 where the
+  # five-bar reaches singular configurations, and 6 of 8 nonlinear runs from its boundary
+  # diverged. Either way the linear sector certificate says nothing about the rig.
+  "lyapunov.lqr.saturated":
+    expect: inconclusive
+    note: "the sector SDP ends optimal_inaccurate and its P fails the numpy re-check of the sector LMI (by 1e-6, scaled): no certified ellipsoid for the linearized saturated loop"
   "lyapunov.lqr.saturated_simulation":
-    expect: fail
-    note: "the certified ellipsoid (0.145 deg of tilt) stretches to radians along q1, q2, where the five-bar reaches singular configurations; the linear sector certificate says nothing there"
+    expect: inconclusive
+    note: "no certified ellipsoid to simulate from (see lyapunov.lqr.saturated); an earlier, kernel-dependent 0.145 deg ellipsoid was refuted on the nonlinear plant (6 of 8 boundary runs diverged)"
   # Entry-by-entry audit of the printed decoupled model (11)-(12) + sec. IV-C.
   "audit.*":
     options: {against: spherical-pendulum-paper-linear.yaml, rtol: 0.01}

@@ -50,7 +50,7 @@ def _core(coretype: str | None) -> str | None:
 
 
 def _verify(tmp: Path, coretype: str | None) -> dict[tuple[str, str], dict]:
-    env = dict(os.environ)
+    env = dict(os.environ, CTRLCHECK_NATIVE_BLAS="1")  # the kernels themselves, unpinned
     env["PYTHONPATH"] = str(ROOT / "src") + os.pathsep + env.get("PYTHONPATH", "")
     env.pop("OPENBLAS_CORETYPE", None)
     if coretype:
@@ -112,3 +112,33 @@ def test_values_agree_across_openblas_kernels(tmp_path):
                 if abs(n - round(n)) > 1e-6:
                     bad.append((key, "off its grid", r["measured"], st))
     assert not bad, f"{default} vs {other}: {bad}"
+
+
+def _pinned_json(tmp: Path, coretype: str | None) -> bytes:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(ROOT / "src") + os.pathsep + env.get("PYTHONPATH", "")
+    for var in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE", "CTRLCHECK_NATIVE_BLAS"):
+        env.pop(var, None)
+    if coretype:
+        env["OPENBLAS_CORETYPE"] = coretype
+    env["CTRLCHECK_CACHE_DIR"] = str(tmp / f"cache-{coretype}")  # no SDP memo shared
+    out = tmp / f"pinned-{coretype or 'default'}.json"
+    res = subprocess.run([sys.executable, "-c", "from ctrlcheck.cli.app import main; main()",
+                          "verify", str(SPECS / "acrobot.yaml"), "--only", "lyapunov.*",
+                          "--no-timing", "-q", "--json", str(out)], env=env,
+                         capture_output=True, text=True, timeout=1800, check=False)
+    assert res.returncode in (0, 1, 3), res.stderr[-3000:]
+    doc = json.loads(out.read_text())
+    doc.pop("command", None)  # names the output file
+    return json.dumps(doc, sort_keys=True).encode()
+
+
+@pytest.mark.slow
+def test_the_command_writes_the_same_bytes_under_every_kernel(tmp_path):
+    """The CLI pins one OpenBLAS kernel: the acrobot's SDPs (whose ``decay_sdp`` took the SCS
+    fallback under Haswell only, before the pin) give byte-identical JSON whatever kernel the
+    environment asks for."""
+    if _core("Sandybridge") != "Sandybridge":
+        pytest.skip("numpy's BLAS is not a DYNAMIC_ARCH OpenBLAS")
+    runs = {c: _pinned_json(tmp_path, c) for c in (None, "Haswell", "Sandybridge")}
+    assert runs[None] == runs["Haswell"] == runs["Sandybridge"]

@@ -118,4 +118,7 @@ def test_rnea_fixture_exits_0():
     assert list(at) == ["q1", "q2", "q3"]
     links, _ = _links_from_yaml(spec)
     M = rnea_M(links, np.array([at["q1"], at["q2"], at["q3"]]))
-    assert pd["measured"] == pytest.approx(np.linalg.eigvalsh((M + M.T) / 2).min(), rel=1e-9)
+    # written at its stated precision (one step of its grid)
+    assert pd["measured"] == pytest.approx(np.linalg.eigvalsh((M + M.T) / 2).min(),
+                                           abs=pd["precision"]["step"])
+    assert pd["precision"]["step"] <= 1e-8 * abs(pd["measured"])

@@ -78,7 +78,8 @@ def test_verify_runs_roa_when_asked() -> None:
     assert cert["verdict"] == "pass" and d["states"] == ["e_q1", "q1_dot"]
     P, rho = np.array(d["P"]), d["level"]
     extent = np.sqrt(rho / P[0, 0])  # along the e axis (q̇ = 0) of the ellipse
-    assert d["certified_extent"]["e_q1"] == pytest.approx(extent, rel=1e-12)
+    # details are written at 1e-9 relative precision: a grid step of at most 2e-8 of the value
+    assert d["certified_extent"]["e_q1"] == pytest.approx(extent, rel=2e-8)
     assert extent >= d["min_extent"]["e_q1"] == pytest.approx(np.pi / 2, rel=1e-7)
     q_d = np.pi / 2  # the task's target
     rng = np.random.default_rng(3)

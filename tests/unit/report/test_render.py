@@ -102,7 +102,8 @@ def test_matrices_are_labelled_and_no_python_reprs(runs):
     assert "None" not in text and "array(" not in text
     assert not re.search(r"\d\.\d{7,}e[+-]\d\d", text)  # numpy's default float repr
     assert "<details>" in html  # raw solver data folded away
-    assert "Proven:" in html  # certificates state what they prove
+    # certificates state what they prove, and for which loop
+    assert re.search(r"Proven( for the linearized loop)?:", html)
 
 
 @pytest.mark.slow

@@ -82,9 +82,9 @@ def fails_text(r: CheckResult) -> str:
     str
         The measured value, the violated relation and the check's limit.
     """
-    op = ">" if r.sense == "<=" else "<"
-    # the wording of the reports' failing rows (the lead's `report.summary.result_text`)
-    return f"fails: {r.measured:.4g} {op} {r.bound:.4g} (limit)"
+    from ctrlcheck.report.summary import number, result_text
+
+    return result_text(r, lambda x: number(x, 4))  # the reports' wording, 4 digits
 
 
 def peak_commands(outcomes: Sequence[Outcome]) -> dict[str, float]:

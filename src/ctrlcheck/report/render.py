@@ -61,20 +61,8 @@ def report_stem(spec_path: str | Path) -> str:
     return Path(spec_path).stem
 
 
-def _num(x: Any, digits: int = 6) -> str:
-    if x is None:
-        return "—"
-    if isinstance(x, bool):
-        return "yes" if x else "no"
-    try:
-        xf = float(x)
-    except (TypeError, ValueError):
-        return str(x)
-    if math.isnan(xf):
-        return "—"
-    if math.isinf(xf):
-        return "∞" if xf > 0 else "−∞"
-    return f"{xf:.{digits}g}"
+#: a row's number (``—``, ``∞``, yes/no, else 6 significant digits)
+_num = summary.number
 
 
 def _expr(e: Any) -> str:

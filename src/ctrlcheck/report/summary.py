@@ -42,6 +42,8 @@ def number(x: Any, digits: int = 6) -> str:
     """Format a number for a row: ``—`` for None/NaN, ``∞``, else ``digits`` significant."""
     if x is None:
         return "—"
+    if isinstance(x, bool):
+        return "yes" if x else "no"
     try:
         xf = float(x)
     except (TypeError, ValueError):

@@ -96,13 +96,8 @@ def load(key: str, folder: Path | None = None) -> SymbolicModel | SymbolicLinear
     if folder is None:
         return None
     path = _entry(folder, key)
-    try:
-        with path.open("rb") as fh:
-            raw = fh.read(MAX_ENTRY_BYTES + 1)
-    except FileNotFoundError:
-        return None
-    except OSError as exc:
-        cachedir.warn_once(f"ignoring the model cache entry {path}: cannot read it ({exc})")
+    raw = cachedir.read_entry(path, MAX_ENTRY_BYTES, "the model cache entry")
+    if raw is None:
         return None
     try:
         return _parse(raw, key)

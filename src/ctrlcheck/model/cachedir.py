@@ -212,6 +212,36 @@ def glob_escape(text: str) -> str:
     return "".join(f"[{c}]" if c in "*?[]" else c for c in text)
 
 
+def read_entry(path: Path, limit: int, what: str) -> bytes | None:
+    """Read at most ``limit`` + 1 bytes of a cache file (None when it is absent or unreadable).
+
+    Parameters
+    ----------
+    path
+        The entry.
+    limit
+        Its size limit: a longer file is returned with ``limit`` + 1 bytes, so the caller
+        sees it is too long without reading all of it.
+    what
+        How the warning names the entry when it cannot be read (e.g. "the model cache
+        entry"); an empty string silences the warning.
+
+    Returns
+    -------
+    bytes or None
+        The bytes read.
+    """
+    try:
+        with path.open("rb") as fh:
+            return fh.read(limit + 1)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        if what:
+            warn_once(f"ignoring {what} {path}: cannot read it ({exc})")
+        return None
+
+
 def atomic_write(path: Path | str, data: str | bytes, *, mode: int | None = None) -> Path:
     """Write a file atomically: temporary file in the same folder, fsync, rename, fsync folder.
 

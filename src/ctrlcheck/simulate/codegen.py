@@ -275,13 +275,8 @@ def _module_folder(name: str) -> tuple[Path, bytes | None]:
 
 def _verified_source(path: Path, name: str, key: bytes) -> bytes | None:
     """Return the bytes of ``path`` if its first line is our HMAC of the rest, else None."""
-    try:
-        with path.open("rb") as fh:
-            raw = fh.read(MAX_MODULE_BYTES + 1)
-    except FileNotFoundError:
-        return None
-    except OSError as exc:
-        cachedir.warn_once(f"not using the generated module {path}: cannot read it ({exc})")
+    raw = cachedir.read_entry(path, MAX_MODULE_BYTES, "the generated module")
+    if raw is None:
         return None
     head, nl, body = raw.partition(b"\n")
     if (nl and head.startswith(_MAC_PREFIX) and len(raw) <= MAX_MODULE_BYTES

@@ -215,10 +215,8 @@ def _folder() -> Path | None:
 
 
 def _read(path: Path, key: str) -> Any:
-    try:
-        with path.open("rb") as fh:
-            raw = fh.read(MAX_ENTRY_BYTES + 1)
-    except OSError:
+    raw = cachedir.read_entry(path, MAX_ENTRY_BYTES, "")  # an unreadable memo: recomputed
+    if raw is None:
         return None
     auth = model_cache.auth_key()
     if auth is None or len(raw) > MAX_ENTRY_BYTES:
